@@ -1,0 +1,105 @@
+cmake_minimum_required(VERSION 3.25)
+project(auvplan VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Rigorous 3-D route planning for AUVs in interval currents")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(AUVPLAN_BUILD_TESTS "Build the test suite" ON)
+option(AUVPLAN_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
+option(AUVPLAN_SANITIZE "Build everything with ASan and UBSan" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(AuvplanWarnings)
+include(GNUInstallDirs)
+
+# Order matters: Eigen in config mode before CGAL, or CGAL's FindEigen3 shadows it and fcl fails
+# to configure (design.md section 7).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(ccd 2.0 REQUIRED)
+find_package(fcl 0.7 REQUIRED)
+find_package(tl-expected REQUIRED)
+find_package(nlohmann_json 3.2 REQUIRED)
+find_package(CLI11 2.0 REQUIRED)
+find_package(netCDF REQUIRED)
+find_package(Threads REQUIRED)
+
+if(AUVPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- the trusted kernel --------------------------------------------------------------------
+# Sources are globbed per folder so that a new kernel file needs no edit here; CONFIGURE_DEPENDS
+# re-runs the glob at build time.
+file(GLOB AUVPLAN_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*.cpp)
+add_library(auvplan_geometry STATIC ${AUVPLAN_GEOMETRY_SOURCES})
+add_library(auvplan::geometry ALIAS auvplan_geometry)
+set_target_properties(auvplan_geometry PROPERTIES EXPORT_NAME geometry OUTPUT_NAME auvplan_geometry
+                                                  POSITION_INDEPENDENT_CODE ON)
+target_include_directories(auvplan_geometry PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(auvplan_geometry PUBLIC cxx_std_20)
+target_link_libraries(auvplan_geometry PUBLIC tl::expected PRIVATE CGAL::CGAL fcl ccd Eigen3::Eigen)
+auvplan_strict_warnings(auvplan_geometry)
+auvplan_strict_floating_point(auvplan_geometry)
+
+# ---- everything else -------------------------------------------------------------------------
+file(GLOB_RECURSE AUVPLAN_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(FILTER AUVPLAN_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
+add_library(auvplan_core STATIC ${AUVPLAN_CORE_SOURCES})
+add_library(auvplan::auvplan ALIAS auvplan_core)
+set_target_properties(auvplan_core PROPERTIES EXPORT_NAME auvplan OUTPUT_NAME auvplan
+                                              POSITION_INDEPENDENT_CODE ON)
+target_include_directories(auvplan_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(auvplan_core PUBLIC auvplan::geometry Threads::Threads
+                                   PRIVATE nlohmann_json::nlohmann_json netCDF::netcdf)
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE AUVPLAN_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT AUVPLAN_GIT_REVISION)
+  set(AUVPLAN_GIT_REVISION unknown)
+endif()
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/version.cpp PROPERTIES COMPILE_DEFINITIONS
+  "AUVPLAN_VERSION=\"${PROJECT_VERSION}\";AUVPLAN_GIT_REVISION=\"${AUVPLAN_GIT_REVISION}\"")
+auvplan_strict_warnings(auvplan_core)
+
+file(GLOB AUVPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(auvplan ${AUVPLAN_CLI_SOURCES})
+target_include_directories(auvplan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(auvplan PRIVATE auvplan::auvplan CLI11::CLI11 nlohmann_json::nlohmann_json)
+auvplan_strict_warnings(auvplan)
+
+# ---- install and package config --------------------------------------------------------------
+include(CMakePackageConfigHelpers)
+install(TARGETS auvplan_geometry auvplan_core EXPORT auvplanTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS auvplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/auvplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT auvplanTargets NAMESPACE auvplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvplan)
+configure_package_config_file(cmake/auvplanConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/auvplanConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvplan)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/auvplanConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/auvplanConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/auvplanConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvplan)
+
+if(AUVPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(AUVPLAN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

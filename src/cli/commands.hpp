@@ -1,0 +1,16 @@
+// Subcommands of the auvplan tool and its documented exit codes (docs/cli.md).
+#pragma once
+
+namespace auvplan::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitUsage = 2;        // bad command line
+inline constexpr int kExitInput = 3;        // bad input file or scenario
+inline constexpr int kExitInfeasible = 4;   // no feasible route / a verdict refuted
+inline constexpr int kExitOutput = 5;       // could not write the output files
+inline constexpr int kExitEnvironment = 6;  // floating-point self-test failed
+inline constexpr int kExitInternal = 70;    // a bug in auvplan
+
+int run(int argc, char** argv);
+
+}  // namespace auvplan::cli

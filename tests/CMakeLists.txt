@@ -1,0 +1,46 @@
+# Every *.cpp in a test folder is one test executable, registered with CTest through
+# gtest_discover_tests; the folder names the kind of test (see docs/testing.md).
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+include(GoogleTest)
+
+set(AUVPLAN_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Real ocean data read in place by the integration tests (skipped when absent)")
+
+function(auvplan_add_test_folder folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  foreach(source IN LISTS sources)
+    get_filename_component(name ${source} NAME_WE)
+    set(target ${folder}_${name})
+    add_executable(${target} ${source})
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(${target} PRIVATE auvplan::auvplan GTest::gtest_main GTest::gmock rapidcheck
+                                            rapidcheck_gtest CGAL::CGAL PkgConfig::MPFR fcl ccd Eigen3::Eigen
+                                            nlohmann_json::nlohmann_json netCDF::netcdf)
+    target_compile_definitions(${target} PRIVATE
+      AUVPLAN_SHARED_DATA_DIR="${AUVPLAN_SHARED_DATA_DIR}"
+      AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      AUVPLAN_CLI_PATH="$<TARGET_FILE:auvplan>")
+    auvplan_strict_warnings(${target})
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+  endforeach()
+endfunction()
+
+foreach(folder unit property reference integration)
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${folder})
+    auvplan_add_test_folder(${folder})
+  endif()
+endforeach()
+
+# The consumer test: install this build into a scratch prefix, then configure, build and run a
+# tiny project that finds it with find_package(auvplan CONFIG).
+add_test(NAME consumer_find_package
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+    -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(consumer_find_package PROPERTIES LABELS consumer TIMEOUT 600)
