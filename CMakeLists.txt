@@ -29,6 +29,10 @@ find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 2.0 REQUIRED)
 find_package(netCDF REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PROJ REQUIRED CONFIG)
+find_package(valijson REQUIRED)
+# GeographicLib 2.1 on Debian ships only a find module with plain variables.
+find_library(AUVPLAN_GEOGRAPHICLIB_LIBRARY GeographicLib REQUIRED)
 
 if(AUVPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -63,7 +67,8 @@ target_include_directories(auvplan_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(auvplan_core PUBLIC auvplan::geometry Threads::Threads
-                                   PRIVATE nlohmann_json::nlohmann_json netCDF::netcdf)
+                                   PRIVATE nlohmann_json::nlohmann_json netCDF::netcdf PROJ::proj valijson
+                                           ${AUVPLAN_GEOGRAPHICLIB_LIBRARY})
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
                 OUTPUT_VARIABLE AUVPLAN_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT AUVPLAN_GIT_REVISION)
