@@ -3,6 +3,7 @@
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(pugixml REQUIRED)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 include(GoogleTest)
 
@@ -18,7 +19,7 @@ function(auvplan_add_test_folder folder)
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
     target_link_libraries(${target} PRIVATE auvplan::auvplan GTest::gtest_main GTest::gmock rapidcheck
                                             rapidcheck_gtest CGAL::CGAL PkgConfig::MPFR fcl ccd Eigen3::Eigen
-                                            nlohmann_json::nlohmann_json netCDF::netcdf)
+                                            nlohmann_json::nlohmann_json netCDF::netcdf pugixml::pugixml)
     target_compile_definitions(${target} PRIVATE
       AUVPLAN_SHARED_DATA_DIR="${AUVPLAN_SHARED_DATA_DIR}"
       AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
