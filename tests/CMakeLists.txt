@@ -25,7 +25,13 @@ function(auvplan_add_test_folder folder)
       AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       AUVPLAN_CLI_PATH="$<TARGET_FILE:auvplan>")
     auvplan_strict_warnings(${target})
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+    # Tests of parallel code (file names with "parallel", "thread" or "determinism") also carry the
+    # label "threads", which the ThreadSanitizer run in tools/test-hardening.sh selects.
+    set(labels ${folder})
+    if(name MATCHES "parallel|thread|determinism")
+      list(APPEND labels threads)
+    endif()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
   endforeach()
 endfunction()
 
