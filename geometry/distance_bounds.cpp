@@ -1,39 +1,180 @@
-// Rigorous point-segment and segment-ball distance bounds (algorithms.md section 6).
+// Rigorous point-segment, polyline and ball distance bounds (algorithms.md section 6).
+//
+// Two implementations (docs/numerics-intervals.md, "Point-segment distance", has the proofs):
+//  - fast path: the same double computation as a plain implementation (differences, dot products,
+//    cross product, one sqrt), plus an a-priori forward error bound in the style of Higham,
+//    Accuracy and Stability of Numerical Algorithms (2002), section 3.1 (gamma_n = n u / (1 - n u)).
+//    The bound decides which piece of the distance function applies; when it cannot, or when an
+//    intermediate could underflow badly (segment shorter than 2^-50 m) or overflow, it gives up;
+//  - interval path: Interval arithmetic on the same pieces, valid for every finite input.
+//
+// Everything here runs under a held FpEnvironmentGuard: round-to-nearest, no FTZ/DAZ (the error
+// bounds assume unit roundoff u = 2^-53 with gradual underflow).
 #include "auvplan/geometry/distance_bounds.hpp"
+
+#include <cmath>
+#include <limits>
 
 namespace auvplan {
 
 namespace {
 
-Interval squared_distance_enclosure(const Vec3& p, const Segment3& s) noexcept {
-  const IntervalVec3 ap = to_interval(p) - to_interval(s.a);
-  if (s.a == s.b) return squared_norm(ap);
-  const IntervalVec3 d = to_interval(s.b) - to_interval(s.a);
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// ---- fast path constants (docs/numerics-intervals.md, "Fast path: constants") -------------------
+// Squared comparisons decide a sign: |fl(d.e) - D.E| <= gamma_5 |D||E| + 4 eta, and
+// (gamma_5 |D||E| + 4 eta)^2 <= 2^-96 * fl(sd * se) + 2^-1000 with a margin of about 20 (eta =
+// 2^-1075 is the underflow unit of a product).
+constexpr double kSignToleranceScale = 0x1p-96;
+constexpr double kSignToleranceFloor = 0x1p-1000;
+// Segments with fl(|b - a|^2) below this take the interval path (keeps underflow terms negligible).
+constexpr double kMinSquaredLength = 0x1p-100;
+// Intermediates stay below 2^102 when every squared length is at most 2^100: no overflow.
+constexpr double kMaxSquaredLength = 0x1p100;
+// Relative factor 16 u on the one computed distance (the proven relative error is below 6 u).
+constexpr double kRelativeLow = 1.0 - 0x1p-49;
+constexpr double kRelativeHigh = 1.0 + 0x1p-49;
+// Absolute floor covering every underflow term (each is below 2^-486).
+constexpr double kAbsoluteFloor = 0x1p-480;
+// Cross-product error: ||fl(d x e) - D x E|| <= sqrt(2) gamma_4 |D||E| <= 2^-49 |D| max|e_i|; the
+// constant is doubled (2^-48) so that its rounded sum with the floor stays an upper bound.
+constexpr double kCrossErrorScale = 0x1p-48;
+
+struct Diff {
+  double x, y, z;
+};
+inline Diff diff(const Vec3& p, const Vec3& q) noexcept { return {p.x - q.x, p.y - q.y, p.z - q.z}; }
+inline double dot3(const Diff& a, const Diff& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+// Interval [lo, hi] around the computed distance r with the endpoint/interior error bound err.
+inline Interval widen(double r, double err) noexcept {
+  const double lo = r * kRelativeLow - err;
+  const double hi = r * kRelativeHigh + err;
+  return {lo > 0.0 ? lo : 0.0, hi};
+}
+
+// The fast path on precomputed differences d = b - a, e = p - a, f = p - b and their computed
+// squared norms. Returns false when it cannot decide (the caller then uses the interval path).
+inline bool fast_distance(const Diff& d, double sd, const Diff& e, double se, const Diff& f, double sf,
+                          Interval& out) noexcept {
+  // NaN fails every comparison, so non-finite inputs fall through to the interval path too.
+  if (!(sd >= kMinSquaredLength && sd <= kMaxSquaredLength && se <= kMaxSquaredLength && sf <= kMaxSquaredLength)) {
+    return false;
+  }
+  const double ae = dot3(d, e);  // encloses D.E within the sign tolerance
+  if (ae <= 0.0) {
+    // Before a: certain only if |ae| exceeds the error bound (squared form, no sqrt).
+    if (!(ae * ae > (sd * se) * kSignToleranceScale + kSignToleranceFloor)) return false;
+    out = widen(std::sqrt(se), kAbsoluteFloor);
+    return true;
+  }
+  const double af = dot3(d, f);  // D.F = D.E - |D|^2
+  if (af >= 0.0) {
+    if (!(af * af > (sd * sf) * kSignToleranceScale + kSignToleranceFloor)) return false;
+    out = widen(std::sqrt(sf), kAbsoluteFloor);
+    return true;
+  }
+  // Interior: both signs must be certain.
+  if (!(ae * ae > (sd * se) * kSignToleranceScale + kSignToleranceFloor)) return false;
+  if (!(af * af > (sd * sf) * kSignToleranceScale + kSignToleranceFloor)) return false;
+  const double cx = d.y * e.z - d.z * e.y;
+  const double cy = d.z * e.x - d.x * e.z;
+  const double cz = d.x * e.y - d.y * e.x;
+  const double r = std::sqrt((cx * cx + cy * cy + cz * cz) / sd);
+  const double e_max = std::fmax(std::fmax(std::fabs(e.x), std::fabs(e.y)), std::fabs(e.z));
+  out = widen(r, e_max * kCrossErrorScale + kAbsoluteFloor);
+  return true;
+}
+
+// ---- interval path --------------------------------------------------------------------------
+
+IntervalVec3 interval_diff(const Vec3& p, const Vec3& q) noexcept { return to_interval(p) - to_interval(q); }
+
+Interval interval_distance(const Vec3& p, const Vec3& a, const Vec3& b) noexcept {
+  if (!is_finite(p) || !is_finite(a) || !is_finite(b)) return {0.0, kInfinity};
+  const IntervalVec3 e = interval_diff(p, a);
+  const Interval dist_a = sqrt_of_nonnegative_part(squared_norm(e)).value;
+  if (a == b) return dist_a;
+  const IntervalVec3 d = interval_diff(b, a);
+  const IntervalVec3 f = interval_diff(p, b);
+  const Interval dist_b = sqrt_of_nonnegative_part(squared_norm(f)).value;
+  const Interval along_a = dot(d, e);  // D.E: <= 0 means the nearest point is a
+  if (along_a.hi() <= 0.0) return dist_a;
+  const Interval along_b = dot(d, f);  // D.F = D.E - |D|^2: >= 0 means the nearest point is b
+  if (along_b.lo() >= 0.0) return dist_b;
+  // Undecided or interior. Always valid: rho <= min(|E|, |F|) and rho >= distance to the line.
+  double upper = std::fmin(dist_a.hi(), dist_b.hi());
+  double lower = 0.0;
   const Interval dd = squared_norm(d);
-  const Interval along = dot(ap, d);  // t* = along / dd before clamping
-  const Interval beyond_end = along - dd;
-  // Which piece of the distance function applies: before a, after b, or the interior. Where the
-  // sign is not decided, every possible piece is included (the function is continuous, so the
-  // hull of the possible pieces' enclosures contains the true value).
-  const bool maybe_before = along.lo() <= 0.0;
-  const bool maybe_after = beyond_end.hi() >= 0.0;
-  const bool maybe_inside = along.hi() > 0.0 && beyond_end.lo() < 0.0;
-  bool have = false;
-  Interval result;
-  auto include = [&](const Interval& piece) {
-    result = have ? hull(result, piece) : piece;
-    have = true;
-  };
-  if (maybe_before) include(squared_norm(ap));
-  if (maybe_after) include(squared_norm(to_interval(p) - to_interval(s.b)));
-  if (maybe_inside) include((squared_norm(cross(d, ap)) / dd).nonnegative_by_construction());
-  return result;
+  if (dd.lo() > 0.0) {
+    const Interval line = sqrt_of_nonnegative_part(squared_norm(cross(d, e)) / dd).value;
+    lower = line.lo();
+    if (along_a.lo() > 0.0 && along_b.hi() < 0.0) upper = std::fmin(upper, line.hi());
+  } else {
+    // Segment too short for |D|^2 to be resolved: rho >= max(|E|, |F|) - |D| (triangle inequality).
+    const Interval length = sqrt_of_nonnegative_part(dd).value;
+    const double below = round_down(std::fmax(dist_a.lo(), dist_b.lo()) - length.hi());
+    lower = below > 0.0 ? below : 0.0;
+  }
+  return {lower, upper};
+}
+
+inline Interval distance_one(const Vec3& p, const Vec3& a, const Vec3& b) noexcept {
+  const Diff d = diff(b, a);
+  const Diff e = diff(p, a);
+  const Diff f = diff(p, b);
+  Interval out;
+  if (fast_distance(d, dot3(d, d), e, dot3(e, e), f, dot3(f, f), out)) return out;
+  return interval_distance(p, a, b);
+}
+
+inline Interval ball_range(const Interval& rho, double radius_m) noexcept {
+  if (!(radius_m >= 0.0) || !(rho.hi() >= 0.0)) return {0.0, kInfinity};
+  const double nearest = round_down(rho.lo() - radius_m);
+  return {nearest < 0.0 ? 0.0 : nearest, round_up(rho.hi() + radius_m)};
+}
+
+// min over legs; e of leg i+1 is f of leg i, so each vertex difference is computed once.
+Interval polyline_distance(std::span<const Vec3> v, const Vec3& p) noexcept {
+  if (v.empty()) return {kInfinity, kInfinity};
+  Diff e = diff(p, v[0]);
+  double se = dot3(e, e);
+  if (v.size() == 1) return distance_one(p, v[0], v[0]);
+  double best_lo = kInfinity;
+  double best_hi = kInfinity;
+  for (std::size_t i = 0; i + 1 < v.size(); ++i) {
+    const Diff f = diff(p, v[i + 1]);
+    const double sf = dot3(f, f);
+    const Diff d = diff(v[i + 1], v[i]);
+    Interval leg;
+    if (!fast_distance(d, dot3(d, d), e, se, f, sf, leg)) leg = interval_distance(p, v[i], v[i + 1]);
+    best_lo = std::fmin(best_lo, leg.lo());
+    best_hi = std::fmin(best_hi, leg.hi());
+    e = f;
+    se = sf;
+  }
+  return {best_lo, best_hi};
 }
 
 }  // namespace
 
+std::optional<Interval> point_segment_distance_fast_path(const FpEnvironmentGuard& /*guard*/, const Vec3& p,
+                                                         const Segment3& s) noexcept {
+  const Diff d = diff(s.b, s.a);
+  const Diff e = diff(p, s.a);
+  const Diff f = diff(p, s.b);
+  Interval out;
+  if (fast_distance(d, dot3(d, d), e, dot3(e, e), f, dot3(f, f), out)) return out;
+  return std::nullopt;
+}
+
+Interval point_segment_distance_interval_path(const FpEnvironmentGuard& /*guard*/, const Vec3& p,
+                                              const Segment3& s) noexcept {
+  return interval_distance(p, s.a, s.b);
+}
+
 Interval point_segment_distance(const FpEnvironmentGuard& /*guard*/, const Vec3& p, const Segment3& s) noexcept {
-  return sqrt_of_nonnegative_part(squared_distance_enclosure(p, s)).value;
+  return distance_one(p, s.a, s.b);
 }
 
 Interval point_segment_distance(const Vec3& p, const Segment3& s) noexcept {
@@ -41,15 +182,41 @@ Interval point_segment_distance(const Vec3& p, const Segment3& s) noexcept {
   return point_segment_distance(guard, p, s);
 }
 
-Interval segment_ball_distance_range(const FpEnvironmentGuard& guard, const Segment3& s, const Ball& ball) noexcept {
-  const Interval rho = point_segment_distance(guard, ball.centre, s);
-  const double nearest = round_down(rho.lo() - ball.radius_m);
-  return {nearest < 0.0 ? 0.0 : nearest, round_up(rho.hi() + ball.radius_m)};
+Interval segment_ball_distance_range(const FpEnvironmentGuard& /*guard*/, const Segment3& s,
+                                     const Ball& ball) noexcept {
+  return ball_range(distance_one(ball.centre, s.a, s.b), ball.radius_m);
 }
 
 Interval segment_ball_distance_range(const Segment3& s, const Ball& ball) noexcept {
   const FpEnvironmentGuard guard;
   return segment_ball_distance_range(guard, s, ball);
+}
+
+Interval polyline_point_distance(const FpEnvironmentGuard& /*guard*/, std::span<const Vec3> vertices,
+                                 const Vec3& p) noexcept {
+  return polyline_distance(vertices, p);
+}
+
+Interval polyline_point_distance(std::span<const Vec3> vertices, const Vec3& p) noexcept {
+  const FpEnvironmentGuard guard;
+  return polyline_distance(vertices, p);
+}
+
+Interval polyline_ball_distance_range(const FpEnvironmentGuard& /*guard*/, std::span<const Vec3> vertices,
+                                      const Ball& ball) noexcept {
+  if (vertices.empty()) return {kInfinity, kInfinity};
+  return ball_range(polyline_distance(vertices, ball.centre), ball.radius_m);
+}
+
+Interval polyline_ball_distance_range(std::span<const Vec3> vertices, const Ball& ball) noexcept {
+  const FpEnvironmentGuard guard;
+  return polyline_ball_distance_range(guard, vertices, ball);
+}
+
+void polyline_balls_distance_ranges(const FpEnvironmentGuard& guard, std::span<const Vec3> vertices,
+                                    std::span<const Ball> balls, std::span<Interval> out) noexcept {
+  const std::size_t n = balls.size() < out.size() ? balls.size() : out.size();
+  for (std::size_t i = 0; i < n; ++i) out[i] = polyline_ball_distance_range(guard, vertices, balls[i]);
 }
 
 }  // namespace auvplan

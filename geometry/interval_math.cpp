@@ -36,6 +36,9 @@ Interval clamp_unit(double lo, double hi) noexcept {
 
 Interval interval_pi() noexcept { return {kPiLo, kPiHi}; }
 
+// The libm value widened to an enclosure of the true value.
+Interval libm_enclosure(double v) noexcept { return {libm_down(v), libm_up(v)}; }
+
 Interval sin(const Interval& x) noexcept {
   if (!x.is_finite() || x.hi() - x.lo() >= 6.0) return {-1.0, 1.0};
   const double a = std::sin(x.lo());
@@ -43,8 +46,19 @@ Interval sin(const Interval& x) noexcept {
   double lo = std::min(libm_down(a), libm_down(b));
   double hi = std::max(libm_up(a), libm_up(b));
   const Interval half_pi = interval_pi() / Interval(2.0);
-  if (may_contain_phase(x, half_pi)) hi = 1.0;
-  if (may_contain_phase(x, -half_pi)) lo = -1.0;
+  bool may_max = may_contain_phase(x, half_pi);
+  bool may_min = may_contain_phase(x, -half_pi);
+  // Refinement where the phase test cannot resolve (large |x|, or an end near an extremum): on an
+  // interval shorter than pi, a maximum c = pi/2 + 2 pi k inside forces cos(lo) >= 0 >= cos(hi), a
+  // minimum forces cos(lo) <= 0 <= cos(hi) (docs/numerics-intervals.md, "sin and cos").
+  if ((may_max || may_min) && x.hi() - x.lo() <= 3.0) {
+    const Interval cos_lo = libm_enclosure(std::cos(x.lo()));
+    const Interval cos_hi = libm_enclosure(std::cos(x.hi()));
+    may_max = may_max && cos_lo.hi() >= 0.0 && cos_hi.lo() <= 0.0;
+    may_min = may_min && cos_lo.lo() <= 0.0 && cos_hi.hi() >= 0.0;
+  }
+  if (may_max) hi = 1.0;
+  if (may_min) lo = -1.0;
   return clamp_unit(lo, hi);
 }
 
@@ -54,8 +68,18 @@ Interval cos(const Interval& x) noexcept {
   const double b = std::cos(x.hi());
   double lo = std::min(libm_down(a), libm_down(b));
   double hi = std::max(libm_up(a), libm_up(b));
-  if (may_contain_phase(x, Interval(0.0))) hi = 1.0;
-  if (may_contain_phase(x, interval_pi())) lo = -1.0;
+  bool may_max = may_contain_phase(x, Interval(0.0));
+  bool may_min = may_contain_phase(x, interval_pi());
+  // As for sin, with cos' = -sin: a maximum 2 pi k inside forces sin(lo) <= 0 <= sin(hi), a minimum
+  // pi + 2 pi k forces sin(lo) >= 0 >= sin(hi).
+  if ((may_max || may_min) && x.hi() - x.lo() <= 3.0) {
+    const Interval sin_lo = libm_enclosure(std::sin(x.lo()));
+    const Interval sin_hi = libm_enclosure(std::sin(x.hi()));
+    may_max = may_max && sin_lo.lo() <= 0.0 && sin_hi.hi() >= 0.0;
+    may_min = may_min && sin_lo.hi() >= 0.0 && sin_hi.lo() <= 0.0;
+  }
+  if (may_max) hi = 1.0;
+  if (may_min) lo = -1.0;
   return clamp_unit(lo, hi);
 }
 
