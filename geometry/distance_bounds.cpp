@@ -24,7 +24,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // ---- fast path constants (docs/numerics-intervals.md, "Fast path: constants") -------------------
 // Squared comparisons decide a sign: |fl(d.e) - D.E| <= gamma_5 |D||E| + 4 eta, and
 // (gamma_5 |D||E| + 4 eta)^2 <= 2^-96 * fl(sd * se) + 2^-1000 with a margin of about 20 (eta =
-// 2^-1075 is the underflow unit of a product).
+// 2^-1075 is the underflow unit of a product); for D.F computed as fl(ae - sd) the bound is
+// gamma_5 (|D||E| + |D|^2) + 8 eta + u |af|, covered by 2^-96 fl(sd (se + sd)) + 2^-1000 (margin 10).
 constexpr double kSignToleranceScale = 0x1p-96;
 constexpr double kSignToleranceFloor = 0x1p-1000;
 // Segments with fl(|b - a|^2) below this take the interval path (keeps underflow terms negligible).
@@ -45,6 +46,12 @@ struct Diff {
 };
 inline Diff diff(const Vec3& p, const Vec3& q) noexcept { return {p.x - q.x, p.y - q.y, p.z - q.z}; }
 inline double dot3(const Diff& a, const Diff& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z; }
+// max |a_i| (inputs are finite here; plain comparisons avoid fmax's NaN handling).
+inline double max_abs(const Diff& a) noexcept {
+  const double x = std::fabs(a.x), y = std::fabs(a.y), z = std::fabs(a.z);
+  const double xy = x > y ? x : y;
+  return xy > z ? xy : z;
+}
 
 // Interval [lo, hi] around the computed distance r with the endpoint/interior error bound err.
 inline Interval widen(double r, double err) noexcept {
@@ -53,35 +60,38 @@ inline Interval widen(double r, double err) noexcept {
   return {lo > 0.0 ? lo : 0.0, hi};
 }
 
-// The fast path on precomputed differences d = b - a, e = p - a, f = p - b and their computed
-// squared norms. Returns false when it cannot decide (the caller then uses the interval path).
-inline bool fast_distance(const Diff& d, double sd, const Diff& e, double se, const Diff& f, double sf,
+// The fast path on precomputed differences d = b - a, e = p - a and their computed squared norms;
+// squared_f() returns fl(|fl(p - b)|^2) and is only called when the nearest point is b. Returns false
+// when it cannot decide (the caller then uses the interval path).
+template <class SquaredF>
+inline bool fast_distance(const Diff& d, double sd, const Diff& e, double se, SquaredF&& squared_f,
                           Interval& out) noexcept {
   // NaN fails every comparison, so non-finite inputs fall through to the interval path too.
-  if (!(sd >= kMinSquaredLength && sd <= kMaxSquaredLength && se <= kMaxSquaredLength && sf <= kMaxSquaredLength)) {
-    return false;
-  }
-  const double ae = dot3(d, e);  // encloses D.E within the sign tolerance
+  // sd, se <= 2^100 bound every |d_i|, |e_i|, |f_i| by 2^51: no intermediate below can overflow.
+  if (!(sd >= kMinSquaredLength && sd <= kMaxSquaredLength && se <= kMaxSquaredLength)) return false;
+  const double ae = dot3(d, e);  // D.E up to gamma_5 |D||E| + 4 eta
+  const double tolerance_e = (sd * se) * kSignToleranceScale + kSignToleranceFloor;
   if (ae <= 0.0) {
     // Before a: certain only if |ae| exceeds the error bound (squared form, no sqrt).
-    if (!(ae * ae > (sd * se) * kSignToleranceScale + kSignToleranceFloor)) return false;
+    if (!(ae * ae > tolerance_e)) return false;
     out = widen(std::sqrt(se), kAbsoluteFloor);
     return true;
   }
-  const double af = dot3(d, f);  // D.F = D.E - |D|^2
-  if (af >= 0.0) {
-    if (!(af * af > (sd * sf) * kSignToleranceScale + kSignToleranceFloor)) return false;
-    out = widen(std::sqrt(sf), kAbsoluteFloor);
+  // D.F = D.E - |D|^2, up to gamma_5 (|D||E| + |D|^2) + 8 eta + u |af|.
+  const double af = ae - sd;
+  const double tolerance_f = (sd * (se + sd)) * kSignToleranceScale + kSignToleranceFloor;
+  if (!(af * af > tolerance_f)) return false;
+  if (af > 0.0) {
+    out = widen(std::sqrt(squared_f()), kAbsoluteFloor);
     return true;
   }
-  // Interior: both signs must be certain.
-  if (!(ae * ae > (sd * se) * kSignToleranceScale + kSignToleranceFloor)) return false;
-  if (!(af * af > (sd * sf) * kSignToleranceScale + kSignToleranceFloor)) return false;
+  // Interior: 0 < D.E < |D|^2, both signs certain.
+  if (!(ae * ae > tolerance_e)) return false;
   const double cx = d.y * e.z - d.z * e.y;
   const double cy = d.z * e.x - d.x * e.z;
   const double cz = d.x * e.y - d.y * e.x;
   const double r = std::sqrt((cx * cx + cy * cy + cz * cz) / sd);
-  const double e_max = std::fmax(std::fmax(std::fabs(e.x), std::fabs(e.y)), std::fabs(e.z));
+  const double e_max = max_abs(e);
   out = widen(r, e_max * kCrossErrorScale + kAbsoluteFloor);
   return true;
 }
@@ -119,12 +129,18 @@ Interval interval_distance(const Vec3& p, const Vec3& a, const Vec3& b) noexcept
   return {lower, upper};
 }
 
-inline Interval distance_one(const Vec3& p, const Vec3& a, const Vec3& b) noexcept {
+inline bool fast_one(const Vec3& p, const Vec3& a, const Vec3& b, Interval& out) noexcept {
   const Diff d = diff(b, a);
   const Diff e = diff(p, a);
-  const Diff f = diff(p, b);
+  return fast_distance(d, dot3(d, d), e, dot3(e, e), [&] {
+    const Diff f = diff(p, b);
+    return dot3(f, f);
+  }, out);
+}
+
+inline Interval distance_one(const Vec3& p, const Vec3& a, const Vec3& b) noexcept {
   Interval out;
-  if (fast_distance(d, dot3(d, d), e, dot3(e, e), f, dot3(f, f), out)) return out;
+  if (fast_one(p, a, b, out)) return out;
   return interval_distance(p, a, b);
 }
 
@@ -147,7 +163,7 @@ Interval polyline_distance(std::span<const Vec3> v, const Vec3& p) noexcept {
     const double sf = dot3(f, f);
     const Diff d = diff(v[i + 1], v[i]);
     Interval leg;
-    if (!fast_distance(d, dot3(d, d), e, se, f, sf, leg)) leg = interval_distance(p, v[i], v[i + 1]);
+    if (!fast_distance(d, dot3(d, d), e, se, [sf] { return sf; }, leg)) leg = interval_distance(p, v[i], v[i + 1]);
     best_lo = std::fmin(best_lo, leg.lo());
     best_hi = std::fmin(best_hi, leg.hi());
     e = f;
@@ -160,11 +176,8 @@ Interval polyline_distance(std::span<const Vec3> v, const Vec3& p) noexcept {
 
 std::optional<Interval> point_segment_distance_fast_path(const FpEnvironmentGuard& /*guard*/, const Vec3& p,
                                                          const Segment3& s) noexcept {
-  const Diff d = diff(s.b, s.a);
-  const Diff e = diff(p, s.a);
-  const Diff f = diff(p, s.b);
   Interval out;
-  if (fast_distance(d, dot3(d, d), e, dot3(e, e), f, dot3(f, f), out)) return out;
+  if (fast_one(p, s.a, s.b, out)) return out;
   return std::nullopt;
 }
 
