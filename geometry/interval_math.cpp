@@ -20,12 +20,20 @@ double libm_up(double v) noexcept { return round_up(round_up(v)); }
 constexpr double kPiLo = 3.141592653589793116;  // largest double below pi
 constexpr double kPiHi = 3.141592653589793560;  // smallest double above pi
 
+// 1/(2 pi) lies strictly between these neighbours of its nearest double 0x1.45f306dc9c883p-3
+// (checked against MPFR in tests/property/interval_elementary_property_test.cpp).
+constexpr double kInvTwoPiLo = 0x1.45f306dc9c882p-3;
+constexpr double kInvTwoPiHi = 0x1.45f306dc9c884p-3;
+
 // Does the interval contain a point x0 + 2 pi n for some integer n? Answers true when unsure.
+// turns = (x - x0) / (2 pi) is enclosed by multiplying with the positive interval [1/(2pi)] (two
+// products, each end with the factor that makes it outward).
 bool may_contain_phase(const Interval& x, const Interval& x0) noexcept {
-  const Interval two_pi = Interval(2.0) * interval_pi();
-  const Interval turns = (x - x0) / two_pi;
-  if (!turns.is_finite()) return true;
-  return std::floor(turns.hi()) >= std::ceil(turns.lo());
+  const Interval shifted = x - x0;
+  const double lo = round_down(shifted.lo() * (shifted.lo() >= 0.0 ? kInvTwoPiLo : kInvTwoPiHi));
+  const double hi = round_up(shifted.hi() * (shifted.hi() >= 0.0 ? kInvTwoPiHi : kInvTwoPiLo));
+  if (!(std::isfinite(lo) && std::isfinite(hi))) return true;
+  return std::floor(hi) >= std::ceil(lo);
 }
 
 Interval clamp_unit(double lo, double hi) noexcept {
@@ -35,6 +43,7 @@ Interval clamp_unit(double lo, double hi) noexcept {
 }  // namespace
 
 Interval interval_pi() noexcept { return {kPiLo, kPiHi}; }
+Interval interval_inverse_two_pi() noexcept { return {kInvTwoPiLo, kInvTwoPiHi}; }
 
 // The libm value widened to an enclosure of the true value.
 Interval libm_enclosure(double v) noexcept { return {libm_down(v), libm_up(v)}; }
@@ -45,7 +54,7 @@ Interval sin(const Interval& x) noexcept {
   const double b = std::sin(x.hi());
   double lo = std::min(libm_down(a), libm_down(b));
   double hi = std::max(libm_up(a), libm_up(b));
-  const Interval half_pi = interval_pi() / Interval(2.0);
+  const Interval half_pi(kPiLo / 2.0, kPiHi / 2.0);  // halving is exact
   bool may_max = may_contain_phase(x, half_pi);
   bool may_min = may_contain_phase(x, -half_pi);
   // Refinement where the phase test cannot resolve (large |x|, or an end near an extremum): on an

@@ -139,13 +139,19 @@ void run_trig(const char* name, Trig kind) {
 TEST(IntervalElementaryProperty, SinContainsMpfrValuesAndReachesAttainedExtrema) { run_trig("interval_sin", Trig::Sin); }
 TEST(IntervalElementaryProperty, CosContainsMpfrValuesAndReachesAttainedExtrema) { run_trig("interval_cos", Trig::Cos); }
 
-TEST(IntervalElementaryProperty, PiIntervalContainsPi) {
+TEST(IntervalElementaryProperty, PiAndInverseTwoPiIntervalsContainTheirConstants) {
   BigFloat pi;
   mpfr_const_pi(pi.get(), MPFR_RNDN);
   const Interval p = interval_pi();
   EXPECT_GT(mpfr_cmp_d(pi.get(), p.lo()), 0);
   EXPECT_LT(mpfr_cmp_d(pi.get(), p.hi()), 0);
   EXPECT_EQ(std::nextafter(p.lo(), 4.0), p.hi());
+  BigFloat inv;
+  mpfr_mul_2ui(inv.get(), pi.get(), 1, MPFR_RNDN);
+  mpfr_ui_div(inv.get(), 1, inv.get(), MPFR_RNDN);
+  const Interval q = interval_inverse_two_pi();
+  EXPECT_GT(mpfr_cmp_d(inv.get(), q.lo()), 0);
+  EXPECT_LT(mpfr_cmp_d(inv.get(), q.hi()), 0);
 }
 
 }  // namespace
