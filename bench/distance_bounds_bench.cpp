@@ -77,7 +77,7 @@ void SegmentBall_plain(benchmark::State& state) {
   for (auto _ : state) {
     for (const Case& c : cs) benchmark::DoNotOptimize(plain_segment_ball(c.s, c.ball));
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * cs.size()));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * static_cast<std::int64_t>(cs.size())));
 }
 
 void SegmentBall_plain_out_of_line(benchmark::State& state) {
@@ -85,7 +85,7 @@ void SegmentBall_plain_out_of_line(benchmark::State& state) {
   for (auto _ : state) {
     for (const Case& c : cs) benchmark::DoNotOptimize(plain_segment_ball_out_of_line(c.s, c.ball));
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * cs.size()));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * static_cast<std::int64_t>(cs.size())));
 }
 
 void SegmentBall_rigorous_one_guard(benchmark::State& state) {
@@ -94,7 +94,7 @@ void SegmentBall_rigorous_one_guard(benchmark::State& state) {
   for (auto _ : state) {
     for (const Case& c : cs) benchmark::DoNotOptimize(auvplan::segment_ball_distance_range(guard, c.s, c.ball));
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * cs.size()));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * static_cast<std::int64_t>(cs.size())));
 }
 
 void SegmentBall_rigorous_own_guard_per_call(benchmark::State& state) {
@@ -102,7 +102,7 @@ void SegmentBall_rigorous_own_guard_per_call(benchmark::State& state) {
   for (auto _ : state) {
     for (const Case& c : cs) benchmark::DoNotOptimize(auvplan::segment_ball_distance_range(c.s, c.ball));
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * cs.size()));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * static_cast<std::int64_t>(cs.size())));
 }
 
 void SegmentBall_interval_path_only(benchmark::State& state) {
@@ -113,7 +113,7 @@ void SegmentBall_interval_path_only(benchmark::State& state) {
       benchmark::DoNotOptimize(auvplan::point_segment_distance_interval_path(guard, c.ball.centre, c.s));
     }
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * cs.size()));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * static_cast<std::int64_t>(cs.size())));
 }
 
 // A route of 100 legs against 10 hazards (the evaluator's inner loop): batch entry point.
@@ -150,7 +150,7 @@ void PolylineBalls_plain(benchmark::State& state) {
       benchmark::DoNotOptimize(hi);
     }
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * r.balls.size() * (r.vertices.size() - 1)));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * static_cast<std::int64_t>(r.balls.size() * (r.vertices.size() - 1))));
 }
 
 void PolylineBalls_rigorous_batch(benchmark::State& state) {
@@ -161,7 +161,7 @@ void PolylineBalls_rigorous_batch(benchmark::State& state) {
     auvplan::polyline_balls_distance_ranges(guard, r.vertices, r.balls, out);
     benchmark::DoNotOptimize(out.data());
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * r.balls.size() * (r.vertices.size() - 1)));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * static_cast<std::int64_t>(r.balls.size() * (r.vertices.size() - 1))));
 }
 
 }  // namespace
