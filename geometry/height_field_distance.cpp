@@ -1,0 +1,227 @@
+// Euclidean distance from a segment to the triangulated height-field surface, enclosed
+// (docs/numerics-heightfield.md, section 4). The only CGAL translation unit of the height field.
+//
+// Method: (1) the vertical clearance (rigorous, height_field.cpp) decides touching/crossing and
+// gives an upper bound D_up of the distance (the vertical drop from any segment point to the
+// surface is a path to the surface); (2) only cells whose box may come within the current best
+// upper bound of the segment are visited; (3) per candidate triangle, the exact segment-triangle
+// distance is 0 if they intersect, else the least of the two end point-triangle distances and the
+// three segment-edge distances (the closest pair of two disjoint convex sets can be moved to a
+// pair in which one point is a segment end or the triangle point is on an edge); each is
+// evaluated with CGAL's interval kernel under one rounding guard, and recomputed with exact
+// rationals when an interval comparison cannot be decided.
+#include <CGAL/FPU.h>
+#include <CGAL/Gmpq.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Uncertain.h>
+#include <CGAL/squared_distance_3.h>
+#include <CGAL/intersections.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <exception>
+#include <limits>
+
+#include "auvplan/geometry/height_field.hpp"
+
+namespace auvplan {
+
+namespace {
+
+using IntervalKernel = CGAL::Simple_cartesian<CGAL::Interval_nt<false>>;
+using ExactKernel = CGAL::Simple_cartesian<CGAL::Gmpq>;
+using In = CGAL::Interval_nt<false>;
+
+// Node coordinate x0 + i h: exact in rationals, enclosed in intervals (the product and sum round).
+In node_coordinate(double origin, double spacing, std::size_t i) {
+  return In(origin) + In(static_cast<double>(i)) * In(spacing);
+}
+CGAL::Gmpq exact_node_coordinate(double origin, double spacing, std::size_t i) {
+  return CGAL::Gmpq(origin) + CGAL::Gmpq(static_cast<double>(i)) * CGAL::Gmpq(spacing);
+}
+
+template <class K, class MakeX, class MakeY>
+typename K::Triangle_3 make_triangle(const HeightField& f, std::size_t m, std::size_t j, bool upper, MakeX&& x,
+                                     MakeY&& y) {
+  using P = typename K::Point_3;
+  using FT = typename K::FT;
+  const P p00(x(m), y(j), FT(f.node_elevation_m(m, j)));
+  const P p11(x(m + 1), y(j + 1), FT(f.node_elevation_m(m + 1, j + 1)));
+  const P corner = upper ? P(x(m), y(j + 1), FT(f.node_elevation_m(m, j + 1)))
+                         : P(x(m + 1), y(j), FT(f.node_elevation_m(m + 1, j)));
+  return typename K::Triangle_3(p00, corner, p11);
+}
+
+// Squared segment-triangle distance in kernel K; throws CGAL::Uncertain_conversion_exception with
+// the interval kernel when a comparison is undecided.
+template <class K>
+typename K::FT squared_segment_triangle_distance(const typename K::Point_3& a, const typename K::Point_3& b,
+                                                 const typename K::Triangle_3& tri) {
+  using FT = typename K::FT;
+  if (a == b) return CGAL::squared_distance(a, tri);
+  const typename K::Segment_3 seg(a, b);
+  if (CGAL::do_intersect(seg, tri)) return FT(0);
+  FT best = CGAL::squared_distance(a, tri);
+  const FT db = CGAL::squared_distance(b, tri);
+  if (db < best) best = db;
+  for (int e = 0; e < 3; ++e) {
+    const typename K::Segment_3 edge(tri.vertex(e), tri.vertex((e + 1) % 3));
+    const FT d = CGAL::squared_distance(seg, edge);
+    if (d < best) best = d;
+  }
+  return best;
+}
+
+// Interval comparisons of CGAL::Interval_nt return Uncertain<bool>; `a == b` on points of the
+// interval kernel likewise. A degenerate segment given as doubles is decided exactly by the
+// caller, so the interval path never needs to decide a == b for inexact coordinates.
+struct SquaredDistance {
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+SquaredDistance triangle_squared_distance(const HeightField& f, const Segment3& s, std::size_t m, std::size_t j,
+                                          bool upper, bool degenerate) {
+  try {
+    auto x = [&](std::size_t i) { return node_coordinate(f.origin_x_m(), f.spacing_x_m(), i); };
+    auto y = [&](std::size_t i) { return node_coordinate(f.origin_y_m(), f.spacing_y_m(), i); };
+    const auto tri = make_triangle<IntervalKernel>(f, m, j, upper, x, y);
+    const IntervalKernel::Point_3 a(s.a.x, s.a.y, s.a.z);
+    const IntervalKernel::Point_3 b(s.b.x, s.b.y, s.b.z);
+    const In d = degenerate ? CGAL::squared_distance(a, tri) : [&] {
+      const IntervalKernel::Segment_3 seg(a, b);
+      if (CGAL::do_intersect(seg, tri)) return In(0);
+      In best = CGAL::squared_distance(a, tri);
+      best = CGAL::min(best, CGAL::squared_distance(b, tri));
+      for (int e = 0; e < 3; ++e) {
+        const IntervalKernel::Segment_3 edge(tri.vertex(e), tri.vertex((e + 1) % 3));
+        best = CGAL::min(best, CGAL::squared_distance(seg, edge));
+      }
+      return best;
+    }();
+    if (std::isfinite(d.inf()) && std::isfinite(d.sup())) return {d.inf(), d.sup()};
+  } catch (const CGAL::Uncertain_conversion_exception&) {
+    // Undecided comparison: fall through to the exact computation.
+  }
+  auto x = [&](std::size_t i) { return exact_node_coordinate(f.origin_x_m(), f.spacing_x_m(), i); };
+  auto y = [&](std::size_t i) { return exact_node_coordinate(f.origin_y_m(), f.spacing_y_m(), i); };
+  const auto tri = make_triangle<ExactKernel>(f, m, j, upper, x, y);
+  const ExactKernel::Point_3 a(s.a.x, s.a.y, s.a.z);
+  const ExactKernel::Point_3 b(s.b.x, s.b.y, s.b.z);
+  const CGAL::Gmpq d = squared_segment_triangle_distance<ExactKernel>(a, b, tri);
+  const std::pair<double, double> enclosure = CGAL::to_interval(d);
+  return {enclosure.first, enclosure.second};
+}
+
+// Outward slack for the float-only pruning geometry below: every quantity there has magnitude at
+// most ~4e7 (input domain), so rounding errors are below 1e-8 m; 1e-6 m + 1e-9 relative covers
+// them with a wide margin (pruning is only ever made more conservative by it).
+constexpr double kPruneSlackAbs_m = 1e-6;
+constexpr double kPruneSlackRel = 1e-9;
+
+inline double slack(double r) { return r + kPruneSlackAbs_m + kPruneSlackRel * std::fabs(r); }
+
+}  // namespace
+
+Expected<Interval> surface_distance(const FpEnvironmentGuard& guard, const HeightField& field,
+                                    const Segment3& segment) {
+  constexpr const char* source = "surface_distance";
+  const auto vertical = vertical_clearance(guard, field, segment);
+  if (!vertical) {
+    Error e = vertical.error();
+    e.source = source;
+    return Unexpected(std::move(e));
+  }
+  const auto surface_a = seabed_elevation(guard, field, segment.a.x, segment.a.y);
+  const auto surface_b = seabed_elevation(guard, field, segment.b.x, segment.b.y);
+  if (!surface_a || !surface_b) {
+    return fail(ErrorCode::internal, "end point outside the grid after the segment was accepted", source);
+  }
+  const Interval vc = vertical->min_clearance_m;
+  const Interval clearance_a = Interval(segment.a.z) - *surface_a;
+  const Interval clearance_b = Interval(segment.b.z) - *surface_b;
+  // The clearance is continuous along the segment: a point at or below and a point at or above the
+  // surface mean the segment meets it (intermediate value theorem).
+  if (vc.hi() <= 0.0 && (clearance_a.lo() >= 0.0 || clearance_b.lo() >= 0.0)) return Interval(0.0);
+  // Upper bound of the distance: |c(t)| at some point is a vertical path to the surface.
+  double upper = std::min(abs(clearance_a).hi(), abs(clearance_b).hi());
+  if (vc.lo() >= 0.0) upper = std::min(upper, vc.hi());
+
+  const bool degenerate = segment.a == segment.b;
+  const double hx = field.spacing_x_m(), hy = field.spacing_y_m();
+  const double ox = field.origin_x_m(), oy = field.origin_y_m();
+  const auto last_m = static_cast<std::int64_t>(field.nx()) - 2;
+  const auto last_j = static_cast<std::int64_t>(field.ny()) - 2;
+  const double dx = segment.b.x - segment.a.x, dy = segment.b.y - segment.a.y, dz = segment.b.z - segment.a.z;
+
+  double best_lo = std::numeric_limits<double>::infinity();
+  double best_hi = upper * upper * (1.0 + 1e-12) + 1e-300;  // squared, rounded up generously
+  bool any = false;
+  {
+    const CGAL::Protect_FPU_rounding<true> rounding;  // Interval_nt<false> needs upward rounding
+    auto to_index = [](double q, std::int64_t last) {
+      if (!(q > -1.0)) return std::int64_t{0};
+      if (q > static_cast<double>(last)) return last;
+      return static_cast<std::int64_t>(std::floor(q));
+    };
+    const double r0 = slack(upper);
+    const std::int64_t m_first = to_index((std::min(segment.a.x, segment.b.x) - r0 - ox) / hx - 1.0, last_m);
+    const std::int64_t m_last = to_index((std::max(segment.a.x, segment.b.x) + r0 - ox) / hx + 1.0, last_m);
+    for (std::int64_t m = m_first; m <= m_last; ++m) {
+      const double r = slack(std::sqrt(best_hi));
+      // t-range where the segment's x is within r of the column [X_m, X_m+1].
+      const double x_lo = ox + static_cast<double>(m) * hx - r;
+      const double x_hi = ox + static_cast<double>(m + 1) * hx + r;
+      double t0 = 0.0, t1 = 1.0;
+      if (dx != 0.0) {
+        const double ta = (x_lo - segment.a.x) / dx, tb = (x_hi - segment.a.x) / dx;
+        t0 = std::max(0.0, std::min(ta, tb) - 1e-9);
+        t1 = std::min(1.0, std::max(ta, tb) + 1e-9);
+        if (t0 > t1) continue;
+      } else if (segment.a.x < x_lo || segment.a.x > x_hi) {
+        continue;
+      }
+      const double ya = segment.a.y + t0 * dy, yb = segment.a.y + t1 * dy;
+      const double za = segment.a.z + t0 * dz, zb = segment.a.z + t1 * dz;
+      const double seg_zmin = std::min(za, zb), seg_zmax = std::max(za, zb);
+      const std::int64_t j_first = to_index((std::min(ya, yb) - r - oy) / hy - 1.0, last_j);
+      const std::int64_t j_last = to_index((std::max(ya, yb) + r - oy) / hy + 1.0, last_j);
+      for (std::int64_t j = j_first; j <= j_last; ++j) {
+        const auto mi = static_cast<std::size_t>(m), ji = static_cast<std::size_t>(j);
+        const double h00 = field.node_elevation_m(mi, ji), h10 = field.node_elevation_m(mi + 1, ji);
+        const double h01 = field.node_elevation_m(mi, ji + 1), h11 = field.node_elevation_m(mi + 1, ji + 1);
+        const double cell_zmin = std::min(std::min(h00, h10), std::min(h01, h11));
+        const double cell_zmax = std::max(std::max(h00, h10), std::max(h01, h11));
+        const double reach = slack(std::sqrt(best_hi));
+        // Prune: the cell's vertical extent is farther than the best distance from the segment's.
+        if (cell_zmin > seg_zmax + reach || cell_zmax < seg_zmin - reach) continue;
+        // Prune by the horizontal gap between the column part of the segment and this row.
+        const double y_row_lo = oy + static_cast<double>(j) * hy - reach;
+        const double y_row_hi = oy + static_cast<double>(j + 1) * hy + reach;
+        if (std::max(ya, yb) < y_row_lo || std::min(ya, yb) > y_row_hi) continue;
+        for (int upper_half = 0; upper_half < 2; ++upper_half) {
+          SquaredDistance d;
+          try {
+            d = triangle_squared_distance(field, segment, mi, ji, upper_half == 1, degenerate);
+          } catch (const std::exception& e) {
+            return fail(ErrorCode::internal, std::string("CGAL failed in segment-triangle distance: ") + e.what(),
+                        source);
+          }
+          any = true;
+          best_lo = std::min(best_lo, d.lo);
+          best_hi = std::min(best_hi, d.hi);
+          if (best_lo <= 0.0 && best_hi <= 0.0) break;
+        }
+      }
+    }
+  }
+  if (!any) return fail(ErrorCode::internal, "no surface triangle within the distance bound", source);
+  // Every triangle that can attain the minimum was visited (pruning only removed triangles
+  // farther than the running upper bound), so min lo <= D^2 <= min hi.
+  const Interval squared(best_lo < 0.0 ? 0.0 : best_lo, best_hi);
+  return sqrt_of_nonnegative_part(squared).value;
+}
+
+}  // namespace auvplan
