@@ -72,10 +72,7 @@ inline Interval times_nonnegative(double t, const Interval& c) noexcept {
   return {round_down(t * c.lo()), round_up(t * c.hi())};
 }
 
-// Lower (upper) bound of C0 + t C1 at a point t in [0, 1].
-inline double linear_lo(const Interval& c0, const Interval& c1, double t) noexcept {
-  return round_down(c0.lo() + round_down(t * c1.lo()));
-}
+// Upper bound of C0 + t C1 at a point t in [0, 1].
 inline double linear_hi(const Interval& c0, const Interval& c1, double t) noexcept {
   return round_up(c0.hi() + round_up(t * c1.hi()));
 }
@@ -147,8 +144,29 @@ struct TRange {
 };
 
 // Enclosure of the crossing parameter of q(t) = q0 + t dq with the line q = level (dq != 0).
+// The divisor's sign is known from its bounds, so each bound needs one quotient; a divisor whose
+// enclosure touches zero takes the general division (whole line).
 inline Interval crossing(const Interval& q0, const Interval& dq, double level) noexcept {
-  return (Interval(level) - q0) / dq;
+  const double n_lo = round_down(level - q0.hi());
+  const double n_hi = round_up(level - q0.lo());
+  if (dq.lo() > 0.0) {
+    return {round_down(n_lo / (n_lo >= 0.0 ? dq.hi() : dq.lo())), round_up(n_hi / (n_hi >= 0.0 ? dq.lo() : dq.hi()))};
+  }
+  if (dq.hi() < 0.0) {
+    // n / d = (-n) / (-d) with -d > 0.
+    const double m_lo = -n_hi, m_hi = -n_lo, d_lo = -dq.hi(), d_hi = -dq.lo();
+    return {round_down(m_lo / (m_lo >= 0.0 ? d_hi : d_lo)), round_up(m_hi / (m_hi >= 0.0 ? d_lo : d_hi))};
+  }
+  return Interval(n_lo, n_hi) / dq;
+}
+
+// Bounds of a product of two finite intervals, one bound at a time (the walk needs lower bounds
+// first and upper bounds only when they can improve the result).
+inline double product_hi(const Interval& a, const Interval& b) noexcept {
+  return round_up(std::max(std::max(a.lo() * b.lo(), a.lo() * b.hi()), std::max(a.hi() * b.lo(), a.hi() * b.hi())));
+}
+inline double product_lo(const Interval& a, const Interval& b) noexcept {
+  return round_down(std::min(std::min(a.lo() * b.lo(), a.lo() * b.hi()), std::min(a.hi() * b.lo(), a.hi() * b.hi())));
 }
 
 // Applies "q(t) >= level" (at_least) or "q(t) <= level" to r. `sign` is the exact sign of dq (0:
@@ -284,6 +302,38 @@ Expected<void> check_segment(const HeightField& f, const Segment3& s, const Segm
   return {};
 }
 
+// a - b is exact iff the TwoSum error term of a + (-b) is zero (Knuth, TAOCP vol. 2, 4.2.2;
+// valid in round-to-nearest without overflow).
+bool difference_is_exact(double a, double b) noexcept {
+  const double s = a - b;
+  const double bb = s - a;
+  const double err = (a - (s - bb)) + (-b - bb);
+  return err == 0.0;
+}
+
+bool all_node_differences_exact(const HeightField& f) noexcept {
+  const FpEnvironmentGuard guard;
+  for (std::size_t j = 0; j + 1 < f.ny(); ++j) {
+    for (std::size_t i = 0; i + 1 < f.nx(); ++i) {
+      const double h00 = f.node_elevation_m(i, j), h10 = f.node_elevation_m(i + 1, j);
+      const double h01 = f.node_elevation_m(i, j + 1), h11 = f.node_elevation_m(i + 1, j + 1);
+      if (!difference_is_exact(h10, h00) || !difference_is_exact(h11, h10) || !difference_is_exact(h11, h01) ||
+          !difference_is_exact(h01, h00)) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// Bounds of g * x for a point g.
+inline double point_product_hi(double g, const Interval& x) noexcept {
+  return round_up(std::max(g * x.lo(), g * x.hi()));
+}
+inline double point_product_lo(double g, const Interval& x) noexcept {
+  return round_down(std::min(g * x.lo(), g * x.hi()));
+}
+
 }  // namespace
 
 // ---- HeightField -------------------------------------------------------------------------------
@@ -350,6 +400,7 @@ Expected<HeightField> HeightField::create(double origin_x_m, double origin_y_m, 
   field.nx_ = nx;
   field.ny_ = ny;
   field.elevation_m_ = std::move(elevation_m);
+  field.exact_node_differences_ = all_node_differences_exact(field);
   return field;
 }
 
@@ -400,6 +451,7 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
   const std::int64_t m_last = clamp_index(floor_index(std::max(g.u0.hi(), g.u1.hi())), 0, last_m);
   const Interval w1 = g.u1 - g.v1;
 
+  const bool exact_slopes = field.exact_node_differences();
   double best_lo = std::numeric_limits<double>::infinity();
   double best_hi = std::numeric_limits<double>::infinity();
   double best_t = 0.0;
@@ -496,13 +548,40 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
       for (int half = 0; half < 2; ++half) {
         const TRange& r = half == 0 ? lr : ul;
         if (!r.possibly_nonempty()) continue;
-        const TrianglePlane p = half == 0 ? plane_lr(field, mi, ji) : plane_ul(field, mi, ji);
         // c_T(t) = C0 + t C1 with C0 = z0 - S(P(0)) on this plane, C1 = dz - g1 du - g2 dv.
-        const Interval c0 = g.z0 - (p.h00 + p.g1 * um + p.g2 * vj);
-        const Interval c1 = g.dz - (p.g1 * g.du + p.g2 * g.dv);
-        const double lo = std::min(linear_lo(c0, c1, r.sup_lo), linear_lo(c0, c1, r.sup_hi));
+        // Lower bounds first: C0.lo = z0 - (h00 + g1 um + g2 vj).hi, C1.lo likewise.
+        double s0_hi = 0.0, s1_hi = 0.0, s0_lo = 0.0, s1_lo = 0.0;
+        const double h00 = field.node_elevation_m(mi, ji);
+        TrianglePlane p;
+        double g1 = 0.0, g2 = 0.0;
+        if (exact_slopes) {
+          // Point slopes (exact differences, checked at creation).
+          const double h11 = field.node_elevation_m(mi + 1, ji + 1);
+          const double corner = half == 0 ? field.node_elevation_m(mi + 1, ji) : field.node_elevation_m(mi, ji + 1);
+          g1 = half == 0 ? corner - h00 : h11 - corner;
+          g2 = half == 0 ? h11 - corner : corner - h00;
+          s0_hi = round_up(round_up(h00 + point_product_hi(g1, um)) + point_product_hi(g2, vj));
+          s1_hi = round_up(point_product_hi(g1, g.du) + point_product_hi(g2, g.dv));
+        } else {
+          p = half == 0 ? plane_lr(field, mi, ji) : plane_ul(field, mi, ji);
+          s0_hi = round_up(round_up(p.h00.hi() + product_hi(p.g1, um)) + product_hi(p.g2, vj));
+          s1_hi = round_up(product_hi(p.g1, g.du) + product_hi(p.g2, g.dv));
+        }
+        const double c0_lo = round_down(g.z0.lo() - s0_hi);
+        const double c1_lo = round_down(g.dz.lo() - s1_hi);
+        const double lo = std::min(round_down(c0_lo + round_down(r.sup_lo * c1_lo)),
+                                   round_down(c0_lo + round_down(r.sup_hi * c1_lo)));
         if (lo < best_lo) best_lo = lo;
         if (!(lo < best_hi)) continue;  // cannot improve the upper bound
+        if (exact_slopes) {
+          s0_lo = round_down(round_down(h00 + point_product_lo(g1, um)) + point_product_lo(g2, vj));
+          s1_lo = round_down(point_product_lo(g1, g.du) + point_product_lo(g2, g.dv));
+        } else {
+          s0_lo = round_down(round_down(p.h00.lo() + product_lo(p.g1, um)) + product_lo(p.g2, vj));
+          s1_lo = round_down(product_lo(p.g1, g.du) + product_lo(p.g2, g.dv));
+        }
+        const Interval c0(c0_lo, round_up(g.z0.hi() - s0_lo));
+        const Interval c1(c1_lo, round_up(g.dz.hi() - s1_lo));
         if (r.certainly_nonempty()) {
           offer_upper(linear_hi(c0, c1, r.sub_lo), r.sub_lo);
           offer_upper(linear_hi(c0, c1, r.sub_hi), r.sub_hi);

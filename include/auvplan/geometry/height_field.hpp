@@ -37,6 +37,10 @@ class HeightField {
   [[nodiscard]] const std::vector<double>& elevations_m() const noexcept { return elevation_m_; }
   [[nodiscard]] double max_x_m() const noexcept;
   [[nodiscard]] double max_y_m() const noexcept;
+  // True if, in every cell, the differences of node elevations that form the two triangles' slopes
+  // are exact in binary64 (integer data, or neighbours within a factor 2: Sterbenz). The walk then
+  // uses point slopes, which is faster; the result is rigorous either way.
+  [[nodiscard]] bool exact_node_differences() const noexcept { return exact_node_differences_; }
 
  private:
   HeightField() = default;
@@ -47,6 +51,7 @@ class HeightField {
   std::size_t nx_ = 0;
   std::size_t ny_ = 0;
   std::vector<double> elevation_m_;
+  bool exact_node_differences_ = false;
 };
 
 // Minimum over the segment of (segment elevation - seabed elevation) below it, enclosed.
