@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <exception>
 #include <limits>
+#include <vector>
 
 #include "auvplan/geometry/height_field.hpp"
 
@@ -82,6 +83,18 @@ struct SquaredDistance {
   double hi = 0.0;
 };
 
+SquaredDistance exact_triangle_squared_distance(const HeightField& f, const Segment3& s, std::size_t m, std::size_t j,
+                                                bool upper) {
+  auto x = [&](std::size_t i) { return exact_node_coordinate(f.origin_x_m(), f.spacing_x_m(), i); };
+  auto y = [&](std::size_t i) { return exact_node_coordinate(f.origin_y_m(), f.spacing_y_m(), i); };
+  const auto tri = make_triangle<ExactKernel>(f, m, j, upper, x, y);
+  const ExactKernel::Point_3 a(s.a.x, s.a.y, s.a.z);
+  const ExactKernel::Point_3 b(s.b.x, s.b.y, s.b.z);
+  const CGAL::Gmpq d = squared_segment_triangle_distance<ExactKernel>(a, b, tri);
+  const std::pair<double, double> enclosure = CGAL::to_interval(d);
+  return {enclosure.first, enclosure.second};
+}
+
 SquaredDistance triangle_squared_distance(const HeightField& f, const Segment3& s, std::size_t m, std::size_t j,
                                           bool upper, bool degenerate) {
   try {
@@ -105,15 +118,14 @@ SquaredDistance triangle_squared_distance(const HeightField& f, const Segment3& 
   } catch (const CGAL::Uncertain_conversion_exception&) {
     // Undecided comparison: fall through to the exact computation.
   }
-  auto x = [&](std::size_t i) { return exact_node_coordinate(f.origin_x_m(), f.spacing_x_m(), i); };
-  auto y = [&](std::size_t i) { return exact_node_coordinate(f.origin_y_m(), f.spacing_y_m(), i); };
-  const auto tri = make_triangle<ExactKernel>(f, m, j, upper, x, y);
-  const ExactKernel::Point_3 a(s.a.x, s.a.y, s.a.z);
-  const ExactKernel::Point_3 b(s.b.x, s.b.y, s.b.z);
-  const CGAL::Gmpq d = squared_segment_triangle_distance<ExactKernel>(a, b, tri);
-  const std::pair<double, double> enclosure = CGAL::to_interval(d);
-  return {enclosure.first, enclosure.second};
+  return exact_triangle_squared_distance(f, s, m, j, upper);
 }
+
+struct Candidate {
+  std::size_t m = 0, j = 0;
+  bool upper = false;
+  SquaredDistance d;
+};
 
 // Outward slack for the float-only pruning geometry below: every quantity there has magnitude at
 // most ~4e7 (input domain), so rounding errors are below 1e-8 m; 1e-6 m + 1e-9 relative covers
@@ -159,6 +171,7 @@ Expected<Interval> surface_distance(const FpEnvironmentGuard& guard, const Heigh
   double best_lo = std::numeric_limits<double>::infinity();
   double best_hi = upper * upper * (1.0 + 1e-12) + 1e-300;  // squared, rounded up generously
   bool any = false;
+  std::vector<Candidate> candidates;
   {
     const CGAL::Protect_FPU_rounding<true> rounding;  // Interval_nt<false> needs upward rounding
     auto to_index = [](double q, std::int64_t last) {
@@ -212,8 +225,34 @@ Expected<Interval> surface_distance(const FpEnvironmentGuard& guard, const Heigh
           any = true;
           best_lo = std::min(best_lo, d.lo);
           best_hi = std::min(best_hi, d.hi);
+          if (d.lo <= best_hi) candidates.push_back({mi, ji, upper_half == 1, d});
           if (best_lo <= 0.0 && best_hi <= 0.0) break;
         }
+      }
+    }
+    // Near contact the squared distance's interval can be [0, tiny], whose square root is much
+    // wider: the few triangles that can still attain the minimum and are loosely enclosed are
+    // recomputed in exact rationals.
+    if (any && best_hi > 0.0 && !(best_lo > 0.0 && best_hi - best_lo <= 1e-12 * best_hi)) {
+      double lo = std::numeric_limits<double>::infinity(), hi = best_hi;
+      for (const Candidate& c : candidates) {
+        if (c.d.lo > best_hi) continue;
+        SquaredDistance d = c.d;
+        if (!(d.lo > 0.0 && d.hi - d.lo <= 1e-12 * d.hi)) {
+          try {
+            d = exact_triangle_squared_distance(field, segment, c.m, c.j, c.upper);
+          } catch (const std::exception& e) {
+            return fail(ErrorCode::internal, std::string("CGAL failed in exact segment-triangle distance: ") + e.what(),
+                        source);
+          }
+        }
+        lo = std::min(lo, d.lo);
+        hi = std::min(hi, d.hi);
+      }
+      // Triangles not in the list had lo > best_hi >= D^2 when they were visited.
+      if (std::isfinite(lo)) {
+        best_lo = std::max(best_lo, lo);
+        best_hi = hi;
       }
     }
   }

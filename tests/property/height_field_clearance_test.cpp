@@ -41,8 +41,11 @@ void check_against_oracle(std::uint64_t seed, std::uint64_t cases, int rounding_
   std::array<std::uint64_t, static_cast<std::size_t>(testing::SegmentKind::count)> per_kind{};
   WidthStats widths;
   std::uint64_t done = 0;
+  std::uint64_t terrains = 0, point_slope_terrains = 0;
   while (done < cases) {
     const testing::RandomTerrain terrain = testing::random_terrain(rng);
+    ++terrains;
+    if (terrain.field.exact_node_differences()) ++point_slope_terrains;
     for (int s = 0; s < 20 && done < cases; ++s, ++done) {
       const auto kind = static_cast<testing::SegmentKind>(rng.uniform_index(static_cast<std::uint64_t>(testing::SegmentKind::count)));
       ++per_kind[static_cast<std::size_t>(kind)];
@@ -74,6 +77,8 @@ void check_against_oracle(std::uint64_t seed, std::uint64_t cases, int rounding_
       widths.relative.push_back(c.width() / std::max(std::fabs(CGAL::to_double(exact.minimum)), 1.0));
     }
   }
+  std::printf("[ cases    ] %s: %llu terrains (%llu with exact node differences, i.e. point slopes)\n", label,
+              static_cast<unsigned long long>(terrains), static_cast<unsigned long long>(point_slope_terrains));
   std::printf("[ cases    ] %s: %llu segments, kinds:", label, static_cast<unsigned long long>(done));
   for (auto n : per_kind) std::printf(" %llu", static_cast<unsigned long long>(n));
   std::printf("\n[ result   ] %s: %llu enclosure violations, %llu parameter violations, %llu cell-count shortfalls\n",

@@ -172,7 +172,9 @@ inline RandomTerrain random_terrain(RandomStream& rng, std::size_t max_nodes_per
   }
   const auto kind = static_cast<TerrainKind>(rng.uniform_index(4));
   std::vector<double> z(nx * ny);
-  const double base = -rng.uniform(5.0, 4000.0);
+  // A third of the terrains straddle the sea surface (coasts): mixed-sign fractional neighbours make
+  // node differences inexact, which exercises the walk's interval-slope path.
+  const double base = rng.uniform01() < 0.35 ? rng.uniform(-3.0, 3.0) : -rng.uniform(5.0, 4000.0);
   const double relief = rng.uniform(0.1, 300.0);
   for (std::size_t j = 0; j < ny; ++j) {
     for (std::size_t i = 0; i < nx; ++i) {
