@@ -169,6 +169,28 @@ inline double product_lo(const Interval& a, const Interval& b) noexcept {
   return round_down(std::min(std::min(a.lo() * b.lo(), a.lo() * b.hi()), std::min(a.hi() * b.lo(), a.hi() * b.hi())));
 }
 
+// Crossing parameters of one family of lines q = level along the segment, by multiplication with
+// an enclosure of 1 / dq (a multiplication is several times cheaper than a division, and each
+// cell needs two crossings). For dq in [a, b] not containing zero, 1/dq lies in [1/b, 1/a].
+struct CrossingSolver {
+  Interval q0;
+  Interval dq;
+  Interval inverse;
+  bool use_inverse = false;
+  CrossingSolver() = default;
+  CrossingSolver(const Interval& start, const Interval& rate) noexcept : q0(start), dq(rate) {
+    if (rate.lo() > 0.0 || rate.hi() < 0.0) {
+      inverse = Interval(round_down(1.0 / rate.hi()), round_up(1.0 / rate.lo()));
+      use_inverse = true;
+    }
+  }
+  [[nodiscard]] Interval at(double level) const noexcept {
+    if (!use_inverse) return crossing(q0, dq, level);
+    const Interval n(round_down(level - q0.hi()), round_up(level - q0.lo()));
+    return {product_lo(n, inverse), product_hi(n, inverse)};
+  }
+};
+
 // Applies "q(t) >= level" (at_least) or "q(t) <= level" to r. `sign` is the exact sign of dq (0:
 // constant; 2: undecided); `cross` encloses the crossing parameter when the sign is +-1; q0 and q1
 // enclose q(0) and q(1).
@@ -465,7 +487,8 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
   };
 
   // Crossing parameters of the column lines u = m and u = m + 1 (when the segment is not parallel).
-  auto u_cross = [&](std::int64_t m) { return crossing(g.u0, g.du, static_cast<double>(m)); };
+  const CrossingSolver u_solver(g.u0, g.du), v_solver(g.v0, g.dv), w_solver(g.w0, g.dw);
+  auto u_cross = [&](std::int64_t m) { return u_solver.at(static_cast<double>(m)); };
   const bool forward_u = g.du_sign >= 0;
   const std::int64_t m_step = forward_u ? 1 : -1;
   const std::int64_t m_begin = forward_u ? m_first : m_last;
@@ -510,13 +533,13 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
     const Interval um = g.u0 - Interval(md);
     const Interval u_left0 = g.u0, u_left1 = g.u1;  // u at the ends, for the constant case
     Interval cross_v_next;
-    if (g.dv_sign != 0) cross_v_next = crossing(g.v0, g.dv, static_cast<double>(forward_v ? j_begin : j_begin + 1));
+    if (g.dv_sign != 0) cross_v_next = v_solver.at(static_cast<double>(forward_v ? j_begin : j_begin + 1));
     for (std::int64_t j = j_begin; j != j_end; j += j_step) {
       const auto jd = static_cast<double>(j);
       Interval cross_bottom;  // v = j
       Interval cross_top;     // v = j + 1
       if (g.dv_sign != 0) {
-        const Interval far = crossing(g.v0, g.dv, forward_v ? jd + 1.0 : jd);
+        const Interval far = v_solver.at(forward_v ? jd + 1.0 : jd);
         if (forward_v) {
           cross_bottom = cross_v_next;
           cross_top = far;
@@ -528,7 +551,7 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
       }
       const double k = md - jd;  // the cell's diagonal w = k
       Interval cross_diag;
-      if (g.dw_sign == 1 || g.dw_sign == -1) cross_diag = crossing(g.w0, g.dw, k);
+      if (g.dw_sign == 1 || g.dw_sign == -1) cross_diag = w_solver.at(k);
 
       // Lower-right triangle: u <= m+1, v >= j, w >= k. Upper-left: u >= m, v <= j+1, w <= k.
       TRange lr;
