@@ -64,6 +64,10 @@ PlainResult plain_vertical_clearance(const HeightField& f, const Segment3& s) {
       const double h00 = f.node_elevation_m(mi, ji), h10 = f.node_elevation_m(mi + 1, ji);
       const double h01 = f.node_elevation_m(mi, ji + 1), h11 = f.node_elevation_m(mi + 1, ji + 1);
       bool met = false;
+      // Same branch and bound as the rigorous walk: skip the cell's planes when the lowest segment
+      // z over the column minus the cell's highest node cannot beat the best so far.
+      const double seg_z_lo = s.a.z + std::min(c_lo * dz, c_hi * dz);
+      const bool skip = seg_z_lo - std::max(std::max(h00, h10), std::max(h01, h11)) >= r.min_clearance_m;
       for (int upper = 0; upper < 2; ++upper) {
         double lo = 0.0, hi = 1.0;
         if (upper == 0) {
@@ -77,6 +81,7 @@ PlainResult plain_vertical_clearance(const HeightField& f, const Segment3& s) {
         }
         if (lo > hi) continue;
         met = true;
+        if (skip) continue;
         const double g1 = upper == 0 ? h10 - h00 : h11 - h01;
         const double g2 = upper == 0 ? h11 - h10 : h01 - h00;
         const double c0 = s.a.z - (h00 + g1 * (u0 - md) + g2 * (v0 - jd));

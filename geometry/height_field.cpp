@@ -107,16 +107,21 @@ struct SegmentInGrid {
   int dw_sign = 0;
 };
 
+// x / h for a positive point h: the quotient is monotone in x.
+inline Interval divide_by_positive(const Interval& x, double h) noexcept {
+  return {round_down(x.lo() / h), round_up(x.hi() / h)};
+}
+
 SegmentInGrid prepare(const HeightField& f, const Segment3& s) noexcept {
   SegmentInGrid g;
-  const Interval hx(f.spacing_x_m());
-  const Interval hy(f.spacing_y_m());
-  g.u0 = diff(s.a.x, f.origin_x_m()) / hx;
-  g.v0 = diff(s.a.y, f.origin_y_m()) / hy;
-  g.u1 = diff(s.b.x, f.origin_x_m()) / hx;
-  g.v1 = diff(s.b.y, f.origin_y_m()) / hy;
-  g.du = diff(s.b.x, s.a.x) / hx;
-  g.dv = diff(s.b.y, s.a.y) / hy;
+  const double hx = f.spacing_x_m();
+  const double hy = f.spacing_y_m();
+  g.u0 = divide_by_positive(diff(s.a.x, f.origin_x_m()), hx);
+  g.v0 = divide_by_positive(diff(s.a.y, f.origin_y_m()), hy);
+  g.u1 = divide_by_positive(diff(s.b.x, f.origin_x_m()), hx);
+  g.v1 = divide_by_positive(diff(s.b.y, f.origin_y_m()), hy);
+  g.du = divide_by_positive(diff(s.b.x, s.a.x), hx);
+  g.dv = divide_by_positive(diff(s.b.y, s.a.y), hy);
   g.w0 = g.u0 - g.v0;
   g.dw = g.du - g.dv;
   g.z0 = Interval(s.a.z);
@@ -565,12 +570,26 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
       if (!lr.possibly_nonempty() && !ul.possibly_nonempty()) continue;
       ++cells;
 
-      const Interval vj = g.v0 - Interval(jd);
       const auto mi = static_cast<std::size_t>(m);
       const auto ji = static_cast<std::size_t>(j);
+      // Branch and bound: on this cell c(t) >= (lowest segment z over the cell's t-range) - (highest
+      // node of the cell), since each plane stays between its vertices' elevations. A cell whose
+      // bound is not below the best lower bound so far cannot lower it, nor hold a minimum that the
+      // current [best_lo, best_hi] misses (docs/numerics-heightfield.md, section 3, "Cost").
+      {
+        const double t_first = std::min(lr.possibly_nonempty() ? lr.sup_lo : 1.0, ul.possibly_nonempty() ? ul.sup_lo : 1.0);
+        const double t_last = std::max(lr.possibly_nonempty() ? lr.sup_hi : 0.0, ul.possibly_nonempty() ? ul.sup_hi : 0.0);
+        const double seg_z_lo = std::min(round_down(g.z0.lo() + round_down(t_first * g.dz.lo())),
+                                          round_down(g.z0.lo() + round_down(t_last * g.dz.lo())));
+        const double cell_top = std::max(std::max(field.node_elevation_m(mi, ji), field.node_elevation_m(mi + 1, ji)),
+                                         std::max(field.node_elevation_m(mi, ji + 1), field.node_elevation_m(mi + 1, ji + 1)));
+        if (round_down(seg_z_lo - cell_top) >= best_lo) continue;
+      }
+      const Interval vj = g.v0 - Interval(jd);
       for (int half = 0; half < 2; ++half) {
         const TRange& r = half == 0 ? lr : ul;
-        if (!r.possibly_nonempty()) continue;
+        // Computed even for a certainly empty range and then discarded by a select: the branch
+        // would be mispredicted about half the time (many cells are met in one triangle only).
         // c_T(t) = C0 + t C1 with C0 = z0 - S(P(0)) on this plane, C1 = dz - g1 du - g2 dv.
         // Lower bounds first: C0.lo = z0 - (h00 + g1 um + g2 vj).hi, C1.lo likewise.
         double s0_hi = 0.0, s1_hi = 0.0, s0_lo = 0.0, s1_lo = 0.0;
@@ -592,9 +611,10 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
         }
         const double c0_lo = round_down(g.z0.lo() - s0_hi);
         const double c1_lo = round_down(g.dz.lo() - s1_hi);
-        const double lo = std::min(round_down(c0_lo + round_down(r.sup_lo * c1_lo)),
-                                   round_down(c0_lo + round_down(r.sup_hi * c1_lo)));
-        if (lo < best_lo) best_lo = lo;
+        const double lo_value = std::min(round_down(c0_lo + round_down(r.sup_lo * c1_lo)),
+                                         round_down(c0_lo + round_down(r.sup_hi * c1_lo)));
+        const double lo = r.possibly_nonempty() ? lo_value : std::numeric_limits<double>::infinity();
+        best_lo = std::min(best_lo, lo);
         if (!(lo < best_hi)) continue;  // cannot improve the upper bound
         if (exact_slopes) {
           s0_lo = round_down(round_down(h00 + point_product_lo(g1, um)) + point_product_lo(g2, vj));
