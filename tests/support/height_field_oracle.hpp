@@ -184,6 +184,7 @@ inline RandomTerrain random_terrain(RandomStream& rng, std::size_t max_nodes_per
         case TerrainKind::smooth: break;
         case TerrainKind::spiky:
           if (rng.uniform01() < 0.08) e += (rng.uniform01() < 0.5 ? -1.0 : 1.0) * rng.uniform(100.0, 3000.0);
+          if (rng.uniform01() < 0.01) e += (rng.uniform01() < 0.5 ? -1.0 : 1.0) * rng.uniform(1e5, 5e6);  // extreme
           break;
         case TerrainKind::flat_patches:
           if ((i / 3 + j / 3) % 2 == 0) e = base;
