@@ -1,0 +1,512 @@
+// Rigorous cubic B-spline machinery (algorithms.md section 4; proofs in docs/numerics-bspline.md).
+//
+// Everything is computed from the exact double control points and knots with the outward-rounded
+// Interval arithmetic of interval.hpp, so every box contains the value the exact real
+// computation would give. Bezier control points of a span are blossom values (Ramshaw 1987):
+// b_k = f(u_s^{(3-k)}, u_{s+1}^{(k)}), computed by the de Boor recursion with one argument per
+// level, which is Boehm knot insertion of u_s and u_{s+1} until each has multiplicity 3
+// (Piegl & Tiller, The NURBS Book, 2nd ed., sections 5.2 and 5.4). Derivatives are taken on the
+// B-spline coefficients first (Q_i = 3 (P_{i+1} - P_i) / (u_{i+4} - u_{i+1}), NURBS Book Eq. 3.4),
+// where the differences of nearby double control points are almost exact, and then extracted.
+#include "auvplan/geometry/bspline_enclosure.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "auvplan/geometry/interval_math.hpp"
+
+namespace auvplan {
+
+namespace {
+
+constexpr std::size_t kP = kBSplineDegree;
+constexpr const char* kSource = "CubicBSpline";
+
+IntervalVec3 scale(const IntervalVec3& a, const Interval& s) noexcept { return {a.x * s, a.y * s, a.z * s}; }
+IntervalVec3 divide(const IntervalVec3& a, const Interval& s) noexcept { return {a.x / s, a.y / s, a.z / s}; }
+
+Interval intersect_or_keep(const Interval& a, const Interval& b) noexcept {
+  const auto common = intersection(a, b);
+  return common ? *common : a;  // both contain the exact value, so they are never disjoint
+}
+IntervalVec3 intersect_or_keep(const IntervalVec3& a, const IntervalVec3& b) noexcept {
+  return {intersect_or_keep(a.x, b.x), intersect_or_keep(a.y, b.y), intersect_or_keep(a.z, b.z)};
+}
+
+// The affine ratio alpha = (x - a) / (b - a) for a <= x <= b, a < b: in [0, 1] exactly, so the
+// computed interval is intersected with [0, 1]; the end cases are exact.
+Interval affine_ratio(double x, double a, double b) noexcept {
+  if (x == a) return Interval(0.0);
+  if (x == b) return Interval(1.0);
+  const Interval alpha = (Interval(x) - Interval(a)) / (Interval(b) - Interval(a));
+  return intersect_or_keep(alpha, Interval(0.0, 1.0));
+}
+
+// Blossom f(x_1, ..., x_Q) of the degree-Q piece of a spline on span s (knot index), from its
+// local coefficients d[0..Q] (coefficients of the basis functions N_{s-Q..s, Q}) and the original
+// knot vector: de Boor's recursion with argument x_r at level r (algorithms.md section 4 for
+// x_r = u; the derivative splines of degree Q < 3 use the same knots, shifted, which gives the
+// same index formula). Each x_r lies in [u_s, u_{s+1}], so every alpha is in [0, 1].
+template <std::size_t Q>
+IntervalVec3 blossom(const std::vector<double>& u, std::size_t s, std::array<IntervalVec3, Q + 1> d,
+                     const std::array<double, Q>& x) noexcept {
+  for (std::size_t r = 1; r <= Q; ++r) {
+    for (std::size_t j = Q; j >= r; --j) {
+      const Interval alpha = affine_ratio(x[r - 1], u[s - Q + j], u[s + 1 + j - r]);
+      d[j] = d[j - 1] + scale(d[j] - d[j - 1], alpha);
+    }
+  }
+  return d[Q];
+}
+
+// Local coefficients of C, C' and C'' on span s.
+struct LocalCoefficients {
+  std::array<IntervalVec3, 4> curve;
+  std::array<IntervalVec3, 3> first;
+  std::array<IntervalVec3, 2> second;
+};
+
+LocalCoefficients local_coefficients(const CubicBSpline& spline, std::size_t s) noexcept {
+  const auto& p = spline.control_points();
+  const auto& u = spline.knots();
+  LocalCoefficients c;
+  for (std::size_t j = 0; j <= 3; ++j) c.curve[j] = to_interval(p[s - 3 + j]);
+  // Q_{s-3+j} = 3 (P_{s-2+j} - P_{s-3+j}) / (u_{s+1+j} - u_{s-2+j}); the denominator spans
+  // [u_s, u_{s+1}], so it is positive.
+  for (std::size_t j = 0; j <= 2; ++j) {
+    const Interval den = Interval(u[s + 1 + j]) - Interval(u[s - 2 + j]);
+    c.first[j] = divide(scale(to_interval(p[s - 2 + j]) - to_interval(p[s - 3 + j]), Interval(3.0)), den);
+  }
+  // R_{s-3+j} = 2 (Q_{s-2+j} - Q_{s-3+j}) / (u_{s+1+j} - u_{s-1+j}).
+  for (std::size_t j = 0; j <= 1; ++j) {
+    const Interval den = Interval(u[s + 1 + j]) - Interval(u[s - 1 + j]);
+    c.second[j] = divide(scale(c.first[j + 1] - c.first[j], Interval(2.0)), den);
+  }
+  return c;
+}
+
+// Bezier control points of the degree-Q piece over [a, b] inside span s: f(a^{(Q-k)}, b^{(k)}).
+template <std::size_t Q>
+BezierBoxes<Q> extract(const std::vector<double>& u, std::size_t s, const std::array<IntervalVec3, Q + 1>& d,
+                       double a, double b) noexcept {
+  BezierBoxes<Q> piece;
+  piece.u_lo = a;
+  piece.u_hi = b;
+  for (std::size_t k = 0; k <= Q; ++k) {
+    std::array<double, Q> args{};
+    for (std::size_t r = 0; r < Q; ++r) args[r] = r < Q - k ? a : b;
+    piece.control[k] = blossom<Q>(u, s, d, args);
+  }
+  return piece;
+}
+
+SpanBezier extract_all(const CubicBSpline& spline, std::size_t s, double a, double b) noexcept {
+  const LocalCoefficients c = local_coefficients(spline, s);
+  const auto& u = spline.knots();
+  return {extract<3>(u, s, c.curve, a, b), extract<2>(u, s, c.first, a, b), extract<1>(u, s, c.second, a, b)};
+}
+
+Expected<void> check_span(const CubicBSpline& spline, std::size_t span, const char* function) {
+  if (span >= spline.span_count()) {
+    return fail(ErrorCode::invalid_argument,
+                "span index " + std::to_string(span) + " is not below the span count " +
+                    std::to_string(spline.span_count()),
+                function, "span");
+  }
+  return {};
+}
+
+Interval distance_between(const IntervalVec3& a, const IntervalVec3& b) noexcept {
+  return sqrt_of_nonnegative_part(squared_norm(b - a)).value;
+}
+
+}  // namespace
+
+// ---- construction ------------------------------------------------------------------------------
+
+Expected<CubicBSpline> CubicBSpline::create(std::vector<Vec3> control_points, std::vector<double> knots) {
+  const std::size_t count = control_points.size();
+  if (count < kMinBSplineControlPoints) {
+    return fail(ErrorCode::invalid_argument,
+                "a cubic B-spline needs at least 4 control points, got " + std::to_string(count), kSource,
+                "control_points");
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::string field = "control_points[" + std::to_string(i) + "]";
+    if (!is_finite(control_points[i])) {
+      return fail(ErrorCode::non_finite_input, "control point coordinates must be finite", kSource, field);
+    }
+    if (!in_input_domain(control_points[i])) {
+      return fail(ErrorCode::out_of_domain, "control point coordinates must satisfy |x| <= 1e7 m", kSource, field);
+    }
+  }
+  const std::size_t n = count - 1;
+  if (knots.size() != count + kP + 1) {
+    return fail(ErrorCode::invalid_argument,
+                "expected " + std::to_string(count + kP + 1) + " knots (control points + 4), got " +
+                    std::to_string(knots.size()),
+                kSource, "knots");
+  }
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    if (!std::isfinite(knots[i])) {
+      return fail(ErrorCode::non_finite_input, "knots must be finite", kSource, "knots[" + std::to_string(i) + "]");
+    }
+    if (i > 0 && knots[i] < knots[i - 1]) {
+      return fail(ErrorCode::invalid_argument, "knots must be non-decreasing", kSource,
+                  "knots[" + std::to_string(i) + "]");
+    }
+  }
+  // Clamped: end multiplicity exactly p + 1 = 4 at both ends.
+  if (knots[0] != knots[kP] || knots[kP] == knots[kP + 1]) {
+    return fail(ErrorCode::invalid_argument, "the first 4 knots must be equal and the fifth larger (clamped start)",
+                kSource, "knots");
+  }
+  if (knots[n + 1] != knots[n + 1 + kP] || knots[n] == knots[n + 1]) {
+    return fail(ErrorCode::invalid_argument,
+                "the last 4 knots must be equal and the one before them smaller (clamped end)", kSource, "knots");
+  }
+  // Interior multiplicity at most p = 3 (the curve stays continuous).
+  std::size_t run = 1;
+  for (std::size_t i = kP + 2; i <= n; ++i) {
+    run = knots[i] == knots[i - 1] ? run + 1 : 1;
+    if (run > kP) {
+      return fail(ErrorCode::invalid_argument, "an interior knot has multiplicity above 3", kSource,
+                  "knots[" + std::to_string(i) + "]");
+    }
+  }
+  std::vector<std::size_t> spans;
+  for (std::size_t s = kP; s <= n; ++s) {
+    if (knots[s] < knots[s + 1]) spans.push_back(s);
+  }
+  return CubicBSpline(std::move(control_points), std::move(knots), std::move(spans));
+}
+
+Expected<CubicBSpline> CubicBSpline::clamped_uniform(std::vector<Vec3> control_points) {
+  auto knots = clamped_uniform_knots(control_points.size());
+  if (!knots) return Unexpected(knots.error());
+  return create(std::move(control_points), std::move(*knots));
+}
+
+Expected<std::size_t> CubicBSpline::find_span(double u) const {
+  if (std::isnan(u)) return fail(ErrorCode::non_finite_input, "parameter is NaN", kSource, "u");
+  if (u < u_min() || u > u_max()) {
+    return fail(ErrorCode::out_of_domain,
+                "parameter " + std::to_string(u) + " is outside the domain [" + std::to_string(u_min()) + ", " +
+                    std::to_string(u_max()) + "]",
+                kSource, "u");
+  }
+  // Largest span whose lower knot is <= u (binary search over the non-empty spans).
+  std::size_t lo = 0;
+  std::size_t hi = span_knots_.size();
+  while (hi - lo > 1) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (knots_[span_knots_[mid]] <= u) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+Expected<std::vector<double>> clamped_uniform_knots(std::size_t control_point_count) {
+  if (control_point_count < kMinBSplineControlPoints) {
+    return fail(ErrorCode::invalid_argument,
+                "a cubic B-spline needs at least 4 control points, got " + std::to_string(control_point_count),
+                "clamped_uniform_knots", "control_point_count");
+  }
+  const std::size_t n = control_point_count - 1;
+  const std::size_t spans = n - kP + 1;  // n - p + 1 non-empty spans, n - p interior knots
+  std::vector<double> knots(control_point_count + kP + 1, 0.0);
+  for (std::size_t j = 1; j < spans; ++j) {
+    knots[kP + j] = static_cast<double>(j) / static_cast<double>(spans);
+  }
+  for (std::size_t i = n + 1; i < knots.size(); ++i) knots[i] = 1.0;
+  return knots;
+}
+
+Expected<CubicBSpline> route_spline(const Vec3& start, const std::vector<Vec3>& free_points, const Vec3& end) {
+  if (free_points.empty()) {
+    return fail(ErrorCode::invalid_argument, "a route needs at least one free control point", "route_spline",
+                "free_points");
+  }
+  std::vector<Vec3> points;
+  points.reserve(free_points.size() + 6);
+  for (int i = 0; i < 3; ++i) points.push_back(start);
+  points.insert(points.end(), free_points.begin(), free_points.end());
+  for (int i = 0; i < 3; ++i) points.push_back(end);
+  return CubicBSpline::clamped_uniform(std::move(points));
+}
+
+Vec3 evaluate_plain(const CubicBSpline& spline, double u) noexcept {
+  const double clamped = u < spline.u_min() ? spline.u_min() : (u > spline.u_max() ? spline.u_max() : u);
+  const std::size_t span = spline.find_span(std::isnan(clamped) ? spline.u_min() : clamped).value_or(0);
+  const std::size_t s = spline.span_knot_index(span);
+  const auto& knots = spline.knots();
+  std::array<Vec3, 4> d{};
+  for (std::size_t j = 0; j <= 3; ++j) d[j] = spline.control_points()[s - 3 + j];
+  for (std::size_t r = 1; r <= 3; ++r) {
+    for (std::size_t j = 3; j >= r; --j) {
+      const double a = knots[s - 3 + j];
+      const double alpha = (clamped - a) / (knots[s + 1 + j - r] - a);
+      d[j] = (1.0 - alpha) * d[j - 1] + alpha * d[j];
+    }
+  }
+  return d[3];
+}
+
+// ---- rigorous point values ---------------------------------------------------------------------
+
+Expected<IntervalVec3> evaluate_enclosure(const FpEnvironmentGuard& /*guard*/, const CubicBSpline& spline, double u,
+                                          int derivative_order) {
+  if (derivative_order < 0 || derivative_order > 2) {
+    return fail(ErrorCode::invalid_argument, "derivative order must be 0, 1 or 2", "evaluate_enclosure",
+                "derivative_order");
+  }
+  const auto span = spline.find_span(u);
+  if (!span) return Unexpected(span.error());
+  const std::size_t s = spline.span_knot_index(*span);
+  const LocalCoefficients c = local_coefficients(spline, s);
+  const auto& knots = spline.knots();
+  switch (derivative_order) {
+    case 0: return blossom<3>(knots, s, c.curve, {u, u, u});
+    case 1: return blossom<2>(knots, s, c.first, {u, u});
+    default: return blossom<1>(knots, s, c.second, {u});
+  }
+}
+
+Expected<IntervalVec3> evaluate_enclosure(const CubicBSpline& spline, double u, int derivative_order) {
+  const FpEnvironmentGuard guard;
+  return evaluate_enclosure(guard, spline, u, derivative_order);
+}
+
+// ---- Bezier extraction -------------------------------------------------------------------------
+
+Expected<SpanBezier> span_bezier(const FpEnvironmentGuard& /*guard*/, const CubicBSpline& spline, std::size_t span) {
+  if (auto ok = check_span(spline, span, "span_bezier"); !ok) return Unexpected(ok.error());
+  return extract_all(spline, spline.span_knot_index(span), spline.span_u_lo(span), spline.span_u_hi(span));
+}
+
+Expected<SpanBezier> span_bezier(const CubicBSpline& spline, std::size_t span) {
+  const FpEnvironmentGuard guard;
+  return span_bezier(guard, spline, span);
+}
+
+Expected<SpanBezier> span_bezier(const FpEnvironmentGuard& /*guard*/, const CubicBSpline& spline, std::size_t span,
+                                 double u0, double u1) {
+  if (auto ok = check_span(spline, span, "span_bezier"); !ok) return Unexpected(ok.error());
+  if (!(spline.span_u_lo(span) <= u0 && u0 < u1 && u1 <= spline.span_u_hi(span))) {
+    return fail(ErrorCode::invalid_argument, "sub-span [u0, u1] must satisfy span_u_lo <= u0 < u1 <= span_u_hi",
+                "span_bezier", "u0, u1");
+  }
+  return extract_all(spline, spline.span_knot_index(span), u0, u1);
+}
+
+Expected<SpanBezier> span_bezier(const CubicBSpline& spline, std::size_t span, double u0, double u1) {
+  const FpEnvironmentGuard guard;
+  return span_bezier(guard, spline, span, u0, u1);
+}
+
+std::vector<SpanBezier> all_span_beziers(const FpEnvironmentGuard& /*guard*/, const CubicBSpline& spline) {
+  std::vector<SpanBezier> result;
+  result.reserve(spline.span_count());
+  for (std::size_t span = 0; span < spline.span_count(); ++span) {
+    result.push_back(
+        extract_all(spline, spline.span_knot_index(span), spline.span_u_lo(span), spline.span_u_hi(span)));
+  }
+  return result;
+}
+
+std::vector<SpanBezier> all_span_beziers(const CubicBSpline& spline) {
+  const FpEnvironmentGuard guard;
+  return all_span_beziers(guard, spline);
+}
+
+// ---- hull, split, subdivide --------------------------------------------------------------------
+
+IntervalVec3 hull(const IntervalVec3& a, const IntervalVec3& b) noexcept {
+  return {auvplan::hull(a.x, b.x), auvplan::hull(a.y, b.y), auvplan::hull(a.z, b.z)};
+}
+
+double max_width(const IntervalVec3& box) noexcept {
+  return std::max(box.x.width(), std::max(box.y.width(), box.z.width()));
+}
+
+bool box_contains(const IntervalVec3& outer, const IntervalVec3& inner) noexcept {
+  return outer.x.contains(inner.x) && outer.y.contains(inner.y) && outer.z.contains(inner.z);
+}
+
+bool box_contains(const IntervalVec3& box, const Vec3& point) noexcept {
+  return box.x.contains(point.x) && box.y.contains(point.y) && box.z.contains(point.z);
+}
+
+template <std::size_t Degree>
+IntervalVec3 hull_box(const BezierBoxes<Degree>& piece) noexcept {
+  IntervalVec3 box = piece.control[0];
+  for (std::size_t k = 1; k <= Degree; ++k) box = hull(box, piece.control[k]);
+  return box;
+}
+
+template <std::size_t Degree>
+Expected<std::pair<BezierBoxes<Degree>, BezierBoxes<Degree>>> split(const FpEnvironmentGuard& /*guard*/,
+                                                                    const BezierBoxes<Degree>& piece,
+                                                                    double u_split) {
+  if (!(piece.u_lo < u_split && u_split < piece.u_hi)) {
+    return fail(ErrorCode::invalid_argument, "split parameter must lie strictly inside the piece", "split",
+                "u_split");
+  }
+  // Local parameter t* = (u_split - u_lo) / (u_hi - u_lo), known as an interval inside [0, 1];
+  // de Casteljau's recursion with any t in T encloses the exact children for t*.
+  const Interval t = affine_ratio(u_split, piece.u_lo, piece.u_hi);
+  const IntervalVec3 parent = hull_box(piece);
+  std::array<IntervalVec3, Degree + 1> level = piece.control;
+  BezierBoxes<Degree> left;
+  BezierBoxes<Degree> right;
+  left.u_lo = piece.u_lo;
+  left.u_hi = u_split;
+  right.u_lo = u_split;
+  right.u_hi = piece.u_hi;
+  left.control[0] = level[0];
+  right.control[Degree] = level[Degree];
+  for (std::size_t r = 1; r <= Degree; ++r) {
+    for (std::size_t j = 0; j + r <= Degree; ++j) {
+      level[j] = intersect_or_keep(level[j] + scale(level[j + 1] - level[j], t), parent);
+    }
+    left.control[r] = level[0];
+    right.control[Degree - r] = level[Degree - r];
+  }
+  return std::pair{left, right};
+}
+
+template <std::size_t Degree>
+Expected<std::pair<BezierBoxes<Degree>, BezierBoxes<Degree>>> split_midpoint(const FpEnvironmentGuard& guard,
+                                                                             const BezierBoxes<Degree>& piece) {
+  const double middle = piece.u_lo + 0.5 * (piece.u_hi - piece.u_lo);
+  return split(guard, piece, middle);
+}
+
+template <std::size_t Degree>
+Expected<std::vector<BezierBoxes<Degree>>> subdivide(const FpEnvironmentGuard& guard,
+                                                      const BezierBoxes<Degree>& piece, unsigned depth) {
+  if (depth > kMaxSubdivisionDepth) {
+    return fail(ErrorCode::invalid_argument, "subdivision depth must be at most 20", "subdivide", "depth");
+  }
+  std::vector<BezierBoxes<Degree>> current{piece};
+  current.reserve(std::size_t{1} << depth);
+  std::vector<BezierBoxes<Degree>> next;
+  next.reserve(std::size_t{1} << depth);
+  for (unsigned level = 0; level < depth; ++level) {
+    next.clear();
+    for (const auto& p : current) {
+      auto halves = split_midpoint(guard, p);
+      if (!halves) return Unexpected(halves.error());
+      next.push_back(halves->first);
+      next.push_back(halves->second);
+    }
+    current.swap(next);
+  }
+  return current;
+}
+
+#define AUVPLAN_INSTANTIATE_BEZIER(D)                                                                             \
+  template IntervalVec3 hull_box<D>(const BezierBoxes<D>&) noexcept;                                             \
+  template Expected<std::pair<BezierBoxes<D>, BezierBoxes<D>>> split<D>(const FpEnvironmentGuard&,               \
+                                                                        const BezierBoxes<D>&, double);          \
+  template Expected<std::pair<BezierBoxes<D>, BezierBoxes<D>>> split_midpoint<D>(const FpEnvironmentGuard&,      \
+                                                                                 const BezierBoxes<D>&);         \
+  template Expected<std::vector<BezierBoxes<D>>> subdivide<D>(const FpEnvironmentGuard&, const BezierBoxes<D>&, \
+                                                              unsigned);
+AUVPLAN_INSTANTIATE_BEZIER(1)
+AUVPLAN_INSTANTIATE_BEZIER(2)
+AUVPLAN_INSTANTIATE_BEZIER(3)
+#undef AUVPLAN_INSTANTIATE_BEZIER
+
+Expected<std::vector<IntervalVec3>> span_enclosures(const FpEnvironmentGuard& guard, const CubicBSpline& spline,
+                                                    std::size_t span, unsigned depth) {
+  const auto bezier = span_bezier(guard, spline, span);
+  if (!bezier) return Unexpected(bezier.error());
+  const auto pieces = subdivide(guard, bezier->curve, depth);
+  if (!pieces) return Unexpected(pieces.error());
+  std::vector<IntervalVec3> boxes;
+  boxes.reserve(pieces->size());
+  for (const auto& piece : *pieces) boxes.push_back(hull_box(piece));
+  return boxes;
+}
+
+Expected<std::vector<IntervalVec3>> span_enclosures(const CubicBSpline& spline, std::size_t span, unsigned depth) {
+  const FpEnvironmentGuard guard;
+  return span_enclosures(guard, spline, span, depth);
+}
+
+// ---- length ------------------------------------------------------------------------------------
+
+Interval length_enclosure(const CurvePiece& piece) noexcept {
+  const Interval chord = distance_between(piece.control[0], piece.control[3]);
+  Interval polygon(0.0);
+  for (std::size_t k = 0; k < 3; ++k) polygon += distance_between(piece.control[k], piece.control[k + 1]);
+  return {chord.lo(), polygon.hi()};
+}
+
+Expected<Interval> span_length_enclosure(const FpEnvironmentGuard& guard, const CubicBSpline& spline,
+                                         std::size_t span, unsigned depth) {
+  const auto bezier = span_bezier(guard, spline, span);
+  if (!bezier) return Unexpected(bezier.error());
+  const auto pieces = subdivide(guard, bezier->curve, depth);
+  if (!pieces) return Unexpected(pieces.error());
+  Interval lower(0.0);
+  Interval upper(0.0);
+  for (const auto& piece : *pieces) {
+    const Interval l = length_enclosure(piece);
+    lower += Interval(l.lo());
+    upper += Interval(l.hi());
+  }
+  return Interval(lower.lo(), upper.hi());
+}
+
+Expected<Interval> curve_length_enclosure(const FpEnvironmentGuard& guard, const CubicBSpline& spline,
+                                          unsigned depth) {
+  Interval lower(0.0);
+  Interval upper(0.0);
+  for (std::size_t span = 0; span < spline.span_count(); ++span) {
+    const auto l = span_length_enclosure(guard, spline, span, depth);
+    if (!l) return Unexpected(l.error());
+    lower += Interval(l->lo());
+    upper += Interval(l->hi());
+  }
+  return Interval(lower.lo(), upper.hi());
+}
+
+Expected<Interval> curve_length_enclosure(const CubicBSpline& spline, unsigned depth) {
+  const FpEnvironmentGuard guard;
+  return curve_length_enclosure(guard, spline, depth);
+}
+
+// ---- quantities from derivative boxes ----------------------------------------------------------
+
+Interval speed_enclosure(const FirstDerivativePiece& first) noexcept {
+  return sqrt_of_nonnegative_part(squared_norm(hull_box(first))).value;
+}
+
+Interval pitch_enclosure_rad(const FirstDerivativePiece& first) noexcept {
+  const IntervalVec3 v = hull_box(first);
+  const Interval horizontal =
+      sqrt_of_nonnegative_part((square(v.x) + square(v.y)).nonnegative_by_construction()).value;
+  return atan2(v.z, horizontal);
+}
+
+Interval curvature_enclosure(const FirstDerivativePiece& first, const SecondDerivativePiece& second) noexcept {
+  const IntervalVec3 v = hull_box(first);
+  const IntervalVec3 a = hull_box(second);
+  const Interval numerator = sqrt_of_nonnegative_part(squared_norm(cross(v, a))).value;
+  const Interval speed = sqrt_of_nonnegative_part(squared_norm(v)).value;
+  const Interval cubed = speed * speed * speed;
+  if (cubed.lo() <= 0.0) {
+    // The speed may vanish: only the lower bound |C' x C''|_lo / |C'|_hi^3 survives.
+    if (cubed.hi() <= 0.0) return {0.0, interval_detail::infinity};
+    const double lower = (Interval(numerator.lo()) / Interval(cubed.hi())).lo();
+    return {lower < 0.0 ? 0.0 : lower, interval_detail::infinity};
+  }
+  return (numerator / cubed).nonnegative_by_construction();
+}
+
+}  // namespace auvplan
