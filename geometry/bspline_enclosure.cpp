@@ -61,6 +61,7 @@ IntervalVec3 blossom(const std::vector<double>& u, std::size_t s, std::array<Int
 
 // Local coefficients of C, C' and C'' on span s.
 struct LocalCoefficients {
+  Vec3 origin;                         // curve coefficients are relative to this point
   std::array<IntervalVec3, 4> curve;
   std::array<IntervalVec3, 3> first;
   std::array<IntervalVec3, 2> second;
@@ -70,7 +71,11 @@ LocalCoefficients local_coefficients(const CubicBSpline& spline, std::size_t s) 
   const auto& p = spline.control_points();
   const auto& u = spline.knots();
   LocalCoefficients c;
-  for (std::size_t j = 0; j <= 3; ++j) c.curve[j] = to_interval(p[s - 3 + j]);
+  // The curve's coefficients relative to a local origin (the span's first coefficient): the
+  // differences are small, so their outward rounding is small even at UTM offsets of 1e6 m, and
+  // the origin is added back once per Bezier point (extract()).
+  c.origin = p[s - 3];
+  for (std::size_t j = 0; j <= 3; ++j) c.curve[j] = to_interval(p[s - 3 + j]) - to_interval(c.origin);
   // Q_{s-3+j} = 3 (P_{s-2+j} - P_{s-3+j}) / (u_{s+1+j} - u_{s-2+j}); the denominator spans
   // [u_s, u_{s+1}], so it is positive.
   for (std::size_t j = 0; j <= 2; ++j) {
@@ -86,9 +91,10 @@ LocalCoefficients local_coefficients(const CubicBSpline& spline, std::size_t s) 
 }
 
 // Bezier control points of the degree-Q piece over [a, b] inside span s: f(a^{(Q-k)}, b^{(k)}).
+// (d holds coefficients relative to `origin`, which is added back to every control point.)
 template <std::size_t Q>
 BezierBoxes<Q> extract(const std::vector<double>& u, std::size_t s, const std::array<IntervalVec3, Q + 1>& d,
-                       double a, double b) noexcept {
+                       double a, double b, const Vec3& origin) noexcept {
   BezierBoxes<Q> piece;
   piece.u_lo = a;
   piece.u_hi = b;
@@ -96,6 +102,7 @@ BezierBoxes<Q> extract(const std::vector<double>& u, std::size_t s, const std::a
     std::array<double, Q> args{};
     for (std::size_t r = 0; r < Q; ++r) args[r] = r < Q - k ? a : b;
     piece.control[k] = blossom<Q>(u, s, d, args);
+    if (origin.x != 0.0 || origin.y != 0.0 || origin.z != 0.0) piece.control[k] = piece.control[k] + to_interval(origin);
   }
   return piece;
 }
@@ -103,7 +110,9 @@ BezierBoxes<Q> extract(const std::vector<double>& u, std::size_t s, const std::a
 SpanBezier extract_all(const CubicBSpline& spline, std::size_t s, double a, double b) noexcept {
   const LocalCoefficients c = local_coefficients(spline, s);
   const auto& u = spline.knots();
-  return {extract<3>(u, s, c.curve, a, b), extract<2>(u, s, c.first, a, b), extract<1>(u, s, c.second, a, b)};
+  const Vec3 none{};
+  return {extract<3>(u, s, c.curve, a, b, c.origin), extract<2>(u, s, c.first, a, b, none),
+          extract<1>(u, s, c.second, a, b, none)};
 }
 
 Expected<void> check_span(const CubicBSpline& spline, std::size_t span, const char* function) {
@@ -269,7 +278,7 @@ Expected<IntervalVec3> evaluate_enclosure(const FpEnvironmentGuard& /*guard*/, c
   const LocalCoefficients c = local_coefficients(spline, s);
   const auto& knots = spline.knots();
   switch (derivative_order) {
-    case 0: return blossom<3>(knots, s, c.curve, {u, u, u});
+    case 0: return blossom<3>(knots, s, c.curve, {u, u, u}) + to_interval(c.origin);
     case 1: return blossom<2>(knots, s, c.first, {u, u});
     default: return blossom<1>(knots, s, c.second, {u});
   }
@@ -358,22 +367,29 @@ Expected<std::pair<BezierBoxes<Degree>, BezierBoxes<Degree>>> split(const FpEnvi
   // Local parameter t* = (u_split - u_lo) / (u_hi - u_lo), known as an interval inside [0, 1];
   // de Casteljau's recursion with any t in T encloses the exact children for t*.
   const Interval t = affine_ratio(u_split, piece.u_lo, piece.u_hi);
+  const Interval one_minus_t = Interval(1.0) - t;
   const IntervalVec3 parent = hull_box(piece);
-  std::array<IntervalVec3, Degree + 1> level = piece.control;
+  // Work relative to the middle of the parent box (small numbers, small rounding), and in the
+  // convex form (1 - t) a + t b, whose width is the weighted mean of the input widths (the form
+  // a + t (b - a) would double the widths of boxes at every level).
+  const Vec3 origin{parent.x.midpoint(), parent.y.midpoint(), parent.z.midpoint()};
+  const IntervalVec3 origin_box = to_interval(origin);
+  std::array<IntervalVec3, Degree + 1> level{};
+  for (std::size_t k = 0; k <= Degree; ++k) level[k] = piece.control[k] - origin_box;
   BezierBoxes<Degree> left;
   BezierBoxes<Degree> right;
   left.u_lo = piece.u_lo;
   left.u_hi = u_split;
   right.u_lo = u_split;
   right.u_hi = piece.u_hi;
-  left.control[0] = level[0];
-  right.control[Degree] = level[Degree];
+  left.control[0] = piece.control[0];
+  right.control[Degree] = piece.control[Degree];
   for (std::size_t r = 1; r <= Degree; ++r) {
     for (std::size_t j = 0; j + r <= Degree; ++j) {
-      level[j] = intersect_or_keep(level[j] + scale(level[j + 1] - level[j], t), parent);
+      level[j] = scale(level[j], one_minus_t) + scale(level[j + 1], t);
     }
-    left.control[r] = level[0];
-    right.control[Degree - r] = level[Degree - r];
+    left.control[r] = intersect_or_keep(level[0] + origin_box, parent);
+    right.control[Degree - r] = intersect_or_keep(level[Degree - r] + origin_box, parent);
   }
   return std::pair{left, right};
 }
