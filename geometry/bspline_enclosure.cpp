@@ -191,6 +191,11 @@ Expected<CubicBSpline> CubicBSpline::create(std::vector<Vec3> control_points, st
 }
 
 Expected<CubicBSpline> CubicBSpline::clamped_uniform(std::vector<Vec3> control_points) {
+  if (control_points.size() < kMinBSplineControlPoints) {
+    return fail(ErrorCode::invalid_argument,
+                "a cubic B-spline needs at least 4 control points, got " + std::to_string(control_points.size()),
+                kSource, "control_points");
+  }
   auto knots = clamped_uniform_knots(control_points.size());
   if (!knots) return Unexpected(knots.error());
   return create(std::move(control_points), std::move(*knots));
@@ -476,7 +481,7 @@ Expected<Interval> span_length_enclosure(const FpEnvironmentGuard& guard, const 
     lower += Interval(l.lo());
     upper += Interval(l.hi());
   }
-  return Interval(lower.lo(), upper.hi());
+  return Interval(lower.lo(), upper.hi()).nonnegative_by_construction();  // a length is >= 0
 }
 
 Expected<Interval> curve_length_enclosure(const FpEnvironmentGuard& guard, const CubicBSpline& spline,
@@ -489,7 +494,7 @@ Expected<Interval> curve_length_enclosure(const FpEnvironmentGuard& guard, const
     lower += Interval(l->lo());
     upper += Interval(l->hi());
   }
-  return Interval(lower.lo(), upper.hi());
+  return Interval(lower.lo(), upper.hi()).nonnegative_by_construction();  // a length is >= 0
 }
 
 Expected<Interval> curve_length_enclosure(const CubicBSpline& spline, unsigned depth) {

@@ -82,6 +82,8 @@ TEST(BSplineEnclosureProperty, ExactPointsAndDerivativesLieInEveryEnclosureThatC
   constexpr unsigned kDepth = 3;
   Tally span_box, piece_box, first_box, second_box, first_piece, second_piece, point_eval, deriv_eval;
   std::uint64_t sampled_points = 0;
+  std::uint64_t plain_misses = 0;
+  std::vector<double> point_widths;
   const auto start = std::chrono::steady_clock::now();
   const FpEnvironmentGuard guard;
   for (std::uint64_t c = 0; c < curves; ++c) {
@@ -105,7 +107,7 @@ TEST(BSplineEnclosureProperty, ExactPointsAndDerivativesLieInEveryEnclosureThatC
                               rng.uniform01() * (spline.span_u_hi(span) - spline.span_u_lo(span));
       const double u_checked = std::clamp(u_double, spline.span_u_lo(span), spline.span_u_hi(span));
       const mpq_class params[3] = {rng.uniform_index(2) == 0 ? lo : hi,
-                                   lo + (hi - lo) * mpq_class(static_cast<long>(rng.uniform_index(1000)), 999L),
+                                   lo + (hi - lo) * testing::rational(static_cast<long>(rng.uniform_index(1000)), 999L),
                                    mpq_class(u_checked)};
       for (int k = 0; k < 3; ++k) {
         const mpq_class& u = params[k];
@@ -124,7 +126,12 @@ TEST(BSplineEnclosureProperty, ExactPointsAndDerivativesLieInEveryEnclosureThatC
           // The point evaluation picks the span of u itself (half-open spans): compare with it.
           const std::size_t own = spline.find_span(u_checked).value();
           const auto own_jet = own == span ? jet : exact_jet(exact_spline, spline.span_knot_index(own), u);
-          point_eval.check(box_contains_exact(evaluate_enclosure(guard, spline, u_checked, 0).value(), own_jet.value));
+          const IntervalVec3 point_box = evaluate_enclosure(guard, spline, u_checked, 0).value();
+          point_eval.check(box_contains_exact(point_box, own_jet.value));
+          point_widths.push_back(max_width(point_box));
+          // Negative control: the plain double value is usually not the exact point, so the
+          // oracle's comparison is not vacuous.
+          if (!box_contains_exact(to_interval(evaluate_plain(spline, u_checked)), own_jet.value)) ++plain_misses;
           deriv_eval.check(box_contains_exact(evaluate_enclosure(guard, spline, u_checked, 1).value(), own_jet.first));
           deriv_eval.check(
               box_contains_exact(evaluate_enclosure(guard, spline, u_checked, 2).value(), own_jet.second));
@@ -149,6 +156,13 @@ TEST(BSplineEnclosureProperty, ExactPointsAndDerivativesLieInEveryEnclosureThatC
   report("depth-3 piece boxes (C'')", second_piece);
   report("interval de Boor C(u)", point_eval);
   report("interval de Boor C'(u), C''(u)", deriv_eval);
+  std::sort(point_widths.begin(), point_widths.end());
+  std::printf("[ result   ] interval de Boor box width (m): median %.3g, 99%% %.3g, max %.3g\n",
+              point_widths[point_widths.size() / 2], point_widths[point_widths.size() * 99 / 100],
+              point_widths.back());
+  std::printf("[ result   ] negative control: plain double value misses the exact point in %llu of %llu cases\n",
+              static_cast<unsigned long long>(plain_misses), static_cast<unsigned long long>(point_eval.checks));
+  EXPECT_GT(plain_misses, point_eval.checks / 10);
   EXPECT_GE(sampled_points, testing::scaled_cases(100000));
   EXPECT_EQ(span_box.violations, 0U);
   EXPECT_EQ(piece_box.violations, 0U);
@@ -180,7 +194,7 @@ TEST(BSplineEnclosureProperty, SubSpanBlossomPiecesContainTheExactSubSpan) {
     if (!(u0 < u1)) continue;
     const SpanBezier sub = span_bezier(guard, spline, span, u0, u1).value();
     for (int k = 0; k <= 10; ++k) {
-      const mpq_class u = mpq_class(u0) + (mpq_class(u1) - mpq_class(u0)) * mpq_class(k, 10);
+      const mpq_class u = mpq_class(u0) + (mpq_class(u1) - mpq_class(u0)) * testing::rational(k, 10);
       const auto jet = exact_jet(exact_spline, spline.span_knot_index(span), u);
       tally.check(box_contains_exact(hull_box(sub.curve), jet.value));
       tally.check(box_contains_exact(hull_box(sub.first_derivative), jet.first));

@@ -19,6 +19,14 @@ struct ExactVec3 {
   mpq_class z;
 };
 
+// num / den in canonical form (gmpxx's two-argument constructor does not canonicalise, and
+// arithmetic on non-canonical values is undefined).
+inline mpq_class rational(long num, long den) {
+  mpq_class q(num, den);
+  q.canonicalize();
+  return q;
+}
+
 inline ExactVec3 exact(const Vec3& v) { return {mpq_class(v.x), mpq_class(v.y), mpq_class(v.z)}; }
 
 // True if the exact point lies in the box (the box bounds are doubles, compared exactly).
