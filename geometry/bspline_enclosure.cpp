@@ -23,6 +23,19 @@ constexpr std::size_t kP = kBSplineDegree;
 constexpr const char* kSource = "CubicBSpline";
 
 IntervalVec3 scale(const IntervalVec3& a, const Interval& s) noexcept { return {a.x * s, a.y * s, a.z * s}; }
+
+// x * s for a scalar s with s.lo() >= 0 (the affine weights alpha, 1 - alpha, t, 1 - t): the extreme
+// products are known from the signs of x's bounds, two multiplications instead of four. Falls
+// back to the general product if a bound is not finite.
+Interval times_nonnegative(const Interval& x, const Interval& s) noexcept {
+  const double lo = x.lo() >= 0.0 ? x.lo() * s.lo() : x.lo() * s.hi();
+  const double hi = x.hi() >= 0.0 ? x.hi() * s.hi() : x.hi() * s.lo();
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return x * s;
+  return {round_down(lo), round_up(hi)};
+}
+IntervalVec3 scale_nonnegative(const IntervalVec3& a, const Interval& s) noexcept {
+  return {times_nonnegative(a.x, s), times_nonnegative(a.y, s), times_nonnegative(a.z, s)};
+}
 IntervalVec3 divide(const IntervalVec3& a, const Interval& s) noexcept { return {a.x / s, a.y / s, a.z / s}; }
 
 Interval intersect_or_keep(const Interval& a, const Interval& b) noexcept {
@@ -38,8 +51,16 @@ IntervalVec3 intersect_or_keep(const IntervalVec3& a, const IntervalVec3& b) noe
 Interval affine_ratio(double x, double a, double b) noexcept {
   if (x == a) return Interval(0.0);
   if (x == b) return Interval(1.0);
-  const Interval alpha = (Interval(x) - Interval(a)) / (Interval(b) - Interval(a));
-  return intersect_or_keep(alpha, Interval(0.0, 1.0));
+  // Both differences are positive; the quotient's extremes are num_lo / den_hi and num_hi / den_lo
+  // (the positive-operand case of interval division, two divisions instead of four).
+  const double num_lo = std::max(round_down(x - a), 0.0);
+  const double num_hi = round_up(x - a);
+  const double den_lo = round_down(b - a);
+  const double den_hi = round_up(b - a);
+  if (!(den_lo > 0.0)) return {0.0, 1.0};
+  const double lo = round_down(num_lo / den_hi);
+  const double hi = round_up(num_hi / den_lo);
+  return {lo < 0.0 ? 0.0 : lo, hi > 1.0 ? 1.0 : hi};
 }
 
 // Blossom f(x_1, ..., x_Q) of the degree-Q piece of a spline on span s (knot index), from its
@@ -53,7 +74,7 @@ IntervalVec3 blossom(const std::vector<double>& u, std::size_t s, std::array<Int
   for (std::size_t r = 1; r <= Q; ++r) {
     for (std::size_t j = Q; j >= r; --j) {
       const Interval alpha = affine_ratio(x[r - 1], u[s - Q + j], u[s + 1 + j - r]);
-      d[j] = d[j - 1] + scale(d[j] - d[j - 1], alpha);
+      d[j] = d[j - 1] + scale_nonnegative(d[j] - d[j - 1], alpha);
     }
   }
   return d[Q];
@@ -372,7 +393,7 @@ Expected<std::pair<BezierBoxes<Degree>, BezierBoxes<Degree>>> split(const FpEnvi
   // Local parameter t* = (u_split - u_lo) / (u_hi - u_lo), known as an interval inside [0, 1];
   // de Casteljau's recursion with any t in T encloses the exact children for t*.
   const Interval t = affine_ratio(u_split, piece.u_lo, piece.u_hi);
-  const Interval one_minus_t = Interval(1.0) - t;
+  const Interval one_minus_t = (Interval(1.0) - t).nonnegative_by_construction();  // 1 - t* >= 0
   const IntervalVec3 parent = hull_box(piece);
   // Work relative to the middle of the parent box (small numbers, small rounding), and in the
   // convex form (1 - t) a + t b, whose width is the weighted mean of the input widths (the form
@@ -391,7 +412,7 @@ Expected<std::pair<BezierBoxes<Degree>, BezierBoxes<Degree>>> split(const FpEnvi
   right.control[Degree] = piece.control[Degree];
   for (std::size_t r = 1; r <= Degree; ++r) {
     for (std::size_t j = 0; j + r <= Degree; ++j) {
-      level[j] = scale(level[j], one_minus_t) + scale(level[j + 1], t);
+      level[j] = scale_nonnegative(level[j], one_minus_t) + scale_nonnegative(level[j + 1], t);
     }
     left.control[r] = intersect_or_keep(level[0] + origin_box, parent);
     right.control[Degree - r] = intersect_or_keep(level[Degree - r] + origin_box, parent);
