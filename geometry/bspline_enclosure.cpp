@@ -22,7 +22,6 @@ namespace {
 constexpr std::size_t kP = kBSplineDegree;
 constexpr const char* kSource = "CubicBSpline";
 
-IntervalVec3 scale(const IntervalVec3& a, const Interval& s) noexcept { return {a.x * s, a.y * s, a.z * s}; }
 
 // x * s for a scalar s with s.lo() >= 0 (the affine weights alpha, 1 - alpha, t, 1 - t): the extreme
 // products are known from the signs of x's bounds, two multiplications instead of four. Falls
@@ -36,7 +35,6 @@ Interval times_nonnegative(const Interval& x, const Interval& s) noexcept {
 IntervalVec3 scale_nonnegative(const IntervalVec3& a, const Interval& s) noexcept {
   return {times_nonnegative(a.x, s), times_nonnegative(a.y, s), times_nonnegative(a.z, s)};
 }
-IntervalVec3 divide(const IntervalVec3& a, const Interval& s) noexcept { return {a.x / s, a.y / s, a.z / s}; }
 
 Interval intersect_or_keep(const Interval& a, const Interval& b) noexcept {
   const auto common = intersection(a, b);
@@ -68,16 +66,29 @@ Interval affine_ratio(double x, double a, double b) noexcept {
 // knot vector: de Boor's recursion with argument x_r at level r (algorithms.md section 4 for
 // x_r = u; the derivative splines of degree Q < 3 use the same knots, shifted, which gives the
 // same index formula). Each x_r lies in [u_s, u_{s+1}], so every alpha is in [0, 1].
+// One level r of the recursion with argument x, in place on d[r..Q].
+template <std::size_t Q>
+void blossom_level(const std::vector<double>& u, std::size_t s, std::array<IntervalVec3, Q + 1>& d, std::size_t r,
+                   double x) noexcept {
+  for (std::size_t j = Q; j >= r; --j) {
+    const Interval alpha = affine_ratio(x, u[s - Q + j], u[s + 1 + j - r]);
+    d[j] = d[j - 1] + scale_nonnegative(d[j] - d[j - 1], alpha);
+  }
+}
+
 template <std::size_t Q>
 IntervalVec3 blossom(const std::vector<double>& u, std::size_t s, std::array<IntervalVec3, Q + 1> d,
                      const std::array<double, Q>& x) noexcept {
-  for (std::size_t r = 1; r <= Q; ++r) {
-    for (std::size_t j = Q; j >= r; --j) {
-      const Interval alpha = affine_ratio(x[r - 1], u[s - Q + j], u[s + 1 + j - r]);
-      d[j] = d[j - 1] + scale_nonnegative(d[j] - d[j - 1], alpha);
-    }
-  }
+  for (std::size_t r = 1; r <= Q; ++r) blossom_level<Q>(u, s, d, r, x[r - 1]);
   return d[Q];
+}
+
+// ((3 or 2) / (b - a)) for knots b > a, as an interval of positive numbers.
+Interval positive_reciprocal_times(double numerator, double a, double b) noexcept {
+  const double den_lo = round_down(b - a);
+  const double den_hi = round_up(b - a);
+  if (!(den_lo > 0.0)) return Interval(numerator) / (Interval(b) - Interval(a));
+  return {round_down(numerator / den_hi), round_up(numerator / den_lo)};
 }
 
 // Local coefficients of C, C' and C'' on span s.
@@ -100,13 +111,13 @@ LocalCoefficients local_coefficients(const CubicBSpline& spline, std::size_t s) 
   // Q_{s-3+j} = 3 (P_{s-2+j} - P_{s-3+j}) / (u_{s+1+j} - u_{s-2+j}); the denominator spans
   // [u_s, u_{s+1}], so it is positive.
   for (std::size_t j = 0; j <= 2; ++j) {
-    const Interval den = Interval(u[s + 1 + j]) - Interval(u[s - 2 + j]);
-    c.first[j] = divide(scale(to_interval(p[s - 2 + j]) - to_interval(p[s - 3 + j]), Interval(3.0)), den);
+    const Interval factor = positive_reciprocal_times(3.0, u[s - 2 + j], u[s + 1 + j]);
+    c.first[j] = scale_nonnegative(to_interval(p[s - 2 + j]) - to_interval(p[s - 3 + j]), factor);
   }
   // R_{s-3+j} = 2 (Q_{s-2+j} - Q_{s-3+j}) / (u_{s+1+j} - u_{s-1+j}).
   for (std::size_t j = 0; j <= 1; ++j) {
-    const Interval den = Interval(u[s + 1 + j]) - Interval(u[s - 1 + j]);
-    c.second[j] = divide(scale(c.first[j + 1] - c.first[j], Interval(2.0)), den);
+    const Interval factor = positive_reciprocal_times(2.0, u[s - 1 + j], u[s + 1 + j]);
+    c.second[j] = scale_nonnegative(c.first[j + 1] - c.first[j], factor);
   }
   return c;
 }
@@ -119,11 +130,32 @@ BezierBoxes<Q> extract(const std::vector<double>& u, std::size_t s, const std::a
   BezierBoxes<Q> piece;
   piece.u_lo = a;
   piece.u_hi = b;
-  for (std::size_t k = 0; k <= Q; ++k) {
-    std::array<double, Q> args{};
-    for (std::size_t r = 0; r < Q; ++r) args[r] = r < Q - k ? a : b;
-    piece.control[k] = blossom<Q>(u, s, d, args);
-    if (origin.x != 0.0 || origin.y != 0.0 || origin.z != 0.0) piece.control[k] = piece.control[k] + to_interval(origin);
+  // The blossom is symmetric, so the arguments can be ordered to share work: b_0 = f(a..a, a) and
+  // b_1 = f(a..a, b) share their first Q - 1 levels; b_Q = f(b..b, b) and, for Q = 3,
+  // b_2 = f(b, b, a) share theirs (14 affine steps for Q = 3 instead of 24).
+  std::array<IntervalVec3, Q + 1> with_a = d;
+  for (std::size_t r = 1; r < Q; ++r) blossom_level<Q>(u, s, with_a, r, a);
+  std::array<IntervalVec3, Q + 1> last = with_a;
+  blossom_level<Q>(u, s, last, Q, a);
+  piece.control[0] = last[Q];
+  last = with_a;
+  blossom_level<Q>(u, s, last, Q, b);
+  piece.control[1] = last[Q];
+  if constexpr (Q >= 2) {
+    std::array<IntervalVec3, Q + 1> with_b = d;
+    for (std::size_t r = 1; r < Q; ++r) blossom_level<Q>(u, s, with_b, r, b);
+    last = with_b;
+    blossom_level<Q>(u, s, last, Q, b);
+    piece.control[Q] = last[Q];
+    if constexpr (Q == 3) {
+      last = with_b;
+      blossom_level<Q>(u, s, last, Q, a);
+      piece.control[2] = last[Q];
+    }
+  }
+  static_assert(Q >= 1 && Q <= 3, "the shared-prefix extraction covers degrees 1 to 3");
+  if (origin.x != 0.0 || origin.y != 0.0 || origin.z != 0.0) {
+    for (auto& point : piece.control) point = point + to_interval(origin);
   }
   return piece;
 }
@@ -462,6 +494,44 @@ AUVPLAN_INSTANTIATE_BEZIER(1)
 AUVPLAN_INSTANTIATE_BEZIER(2)
 AUVPLAN_INSTANTIATE_BEZIER(3)
 #undef AUVPLAN_INSTANTIATE_BEZIER
+
+Expected<std::pair<SpanBezier, SpanBezier>> split(const FpEnvironmentGuard& guard, const SpanBezier& piece,
+                                                  double u_split) {
+  auto curve = split(guard, piece.curve, u_split);
+  if (!curve) return Unexpected(curve.error());
+  auto first = split(guard, piece.first_derivative, u_split);
+  if (!first) return Unexpected(first.error());
+  auto second = split(guard, piece.second_derivative, u_split);
+  if (!second) return Unexpected(second.error());
+  return std::pair{SpanBezier{curve->first, first->first, second->first},
+                   SpanBezier{curve->second, first->second, second->second}};
+}
+
+Expected<std::pair<SpanBezier, SpanBezier>> split_midpoint(const FpEnvironmentGuard& guard, const SpanBezier& piece) {
+  const double middle = piece.curve.u_lo + 0.5 * (piece.curve.u_hi - piece.curve.u_lo);
+  return split(guard, piece, middle);
+}
+
+Expected<std::vector<SpanBezier>> subdivide(const FpEnvironmentGuard& guard, const SpanBezier& piece,
+                                            unsigned depth) {
+  if (depth > kMaxSubdivisionDepth) {
+    return fail(ErrorCode::invalid_argument, "subdivision depth must be at most 20", "subdivide", "depth");
+  }
+  std::vector<SpanBezier> current{piece};
+  std::vector<SpanBezier> next;
+  for (unsigned level = 0; level < depth; ++level) {
+    next.clear();
+    next.reserve(current.size() * 2);
+    for (const auto& p : current) {
+      auto halves = split_midpoint(guard, p);
+      if (!halves) return Unexpected(halves.error());
+      next.push_back(halves->first);
+      next.push_back(halves->second);
+    }
+    current.swap(next);
+  }
+  return current;
+}
 
 Expected<std::vector<IntervalVec3>> span_enclosures(const FpEnvironmentGuard& guard, const CubicBSpline& spline,
                                                     std::size_t span, unsigned depth) {

@@ -80,6 +80,7 @@ TEST(BSplineEnclosureProperty, ExactPointsAndDerivativesLieInEveryEnclosureThatC
   RandomStream rng(seed);
   const std::uint64_t curves = testing::scaled_cases(20000);
   constexpr unsigned kDepth = 3;
+  Tally together_mismatch;
   Tally span_box, piece_box, first_box, second_box, first_piece, second_piece, point_eval, deriv_eval;
   std::uint64_t sampled_points = 0;
   std::uint64_t plain_misses = 0;
@@ -96,6 +97,15 @@ TEST(BSplineEnclosureProperty, ExactPointsAndDerivativesLieInEveryEnclosureThatC
       const auto pieces = subdivide(guard, b.curve, kDepth).value();
       const auto firsts = subdivide(guard, b.first_derivative, kDepth).value();
       const auto seconds = subdivide(guard, b.second_derivative, kDepth).value();
+      // The combined subdivision of all three pieces gives the same boxes over the same ranges.
+      const auto together = subdivide(guard, b, kDepth).value();
+      for (std::size_t i = 0; i < pieces.size(); ++i) {
+        together_mismatch.check(together[i].curve.u_lo == pieces[i].u_lo && together[i].curve.u_hi == pieces[i].u_hi &&
+                                together[i].first_derivative.u_lo == firsts[i].u_lo &&
+                                together[i].second_derivative.u_hi == seconds[i].u_hi &&
+                                box_contains(hull_box(together[i].curve), hull_box(pieces[i])) &&
+                                box_contains(hull_box(pieces[i]), hull_box(together[i].curve)));
+      }
       const IntervalVec3 span_hull = hull_box(b.curve);
       const IntervalVec3 first_hull = hull_box(b.first_derivative);
       const IntervalVec3 second_hull = hull_box(b.second_derivative);
@@ -164,6 +174,7 @@ TEST(BSplineEnclosureProperty, ExactPointsAndDerivativesLieInEveryEnclosureThatC
               static_cast<unsigned long long>(plain_misses), static_cast<unsigned long long>(point_eval.checks));
   EXPECT_GT(plain_misses, point_eval.checks / 10);
   EXPECT_GE(sampled_points, testing::scaled_cases(100000));
+  EXPECT_EQ(together_mismatch.violations, 0U);
   EXPECT_EQ(span_box.violations, 0U);
   EXPECT_EQ(piece_box.violations, 0U);
   EXPECT_EQ(first_box.violations, 0U);

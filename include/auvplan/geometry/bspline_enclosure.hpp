@@ -139,6 +139,14 @@ template <std::size_t Degree>
 Expected<std::vector<BezierBoxes<Degree>>> subdivide(const FpEnvironmentGuard& guard,
                                                       const BezierBoxes<Degree>& piece, unsigned depth);
 
+// The same for all three pieces of a span at once (the curve and both derivatives split at the
+// same parameter, so that the k-th pieces of each cover the same [u_lo, u_hi]).
+Expected<std::pair<SpanBezier, SpanBezier>> split(const FpEnvironmentGuard& guard, const SpanBezier& piece,
+                                                  double u_split);
+Expected<std::pair<SpanBezier, SpanBezier>> split_midpoint(const FpEnvironmentGuard& guard, const SpanBezier& piece);
+Expected<std::vector<SpanBezier>> subdivide(const FpEnvironmentGuard& guard, const SpanBezier& piece,
+                                            unsigned depth);
+
 // Boxes of the 2^depth sub-spans of span `span` at depth `depth` (depth 0: the span's box).
 Expected<std::vector<IntervalVec3>> span_enclosures(const FpEnvironmentGuard& guard, const CubicBSpline& spline,
                                                     std::size_t span, unsigned depth);
