@@ -4,6 +4,8 @@
 // points), exact points and derivatives at rational parameters of every span, checked against
 // every enclosure that claims to contain them. Widths and decay are printed for docs.
 #include <gtest/gtest.h>
+#include <mpfr.h>
+#include <rapidcheck/gtest.h>
 
 #include <algorithm>
 #include <cfenv>
@@ -75,12 +77,41 @@ struct Tally {
   }
 };
 
+// The exact speed |C'|, curvature |C' x C''| / |C'|^3 and pitch atan2(z', |(x', y')|) at the
+// oracle's jet lie in the piece's derived enclosures: speed and curvature compared exactly through
+// their squares (rational), pitch through MPFR at 256 bits.
+void check_derived_bounds(const SpanBezier& piece, const testing::ExactJet& jet, Tally& tally) {
+  const auto& v = jet.first;
+  const auto& a = jet.second;
+  const mpq_class speed2 = v.x * v.x + v.y * v.y + v.z * v.z;
+  const Interval speed = speed_enclosure(piece.first_derivative);
+  tally.check(cmp(mpq_class(speed.lo()) * mpq_class(speed.lo()), speed2) <= 0 &&
+              cmp(mpq_class(speed.hi()) * mpq_class(speed.hi()), speed2) >= 0);
+  if (sgn(speed2) == 0) return;  // curvature and pitch are undefined where C' = 0
+  const mpq_class cx = v.y * a.z - v.z * a.y, cy = v.z * a.x - v.x * a.z, cz = v.x * a.y - v.y * a.x;
+  const mpq_class cross2 = cx * cx + cy * cy + cz * cz;
+  const mpq_class curvature2 = cross2 / (speed2 * speed2 * speed2);
+  const Interval curvature = curvature_enclosure(piece.first_derivative, piece.second_derivative);
+  const bool upper_ok = std::isinf(curvature.hi()) || cmp(mpq_class(curvature.hi()) * mpq_class(curvature.hi()), curvature2) >= 0;
+  tally.check(cmp(mpq_class(curvature.lo()) * mpq_class(curvature.lo()), curvature2) <= 0 && upper_ok);
+  const Interval pitch = pitch_enclosure_rad(piece.first_derivative);
+  mpfr_t z, h, t, angle;
+  mpfr_inits2(256, z, h, t, angle, static_cast<mpfr_ptr>(nullptr));
+  mpfr_set_q(z, v.z.get_mpq_t(), MPFR_RNDN);
+  const mpq_class horizontal2 = v.x * v.x + v.y * v.y;
+  mpfr_set_q(t, horizontal2.get_mpq_t(), MPFR_RNDN);
+  mpfr_sqrt(h, t, MPFR_RNDN);
+  mpfr_atan2(angle, z, h, MPFR_RNDN);
+  tally.check(mpfr_cmp_d(angle, pitch.lo()) >= 0 && mpfr_cmp_d(angle, pitch.hi()) <= 0);
+  mpfr_clears(z, h, t, angle, static_cast<mpfr_ptr>(nullptr));
+}
+
 TEST(BSplineEnclosureProperty, ExactPointsAndDerivativesLieInEveryEnclosureThatCoversThem) {
   const std::uint64_t seed = testing::test_seed("BSplineEnclosureProperty.ExactPointsAndDerivatives");
   RandomStream rng(seed);
-  const std::uint64_t curves = testing::scaled_cases(20000);
-  constexpr unsigned kDepth = 3;
-  Tally together_mismatch;
+  const std::uint64_t curves = testing::scaled_cases(12000);
+  constexpr unsigned kDepth = 4;
+  Tally together_mismatch, derived;
   Tally span_box, piece_box, first_box, second_box, first_piece, second_piece, point_eval, deriv_eval;
   std::uint64_t sampled_points = 0;
   std::uint64_t plain_misses = 0;
@@ -94,21 +125,31 @@ TEST(BSplineEnclosureProperty, ExactPointsAndDerivativesLieInEveryEnclosureThatC
     for (std::size_t span = 0; span < spline.span_count(); ++span) {
       const SpanBezier& b = beziers[span];
       const std::size_t s = spline.span_knot_index(span);
+      // Pieces at every depth 0..kDepth, by repeated midpoint splits of all three Bezier pieces.
+      std::vector<std::vector<SpanBezier>> levels{{b}};
+      for (unsigned d = 1; d <= kDepth; ++d) {
+        std::vector<SpanBezier> next;
+        for (const auto& piece : levels.back()) {
+          const auto halves = split_midpoint(guard, piece).value();
+          next.push_back(halves.first);
+          next.push_back(halves.second);
+        }
+        levels.push_back(std::move(next));
+      }
+      // subdivide() of the separate pieces gives the same boxes over the same ranges.
       const auto pieces = subdivide(guard, b.curve, kDepth).value();
       const auto firsts = subdivide(guard, b.first_derivative, kDepth).value();
       const auto seconds = subdivide(guard, b.second_derivative, kDepth).value();
-      // The combined subdivision of all three pieces gives the same boxes over the same ranges.
-      const auto together = subdivide(guard, b, kDepth).value();
+      const auto& deepest = levels.back();
       for (std::size_t i = 0; i < pieces.size(); ++i) {
-        together_mismatch.check(together[i].curve.u_lo == pieces[i].u_lo && together[i].curve.u_hi == pieces[i].u_hi &&
-                                together[i].first_derivative.u_lo == firsts[i].u_lo &&
-                                together[i].second_derivative.u_hi == seconds[i].u_hi &&
-                                box_contains(hull_box(together[i].curve), hull_box(pieces[i])) &&
-                                box_contains(hull_box(pieces[i]), hull_box(together[i].curve)));
+        together_mismatch.check(deepest[i].curve.u_lo == pieces[i].u_lo && deepest[i].curve.u_hi == pieces[i].u_hi &&
+                                deepest[i].first_derivative.u_lo == firsts[i].u_lo &&
+                                deepest[i].second_derivative.u_hi == seconds[i].u_hi &&
+                                box_contains(hull_box(deepest[i].curve), hull_box(pieces[i])) &&
+                                box_contains(hull_box(pieces[i]), hull_box(deepest[i].curve)) &&
+                                box_contains(hull_box(deepest[i].first_derivative), hull_box(firsts[i])) &&
+                                box_contains(hull_box(seconds[i]), hull_box(deepest[i].second_derivative)));
       }
-      const IntervalVec3 span_hull = hull_box(b.curve);
-      const IntervalVec3 first_hull = hull_box(b.first_derivative);
-      const IntervalVec3 second_hull = hull_box(b.second_derivative);
       const mpq_class lo(spline.span_u_lo(span));
       const mpq_class hi(spline.span_u_hi(span));
       // Three rational parameters per span: one of the end points, a non-dyadic rational, and a
@@ -123,14 +164,17 @@ TEST(BSplineEnclosureProperty, ExactPointsAndDerivativesLieInEveryEnclosureThatC
         const mpq_class& u = params[k];
         const auto jet = exact_jet(exact_spline, s, u);
         ++sampled_points;
-        span_box.check(box_contains_exact(span_hull, jet.value));
-        first_box.check(box_contains_exact(first_hull, jet.first));
-        second_box.check(box_contains_exact(second_hull, jet.second));
-        for (std::size_t i = 0; i < pieces.size(); ++i) {
-          if (cmp(u, pieces[i].u_lo) < 0 || cmp(u, pieces[i].u_hi) > 0) continue;
-          piece_box.check(box_contains_exact(hull_box(pieces[i]), jet.value));
-          first_piece.check(box_contains_exact(hull_box(firsts[i]), jet.first));
-          second_piece.check(box_contains_exact(hull_box(seconds[i]), jet.second));
+        for (unsigned d = 0; d <= kDepth; ++d) {
+          for (const SpanBezier& piece : levels[d]) {
+            if (cmp(u, piece.curve.u_lo) < 0 || cmp(u, piece.curve.u_hi) > 0) continue;
+            Tally& curve_tally = d == 0 ? span_box : piece_box;
+            curve_tally.check(box_contains_exact(hull_box(piece.curve), jet.value));
+            (d == 0 ? first_box : first_piece).check(box_contains_exact(hull_box(piece.first_derivative), jet.first));
+            (d == 0 ? second_box : second_piece)
+                .check(box_contains_exact(hull_box(piece.second_derivative), jet.second));
+            // (one parameter per span: the derived checks cost more than the box checks)
+            if (k == 1 && (d == 0 || d == kDepth)) check_derived_bounds(piece, jet, derived);
+          }
         }
         if (k == 2) {
           // The point evaluation picks the span of u itself (half-open spans): compare with it.
@@ -159,12 +203,13 @@ TEST(BSplineEnclosureProperty, ExactPointsAndDerivativesLieInEveryEnclosureThatC
                 static_cast<unsigned long long>(t.checks), static_cast<unsigned long long>(t.violations));
   };
   report("span box (curve)", span_box);
-  report("depth-3 piece boxes (curve)", piece_box);
+  report("depth 1-4 piece boxes (curve)", piece_box);
   report("span box (C')", first_box);
-  report("depth-3 piece boxes (C')", first_piece);
+  report("depth 1-4 piece boxes (C')", first_piece);
   report("span box (C'')", second_box);
-  report("depth-3 piece boxes (C'')", second_piece);
+  report("depth 1-4 piece boxes (C'')", second_piece);
   report("interval de Boor C(u)", point_eval);
+  report("speed/pitch/curvature (depth 0, 4)", derived);
   report("interval de Boor C'(u), C''(u)", deriv_eval);
   std::sort(point_widths.begin(), point_widths.end());
   std::printf("[ result   ] interval de Boor box width (m): median %.3g, 99%% %.3g, max %.3g\n",
@@ -182,6 +227,7 @@ TEST(BSplineEnclosureProperty, ExactPointsAndDerivativesLieInEveryEnclosureThatC
   EXPECT_EQ(second_box.violations, 0U);
   EXPECT_EQ(second_piece.violations, 0U);
   EXPECT_EQ(point_eval.violations, 0U);
+  EXPECT_EQ(derived.violations, 0U);
   EXPECT_EQ(deriv_eval.violations, 0U);
 }
 
@@ -403,6 +449,39 @@ TEST(BSplineEnclosureProperty, LengthEnclosureContainsDensePolylineAndConverges)
   }
   EXPECT_EQ(violations, 0U);
   EXPECT_EQ(not_converging, 0U);
+}
+
+// RapidCheck (prints its own seed; shrinks a failure to a small curve): subdivided pieces of any
+// depth contain the exact curve and derivatives at any rational parameter they cover.
+RC_GTEST_PROP(BSplineEnclosureRapidCheck, SubdividedPiecesContainTheExactCurveAtRationalParameters, ()) {
+  const auto count = *rc::gen::inRange<std::size_t>(4, 12);
+  const auto coords = *rc::gen::container<std::vector<int>>(3 * count, rc::gen::inRange(-1000000, 1000000));
+  const double offset = *rc::gen::element(0.0, 1e6, -3.3e5);
+  const double step = *rc::gen::element(1e-6, 0.37, 8.9);  // |x| stays within the 1e7 m domain
+  std::vector<Vec3> points(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    points[i] = {offset + step * coords[3 * i], offset + step * coords[3 * i + 1], step * coords[3 * i + 2]};
+  }
+  const CubicBSpline spline = CubicBSpline::clamped_uniform(points).value();
+  const std::size_t span = *rc::gen::inRange<std::size_t>(0, spline.span_count());
+  const auto depth = *rc::gen::inRange(0U, 7U);
+  const long numerator = *rc::gen::inRange(0L, 1001L);
+  const mpq_class lo(spline.span_u_lo(span));
+  const mpq_class hi(spline.span_u_hi(span));
+  const mpq_class u = lo + (hi - lo) * testing::rational(numerator, 1000);
+  const ExactSpline exact_spline(spline);
+  const auto jet = exact_jet(exact_spline, spline.span_knot_index(span), u);
+  const FpEnvironmentGuard guard;
+  const auto pieces = subdivide(guard, span_bezier(guard, spline, span).value(), depth).value();
+  bool covered = false;
+  for (const auto& piece : pieces) {
+    if (cmp(u, piece.curve.u_lo) < 0 || cmp(u, piece.curve.u_hi) > 0) continue;
+    covered = true;
+    RC_ASSERT(box_contains_exact(hull_box(piece.curve), jet.value));
+    RC_ASSERT(box_contains_exact(hull_box(piece.first_derivative), jet.first));
+    RC_ASSERT(box_contains_exact(hull_box(piece.second_derivative), jet.second));
+  }
+  RC_ASSERT(covered);
 }
 
 }  // namespace
