@@ -99,7 +99,7 @@ struct LocalCoefficients {
   std::array<IntervalVec3, 2> second;
 };
 
-LocalCoefficients local_coefficients(const CubicBSpline& spline, std::size_t s) noexcept {
+LocalCoefficients local_coefficients(const CubicBSpline& spline, std::size_t s, int highest_order = 2) noexcept {
   const auto& p = spline.control_points();
   const auto& u = spline.knots();
   LocalCoefficients c;
@@ -108,12 +108,14 @@ LocalCoefficients local_coefficients(const CubicBSpline& spline, std::size_t s) 
   // the origin is added back once per Bezier point (extract()).
   c.origin = p[s - 3];
   for (std::size_t j = 0; j <= 3; ++j) c.curve[j] = to_interval(p[s - 3 + j]) - to_interval(c.origin);
+  if (highest_order < 1) return c;
   // Q_{s-3+j} = 3 (P_{s-2+j} - P_{s-3+j}) / (u_{s+1+j} - u_{s-2+j}); the denominator spans
   // [u_s, u_{s+1}], so it is positive.
   for (std::size_t j = 0; j <= 2; ++j) {
     const Interval factor = positive_reciprocal_times(3.0, u[s - 2 + j], u[s + 1 + j]);
     c.first[j] = scale_nonnegative(to_interval(p[s - 2 + j]) - to_interval(p[s - 3 + j]), factor);
   }
+  if (highest_order < 2) return c;
   // R_{s-3+j} = 2 (Q_{s-2+j} - Q_{s-3+j}) / (u_{s+1+j} - u_{s-1+j}).
   for (std::size_t j = 0; j <= 1; ++j) {
     const Interval factor = positive_reciprocal_times(2.0, u[s - 1 + j], u[s + 1 + j]);
@@ -333,7 +335,7 @@ Expected<IntervalVec3> evaluate_enclosure(const FpEnvironmentGuard& /*guard*/, c
   const auto span = spline.find_span(u);
   if (!span) return Unexpected(span.error());
   const std::size_t s = spline.span_knot_index(*span);
-  const LocalCoefficients c = local_coefficients(spline, s);
+  const LocalCoefficients c = local_coefficients(spline, s, derivative_order);
   const auto& knots = spline.knots();
   switch (derivative_order) {
     case 0: return blossom<3>(knots, s, c.curve, {u, u, u}) + to_interval(c.origin);
