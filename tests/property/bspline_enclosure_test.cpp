@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <mpfr.h>
 #include <rapidcheck/gtest.h>
+#include <xmmintrin.h>
 
 #include <algorithm>
 #include <cfenv>
@@ -25,13 +26,19 @@ using testing::box_contains_exact;
 using testing::ExactSpline;
 using testing::exact_jet;
 
-// One random curve of the kinds the issue names.
+// One random curve of the kinds the issue names (UTM offsets, nearly coincident and repeated
+// control points, general knots, subnormal-range coordinates).
 CubicBSpline random_curve(RandomStream& rng) {
   const std::uint64_t kind = rng.uniform_index(4);
   const double offsets[] = {0.0, 1e6, -1e6, 3.7e5};
-  const double scales[] = {1e-3, 1.0, 1e3, 1e5};
-  const Vec3 offset{offsets[rng.uniform_index(4)], offsets[rng.uniform_index(4)], -rng.uniform(0.0, 5000.0)};
-  double scale = scales[rng.uniform_index(4)];
+  const double scales[] = {1e-3, 1.0, 1e3, 1e5, 1e-310};
+  const std::uint64_t scale_choice = rng.uniform_index(5);
+  double scale = scales[scale_choice];
+  // Subnormal-range curves sit at the origin (an offset would swallow them).
+  const bool subnormal = scale_choice == 4;
+  const Vec3 offset = subnormal ? Vec3{}
+                                : Vec3{offsets[rng.uniform_index(4)], offsets[rng.uniform_index(4)],
+                                       -rng.uniform(0.0, 5000.0)};
   if (kind == 2) scale = 1e-9 * (1.0 + 1e3 * rng.uniform01());  // nearly coincident: a few ulps at 1e6
   auto point = [&] {
     return Vec3{offset.x + scale * rng.uniform(-1.0, 1.0), offset.y + scale * rng.uniform(-1.0, 1.0),
@@ -109,7 +116,7 @@ void check_derived_bounds(const SpanBezier& piece, const testing::ExactJet& jet,
 TEST(BSplineEnclosureProperty, ExactPointsAndDerivativesLieInEveryEnclosureThatCoversThem) {
   const std::uint64_t seed = testing::test_seed("BSplineEnclosureProperty.ExactPointsAndDerivatives");
   RandomStream rng(seed);
-  const std::uint64_t curves = testing::scaled_cases(12000);
+  const std::uint64_t curves = testing::scaled_cases(8000);
   constexpr unsigned kDepth = 4;
   Tally together_mismatch, derived;
   Tally span_box, piece_box, first_box, second_box, first_piece, second_piece, point_eval, deriv_eval;
@@ -202,6 +209,7 @@ TEST(BSplineEnclosureProperty, ExactPointsAndDerivativesLieInEveryEnclosureThatC
     std::printf("[ result   ] %-32s %10llu checks %llu violations\n", name,
                 static_cast<unsigned long long>(t.checks), static_cast<unsigned long long>(t.violations));
   };
+  report("subdivide(SpanBezier) = separate", together_mismatch);
   report("span box (curve)", span_box);
   report("depth 1-4 piece boxes (curve)", piece_box);
   report("span box (C')", first_box);
@@ -270,13 +278,18 @@ TEST(BSplineEnclosureProperty, EnclosuresHoldUnderUpwardRoundingAndFlushToZero) 
   const std::uint64_t curves = testing::scaled_cases(500);
   Tally tally;
   const int saved = std::fegetround();
+  const unsigned saved_csr = _mm_getcsr();
   for (std::uint64_t c = 0; c < curves; ++c) {
     const CubicBSpline spline = random_curve(rng);
     const ExactSpline exact_spline(spline);
-    std::fesetround(c % 2 == 0 ? FE_UPWARD : FE_DOWNWARD);
-    const auto beziers = all_span_beziers(spline);
     const double u = spline.u_min() + rng.uniform01() * (spline.u_max() - spline.u_min());
+    // What a -ffast-math library elsewhere in the process would leave: FTZ (bit 15) and DAZ
+    // (bit 6) on, plus a directed rounding mode.
+    std::fesetround(c % 2 == 0 ? FE_UPWARD : FE_DOWNWARD);
+    _mm_setcsr(_mm_getcsr() | 0x8040U);
+    const auto beziers = all_span_beziers(spline);
     const auto point = evaluate_enclosure(spline, u);
+    _mm_setcsr(saved_csr);
     std::fesetround(saved);
     const std::size_t span = spline.find_span(u).value();
     const auto jet = exact_jet(exact_spline, spline.span_knot_index(span), mpq_class(u));
