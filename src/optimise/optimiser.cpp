@@ -85,6 +85,7 @@ class Run {
   void update_archive();
   std::size_t remaining_evaluations() const noexcept;
   Expected<void> mutation_step();
+  bool is_clone(std::size_t i) const noexcept;
   ConvergenceRecord record() const;
   [[nodiscard]] std::span<double> row(std::vector<double>& data, std::size_t i, std::size_t width) const {
     return std::span<double>(data).subspan(i * width, width);
@@ -285,7 +286,7 @@ Expected<void> Run::mutation_step() {
   const std::size_t blocks = dim_ / block;
   std::vector<std::size_t> mutants;
   for (std::size_t i = 0; i < n_; ++i) {
-    if (fit_[i].feasible && ranking_.rank[i] == 0) continue;
+    if (fit_[i].feasible && ranking_.rank[i] == 0 && !(options_.mutation.mutate_clones && is_clone(i))) continue;
     RandomStream rng = RandomStream::derive(options_.seed, iteration_, i,
                                             stream_purpose(detail::mutation_phase, StreamKind::mutation));
     if (!(rng.uniform01() < options_.mutation.probability)) continue;
@@ -305,6 +306,17 @@ Expected<void> Run::mutation_step() {
   for (std::size_t i : mutants) replace(i);  // unconditional (the seed's intent, Z10)
   update_archive();
   return {};
+}
+
+// Whether member i repeats the position of an earlier member (a population of clones is all in
+// the first front, so without this it would never be mutated again).
+bool Run::is_clone(std::size_t i) const noexcept {
+  const auto xi = pos_.begin() + static_cast<std::ptrdiff_t>(i * dim_);
+  for (std::size_t j = 0; j < i; ++j) {
+    const auto xj = pos_.begin() + static_cast<std::ptrdiff_t>(j * dim_);
+    if (std::equal(xi, xi + static_cast<std::ptrdiff_t>(dim_), xj)) return true;
+  }
+  return false;
 }
 
 ConvergenceRecord Run::record() const {

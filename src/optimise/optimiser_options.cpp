@@ -75,6 +75,7 @@ std::string OptimiserOptions::describe() const {
     << "\nframe=" << (frame == DecisionFrame::lower_bound_origin ? "lower_bound_origin" : "native")
     << "\nmutation.enabled=" << (mutation.enabled ? "true" : "false") << "\nmutation.probability=" << mutation.probability
     << "\nmutation.sigma_fraction=" << mutation.sigma_fraction << "\nmutation.block_size=" << mutation.block_size
+    << "\nmutation.mutate_clones=" << (mutation.mutate_clones ? "true" : "false")
     << "\nearly_stop.enabled=" << (early_stop.enabled ? "true" : "false")
     << "\nearly_stop.window_iterations=" << early_stop.window_iterations
     << "\nearly_stop.min_relative_improvement=" << early_stop.min_relative_improvement << "\nhypervolume_reference=";

@@ -31,13 +31,14 @@ std::string SswoStrategy::describe_options() const {
   o << "sswo.trade_off=" << options_.trade_off << "\nsswo.crossover_rate=" << options_.crossover_rate
     << "\nsswo.levy_scale=" << options_.levy_scale
     << "\nsswo.use_problem_encoding=" << (options_.use_problem_encoding ? "true" : "false")
+    << "\nsswo.bound_repair=" << (options_.bound_repair == BoundRepair::redraw ? "redraw" : "clamp")
     << "\nsswo.population_reduction=false\n";
   return o.str();
 }
 
 BoundRepair SswoStrategy::bound_repair(std::size_t phase) const noexcept {
   static_cast<void>(phase);
-  return BoundRepair::redraw;
+  return options_.bound_repair;
 }
 
 void SswoStrategy::start(const RunInfo& info) { permutation_.assign(info.population_size, 0); }

@@ -55,6 +55,10 @@ struct MutationOptions {
   double probability = 0.2;       // p_mut per disadvantaged member (CV > 0 or rank > 1)
   double sigma_fraction = 0.1;    // sigma_k = sigma_fraction * (ub_k - lb_k), mu = 0
   std::size_t block_size = 1;     // coordinates moved together (3 = one control point of a path)
+  // Also count as disadvantaged a member whose position repeats an earlier member's (our
+  // extension of Z10: a population of clones is entirely in the first front and would otherwise
+  // never be mutated again; seen with WOA on ZDT2, see docs/optimiser.md).
+  bool mutate_clones = true;
 };
 
 // Optional early stop on the worst-case hypervolume (the seed's "< 0.01 % in 50 generations",

@@ -21,6 +21,9 @@ struct SswoOptions {
   // Move in the problem's DecisionEncoding (the path layer's spherical leg encoding) when it has
   // one; generic problems have none, so SWO runs on their own (Cartesian) coordinates.
   bool use_problem_encoding = true;
+  // SWO.m re-draws an out-of-bounds coordinate uniformly in [lb, ub] (default); clamping is the
+  // option for problems whose optimum lies on the bounds (a re-draw throws such points far away).
+  BoundRepair bound_repair = BoundRepair::redraw;
   [[nodiscard]] Expected<void> validate() const;
 };
 
