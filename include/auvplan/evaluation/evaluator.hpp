@@ -1,0 +1,164 @@
+// Evaluator: decision vector -> route -> proven objective intervals, constraints and smoothness
+// (algorithms.md sections 4-7; docs/evaluator.md).
+//
+// Thread safety: an Evaluator is immutable after create() and may be shared by any number of
+// threads; each thread evaluates with its own EvaluatorWorkspace (make_workspace()). After the
+// workspace is made, evaluate() performs no heap allocation (tests/unit/evaluator_allocation_test).
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "auvplan/config.hpp"
+#include "auvplan/environment/environment.hpp"
+#include "auvplan/evaluation/current_model.hpp"
+#include "auvplan/evaluation/evaluation_result.hpp"
+#include "auvplan/expected.hpp"
+#include "auvplan/geometry/interval.hpp"
+#include "auvplan/random/random_stream.hpp"
+#include "auvplan/route/bspline_route.hpp"
+
+namespace auvplan {
+
+enum class VerticalSmoothness : std::uint8_t {
+  pitch = 0,    // P2 = sum |pitch+ - pitch-|, pitch = atan2(dz, |d_h|) (algorithms.md Z17, default)
+  literal = 1,  // P2 = sum |wrap(atan2(dy, dz)+ - atan2(dy, dz)-)| as printed in the seed
+};
+
+struct EvaluatorOptions {
+  RouteOptions route;
+  double clearance_margin_m = 0.0;        // required seabed clearance (algorithms.md 8.1: default 0)
+  double max_operating_depth_m = 6000.0;  // depth rating of the vehicle (6000 m class AUV)
+  double min_depth_m = 0.0;               // minimum depth below the surface (0: may surface)
+  double max_pitch_deg = 30.0;            // max climb/dive angle of a leg
+  double min_turning_radius_m = 50.0;     // minimum turning radius (sampled curvature, polyline turns)
+  VerticalSmoothness vertical_smoothness = VerticalSmoothness::pitch;
+  double w1 = 1.0;                        // S = w1 P1 + w2 P2 (algorithms.md section 7)
+  double w2 = 1.0;
+  std::size_t max_recorded_violations = 32;
+  // Every number finite, margins >= 0, 0 < max_pitch_deg <= 90, radius >= 0, weights >= 0.
+  [[nodiscard]] Expected<void> validate() const;
+};
+
+// Per-leg record of the last evaluation (issue 11 propagates arrival windows through it).
+struct LegRecord {
+  Interval arrival_s;    // [T-, T+] of the route up to the start of this leg
+  Interval time_s;       // this leg's navigation time interval
+  Interval clearance_m;  // this leg's seabed clearance enclosure (+inf without bathymetry)
+  std::size_t pieces = 0;  // cell pieces the leg was split into
+};
+
+class EvaluatorWorkspace {
+ public:
+  [[nodiscard]] const EvaluationResult& result() const noexcept { return result_; }
+  [[nodiscard]] std::span<const Vec3> points() const noexcept { return points_; }
+  [[nodiscard]] std::span<const LegRecord> legs() const noexcept { return legs_; }
+
+ private:
+  friend class Evaluator;
+  friend class PlainEvaluator;
+  struct Crossing {
+    double lo = 0.0, hi = 0.0;
+    std::int8_t axis = 0;
+    std::int8_t step = 0;
+  };
+  std::vector<Vec3> free_points_;
+  std::vector<Vec3> control_;
+  std::vector<Vec3> points_;
+  std::vector<Vec3> first_derivative_;
+  std::vector<Vec3> second_derivative_;
+  std::vector<LegRecord> legs_;
+  std::vector<Crossing> crossings_;
+  std::vector<double> breakpoints_;
+  std::vector<double> leg_distance_;  // per-leg plain distance to one hazard (danger pruning)
+  EvaluationResult result_;
+};
+
+// One sampled realisation of the uncertainty: a current vector for every spatial cell of the
+// CurrentModel (index() order; inside or outside its box) and a position for every hazard.
+struct Realisation {
+  std::vector<double> current_east_mps;
+  std::vector<double> current_north_mps;
+  std::vector<Vec3> hazard_positions;
+};
+
+struct RealisedValues {
+  double time_s = 0.0;   // +inf when some leg cannot be flown or leaves valid water
+  double danger = 0.0;   // max over hazards of H(distance from the hazard's position to the route)
+  bool passable = true;
+};
+
+enum class RealisationSampling : std::uint8_t {
+  uniform = 0,   // magnitude and direction uniform in each cell's box; hazards uniform in the ball
+  extremes = 1,  // each coordinate at an end of its range with probability 1/2 each, else uniform;
+                 // hazards on the sphere with probability 1/2 (probes the enclosure's edges)
+};
+
+class Evaluator {
+ public:
+  static Expected<Evaluator> create(std::shared_ptr<const Environment> environment, const EvaluatorOptions& options);
+
+  [[nodiscard]] EvaluatorWorkspace make_workspace() const;
+
+  // Evaluates the route of a decision vector in the D-frame (decision_size() entries). A wrong
+  // size or a non-finite entry gives an Infeasible result with reason invalid_decision.
+  const EvaluationResult& evaluate(std::span<const double> decision, EvaluatorWorkspace& workspace) const noexcept;
+  // Evaluates the route through the given free control points (local frame).
+  const EvaluationResult& evaluate_free_points(std::span<const Vec3> free_points,
+                                               EvaluatorWorkspace& workspace) const noexcept;
+
+  // The plain time and danger of one realisation for the route of `decision` (Monte Carlo, tests).
+  RealisedValues evaluate_realisation(std::span<const double> decision, const Realisation& realisation,
+                                      EvaluatorWorkspace& workspace) const noexcept;
+  RealisedValues evaluate_realisation_free_points(std::span<const Vec3> free_points, const Realisation& realisation,
+                                                  EvaluatorWorkspace& workspace) const noexcept;
+  // Fills `realisation` (resized on first use) with a draw inside the boxes and balls.
+  void sample_realisation(RandomStream& stream, RealisationSampling mode, Realisation& realisation) const;
+
+  [[nodiscard]] std::size_t decision_size() const noexcept { return route_.decision_size(); }
+  [[nodiscard]] const DecisionFrame& frame() const noexcept { return frame_; }
+  [[nodiscard]] const BSplineRoute& route() const noexcept { return route_; }
+  [[nodiscard]] const CurrentModel& currents() const noexcept { return currents_; }
+  [[nodiscard]] const Environment& environment() const noexcept { return *environment_; }
+  [[nodiscard]] const EvaluatorOptions& options() const noexcept { return options_; }
+
+ private:
+  friend class PlainEvaluator;
+  Evaluator(std::shared_ptr<const Environment> environment, const EvaluatorOptions& options, BSplineRoute route,
+            DecisionFrame frame, CurrentModel currents);
+  void record(EvaluationResult& result, ConstraintKind kind, std::size_t leg, double amount) const noexcept;
+  void sample_route(std::span<const Vec3> free_points, EvaluatorWorkspace& ws) const noexcept;
+  void evaluate_sampled(EvaluatorWorkspace& ws) const noexcept;
+
+  std::shared_ptr<const Environment> environment_;
+  EvaluatorOptions options_;
+  BSplineRoute route_;
+  DecisionFrame frame_;
+  CurrentModel currents_;
+  Interval tan_max_pitch_;
+};
+
+// Plain-double twin of Evaluator: the same model and the same constraint checks with ordinary
+// rounding and no enclosure (benchmark baseline; not rigorous).
+struct PlainEvaluationResult {
+  double time_lo_s = 0.0, time_hi_s = 0.0;
+  double danger_lo = 0.0, danger_hi = 0.0;
+  double min_clearance_m = 0.0;
+  double length_m = 0.0;
+  double p1_rad = 0.0, p2_rad = 0.0, smoothness = 0.0;
+  double constraint_violation = 0.0;
+  bool feasible = true;
+};
+
+class PlainEvaluator {
+ public:
+  explicit PlainEvaluator(const Evaluator& rigorous) noexcept : rigorous_(&rigorous) {}
+  PlainEvaluationResult evaluate(std::span<const double> decision, EvaluatorWorkspace& workspace) const noexcept;
+
+ private:
+  const Evaluator* rigorous_;
+};
+
+}  // namespace auvplan

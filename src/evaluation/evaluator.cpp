@@ -1,0 +1,481 @@
+// The rigorous route evaluator (algorithms.md sections 4-7; docs/evaluator.md).
+#include "auvplan/evaluation/evaluator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "auvplan/geometry/distance_bounds.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
+#include "auvplan/geometry/interval_math.hpp"
+#include "evaluation/evaluator_detail.hpp"
+#include "evaluation/shape_checks.hpp"
+
+namespace auvplan {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using evaluation_detail::AxisCells;
+using evaluation_detail::locate_axis;
+
+bool finite_all(std::span<const double> v) noexcept {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+evaluation_detail::SeabedGridView seabed_view(const HeightField& field) noexcept {
+  return {field.origin_x_m(), field.origin_y_m(), field.spacing_x_m(), field.spacing_y_m(),
+          field.nx(),         field.ny(),         field.elevations_m().data()};
+}
+}  // namespace
+
+std::string_view constraint_name(ConstraintKind kind) noexcept {
+  switch (kind) {
+    case ConstraintKind::invalid_decision: return "invalid_decision";
+    case ConstraintKind::region_bounds: return "region_bounds";
+    case ConstraintKind::max_operating_depth: return "max_operating_depth";
+    case ConstraintKind::min_depth: return "min_depth";
+    case ConstraintKind::seabed_clearance: return "seabed_clearance";
+    case ConstraintKind::outside_bathymetry: return "outside_bathymetry";
+    case ConstraintKind::outside_current_grid: return "outside_current_grid";
+    case ConstraintKind::invalid_current_cell: return "invalid_current_cell";
+    case ConstraintKind::impassable_leg: return "impassable_leg";
+    case ConstraintKind::pitch_limit: return "pitch_limit";
+    case ConstraintKind::turning_radius: return "turning_radius";
+  }
+  return "unknown";
+}
+
+Expected<void> EvaluatorOptions::validate() const {
+  if (auto ok = route.validate(); !ok) return ok;
+  auto bad = [](const char* field, const char* what) {
+    return fail(ErrorCode::invalid_argument, what, "EvaluatorOptions", field);
+  };
+  if (!std::isfinite(clearance_margin_m) || clearance_margin_m < 0.0) return bad("clearance_margin_m", "must be finite and >= 0");
+  if (!std::isfinite(max_operating_depth_m) || max_operating_depth_m <= 0.0) {
+    return bad("max_operating_depth_m", "must be finite and > 0");
+  }
+  if (!std::isfinite(min_depth_m) || min_depth_m < 0.0 || min_depth_m >= max_operating_depth_m) {
+    return bad("min_depth_m", "must be finite, >= 0 and below max_operating_depth_m");
+  }
+  if (!std::isfinite(max_pitch_deg) || max_pitch_deg <= 0.0 || max_pitch_deg > 90.0) {
+    return bad("max_pitch_deg", "must be in (0, 90]");
+  }
+  if (!std::isfinite(min_turning_radius_m) || min_turning_radius_m < 0.0) {
+    return bad("min_turning_radius_m", "must be finite and >= 0");
+  }
+  if (!std::isfinite(w1) || !std::isfinite(w2) || w1 < 0.0 || w2 < 0.0) return bad("w1", "weights must be finite and >= 0");
+  return {};
+}
+
+Evaluator::Evaluator(std::shared_ptr<const Environment> environment, const EvaluatorOptions& options,
+                     BSplineRoute route, DecisionFrame frame, CurrentModel currents)
+    : environment_(std::move(environment)),
+      options_(options),
+      route_(std::move(route)),
+      frame_(frame),
+      currents_(std::move(currents)) {
+  const FpEnvironmentGuard guard;
+  if (options_.max_pitch_deg >= 90.0) {
+    tan_max_pitch_ = Interval::entire();
+  } else {
+    const Interval angle = Interval(options_.max_pitch_deg) * interval_pi() / Interval(180.0);
+    tan_max_pitch_ = sin(angle) / cos(angle);
+  }
+}
+
+Expected<Evaluator> Evaluator::create(std::shared_ptr<const Environment> environment, const EvaluatorOptions& options) {
+  if (!environment) return fail(ErrorCode::invalid_argument, "an environment is required", "Evaluator::create", "environment");
+  if (auto ok = kernel_ready(); !ok) return Unexpected(ok.error());
+  if (auto ok = options.validate(); !ok) return Unexpected(ok.error());
+  const Environment& env = *environment;
+  const RegionBox& r = env.region;
+  const double bounds[6] = {r.min_x_m, r.max_x_m, r.min_y_m, r.max_y_m, r.min_z_m, r.max_z_m};
+  if (!finite_all(bounds) || !(r.min_x_m < r.max_x_m) || !(r.min_y_m < r.max_y_m) || !(r.min_z_m < r.max_z_m)) {
+    return fail(ErrorCode::invalid_scenario, "region bounds must be finite with min < max on every axis", "Environment",
+                "region");
+  }
+  if (!in_input_domain(env.start) || !in_input_domain(env.end)) {
+    return fail(ErrorCode::out_of_domain, "start and end must be finite with |x| <= 1e7 m", "Environment", "start/end");
+  }
+  if (!std::isfinite(env.auv_speed_mps) || env.auv_speed_mps <= 0.0) {
+    return fail(ErrorCode::invalid_scenario, "the AUV speed must be finite and > 0", "Environment", "auv_speed_mps");
+  }
+  for (std::size_t h = 0; h < env.hazards.size(); ++h) {
+    const Hazard& z = env.hazards[h];
+    if (!in_input_domain(z.centre) || !std::isfinite(z.uncertainty_radius_m) || z.uncertainty_radius_m < 0.0 ||
+        !std::isfinite(z.l_min_m) || !std::isfinite(z.l_max_m) || z.l_min_m < 0.0 || z.l_min_m > z.l_max_m) {
+      return fail(ErrorCode::invalid_scenario,
+                  "a hazard needs a finite centre, radius >= 0 and 0 <= l_min_m <= l_max_m", "Environment",
+                  "hazards[" + std::to_string(h) + "]");
+    }
+  }
+  auto route = BSplineRoute::create(options.route);
+  if (!route) return Unexpected(route.error());
+  auto currents = CurrentModel::create(env.currents);
+  if (!currents) return Unexpected(currents.error());
+  DecisionFrame frame(r.min_x_m, r.min_y_m, r.min_z_m, r.max_x_m, r.max_y_m, r.max_z_m, options.route.free_points);
+  return Evaluator(std::move(environment), options, std::move(*route), frame, std::move(*currents));
+}
+
+EvaluatorWorkspace Evaluator::make_workspace() const {
+  EvaluatorWorkspace ws;
+  const std::size_t ns = route_.sample_count();
+  ws.free_points_.resize(route_.free_point_count());
+  ws.control_.resize(route_.control_point_count());
+  ws.points_.resize(ns);
+  ws.first_derivative_.resize(ns);
+  ws.second_derivative_.resize(ns);
+  ws.legs_.resize(ns - 1);
+  const std::size_t crossings = currents_.nx() + currents_.ny() + currents_.nz() + 8;
+  ws.crossings_.resize(crossings);
+  ws.breakpoints_.resize(crossings + 2);
+  ws.leg_distance_.resize(ns - 1);
+  ws.result_.violations.reserve(options_.max_recorded_violations);
+  return ws;
+}
+
+void Evaluator::record(EvaluationResult& result, ConstraintKind kind, std::size_t leg, double amount) const noexcept {
+  ++result.violation_count;
+  if (result.violations.size() < result.violations.capacity()) result.violations.push_back({kind, leg, amount});
+  // CV: one per violation plus its amount in a common scale (docs/evaluator.md "CV").
+  double normalised = 0.0;
+  switch (kind) {
+    case ConstraintKind::region_bounds:
+    case ConstraintKind::max_operating_depth:
+    case ConstraintKind::min_depth:
+    case ConstraintKind::seabed_clearance: normalised = amount / 1000.0; break;
+    case ConstraintKind::pitch_limit: normalised = amount; break;
+    case ConstraintKind::turning_radius: normalised = amount * options_.min_turning_radius_m; break;
+    default: break;
+  }
+  if (!(normalised >= 0.0) || !std::isfinite(normalised)) normalised = std::isnan(normalised) ? 0.0 : 1e6;
+  result.constraint_violation += 1.0 + normalised;
+  result.feasibility = Feasibility::Infeasible;
+}
+
+void Evaluator::sample_route(std::span<const Vec3> free_points, EvaluatorWorkspace& ws) const noexcept {
+  const Environment& env = *environment_;
+  route_.assemble_control_points(env.start, env.end, free_points, ws.control_);
+  route_.sample(ws.control_, ws.points_);
+}
+
+const EvaluationResult& Evaluator::evaluate(std::span<const double> decision, EvaluatorWorkspace& ws) const noexcept {
+  if (decision.size() != decision_size() || !finite_all(decision)) {
+    EvaluationResult& r = ws.result_;
+    r.violations.clear();
+    r.violation_count = 0;
+    r.constraint_violation = 0.0;
+    r.time_s = Interval(0.0, kInf);
+    r.danger = Interval(0.0, 1.0);
+    r.min_clearance_m = Interval::entire();
+    r.length_m = Interval(0.0, kInf);
+    r.p1_rad = r.p2_rad = r.smoothness = 0.0;
+    record(r, ConstraintKind::invalid_decision, 0, 0.0);
+    r.constraint_violation = 1e9;
+    return r;
+  }
+  frame_.to_local(decision, ws.free_points_);
+  return evaluate_free_points(ws.free_points_, ws);
+}
+
+const EvaluationResult& Evaluator::evaluate_free_points(std::span<const Vec3> free_points,
+                                                        EvaluatorWorkspace& ws) const noexcept {
+  bool ok = free_points.size() == route_.free_point_count();
+  for (std::size_t i = 0; ok && i < free_points.size(); ++i) ok = in_input_domain(free_points[i]);
+  if (!ok) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double bad[1] = {nan};
+    return evaluate(std::span<const double>(bad, 1), ws);
+  }
+  sample_route(free_points, ws);
+  evaluate_sampled(ws);
+  return ws.result_;
+}
+
+namespace {
+
+// Insertion sort of the (few) crossings of one leg by their lower parameter bound.
+template <class Crossing>
+void sort_crossings(Crossing* c, std::size_t n) noexcept {
+  for (std::size_t a = 1; a < n; ++a) {
+    const Crossing key = c[a];
+    std::size_t b = a;
+    while (b > 0 && c[b - 1].lo > key.lo) {
+      c[b] = c[b - 1];
+      --b;
+    }
+    c[b] = key;
+  }
+}
+
+}  // namespace
+
+void Evaluator::evaluate_sampled(EvaluatorWorkspace& ws) const noexcept {
+  const FpEnvironmentGuard guard;
+  const Environment& env = *environment_;
+  EvaluationResult& r = ws.result_;
+  r.violations.clear();
+  r.violation_count = 0;
+  r.constraint_violation = 0.0;
+  r.feasibility = Feasibility::Feasible;
+  const std::span<const Vec3> pts = ws.points_;
+  const std::size_t ns = pts.size();
+  const double V = env.auv_speed_mps;
+
+  // ---- point constraints: region box, depth limits (convex, so the legs follow) ----
+  const RegionBox& box = env.region;
+  for (std::size_t s = 0; s < ns; ++s) {
+    const Vec3& p = pts[s];
+    const double outside = std::max({box.min_x_m - p.x, p.x - box.max_x_m, box.min_y_m - p.y, p.y - box.max_y_m,
+                                     box.min_z_m - p.z, p.z - box.max_z_m, 0.0});
+    if (outside > 0.0) record(r, ConstraintKind::region_bounds, s, outside);
+    const double depth = -p.z;
+    if (depth > options_.max_operating_depth_m) {
+      record(r, ConstraintKind::max_operating_depth, s, depth - options_.max_operating_depth_m);
+    }
+    if (depth < options_.min_depth_m) record(r, ConstraintKind::min_depth, s, options_.min_depth_m - depth);
+  }
+
+  // ---- legs: pitch, navigation time over the cells crossed, seabed clearance ----
+  const std::vector<double>& xe = currents_.x_edges_m();
+  const std::vector<double>& ye = currents_.y_edges_m();
+  const std::vector<double>& ze = currents_.z_edges_m();
+  const std::vector<double>* edges[3] = {&xe, &ye, &ze};
+  const bool have_seabed = env.seabed.has_value();
+  const evaluation_detail::SeabedGridView seabed = have_seabed ? seabed_view(*env.seabed) : evaluation_detail::SeabedGridView{};
+  double time_lo = 0.0;
+  double time_hi = 0.0;
+  Interval length(0.0);
+  double clear_lo = kInf;
+  double clear_hi = kInf;
+  const bool pitch_limited = tan_max_pitch_.is_finite();
+  const double max_pitch_rad = options_.max_pitch_deg * std::numbers::pi / 180.0;
+
+  for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+    const Vec3& p = pts[leg];
+    const Vec3& q = pts[leg + 1];
+    LegRecord& rec = ws.legs_[leg];
+    rec.arrival_s = Interval(time_lo, time_hi);
+    rec.pieces = 0;
+    rec.clearance_m = Interval(kInf, kInf);
+    if (p == q) {
+      rec.time_s = Interval(0.0);
+      continue;
+    }
+    const LegFrame lf = make_leg_frame(p, q);
+    length += lf.length_m;
+
+    // Pitch |dz| <= tan(max) |d_h|: a violation unless proven within the limit.
+    if (pitch_limited) {
+      const Interval horizontal = sqrt_of_nonnegative_part(square(lf.dx) + square(lf.dy)).value;
+      const Interval excess = abs(lf.dz) - tan_max_pitch_ * horizontal;
+      if (excess.hi() > 0.0) {
+        const double pitch = std::atan2(std::fabs(q.z - p.z), std::hypot(q.x - p.x, q.y - p.y));
+        record(r, ConstraintKind::pitch_limit, leg, std::max(0.0, pitch - max_pitch_rad));
+      }
+    }
+
+    // ---- navigation time: split at the cell boundaries (docs/evaluator.md "Cell coverage") ----
+    double leg_lo = 0.0;
+    double leg_hi = 0.0;
+    const AxisCells axes[3] = {locate_axis(xe, p.x, q.x), locate_axis(ye, p.y, q.y), locate_axis(ze, p.z, q.z)};
+    if (!axes[0].inside || !axes[1].inside || !axes[2].inside) {
+      record(r, ConstraintKind::outside_current_grid, leg, 1.0);
+      leg_hi = kInf;
+    } else {
+      const double pa[3] = {p.x, p.y, p.z};
+      const double qa[3] = {q.x, q.y, q.z};
+      auto* crossing = ws.crossings_.data();
+      std::size_t nc = 0;
+      for (int a = 0; a < 3; ++a) {
+        const AxisCells& c = axes[a];
+        if (c.end == c.start) continue;
+        const Interval denom = Interval(qa[a]) - Interval(pa[a]);
+        const std::vector<double>& e = *edges[a];
+        const std::int8_t step = c.end > c.start ? 1 : -1;
+        std::ptrdiff_t first = step > 0 ? c.start + 1 : c.start;
+        const std::ptrdiff_t count = step > 0 ? c.end - c.start : c.start - c.end;
+        for (std::ptrdiff_t n = 0; n < count; ++n, first += step) {
+          const Interval t = (Interval(e[static_cast<std::size_t>(first)]) - Interval(pa[a])) / denom;
+          crossing[nc++] = {std::max(0.0, t.lo()), std::min(1.0, t.hi()), static_cast<std::int8_t>(a), step};
+        }
+      }
+      sort_crossings(crossing, nc);
+
+      bool impassable = false;
+      bool invalid = false;
+      // Bounds over the box of cells [lo3, hi3], added for the parameter ranges: the shrunk range
+      // for T- (the piece certainly lies in the box) and the extended one for T+ (covers the
+      // slivers of uncertain crossing parameters on both sides).
+      auto add_piece = [&](const std::ptrdiff_t* lo3, const std::ptrdiff_t* hi3, double shrunk_a, double shrunk_b,
+                           double ext_a, double ext_b, bool lower_too) {
+        double g_max = 0.0;
+        double g_min = kInf;
+        bool all_passable = true;
+        bool any_valid = false;
+        for (std::ptrdiff_t k = lo3[2]; k <= hi3[2]; ++k) {
+          for (std::ptrdiff_t j = lo3[1]; j <= hi3[1]; ++j) {
+            for (std::ptrdiff_t i = lo3[0]; i <= hi3[0]; ++i) {
+              const CurrentBoxTrig& cell = currents_.trig(
+                  currents_.index(static_cast<std::size_t>(i), static_cast<std::size_t>(j), static_cast<std::size_t>(k)));
+              if (!cell.valid) {
+                invalid = true;
+                continue;
+              }
+              any_valid = true;
+              const GroundSpeedBounds g = ground_speed_bounds(lf, cell, V);
+              g_max = std::max(g_max, g.max_upper_mps);
+              if (g.all_passable) {
+                g_min = std::min(g_min, g.min_lower_mps);
+              } else {
+                all_passable = false;
+              }
+            }
+          }
+        }
+        ++rec.pieces;
+        if (lower_too && any_valid) {
+          const double len = (Interval(shrunk_b) - Interval(shrunk_a)).lo();
+          if (len > 0.0) {
+            leg_lo = g_max <= kMinimumGroundSpeed_mps
+                         ? kInf
+                         : round_down(leg_lo + (Interval(len) * lf.length_m / Interval(g_max)).lo());
+          }
+        }
+        if (!all_passable) impassable = true;
+        if (!all_passable || !any_valid) {
+          leg_hi = kInf;
+        } else {
+          const double len = (Interval(ext_b) - Interval(ext_a)).hi();
+          leg_hi = round_up(leg_hi + (Interval(len) * lf.length_m / Interval(g_min)).hi());
+        }
+      };
+
+      std::ptrdiff_t cell[3] = {axes[0].start, axes[1].start, axes[2].start};
+      const std::ptrdiff_t side[3] = {axes[0].both_sides ? 1 : 0, axes[1].both_sides ? 1 : 0,
+                                      axes[2].both_sides ? 1 : 0};
+      double prev_lo = 0.0;
+      double prev_hi = 0.0;
+      std::size_t idx = 0;
+      while (idx < nc) {
+        double group_lo = crossing[idx].lo;
+        double group_hi = crossing[idx].hi;
+        std::size_t end = idx + 1;
+        while (end < nc && crossing[end].lo <= group_hi) {
+          group_hi = std::max(group_hi, crossing[end].hi);
+          ++end;
+        }
+        const std::ptrdiff_t hi3[3] = {cell[0] + side[0], cell[1] + side[1], cell[2] + side[2]};
+        add_piece(cell, hi3, prev_hi, group_lo, prev_lo, group_hi, true);
+        std::ptrdiff_t after[3] = {cell[0], cell[1], cell[2]};
+        for (std::size_t n = idx; n < end; ++n) after[crossing[n].axis] += crossing[n].step;
+        if (end - idx >= 2) {
+          // Crossings whose parameters cannot be ordered: any order of the steps is possible, so
+          // the window gets the worst speed over the whole index box between the two cells.
+          std::ptrdiff_t blo[3];
+          std::ptrdiff_t bhi[3];
+          for (int a = 0; a < 3; ++a) {
+            blo[a] = std::min(cell[a], after[a]);
+            bhi[a] = std::max(cell[a], after[a]) + side[a];
+          }
+          add_piece(blo, bhi, group_lo, group_hi, group_lo, group_hi, false);
+        }
+        cell[0] = after[0];
+        cell[1] = after[1];
+        cell[2] = after[2];
+        prev_lo = group_lo;
+        prev_hi = group_hi;
+        idx = end;
+      }
+      const std::ptrdiff_t hi3[3] = {cell[0] + side[0], cell[1] + side[1], cell[2] + side[2]};
+      add_piece(cell, hi3, prev_hi, 1.0, prev_lo, 1.0, true);
+      if (invalid) record(r, ConstraintKind::invalid_current_cell, leg, 1.0);
+      if (impassable) record(r, ConstraintKind::impassable_leg, leg, 1.0);
+    }
+    rec.time_s = Interval(leg_lo, leg_hi);
+    time_lo = round_down(time_lo + leg_lo);
+    time_hi = round_up(time_hi + leg_hi);
+
+    // ---- seabed clearance ----
+    if (have_seabed) {
+      const evaluation_detail::ClearanceBound cb = evaluation_detail::leg_clearance_bound(seabed, p, q);
+      if (!cb.inside) {
+        record(r, ConstraintKind::outside_bathymetry, leg, 1.0);
+        rec.clearance_m = Interval(-kInf, kInf);
+        clear_lo = -kInf;
+      } else {
+        rec.clearance_m = cb.clearance_m;
+        clear_lo = std::min(clear_lo, cb.clearance_m.lo());
+        clear_hi = std::min(clear_hi, cb.clearance_m.hi());
+        if (cb.clearance_m.lo() < options_.clearance_margin_m) {
+          record(r, ConstraintKind::seabed_clearance, leg, options_.clearance_margin_m - cb.clearance_m.lo());
+        }
+      }
+    }
+  }
+  if (time_lo == kInf) time_lo = DBL_MAX;  // keep lo <= hi and a closed enclosure of +inf
+  r.time_s = Interval(time_lo, time_hi);
+  r.length_m = length;
+  r.min_clearance_m = Interval(clear_lo, clear_hi);
+
+  // ---- danger (algorithms.md section 6): per hazard, the closest leg, rigorously ----
+  double bmin[3] = {kInf, kInf, kInf};
+  double bmax[3] = {-kInf, -kInf, -kInf};
+  double magnitude = 0.0;
+  for (const Vec3& p : pts) {
+    const double c[3] = {p.x, p.y, p.z};
+    for (int a = 0; a < 3; ++a) {
+      bmin[a] = std::min(bmin[a], c[a]);
+      bmax[a] = std::max(bmax[a], c[a]);
+      magnitude = std::max(magnitude, std::fabs(c[a]));
+    }
+  }
+  double danger_lo = 0.0;
+  double danger_hi = 0.0;
+  for (const Hazard& hz : env.hazards) {
+    const Vec3& o = hz.centre;
+    const double reach = hz.l_max_m + hz.uncertainty_radius_m;
+    // Pruning tolerance: far above the rounding error of the plain distances (docs/evaluator.md).
+    const double tol = 1e-6 + 1e-11 * std::max({magnitude, std::fabs(o.x), std::fabs(o.y), std::fabs(o.z)});
+    const double oc[3] = {o.x, o.y, o.z};
+    double box_sq = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const double d = std::max({bmin[a] - oc[a], 0.0, oc[a] - bmax[a]});
+      box_sq += d * d;
+    }
+    if (std::sqrt(box_sq) > reach + tol) continue;  // H = 0 for every source position
+    double best = kInf;
+    for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+      const double d = evaluation_detail::plain_point_segment_distance(o, pts[leg], pts[leg + 1]);
+      ws.leg_distance_[leg] = d;
+      best = std::min(best, d);
+    }
+    if (best - tol > reach) continue;
+    double near_lo = kInf;
+    double near_hi = kInf;
+    const Ball ball{o, hz.uncertainty_radius_m};
+    for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+      if (ws.leg_distance_[leg] > best + 2.0 * tol) continue;
+      const Interval range = segment_ball_distance_range(guard, Segment3{pts[leg], pts[leg + 1]}, ball);
+      near_lo = std::min(near_lo, range.lo());
+      near_hi = std::min(near_hi, range.hi());
+    }
+    danger_hi = std::max(danger_hi, evaluation_detail::danger_upper(near_lo, hz.l_min_m, hz.l_max_m));
+    danger_lo = std::max(danger_lo, evaluation_detail::danger_lower(near_hi, hz.l_min_m, hz.l_max_m));
+  }
+  r.danger = Interval(danger_lo, danger_hi);
+
+  // ---- vehicle turning limit and smoothness (plain doubles; docs/evaluator.md) ----
+  route_.sample_first_derivative(ws.control_, ws.first_derivative_);
+  route_.sample_second_derivative(ws.control_, ws.second_derivative_);
+  const evaluation_detail::ShapeSummary shape = evaluation_detail::check_shape(
+      pts, ws.first_derivative_, ws.second_derivative_, options_,
+      [&](std::size_t s, double amount) { record(r, ConstraintKind::turning_radius, s, amount); });
+  r.p1_rad = shape.p1_rad;
+  r.p2_rad = shape.p2_rad;
+  r.smoothness = options_.w1 * shape.p1_rad + options_.w2 * shape.p2_rad;
+}
+
+}  // namespace auvplan

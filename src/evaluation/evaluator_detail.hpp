@@ -1,0 +1,154 @@
+// Helpers shared by the rigorous Evaluator and its plain-double twin (not installed).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "auvplan/environment/environment.hpp"
+#include "auvplan/geometry/interval.hpp"
+#include "auvplan/geometry/vec3.hpp"
+
+namespace auvplan::evaluation_detail {
+
+// The cells of one axis that a leg from pa to qa occupies (docs/evaluator.md "Cell coverage").
+// start/end are the cells at the two ends, chosen by the direction of travel so that an end point
+// lying exactly on an edge belongs to the cell the leg runs in; when pa == qa lies exactly on an
+// interior edge the leg runs inside the common face and both cells count (start = end - 1... see
+// both_sides).
+struct AxisCells {
+  std::ptrdiff_t start = 0;
+  std::ptrdiff_t end = 0;
+  bool both_sides = false;  // pa == qa on an interior edge: cells start and start + 1 both apply
+  bool inside = true;
+};
+
+inline AxisCells locate_axis(const std::vector<double>& edges, double pa, double qa) noexcept {
+  AxisCells out;
+  const double first = edges.front();
+  const double last = edges.back();
+  const auto n = static_cast<std::ptrdiff_t>(edges.size()) - 1;  // number of cells
+  auto upper = [&](double v) { return std::upper_bound(edges.begin(), edges.end(), v) - edges.begin() - 1; };
+  auto lower = [&](double v) { return std::lower_bound(edges.begin(), edges.end(), v) - edges.begin() - 1; };
+  if (qa > pa) {
+    if (pa < first || qa > last) { out.inside = false; return out; }
+    out.start = upper(pa);  // edges[i] <= pa < edges[i+1]
+    out.end = lower(qa);    // edges[i] < qa <= edges[i+1]
+  } else if (qa < pa) {
+    if (qa < first || pa > last) { out.inside = false; return out; }
+    out.start = lower(pa);  // edges[i] < pa <= edges[i+1]
+    out.end = upper(qa);    // edges[i] <= qa < edges[i+1]
+  } else {
+    if (pa < first || pa > last) { out.inside = false; return out; }
+    std::ptrdiff_t i = upper(pa);
+    if (i >= n) i = n - 1;  // on the last edge
+    if (edges[static_cast<std::size_t>(i)] == pa && i > 0) {
+      out.start = out.end = i - 1;
+      out.both_sides = true;
+    } else {
+      out.start = out.end = i;
+    }
+  }
+  return out;
+}
+
+// A view of a gridded seabed (node elevations, z up) for the clearance bound below.
+struct SeabedGridView {
+  double origin_x_m = 0.0, origin_y_m = 0.0;
+  double spacing_x_m = 1.0, spacing_y_m = 1.0;
+  std::size_t nx = 0, ny = 0;  // nodes
+  const double* elevation_m = nullptr;
+  [[nodiscard]] double node(std::size_t i, std::size_t j) const noexcept { return elevation_m[j * nx + i]; }
+};
+
+struct ClearanceBound {
+  Interval clearance_m;  // encloses the minimum vertical clearance of the leg
+  bool inside = true;    // false: the leg is not (provably) over the grid
+};
+
+// Node coordinate origin + i * spacing, enclosed.
+inline Interval node_coordinate(double origin, double spacing, std::size_t i) noexcept {
+  return Interval(origin) + Interval(static_cast<double>(i)) * Interval(spacing);
+}
+
+// Cells [first, last] of one axis whose closed extent can meet [lo, hi] (rigorous: node
+// coordinates are enclosed); false when [lo, hi] is not provably within the grid.
+inline bool cell_range(double origin, double spacing, std::size_t nodes, double lo, double hi, std::size_t& first,
+                       std::size_t& last) noexcept {
+  if (!(lo >= origin) || !(node_coordinate(origin, spacing, nodes - 1).lo() >= hi)) return false;
+  const std::size_t cells = nodes - 1;
+  auto clamp_cell = [&](double v) {
+    const double f = std::floor((v - origin) / spacing);
+    if (!(f >= 0.0)) return std::size_t{0};
+    return std::min(cells - 1, static_cast<std::size_t>(f));
+  };
+  first = clamp_cell(lo);
+  while (first > 0 && node_coordinate(origin, spacing, first).hi() >= lo) --first;
+  while (first + 1 < cells && node_coordinate(origin, spacing, first + 1).hi() < lo) ++first;
+  last = std::max(first, clamp_cell(hi));
+  while (last + 1 < cells && node_coordinate(origin, spacing, last + 1).lo() <= hi) ++last;
+  while (last > first && node_coordinate(origin, spacing, last).lo() > hi) --last;
+  return true;
+}
+
+// Conservative clearance of the leg p -> q above a triangulated height field: the surface over a
+// cell lies between the cell's lowest and highest node, the leg's lowest point is an end point, so
+// clearance >= min(z) - max(node elevation over the cells under the leg's bounding box), and the
+// minimum clearance <= min(z) - min(node elevation) (at the lower end point). Interim stand-in for
+// the kernel's exact vertical_clearance (branch heightfield); see docs/evaluator.md.
+inline ClearanceBound leg_clearance_bound(const SeabedGridView& grid, const Vec3& p, const Vec3& q) noexcept {
+  ClearanceBound out;
+  std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
+  if (!cell_range(grid.origin_x_m, grid.spacing_x_m, grid.nx, std::min(p.x, q.x), std::max(p.x, q.x), i0, i1) ||
+      !cell_range(grid.origin_y_m, grid.spacing_y_m, grid.ny, std::min(p.y, q.y), std::max(p.y, q.y), j0, j1)) {
+    out.inside = false;
+    return out;
+  }
+  double highest = -std::numeric_limits<double>::infinity();
+  double lowest = std::numeric_limits<double>::infinity();
+  for (std::size_t j = j0; j <= j1 + 1; ++j) {
+    for (std::size_t i = i0; i <= i1 + 1; ++i) {
+      const double h = grid.node(i, j);
+      highest = std::max(highest, h);
+      lowest = std::min(lowest, h);
+    }
+  }
+  const Interval z_low(std::min(p.z, q.z));
+  out.clearance_m = Interval((z_low - Interval(highest)).lo(), (z_low - Interval(lowest)).hi());
+  return out;
+}
+
+// H(d) of seed Eq. 10 (algorithms.md section 6), non-increasing in d: an upper bound from a lower
+// bound of d and a lower bound from an upper bound of d.
+inline double danger_upper(double distance_lo, double l_min, double l_max) noexcept {
+  if (distance_lo <= l_min) return 1.0;
+  if (distance_lo >= l_max) return 0.0;
+  const double v = ((Interval(l_max) - Interval(distance_lo)) / (Interval(l_max) - Interval(l_min))).hi();
+  return std::min(1.0, v);
+}
+inline double danger_lower(double distance_hi, double l_min, double l_max) noexcept {
+  if (distance_hi <= l_min) return 1.0;
+  if (distance_hi >= l_max) return 0.0;
+  const double v = ((Interval(l_max) - Interval(distance_hi)) / (Interval(l_max) - Interval(l_min))).lo();
+  return std::max(0.0, v);
+}
+inline double danger_plain(double distance, double l_min, double l_max) noexcept {
+  if (distance <= l_min) return 1.0;
+  if (distance >= l_max) return 0.0;
+  return (l_max - distance) / (l_max - l_min);
+}
+
+// Plain distance from o to the segment a -> b (algorithms.md section 6).
+inline double plain_point_segment_distance(const Vec3& o, const Vec3& a, const Vec3& b) noexcept {
+  const Vec3 v = b - a;
+  const Vec3 w = o - a;
+  const double vv = dot(v, v);
+  double t = vv > 0.0 ? dot(w, v) / vv : 0.0;
+  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  const Vec3 r = w - t * v;
+  return std::sqrt(dot(r, r));
+}
+
+}  // namespace auvplan::evaluation_detail

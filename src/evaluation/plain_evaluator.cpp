@@ -1,0 +1,189 @@
+// Plain-double twin of the Evaluator: same model, ordinary rounding, no enclosure. It exists to
+// measure what rigour costs (bench/evaluator_bench.cpp); it is not used for planning.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "auvplan/evaluation/evaluator.hpp"
+#include "evaluation/evaluator_detail.hpp"
+#include "evaluation/shape_checks.hpp"
+
+namespace auvplan {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::size_t plain_cell(const std::vector<double>& edges, double v) noexcept {
+  const auto it = std::upper_bound(edges.begin(), edges.end(), v);
+  std::ptrdiff_t i = (it - edges.begin()) - 1;
+  const auto cells = static_cast<std::ptrdiff_t>(edges.size()) - 1;
+  i = std::clamp<std::ptrdiff_t>(i, 0, cells - 1);
+  return static_cast<std::size_t>(i);
+}
+}  // namespace
+
+PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision, EvaluatorWorkspace& ws) const noexcept {
+  const Evaluator& ev = *rigorous_;
+  PlainEvaluationResult out;
+  if (decision.size() != ev.decision_size()) {
+    out.feasible = false;
+    out.constraint_violation = 1e9;
+    return out;
+  }
+  ev.frame_.to_local(decision, ws.free_points_);
+  ev.sample_route(ws.free_points_, ws);
+  const Environment& env = *ev.environment_;
+  const EvaluatorOptions& opt = ev.options_;
+  const CurrentModel& cm = ev.currents_;
+  const std::span<const Vec3> pts = ws.points_;
+  const std::size_t ns = pts.size();
+  const double V = env.auv_speed_mps;
+  std::size_t violations = 0;
+  auto violate = [&](double normalised) {
+    ++violations;
+    out.constraint_violation += 1.0 + normalised;
+  };
+  const RegionBox& box = env.region;
+  for (std::size_t s = 0; s < ns; ++s) {
+    const Vec3& p = pts[s];
+    const double outside = std::max({box.min_x_m - p.x, p.x - box.max_x_m, box.min_y_m - p.y, p.y - box.max_y_m,
+                                     box.min_z_m - p.z, p.z - box.max_z_m, 0.0});
+    if (outside > 0.0) violate(outside / 1000.0);
+    const double depth = -p.z;
+    if (depth > opt.max_operating_depth_m) violate((depth - opt.max_operating_depth_m) / 1000.0);
+    if (depth < opt.min_depth_m) violate((opt.min_depth_m - depth) / 1000.0);
+  }
+  const std::vector<double>* edges[3] = {&cm.x_edges_m(), &cm.y_edges_m(), &cm.z_edges_m()};
+  const double tan_pitch = opt.max_pitch_deg >= 90.0 ? kInf : std::tan(opt.max_pitch_deg * std::numbers::pi / 180.0);
+  const bool have_seabed = env.seabed.has_value();
+  double time_lo = 0.0;
+  double time_hi = 0.0;
+  double length = 0.0;
+  double clearance = kInf;
+  for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+    const Vec3& p = pts[leg];
+    const Vec3& q = pts[leg + 1];
+    if (p == q) continue;
+    const Vec3 d = q - p;
+    const double horizontal = std::hypot(d.x, d.y);
+    const double len = std::sqrt(horizontal * horizontal + d.z * d.z);
+    length += len;
+    if (std::fabs(d.z) > tan_pitch * horizontal) violate(std::atan2(std::fabs(d.z), horizontal) - std::atan(tan_pitch));
+    const double ex = d.x / len;
+    const double ey = d.y / len;
+    const double k = horizontal / len;
+    const double pa[3] = {p.x, p.y, p.z};
+    const double qa[3] = {q.x, q.y, q.z};
+    double* bp = ws.breakpoints_.data();
+    std::size_t nb = 0;
+    bp[nb++] = 0.0;
+    bool inside = true;
+    for (int a = 0; a < 3; ++a) {
+      const std::vector<double>& e = *edges[a];
+      const double lo = std::min(pa[a], qa[a]);
+      const double hi = std::max(pa[a], qa[a]);
+      if (lo < e.front() || hi > e.back()) {
+        inside = false;
+        break;
+      }
+      if (lo == hi) continue;
+      // Edges strictly inside (lo, hi): from the first above lo.
+      auto it = std::upper_bound(e.begin(), e.end(), lo);
+      for (; it != e.end() && *it < hi; ++it) bp[nb++] = (*it - pa[a]) / (qa[a] - pa[a]);
+    }
+    if (!inside) {
+      violate(0.0);
+      time_hi = kInf;
+      continue;
+    }
+    bp[nb++] = 1.0;
+    std::sort(bp, bp + nb);
+    bool invalid = false;
+    bool impassable = false;
+    for (std::size_t n = 0; n + 1 < nb; ++n) {
+      const double t0 = bp[n];
+      const double t1 = bp[n + 1];
+      if (!(t1 > t0)) continue;
+      const double tm = 0.5 * (t0 + t1);
+      const std::size_t cell = cm.index(plain_cell(*edges[0], p.x + tm * d.x), plain_cell(*edges[1], p.y + tm * d.y),
+                                        plain_cell(*edges[2], p.z + tm * d.z));
+      const PlainCurrentBox& b = cm.plain(cell);
+      if (!b.valid) {
+        invalid = true;
+        continue;
+      }
+      const PlainGroundSpeed g = plain_ground_speed_extremes(ex, ey, k, b, V);
+      const double piece = (t1 - t0) * len;
+      time_lo += g.max_mps > kMinimumGroundSpeed_mps ? piece / g.max_mps : kInf;
+      if (g.all_passable) {
+        time_hi += piece / g.min_mps;
+      } else {
+        impassable = true;
+        time_hi = kInf;
+      }
+    }
+    if (invalid) {
+      violate(0.0);
+      time_hi = kInf;
+    }
+    if (impassable) violate(0.0);
+    if (have_seabed) {
+      const HeightField& hf = *env.seabed;
+      const double ox = hf.origin_x_m();
+      const double oy = hf.origin_y_m();
+      const double sx = hf.spacing_x_m();
+      const double sy = hf.spacing_y_m();
+      const double xmin = std::min(p.x, q.x), xmax = std::max(p.x, q.x);
+      const double ymin = std::min(p.y, q.y), ymax = std::max(p.y, q.y);
+      if (xmin < ox || ymin < oy || xmax > ox + static_cast<double>(hf.nx() - 1) * sx ||
+          ymax > oy + static_cast<double>(hf.ny() - 1) * sy) {
+        violate(0.0);
+        clearance = -kInf;
+      } else {
+        const std::size_t cx = hf.nx() - 2;
+        const std::size_t cy = hf.ny() - 2;
+        const auto i0 = std::min(cx, static_cast<std::size_t>((xmin - ox) / sx));
+        const auto i1 = std::min(cx, static_cast<std::size_t>((xmax - ox) / sx));
+        const auto j0 = std::min(cy, static_cast<std::size_t>((ymin - oy) / sy));
+        const auto j1 = std::min(cy, static_cast<std::size_t>((ymax - oy) / sy));
+        double highest = -kInf;
+        for (std::size_t j = j0; j <= j1 + 1; ++j) {
+          for (std::size_t i = i0; i <= i1 + 1; ++i) highest = std::max(highest, hf.node_elevation_m(i, j));
+        }
+        const double c = std::min(p.z, q.z) - highest;
+        clearance = std::min(clearance, c);
+        if (c < opt.clearance_margin_m) violate((opt.clearance_margin_m - c) / 1000.0);
+      }
+    }
+  }
+  out.time_lo_s = time_lo;
+  out.time_hi_s = time_hi;
+  out.length_m = length;
+  out.min_clearance_m = clearance;
+  double danger_lo = 0.0;
+  double danger_hi = 0.0;
+  for (const Hazard& hz : env.hazards) {
+    double best = kInf;
+    for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+      best = std::min(best, evaluation_detail::plain_point_segment_distance(hz.centre, pts[leg], pts[leg + 1]));
+    }
+    danger_hi = std::max(danger_hi, evaluation_detail::danger_plain(std::max(0.0, best - hz.uncertainty_radius_m),
+                                                                   hz.l_min_m, hz.l_max_m));
+    danger_lo = std::max(danger_lo, evaluation_detail::danger_plain(best + hz.uncertainty_radius_m, hz.l_min_m, hz.l_max_m));
+  }
+  out.danger_lo = danger_lo;
+  out.danger_hi = danger_hi;
+  ev.route_.sample_first_derivative(ws.control_, ws.first_derivative_);
+  ev.route_.sample_second_derivative(ws.control_, ws.second_derivative_);
+  const evaluation_detail::ShapeSummary shape = evaluation_detail::check_shape(
+      pts, ws.first_derivative_, ws.second_derivative_, opt,
+      [&](std::size_t, double amount) { violate(amount * opt.min_turning_radius_m); });
+  out.p1_rad = shape.p1_rad;
+  out.p2_rad = shape.p2_rad;
+  out.smoothness = opt.w1 * shape.p1_rad + opt.w2 * shape.p2_rad;
+  out.feasible = violations == 0;
+  return out;
+}
+
+}  // namespace auvplan

@@ -1,0 +1,91 @@
+// Turning-radius checks and smoothness P1, P2 of a sampled route, in plain doubles
+// (algorithms.md section 7; docs/evaluator.md "Vehicle limits" and "Smoothness"). Shared by the
+// rigorous evaluator and its plain twin. Not enclosures: the continuous, rigorous curvature check
+// belongs to certification (issue 9).
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+#include <span>
+
+#include "auvplan/evaluation/evaluator.hpp"
+#include "auvplan/geometry/vec3.hpp"
+
+namespace auvplan::evaluation_detail {
+
+struct ShapeSummary {
+  double p1_rad = 0.0;
+  double p2_rad = 0.0;
+};
+
+// Legs shorter than this have no defined heading (algorithms.md section 7: 1e-9 km).
+inline constexpr double kShortLeg_m = 1e-6;
+
+inline double wrap_angle(double a) noexcept {
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  while (a > std::numbers::pi) a -= two_pi;
+  while (a <= -std::numbers::pi) a += two_pi;
+  return a;
+}
+
+template <class OnTurningViolation>
+ShapeSummary check_shape(std::span<const Vec3> pts, std::span<const Vec3> d1, std::span<const Vec3> d2,
+                         const EvaluatorOptions& options, OnTurningViolation&& on_violation) {
+  ShapeSummary out;
+  const std::size_t ns = pts.size();
+  const double radius = options.min_turning_radius_m;
+  // Turning radius, polyline: an arc of radius R tangent to two consecutive legs meeting at angle
+  // phi needs R tan(phi/2) <= min(L1, L2)/2, with tan(phi/2) = |a x b| / (|a||b| + a.b).
+  if (radius > 0.0) {
+    for (std::size_t s = 1; s + 1 < ns; ++s) {
+      const Vec3 a = pts[s] - pts[s - 1];
+      const Vec3 b = pts[s + 1] - pts[s];
+      const double la = norm(a);
+      const double lb = norm(b);
+      if (la < kShortLeg_m || lb < kShortLeg_m) continue;
+      const double denom = la * lb + dot(a, b);
+      const double tan_half = denom > 0.0 ? norm(cross(a, b)) / denom : std::numeric_limits<double>::infinity();
+      const double half_leg = 0.5 * std::min(la, lb);
+      if (radius * tan_half > half_leg) on_violation(s, tan_half / half_leg - 1.0 / radius);
+    }
+    // Curvature of the B-spline at the samples: kappa = |C' x C''| / |C'|^3 <= 1 / R.
+    for (std::size_t s = 0; s < ns; ++s) {
+      const double speed = norm(d1[s]);
+      if (speed < 1e-3) continue;  // C'(0) = C'(1) = 0 at the tripled end points; the end spans are straight
+      const double kappa = norm(cross(d1[s], d2[s])) / (speed * speed * speed);
+      if (kappa * radius > 1.0) on_violation(s, kappa - 1.0 / radius);
+    }
+  }
+  // P1: horizontal heading changes; P2: pitch changes (default) or the seed's y-z angle.
+  bool have_heading = false;
+  bool have_vertical = false;
+  double heading = 0.0;
+  double vertical = 0.0;
+  for (std::size_t s = 0; s + 1 < ns; ++s) {
+    const Vec3 d = pts[s + 1] - pts[s];
+    const double horizontal = std::hypot(d.x, d.y);
+    if (horizontal >= kShortLeg_m) {
+      const double h = std::atan2(d.y, d.x);
+      if (have_heading) out.p1_rad += std::fabs(wrap_angle(h - heading));
+      heading = h;
+      have_heading = true;
+    }
+    if (options.vertical_smoothness == VerticalSmoothness::pitch) {
+      if (horizontal >= kShortLeg_m || std::fabs(d.z) >= kShortLeg_m) {
+        const double v = std::atan2(d.z, horizontal);
+        if (have_vertical) out.p2_rad += std::fabs(v - vertical);
+        vertical = v;
+        have_vertical = true;
+      }
+    } else if (std::hypot(d.y, d.z) >= kShortLeg_m) {
+      const double v = std::atan2(d.y, d.z);
+      if (have_vertical) out.p2_rad += std::fabs(wrap_angle(v - vertical));
+      vertical = v;
+      have_vertical = true;
+    }
+  }
+  return out;
+}
+
+}  // namespace auvplan::evaluation_detail

@@ -1,0 +1,95 @@
+// A synthetic environment shaped like the paper's Map 1 (algorithms.md section 8.1) for the
+// evaluator's tests and benchmark, until the built-in scenarios (branch scenario) land:
+// 40 x 40 cells of 11.1 km, 24 depth layers to 1600 m, a seabed given by the current grid's fill
+// mask (a deep basin with a shelf in the south-west, a seamount and an island), a gyre current with
+// shear by depth and a strong jet (faster than the AUV) in one corner, and hazards.
+#pragma once
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include "auvplan/environment/environment.hpp"
+#include "auvplan/random/random_stream.hpp"
+
+namespace auvplan::testing {
+
+struct SyntheticOptions {
+  std::size_t nx = 40, ny = 40;
+  double cell_m = 11100.0;
+  double speed_halfwidth_mps = 0.05;    // phi
+  double direction_halfwidth_rad = 10.0 * std::numbers::pi / 180.0;  // theta
+  double hazard_radius_m = 5000.0;
+  std::size_t hazards = 10;
+  bool strong_jet = true;               // a region with |c| up to 1.3 m/s (> V = 0.9 m/s)
+  bool seamount = true;
+  std::uint64_t seed = 2026;
+};
+
+// Seabed elevation (z up) of the synthetic basin at (x, y).
+inline double synthetic_seabed_m(double x, double y, const SyntheticOptions& o) {
+  const double ex = static_cast<double>(o.nx) * o.cell_m;
+  const double ey = static_cast<double>(o.ny) * o.cell_m;
+  double h = -1550.0 + 900.0 * std::exp(-((x * x + y * y) / (0.09 * ex * ey)));  // shelf near the south-west corner
+  if (o.seamount) {
+    const double dx = x - 0.55 * ex, dy = y - 0.45 * ey;
+    h += 1500.0 * std::exp(-(dx * dx + dy * dy) / (2.0 * 25000.0 * 25000.0));  // seamount near the middle (an island top)
+  }
+  return h;
+}
+
+inline std::shared_ptr<Environment> make_synthetic_environment(const SyntheticOptions& o = {}) {
+  auto env = std::make_shared<Environment>();
+  env->name = "synthetic-map1";
+  const double ex = static_cast<double>(o.nx) * o.cell_m;
+  const double ey = static_cast<double>(o.ny) * o.cell_m;
+  env->region = {0.0, ex, 0.0, ey, -1600.0, 0.0};
+  env->start = {27800.0, 27800.0, -50.0};
+  env->end = {345300.0, 323600.0, -50.0};
+  env->auv_speed_mps = 0.9;
+  CurrentGrid& g = env->currents;
+  for (std::size_t i = 0; i <= o.nx; ++i) g.x_edges_m.push_back(static_cast<double>(i) * o.cell_m);
+  for (std::size_t j = 0; j <= o.ny; ++j) g.y_edges_m.push_back(static_cast<double>(j) * o.cell_m);
+  // 24 layers: the classic standard levels as layer boundaries, deepest first (z up).
+  const double levels[25] = {0,   10,  20,  30,  50,  75,  100,  125,  150,  200,  250,  300, 400,
+                             500, 600, 700, 800, 900, 1000, 1100, 1200, 1300, 1400, 1500, 1600};
+  for (int n = 24; n >= 0; --n) g.z_edges_m.push_back(-levels[n]);
+  g.times_s = {0.0};
+  const std::size_t nz = g.z_edges_m.size() - 1;
+  g.cells.resize(o.nx * o.ny * nz);
+  for (std::size_t k = 0; k < nz; ++k) {
+    const double z_lo = g.z_edges_m[k];
+    const double z_mid = 0.5 * (g.z_edges_m[k] + g.z_edges_m[k + 1]);
+    for (std::size_t j = 0; j < o.ny; ++j) {
+      for (std::size_t i = 0; i < o.nx; ++i) {
+        const double x = (static_cast<double>(i) + 0.5) * o.cell_m;
+        const double y = (static_cast<double>(j) + 0.5) * o.cell_m;
+        CurrentCell& c = g.cells[g.index(0, k, j, i)];
+        c.valid = z_lo >= synthetic_seabed_m(x, y, o);
+        // Gyre about the centre, weakening and turning with depth; counter-current near 1000 m.
+        const double rx = x - 0.5 * ex, ry = y - 0.5 * ey;
+        const double rr = std::sqrt(rx * rx + ry * ry) + 1.0;
+        double speed = 0.45 * std::exp(z_mid / 800.0) * (0.4 + 0.6 * std::min(1.0, rr / (0.3 * ex)));
+        double dir = std::atan2(ry, rx) + std::numbers::pi / 2.0 + z_mid / 2000.0;
+        if (z_mid < -900.0 && z_mid > -1200.0) dir += std::numbers::pi;
+        if (o.strong_jet && x > 0.75 * ex && y < 0.3 * ey && z_mid > -300.0) speed = 1.3;  // faster than the AUV
+        c.east_mps = speed * std::cos(dir);
+        c.north_mps = speed * std::sin(dir);
+        c.speed_mps = Interval(std::max(0.0, speed - o.speed_halfwidth_mps), speed + o.speed_halfwidth_mps);
+        c.direction_rad = Interval(dir - o.direction_halfwidth_rad, dir + o.direction_halfwidth_rad);
+      }
+    }
+  }
+  RandomStream rs(o.seed);
+  for (std::size_t h = 0; h < o.hazards; ++h) {
+    Hazard hz;
+    hz.name = "hazard" + std::to_string(h);
+    hz.centre = {rs.uniform(0.15 * ex, 0.85 * ex), rs.uniform(0.15 * ey, 0.85 * ey), rs.uniform(-800.0, -100.0)};
+    hz.uncertainty_radius_m = o.hazard_radius_m;
+    env->hazards.push_back(hz);
+  }
+  return env;
+}
+
+}  // namespace auvplan::testing
