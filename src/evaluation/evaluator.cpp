@@ -138,7 +138,25 @@ EvaluatorWorkspace Evaluator::make_workspace() const {
 
 void Evaluator::record(EvaluationResult& result, ConstraintKind kind, std::size_t leg, double amount) const noexcept {
   ++result.violation_count;
-  if (result.violations.size() < result.violations.capacity()) result.violations.push_back({kind, leg, amount});
+  auto& list = result.violations;
+  if (list.size() < list.capacity()) {
+    list.push_back({kind, leg, amount});
+  } else if (!list.empty()) {
+    // Full: keep every kind visible. A kind not yet listed replaces the last entry of a kind that
+    // is listed more than once (no allocation).
+    bool listed = false;
+    for (const auto& v : list) listed = listed || v.kind == kind;
+    if (!listed) {
+      for (std::size_t n = list.size(); n-- > 0;) {
+        std::size_t same = 0;
+        for (const auto& v : list) same += v.kind == list[n].kind ? 1 : 0;
+        if (same > 1) {
+          list[n] = {kind, leg, amount};
+          break;
+        }
+      }
+    }
+  }
   // CV: one per violation plus its amount in a common scale (docs/evaluator.md "CV").
   double normalised = 0.0;
   switch (kind) {

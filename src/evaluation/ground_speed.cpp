@@ -125,7 +125,7 @@ GroundSpeedBounds ground_speed_bounds(const LegFrame& leg, const CurrentBoxTrig&
         up = std::min(up, crude);
       }
     }
-    out.max_upper_mps = up;
+    out.max_upper_mps = up > 0.0 ? up : 0.0;  // g <= 0 everywhere: nothing passes
   }
 
   // ---- lower bound on the minimum: at c_dn, at both ends of the m-range (concavity) ----

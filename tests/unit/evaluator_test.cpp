@@ -1,0 +1,371 @@
+// Evaluator behaviour on small hand-made environments: deterministic limit (oracle 10.9), cell
+// coverage between samples, hazards between samples, constraints and their reasons, smoothness.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "auvplan/evaluation/evaluator.hpp"
+#include "evaluation/shape_checks.hpp"
+#include "support/synthetic_environment.hpp"
+#include "support/test_seed.hpp"
+
+namespace auvplan {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// nx x ny x nz cells of `cell` metres (z from -nz*cell_z to 0), uniform current (m, a) +- (phi, theta).
+std::shared_ptr<Environment> small_environment(std::size_t nx, std::size_t ny, std::size_t nz, double m, double a,
+                                               double phi, double theta, double cell = 1000.0, double cell_z = 100.0) {
+  auto env = std::make_shared<Environment>();
+  auto D = [](std::size_t v) { return static_cast<double>(v); };
+  env->region = {0, D(nx) * cell, 0, D(ny) * cell, -(D(nz) * cell_z), 0};
+  env->auv_speed_mps = 0.9;
+  CurrentGrid& g = env->currents;
+  for (std::size_t i = 0; i <= nx; ++i) g.x_edges_m.push_back(D(i) * cell);
+  for (std::size_t j = 0; j <= ny; ++j) g.y_edges_m.push_back(D(j) * cell);
+  for (std::size_t k = 0; k <= nz; ++k) g.z_edges_m.push_back(-(static_cast<double>(nz - k)) * cell_z);
+  g.times_s = {0.0};
+  g.cells.resize(nx * ny * nz);
+  for (auto& c : g.cells) {
+    c.valid = true;
+    c.east_mps = m * std::cos(a);
+    c.north_mps = m * std::sin(a);
+    c.speed_mps = Interval(std::max(0.0, m - phi), m + phi);
+    c.direction_rad = Interval(a - theta, a + theta);
+  }
+  return env;
+}
+
+EvaluatorOptions straight_leg_options() {
+  EvaluatorOptions o;
+  o.route = {1, 2};  // two samples: the polyline is the single leg start -> end
+  return o;
+}
+
+Realisation nominal_realisation(const Evaluator& ev) {
+  Realisation r;
+  const Environment& env = ev.environment();
+  const auto& g = env.currents;
+  for (const auto& c : g.cells) {
+    r.current_east_mps.push_back(c.valid ? c.east_mps : 0.0);
+    r.current_north_mps.push_back(c.valid ? c.north_mps : 0.0);
+  }
+  for (const auto& h : env.hazards) r.hazard_positions.push_back(h.centre);
+  return r;
+}
+
+bool has_reason(const EvaluationResult& r, ConstraintKind kind) {
+  for (const auto& v : r.violations) {
+    if (v.kind == kind) return true;
+  }
+  return false;
+}
+
+TEST(Evaluator, DeterministicLimitCollapsesToTheNominalTimeAndDanger) {
+  testing::SyntheticOptions so;
+  so.speed_halfwidth_mps = 0.0;
+  so.direction_halfwidth_rad = 0.0;
+  so.hazard_radius_m = 0.0;
+  auto env = testing::make_synthetic_environment(so);
+  auto ev = Evaluator::create(env, {});
+  ASSERT_TRUE(ev) << ev.error().describe();
+  auto ws = ev->make_workspace();
+  RandomStream rs(auvplan::testing::test_seed("Evaluator.DeterministicLimit"));
+  const Realisation nominal = nominal_realisation(*ev);
+  int finite = 0;
+  for (int n = 0; n < 200; ++n) {
+    std::vector<double> d(12);
+    const auto ub = ev->frame().upper_bounds();
+    for (std::size_t i = 0; i < 12; ++i) d[i] = rs.uniform(0.0, ub[i]);
+    for (std::size_t i = 2; i < 12; i += 3) d[i] = rs.uniform(900.0, 1580.0);  // 20-700 m deep
+    const EvaluationResult& r = ev->evaluate(d, ws);
+    const RealisedValues v = ev->evaluate_realisation(d, nominal, ws);
+    if (!std::isfinite(r.time_s.hi())) {
+      EXPECT_FALSE(std::isfinite(v.time_s) && v.passable) << n;
+      continue;
+    }
+    ++finite;
+    EXPECT_LE(r.time_s.width(), 1e-9 * r.time_s.hi()) << n;
+    EXPECT_NEAR(r.time_s.lo(), v.time_s, 1e-9 * v.time_s) << n;
+    EXPECT_LE(r.danger.width(), 1e-12) << n;
+    EXPECT_NEAR(r.danger.hi(), v.danger, 1e-12) << n;
+  }
+  EXPECT_GT(finite, 50);
+}
+
+TEST(Evaluator, StraightLegTimeIsLengthOverGroundSpeedWithoutCurrent) {
+  auto env = small_environment(4, 1, 1, 0.0, 0.0, 0.0, 0.0);
+  env->start = {100, 500, -50};
+  env->end = {3900, 500, -50};
+  auto ev = Evaluator::create(env, straight_leg_options());
+  ASSERT_TRUE(ev);
+  auto ws = ev->make_workspace();
+  const std::vector<Vec3> free = {{2000, 500, -50}};
+  const EvaluationResult& r = ev->evaluate_free_points(free, ws);
+  EXPECT_TRUE(r.feasible());
+  EXPECT_TRUE(r.time_s.contains(3800.0 / 0.9));
+  EXPECT_LT(r.time_s.width(), 1e-9);
+  EXPECT_EQ(ws.legs()[0].pieces, 4u);  // one piece per cell crossed
+  EXPECT_TRUE(r.length_m.contains(3800.0));
+}
+
+TEST(Evaluator, LegThroughASeabedCellBetweenSamplesIsCaught) {
+  // Three columns of cells; the bottom layer of the middle column is seabed. Both end points are
+  // in water, only the straight leg between them dips into the seabed cell.
+  auto env = small_environment(3, 1, 2, 0.2, 0.0, 0.05, 0.1);
+  env->currents.cells[env->currents.index(0, 0, 0, 1)].valid = false;  // k = 0 is the deepest layer
+  env->start = {100, 500, -120};
+  env->end = {2900, 500, -190};
+  auto ev = Evaluator::create(env, straight_leg_options());
+  ASSERT_TRUE(ev);
+  auto ws = ev->make_workspace();
+  const std::vector<Vec3> free = {{1500, 500, -150}};
+  const EvaluationResult& r = ev->evaluate_free_points(free, ws);
+  EXPECT_FALSE(r.feasible());
+  EXPECT_TRUE(has_reason(r, ConstraintKind::invalid_current_cell));
+  EXPECT_EQ(r.time_s.hi(), std::numeric_limits<double>::infinity());
+  // The same leg one layer up is fine.
+  env->start.z = -80;
+  env->end.z = -90;
+  auto ev2 = Evaluator::create(env, straight_leg_options());
+  ASSERT_TRUE(ev2);
+  auto ws2 = ev2->make_workspace();
+  EXPECT_TRUE(ev2->evaluate_free_points(free, ws2).feasible());
+}
+
+TEST(Evaluator, HazardPassedBetweenSamplesIsCaught) {
+  auto env = small_environment(60, 1, 1, 0.0, 0.0, 0.0, 0.0);  // 60 km long, no current
+  env->start = {500, 500, -50};
+  env->end = {59500, 500, -50};
+  Hazard h;
+  h.centre = {30000, 1500, -50};  // 1 km beside the middle of the leg, 29 km from both ends
+  h.uncertainty_radius_m = 500;
+  env->hazards.push_back(h);
+  auto ev = Evaluator::create(env, straight_leg_options());
+  ASSERT_TRUE(ev);
+  auto ws = ev->make_workspace();
+  const std::vector<Vec3> free = {{30000, 500, -50}};
+  const EvaluationResult& r = ev->evaluate_free_points(free, ws);
+  EXPECT_EQ(r.danger.hi(), 1.0);  // the leg passes within 1 km of the centre: within l_min of the ball
+  // Per-point danger at the two samples would have been H(29 km - r) = 0.
+  EXPECT_GT(r.danger.lo(), 0.9);  // even the best case (source pushed 0.5 km away): H(1.5 km) = 1
+}
+
+TEST(Evaluator, StrongHeadCurrentGivesInfiniteUpperTimeWithReason) {
+  auto env = small_environment(4, 1, 1, 1.0, kPi, 0.1, 0.2);  // 0.9-1.1 m/s against the track
+  env->start = {100, 500, -50};
+  env->end = {3900, 500, -50};
+  auto ev = Evaluator::create(env, straight_leg_options());
+  ASSERT_TRUE(ev);
+  auto ws = ev->make_workspace();
+  const std::vector<Vec3> free = {{2000, 500, -50}};
+  const EvaluationResult& r = ev->evaluate_free_points(free, ws);
+  EXPECT_FALSE(r.feasible());
+  EXPECT_TRUE(has_reason(r, ConstraintKind::impassable_leg));
+  EXPECT_EQ(r.time_s.hi(), std::numeric_limits<double>::infinity());
+  EXPECT_GT(r.constraint_violation, 0.0);
+}
+
+TEST(Evaluator, LegAlongACellFaceUsesBothCells) {
+  // The leg runs exactly on the face y = 1000 between row 0 (still water) and row 1 (head current).
+  auto env = small_environment(4, 2, 1, 0.0, 0.0, 0.0, 0.0);
+  for (std::size_t i = 0; i < 4; ++i) {
+    CurrentCell& c = env->currents.cells[env->currents.index(0, 0, 1, i)];
+    c.speed_mps = Interval(0.5, 0.5);
+    c.direction_rad = Interval(kPi, kPi);
+  }
+  env->start = {100, 1000, -50};
+  env->end = {3900, 1000, -50};
+  auto ev = Evaluator::create(env, straight_leg_options());
+  ASSERT_TRUE(ev);
+  auto ws = ev->make_workspace();
+  const std::vector<Vec3> free = {{2000, 1000, -50}};
+  const EvaluationResult& r = ev->evaluate_free_points(free, ws);
+  EXPECT_TRUE(r.time_s.contains(3800.0 / 0.9));  // in row 0
+  EXPECT_TRUE(r.time_s.contains(3800.0 / 0.4));  // in row 1
+}
+
+TEST(Evaluator, ReportsPitchRegionDepthAndOutsideGridWithAmounts) {
+  auto env = small_environment(4, 4, 4, 0.1, 0.0, 0.0, 0.0);
+  env->start = {100, 100, -10};
+  env->end = {300, 100, -300};  // 200 m horizontally, 290 m down: pitch 55 deg
+  EvaluatorOptions o = straight_leg_options();
+  o.min_depth_m = 20.0;
+  auto ev = Evaluator::create(env, o);
+  ASSERT_TRUE(ev);
+  auto ws = ev->make_workspace();
+  const std::vector<Vec3> free = {{200, 100, -100}};
+  const EvaluationResult& r = ev->evaluate_free_points(free, ws);
+  ASSERT_FALSE(r.feasible());
+  bool pitch = false, shallow = false;
+  for (const auto& v : r.violations) {
+    if (v.kind == ConstraintKind::pitch_limit) {
+      pitch = true;
+      EXPECT_NEAR(v.amount, std::atan2(290.0, 200.0) - kPi / 6, 1e-9);
+    }
+    if (v.kind == ConstraintKind::min_depth) {
+      shallow = true;
+      EXPECT_NEAR(v.amount, 10.0, 1e-12);
+      EXPECT_EQ(v.leg, 0u);
+    }
+  }
+  EXPECT_TRUE(pitch);
+  EXPECT_TRUE(shallow);
+  // A route leaving the region and the current grid.
+  auto env2 = small_environment(4, 4, 4, 0.1, 0.0, 0.0, 0.0);
+  env2->start = {100, 100, -50};
+  env2->end = {3900, 100, -50};
+  auto ev2 = Evaluator::create(env2, {});
+  ASSERT_TRUE(ev2);
+  auto ws2 = ev2->make_workspace();
+  const std::vector<Vec3> out = {{2000, -3000, -50}, {2000, -3000, -50}, {2500, -3000, -50}, {3000, -3000, -50}};
+  const EvaluationResult& r2 = ev2->evaluate_free_points(out, ws2);
+  EXPECT_TRUE(has_reason(r2, ConstraintKind::region_bounds));
+  EXPECT_TRUE(has_reason(r2, ConstraintKind::outside_current_grid));
+}
+
+TEST(Evaluator, WrongDecisionSizeOrNonFiniteIsInfeasibleNotAnError) {
+  auto env = small_environment(4, 4, 4, 0.1, 0.0, 0.0, 0.0);
+  env->start = {100, 100, -50};
+  env->end = {3900, 3900, -50};
+  auto ev = Evaluator::create(env, {});
+  ASSERT_TRUE(ev);
+  auto ws = ev->make_workspace();
+  const std::vector<double> short_decision(5, 1.0);
+  EXPECT_TRUE(has_reason(ev->evaluate(short_decision, ws), ConstraintKind::invalid_decision));
+  std::vector<double> nan_decision(12, 1.0);
+  nan_decision[3] = std::nan("");
+  EXPECT_TRUE(has_reason(ev->evaluate(nan_decision, ws), ConstraintKind::invalid_decision));
+}
+
+TEST(Evaluator, RejectsBadEnvironmentsWithNamedFields) {
+  auto env = small_environment(2, 2, 2, 0.1, 0.0, 0.0, 0.0);
+  env->auv_speed_mps = 0.0;
+  auto ev = Evaluator::create(env, {});
+  ASSERT_FALSE(ev);
+  EXPECT_EQ(ev.error().field, "auv_speed_mps");
+  auto env2 = small_environment(2, 2, 2, 0.1, 0.0, 0.0, 0.0);
+  env2->currents.cells.pop_back();
+  auto ev2 = Evaluator::create(env2, {});
+  ASSERT_FALSE(ev2);
+  EXPECT_EQ(ev2.error().field, "cells");
+  EvaluatorOptions o;
+  o.max_pitch_deg = 0.0;
+  EXPECT_FALSE(Evaluator::create(small_environment(2, 2, 2, 0.1, 0, 0, 0), o));
+}
+
+TEST(Evaluator, ArrivalWindowsGrowLegByLeg) {
+  auto env = testing::make_synthetic_environment();
+  auto ev = Evaluator::create(env, {});
+  ASSERT_TRUE(ev);
+  auto ws = ev->make_workspace();
+  std::vector<Vec3> free = {{100000, 90000, -200}, {170000, 160000, -300}, {240000, 230000, -250}, {300000, 280000, -100}};
+  const EvaluationResult& r = ev->evaluate_free_points(free, ws);
+  ASSERT_TRUE(std::isfinite(r.time_s.hi()));
+  const auto legs = ws.legs();
+  for (std::size_t i = 1; i < legs.size(); ++i) {
+    EXPECT_GE(legs[i].arrival_s.lo(), legs[i - 1].arrival_s.lo());
+    EXPECT_GE(legs[i].arrival_s.hi(), legs[i - 1].arrival_s.hi());
+  }
+  EXPECT_LE(legs.back().arrival_s.hi(), r.time_s.hi());
+}
+
+// ---- time-window lookup (issue 11) ----
+
+CurrentGrid three_snapshot_grid() {
+  CurrentGrid g;
+  g.x_edges_m = {0, 1};
+  g.y_edges_m = {0, 1};
+  g.z_edges_m = {-1, 0};
+  g.times_s = {0, 100, 200};
+  g.cells.resize(3);
+  g.cells[0] = {0, 0, Interval(0.1, 0.2), Interval(3.0, 3.1), true};
+  g.cells[1] = {0, 0, Interval(0.3, 0.4), Interval(-3.1, -3.0), true};  // across -pi from snapshot 0
+  g.cells[2] = {0, 0, Interval(0.5, 0.6), Interval(0.0, 0.1), true};
+  return g;
+}
+
+TEST(CurrentWindow, SingleSnapshotIsReturnedUnchanged) {
+  CurrentGrid g = three_snapshot_grid();
+  g.times_s = {0};
+  g.cells.resize(1);
+  const CurrentBox b = current_box_over_window(g, 0, 0, 0, Interval(-1e9, 1e9));
+  EXPECT_EQ(b.speed_mps, Interval(0.1, 0.2));
+  EXPECT_EQ(b.direction_rad, Interval(3.0, 3.1));
+  EXPECT_TRUE(b.valid);
+}
+
+TEST(CurrentWindow, HullCoversTheSnapshotsInForceAndUnwrapsDirections) {
+  const CurrentGrid g = three_snapshot_grid();
+  const CurrentBox only_first = current_box_over_window(g, 0, 0, 0, Interval(0, 40));
+  EXPECT_EQ(only_first.speed_mps, Interval(0.1, 0.2));
+  const CurrentBox first_two = current_box_over_window(g, 0, 0, 0, Interval(40, 60));
+  EXPECT_EQ(first_two.speed_mps.lo(), 0.1);
+  EXPECT_EQ(first_two.speed_mps.hi(), 0.4);
+  // -3.1..-3.0 unwrapped next to 3.0..3.1 is 3.18..3.28: the hull is about [3.0, 3.29], not [-3.1, 3.1].
+  EXPECT_LT(first_two.direction_rad.width(), 0.3);
+  EXPECT_TRUE(first_two.direction_rad.contains(-3.05 + 2 * kPi));
+  const CurrentBox late = current_box_over_window(g, 0, 0, 0, Interval(170, 1000));
+  EXPECT_EQ(late.speed_mps, Interval(0.5, 0.6));
+  const CurrentBox boundary = current_box_over_window(g, 0, 0, 0, Interval(150, 150));  // on b_2 exactly
+  EXPECT_EQ(boundary.speed_mps.lo(), 0.3);
+  EXPECT_EQ(boundary.speed_mps.hi(), 0.6);
+}
+
+// ---- smoothness and turning (algorithms.md section 7) ----
+
+TEST(Smoothness, HandCasesForP1AndPitchP2) {
+  EvaluatorOptions o;
+  o.min_turning_radius_m = 0.0;
+  const std::vector<Vec3> zero(4);
+  const std::vector<Vec3> square = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}};
+  auto s = evaluation_detail::check_shape(square, zero, zero, o, [](std::size_t, double) {});
+  EXPECT_NEAR(s.p1_rad, kPi, 1e-12);
+  EXPECT_NEAR(s.p2_rad, 0.0, 1e-12);
+  const std::vector<Vec3> ramp = {{0, 0, 0}, {10, 0, 0}, {20, 0, 10}, {30, 0, 10}};
+  s = evaluation_detail::check_shape(ramp, zero, zero, o, [](std::size_t, double) {});
+  EXPECT_NEAR(s.p1_rad, 0.0, 1e-12);
+  EXPECT_NEAR(s.p2_rad, kPi / 2, 1e-12);  // up 45 deg, down 45 deg
+  // Heading wrap: from 170 deg to -170 deg is a 20 deg turn, not 340.
+  const double a = 170 * kPi / 180;
+  const std::vector<Vec3> wrap = {{0, 0, 0}, {std::cos(a), std::sin(a), 0}, {std::cos(a) + std::cos(-a), std::sin(a) + std::sin(-a), 0}};
+  s = evaluation_detail::check_shape(wrap, zero, zero, o, [](std::size_t, double) {});
+  EXPECT_NEAR(s.p1_rad, 20 * kPi / 180, 1e-12);
+  // A zero-length leg carries the previous heading.
+  const std::vector<Vec3> repeated = {{0, 0, 0}, {10, 0, 0}, {10, 0, 0}, {10, 10, 0}};
+  s = evaluation_detail::check_shape(repeated, zero, zero, o, [](std::size_t, double) {});
+  EXPECT_NEAR(s.p1_rad, kPi / 2, 1e-12);
+}
+
+TEST(Smoothness, LiteralP2FlipsWhereThePitchVersionDoesNot) {
+  EvaluatorOptions o;
+  o.min_turning_radius_m = 0.0;
+  const std::vector<Vec3> zero(3);
+  // Level legs heading north-east then south-east: no pitch change; the seed's atan2(dy, dz) jumps by pi.
+  const std::vector<Vec3> pts = {{0, 0, 0}, {10, 10, 0}, {20, 0, 0}};
+  auto pitch = evaluation_detail::check_shape(pts, zero, zero, o, [](std::size_t, double) {});
+  EXPECT_NEAR(pitch.p2_rad, 0.0, 1e-12);
+  o.vertical_smoothness = VerticalSmoothness::literal;
+  auto literal = evaluation_detail::check_shape(pts, zero, zero, o, [](std::size_t, double) {});
+  EXPECT_NEAR(literal.p2_rad, kPi, 1e-12);
+}
+
+TEST(TurningRadius, HairpinBetweenShortLegsIsReported) {
+  EvaluatorOptions o;
+  o.min_turning_radius_m = 50.0;
+  const std::vector<Vec3> zero(3);
+  std::vector<std::pair<std::size_t, double>> found;
+  const std::vector<Vec3> gentle = {{0, 0, 0}, {1000, 0, 0}, {2000, 100, 0}};
+  evaluation_detail::check_shape(gentle, zero, zero, o, [&](std::size_t s, double v) { found.emplace_back(s, v); });
+  EXPECT_TRUE(found.empty());
+  const std::vector<Vec3> hairpin = {{0, 0, 0}, {100, 0, 0}, {0, 10, 0}};
+  evaluation_detail::check_shape(hairpin, zero, zero, o, [&](std::size_t s, double v) { found.emplace_back(s, v); });
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].first, 1u);
+  EXPECT_GT(found[0].second, 0.0);
+}
+
+}  // namespace
+}  // namespace auvplan
