@@ -132,6 +132,8 @@ EvaluatorWorkspace Evaluator::make_workspace() const {
   ws.crossings_.resize(crossings);
   ws.breakpoints_.resize(crossings + 2);
   ws.leg_distance_.resize(ns - 1);
+  ws.leg_vector_.resize(ns - 1);
+  ws.leg_inverse_squared_length_.resize(ns - 1);
   ws.result_.violations.reserve(options_.max_recorded_violations);
   return ws;
 }
@@ -271,6 +273,7 @@ void Evaluator::evaluate_sampled(EvaluatorWorkspace& ws) const noexcept {
   const bool pitch_limited = tan_max_pitch_.is_finite();
   const double max_pitch_rad = options_.max_pitch_deg * std::numbers::pi / 180.0;
 
+  std::ptrdiff_t hint[3] = {0, 0, 0};
   for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
     const Vec3& p = pts[leg];
     const Vec3& q = pts[leg + 1];
@@ -298,7 +301,8 @@ void Evaluator::evaluate_sampled(EvaluatorWorkspace& ws) const noexcept {
     // ---- navigation time: split at the cell boundaries (docs/evaluator.md "Cell coverage") ----
     double leg_lo = 0.0;
     double leg_hi = 0.0;
-    const AxisCells axes[3] = {locate_axis(xe, p.x, q.x), locate_axis(ye, p.y, q.y), locate_axis(ze, p.z, q.z)};
+    const AxisCells axes[3] = {locate_axis(xe, p.x, q.x, hint[0]), locate_axis(ye, p.y, q.y, hint[1]),
+                               locate_axis(ze, p.z, q.z, hint[2])};
     if (!axes[0].inside || !axes[1].inside || !axes[2].inside) {
       record(r, ConstraintKind::outside_current_grid, leg, 1.0);
       leg_hi = kInf;
@@ -310,14 +314,17 @@ void Evaluator::evaluate_sampled(EvaluatorWorkspace& ws) const noexcept {
       for (int a = 0; a < 3; ++a) {
         const AxisCells& c = axes[a];
         if (c.end == c.start) continue;
-        const Interval denom = Interval(qa[a]) - Interval(pa[a]);
+        // t = (edge - p) / (q - p) in three correctly rounded operations: for the exact t in
+        // (0, 1) the computed value is within 3.4e-16 of it, so +-1e-15 encloses it
+        // (docs/evaluator.md, "Crossing parameters").
+        const double denom = qa[a] - pa[a];
         const std::vector<double>& e = *edges[a];
         const std::int8_t step = c.end > c.start ? 1 : -1;
         std::ptrdiff_t first = step > 0 ? c.start + 1 : c.start;
         const std::ptrdiff_t count = step > 0 ? c.end - c.start : c.start - c.end;
         for (std::ptrdiff_t n = 0; n < count; ++n, first += step) {
-          const Interval t = (Interval(e[static_cast<std::size_t>(first)]) - Interval(pa[a])) / denom;
-          crossing[nc++] = {std::max(0.0, t.lo()), std::min(1.0, t.hi()), static_cast<std::int8_t>(a), step};
+          const double t = (e[static_cast<std::size_t>(first)] - pa[a]) / denom;
+          crossing[nc++] = {std::max(0.0, t - 1e-15), std::min(1.0, t + 1e-15), static_cast<std::int8_t>(a), step};
         }
       }
       sort_crossings(crossing, nc);
@@ -452,6 +459,7 @@ void Evaluator::evaluate_sampled(EvaluatorWorkspace& ws) const noexcept {
   }
   double danger_lo = 0.0;
   double danger_hi = 0.0;
+  bool legs_prepared = false;
   for (const Hazard& hz : env.hazards) {
     const Vec3& o = hz.centre;
     const double reach = hz.l_max_m + hz.uncertainty_radius_m;
@@ -464,18 +472,31 @@ void Evaluator::evaluate_sampled(EvaluatorWorkspace& ws) const noexcept {
       box_sq += d * d;
     }
     if (std::sqrt(box_sq) > reach + tol) continue;  // H = 0 for every source position
-    double best = kInf;
-    for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
-      const double d = evaluation_detail::plain_point_segment_distance(o, pts[leg], pts[leg + 1]);
-      ws.leg_distance_[leg] = d;
-      best = std::min(best, d);
+    if (!legs_prepared) {
+      for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+        const Vec3 v = pts[leg + 1] - pts[leg];
+        const double vv = dot(v, v);
+        ws.leg_vector_[leg] = v;
+        ws.leg_inverse_squared_length_[leg] = vv > 0.0 ? 1.0 / vv : 0.0;
+      }
+      legs_prepared = true;
     }
+    double best_sq = kInf;
+    for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+      const double d2 = evaluation_detail::plain_squared_distance(o, pts[leg], ws.leg_vector_[leg],
+                                                                   ws.leg_inverse_squared_length_[leg]);
+      ws.leg_distance_[leg] = d2;
+      best_sq = std::min(best_sq, d2);
+    }
+    const double best = std::sqrt(best_sq);
     if (best - tol > reach) continue;
+    const double candidate = best + 2.0 * tol;
+    const double candidate_sq = candidate * candidate;
     double near_lo = kInf;
     double near_hi = kInf;
     const Ball ball{o, hz.uncertainty_radius_m};
     for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
-      if (ws.leg_distance_[leg] > best + 2.0 * tol) continue;
+      if (ws.leg_distance_[leg] > candidate_sq) continue;
       const Interval range = segment_ball_distance_range(guard, Segment3{pts[leg], pts[leg + 1]}, ball);
       near_lo = std::min(near_lo, range.lo());
       near_hi = std::min(near_hi, range.hi());

@@ -25,24 +25,39 @@ struct AxisCells {
   bool inside = true;
 };
 
-inline AxisCells locate_axis(const std::vector<double>& edges, double pa, double qa) noexcept {
+// Largest i with edges[i] <= v (-1 if none), and largest i with edges[i] < v, found by walking
+// from a hint (consecutive legs share end points, so the walk is a step or two).
+inline std::ptrdiff_t last_at_or_below(const std::vector<double>& edges, double v, std::ptrdiff_t hint) noexcept {
+  const auto size = static_cast<std::ptrdiff_t>(edges.size());
+  std::ptrdiff_t i = std::clamp<std::ptrdiff_t>(hint, -1, size - 1);
+  while (i + 1 < size && edges[static_cast<std::size_t>(i + 1)] <= v) ++i;
+  while (i >= 0 && edges[static_cast<std::size_t>(i)] > v) --i;
+  return i;
+}
+inline std::ptrdiff_t last_below(const std::vector<double>& edges, double v, std::ptrdiff_t hint) noexcept {
+  const auto size = static_cast<std::ptrdiff_t>(edges.size());
+  std::ptrdiff_t i = std::clamp<std::ptrdiff_t>(hint, -1, size - 1);
+  while (i + 1 < size && edges[static_cast<std::size_t>(i + 1)] < v) ++i;
+  while (i >= 0 && edges[static_cast<std::size_t>(i)] >= v) --i;
+  return i;
+}
+
+inline AxisCells locate_axis(const std::vector<double>& edges, double pa, double qa, std::ptrdiff_t& hint) noexcept {
   AxisCells out;
   const double first = edges.front();
   const double last = edges.back();
   const auto n = static_cast<std::ptrdiff_t>(edges.size()) - 1;  // number of cells
-  auto upper = [&](double v) { return std::upper_bound(edges.begin(), edges.end(), v) - edges.begin() - 1; };
-  auto lower = [&](double v) { return std::lower_bound(edges.begin(), edges.end(), v) - edges.begin() - 1; };
   if (qa > pa) {
     if (pa < first || qa > last) { out.inside = false; return out; }
-    out.start = upper(pa);  // edges[i] <= pa < edges[i+1]
-    out.end = lower(qa);    // edges[i] < qa <= edges[i+1]
+    out.start = last_at_or_below(edges, pa, hint);  // edges[i] <= pa < edges[i+1]
+    out.end = last_below(edges, qa, out.start);      // edges[i] < qa <= edges[i+1]
   } else if (qa < pa) {
     if (qa < first || pa > last) { out.inside = false; return out; }
-    out.start = lower(pa);  // edges[i] < pa <= edges[i+1]
-    out.end = upper(qa);    // edges[i] <= qa < edges[i+1]
+    out.start = last_below(edges, pa, hint);          // edges[i] < pa <= edges[i+1]
+    out.end = last_at_or_below(edges, qa, out.start);  // edges[i] <= qa < edges[i+1]
   } else {
     if (pa < first || pa > last) { out.inside = false; return out; }
-    std::ptrdiff_t i = upper(pa);
+    std::ptrdiff_t i = last_at_or_below(edges, pa, hint);
     if (i >= n) i = n - 1;  // on the last edge
     if (edges[static_cast<std::size_t>(i)] == pa && i > 0) {
       out.start = out.end = i - 1;
@@ -51,6 +66,7 @@ inline AxisCells locate_axis(const std::vector<double>& edges, double pa, double
       out.start = out.end = i;
     }
   }
+  hint = out.end;
   return out;
 }
 
@@ -138,6 +154,15 @@ inline double danger_plain(double distance, double l_min, double l_max) noexcept
   if (distance <= l_min) return 1.0;
   if (distance >= l_max) return 0.0;
   return (l_max - distance) / (l_max - l_min);
+}
+
+// Plain squared distance from o to the segment a -> a + v, with inv_vv = 1 / |v|^2 (0 for v = 0).
+inline double plain_squared_distance(const Vec3& o, const Vec3& a, const Vec3& v, double inv_vv) noexcept {
+  const double wx = o.x - a.x, wy = o.y - a.y, wz = o.z - a.z;
+  double t = (wx * v.x + wy * v.y + wz * v.z) * inv_vv;
+  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  const double rx = wx - t * v.x, ry = wy - t * v.y, rz = wz - t * v.z;
+  return rx * rx + ry * ry + rz * rz;
 }
 
 // Plain distance from o to the segment a -> b (algorithms.md section 6).

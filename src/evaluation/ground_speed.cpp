@@ -4,10 +4,36 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "auvplan/geometry/interval_math.hpp"
 
 namespace auvplan {
+
+namespace {
+
+// Encloses [sqrt(lo), sqrt(hi)] for 0 <= lo <= hi with one square root when the interval is
+// narrow: if hi <= lo (1 + 2^-48) then sqrt(hi) <= sqrt(lo) (1 + 2^-49), and the computed
+// s = fl(sqrt(lo)) >= sqrt(lo)(1 - 2^-53), so s (1 + 2^-48), rounded up, bounds sqrt(hi).
+inline void sqrt_pair(double lo, double hi, double& root_lo, double& root_hi) noexcept {
+  const double s = lo > 0.0 ? std::sqrt(lo) : 0.0;
+  const double lowered = round_down(s);
+  root_lo = lowered < 0.0 ? 0.0 : lowered;
+  if (lo > 0.0 && hi <= round_down(lo * (1.0 + 0x1p-48))) {
+    root_hi = round_up(s * (1.0 + 0x1p-48));
+  } else {
+    root_hi = hi > 0.0 ? round_up(std::sqrt(hi)) : 0.0;
+  }
+}
+
+// a / b for b > 0 (b.lo() > 0), two divisions instead of four.
+inline Interval divide_by_positive(const Interval& a, const Interval& b) noexcept {
+  const double lo = a.lo() >= 0.0 ? a.lo() / b.hi() : a.lo() / b.lo();
+  const double hi = a.hi() >= 0.0 ? a.hi() / b.lo() : a.hi() / b.hi();
+  return {round_down(lo), round_up(hi)};
+}
+
+}  // namespace
 
 CurrentBoxTrig make_current_box_trig(const Interval& speed_mps, const Interval& direction_rad, bool valid) noexcept {
   CurrentBoxTrig box;
@@ -18,6 +44,12 @@ CurrentBoxTrig make_current_box_trig(const Interval& speed_mps, const Interval& 
   box.sin_lo = sin(Interval(direction_rad.lo()));
   box.cos_hi = cos(Interval(direction_rad.hi()));
   box.sin_hi = sin(Interval(direction_rad.hi()));
+  box.cos_lo_mid = box.cos_lo.midpoint();
+  box.sin_lo_mid = box.sin_lo.midpoint();
+  box.cos_hi_mid = box.cos_hi.midpoint();
+  box.sin_hi_mid = box.sin_hi.midpoint();
+  box.narrow_trig = box.cos_lo.width() <= 1e-15 && box.sin_lo.width() <= 1e-15 && box.cos_hi.width() <= 1e-15 &&
+                    box.sin_hi.width() <= 1e-15;
   const Interval width = Interval(direction_rad.hi()) - Interval(direction_rad.lo());
   const Interval pi = interval_pi();
   const Interval two_pi = Interval(2.0) * pi;
@@ -38,12 +70,28 @@ LegFrame make_leg_frame(const Vec3& p, const Vec3& q) noexcept {
   leg.dz = Interval(q.z) - Interval(p.z);
   const Interval horizontal_sq = (square(leg.dx) + square(leg.dy)).nonnegative_by_construction();
   const Interval length_sq = (horizontal_sq + square(leg.dz)).nonnegative_by_construction();
-  leg.length_m = sqrt_of_nonnegative_part(length_sq).value;
-  leg.ex = leg.dx / leg.length_m;
-  leg.ey = leg.dy / leg.length_m;
-  const Interval k = sqrt_of_nonnegative_part(horizontal_sq).value / leg.length_m;
+  double l_lo = 0.0, l_hi = 0.0, h_lo = 0.0, h_hi = 0.0;
+  sqrt_pair(length_sq.lo(), length_sq.hi(), l_lo, l_hi);
+  sqrt_pair(horizontal_sq.lo(), horizontal_sq.hi(), h_lo, h_hi);
+  leg.length_m = Interval(l_lo, l_hi);
+  Interval k = Interval(0.0, 1.0);
+  if (l_lo > 0.0) {
+    leg.ex = divide_by_positive(leg.dx, leg.length_m);
+    leg.ey = divide_by_positive(leg.dy, leg.length_m);
+    k = divide_by_positive(Interval(h_lo, h_hi), leg.length_m);
+  } else {
+    leg.ex = Interval(-1.0, 1.0);
+    leg.ey = Interval(-1.0, 1.0);
+  }
   // k = |e_h| / |e| lies in [0, 1] mathematically; intersect the enclosure with that range.
   leg.horizontal_fraction = Interval(std::max(0.0, std::min(1.0, k.lo())), std::max(0.0, std::min(1.0, k.hi())));
+  leg.ex_mid = leg.ex.midpoint();
+  leg.ey_mid = leg.ey.midpoint();
+  const double we = std::max(leg.ex.width(), leg.ey.width());
+  leg.narrow_direction = we <= 1e-14;
+  // |cos(a) e_x + sin(a) e_y - (c~ e~_x + s~ e~_y)| <= 2 (w_trig + w_e + w_trig w_e) + 3u * 2.01 with
+  // w_trig <= 1e-15 (narrow_trig) and w_e = we: 2 we + 3e-15 bounds it (docs/evaluator.md).
+  leg.fast_margin = round_up(2.0 * we + 3e-15);
   return leg;
 }
 
@@ -54,12 +102,28 @@ struct GValue {
   Verdict discriminant_nonnegative = Verdict::Unknown;
 };
 
-// g(m, c) = m c + sqrt(V^2 - m^2 (1 - c^2)) for point m and c (algorithms.md section 5.1).
-inline GValue g_at(double m, const Interval& c, const Interval& one_minus_c_sq, const Interval& v_sq) noexcept {
-  const Interval mi(m);
-  const Interval disc = v_sq - square(mi) * one_minus_c_sq;
-  const SqrtOfNonnegativePart root = sqrt_of_nonnegative_part(disc);
-  return {mi * c + root.value, root.argument_nonnegative};
+// 1 - c^2 for a point c in [-1, 1], enclosed (>= 0 by construction).
+inline Interval one_minus_square(double c) noexcept {
+  const double c2 = c * c;
+  const double lo = round_down(1.0 - round_up(c2));
+  return {lo < 0.0 ? 0.0 : lo, round_up(1.0 - round_down(c2))};
+}
+
+// g(m, c) = m c + sqrt(V^2 - m^2 (1 - c^2)) for point m >= 0 and c (algorithms.md section 5.1),
+// with the interval operations specialised to point and non-negative operands.
+inline GValue g_at(double m, double c, const Interval& s2, const Interval& v_sq) noexcept {
+  const double m2 = m * m;
+  const double prod_lo = round_down(round_down(m2) * s2.lo());
+  const double prod_hi = round_up(round_up(m2) * s2.hi());
+  const double disc_lo = round_down(v_sq.lo() - prod_hi);
+  const double disc_hi = round_up(v_sq.hi() - (prod_lo < 0.0 ? 0.0 : prod_lo));
+  GValue out;
+  out.discriminant_nonnegative = disc_lo >= 0.0 ? Verdict::Proven : (disc_hi < 0.0 ? Verdict::Refuted : Verdict::Unknown);
+  double root_lo = 0.0, root_hi = 0.0;
+  sqrt_pair(disc_lo > 0.0 ? disc_lo : 0.0, disc_hi > 0.0 ? disc_hi : 0.0, root_lo, root_hi);
+  const double mc = m * c;
+  out.value = Interval(round_down(round_down(mc) + (root_lo < 0.0 ? 0.0 : root_lo)), round_up(round_up(mc) + root_hi));
+  return out;
 }
 
 }  // namespace
@@ -67,27 +131,55 @@ inline GValue g_at(double m, const Interval& c, const Interval& one_minus_c_sq, 
 GroundSpeedBounds ground_speed_bounds(const LegFrame& leg, const CurrentBoxTrig& box, double auv_speed_mps) noexcept {
   GroundSpeedBounds out;
   if (!box.valid) return out;
-  // cos(psi) at the two direction bounds (the corners of the box in direction).
-  const Interval c_at_lo = box.cos_lo * leg.ex + box.sin_lo * leg.ey;
-  const Interval c_at_hi = box.cos_hi * leg.ex + box.sin_hi * leg.ey;
-  // Does the direction arc contain the track azimuth (u_max = 1) or its opposite (u_min = -1)?
-  // Sign tests on cross products, answering "yes" whenever rounding leaves a doubt.
+  const double k_hi = leg.horizontal_fraction.hi();
   bool along = true;
   bool against = true;
-  if (box.arc != DirectionArc::full) {
-    const Interval cross_lo = box.cos_lo * leg.dy - box.sin_lo * leg.dx;  // cross(a-, b)
-    const Interval cross_hi = leg.dx * box.sin_hi - leg.dy * box.cos_hi;  // cross(b, a+)
-    if (box.arc == DirectionArc::narrow) {
-      along = cross_lo.hi() >= 0.0 && cross_hi.hi() >= 0.0;
-      against = cross_lo.lo() <= 0.0 && cross_hi.lo() <= 0.0;
-    } else {
-      along = cross_lo.hi() >= 0.0 || cross_hi.hi() >= 0.0;
-      against = cross_lo.lo() <= 0.0 || cross_hi.lo() <= 0.0;
+  double c_up = 0.0;
+  double c_dn = 0.0;
+  if (box.narrow_trig && leg.narrow_direction) {
+    // Fast path: the trigonometric inputs are known to within 1e-15, the direction components to
+    // within 1e-14, all bounded by 1 (+1e-14) in magnitude, so each two-term sum below is within
+    // leg.fast_margin of its exact value (docs/evaluator.md, "Fast path").
+    const double kMargin = leg.fast_margin;
+    const double c_at_lo = box.cos_lo_mid * leg.ex_mid + box.sin_lo_mid * leg.ey_mid;
+    const double c_at_hi = box.cos_hi_mid * leg.ex_mid + box.sin_hi_mid * leg.ey_mid;
+    if (box.arc != DirectionArc::full) {
+      const double cross_lo = box.cos_lo_mid * leg.ey_mid - box.sin_lo_mid * leg.ex_mid;  // cross(a-, e) / k
+      const double cross_hi = leg.ex_mid * box.sin_hi_mid - leg.ey_mid * box.cos_hi_mid;  // cross(e, a+) / k
+      const bool lo_may_be_nonneg = cross_lo + kMargin >= 0.0;
+      const bool hi_may_be_nonneg = cross_hi + kMargin >= 0.0;
+      const bool lo_may_be_nonpos = cross_lo - kMargin <= 0.0;
+      const bool hi_may_be_nonpos = cross_hi - kMargin <= 0.0;
+      if (box.arc == DirectionArc::narrow) {
+        along = lo_may_be_nonneg && hi_may_be_nonneg;
+        against = lo_may_be_nonpos && hi_may_be_nonpos;
+      } else {
+        along = lo_may_be_nonneg || hi_may_be_nonneg;
+        against = lo_may_be_nonpos || hi_may_be_nonpos;
+      }
     }
+    c_up = along ? k_hi : std::max(c_at_lo, c_at_hi) + kMargin;
+    c_dn = against ? -k_hi : std::min(c_at_lo, c_at_hi) - kMargin;
+  } else {
+    // cos(psi) at the two direction bounds (the corners of the box in direction).
+    const Interval c_at_lo = box.cos_lo * leg.ex + box.sin_lo * leg.ey;
+    const Interval c_at_hi = box.cos_hi * leg.ex + box.sin_hi * leg.ey;
+    // Does the direction arc contain the track azimuth (u_max = 1) or its opposite (u_min = -1)?
+    // Sign tests on cross products, answering "yes" whenever rounding leaves a doubt.
+    if (box.arc != DirectionArc::full) {
+      const Interval cross_lo = box.cos_lo * leg.dy - box.sin_lo * leg.dx;  // cross(a-, b)
+      const Interval cross_hi = leg.dx * box.sin_hi - leg.dy * box.cos_hi;  // cross(b, a+)
+      if (box.arc == DirectionArc::narrow) {
+        along = cross_lo.hi() >= 0.0 && cross_hi.hi() >= 0.0;
+        against = cross_lo.lo() <= 0.0 && cross_hi.lo() <= 0.0;
+      } else {
+        along = cross_lo.hi() >= 0.0 || cross_hi.hi() >= 0.0;
+        against = cross_lo.lo() <= 0.0 || cross_hi.lo() <= 0.0;
+      }
+    }
+    c_up = along ? k_hi : std::max(c_at_lo.hi(), c_at_hi.hi());
+    c_dn = against ? -k_hi : std::min(c_at_lo.lo(), c_at_hi.lo());
   }
-  const double k_hi = leg.horizontal_fraction.hi();
-  double c_up = along ? k_hi : std::max(c_at_lo.hi(), c_at_hi.hi());
-  double c_dn = against ? -k_hi : std::min(c_at_lo.lo(), c_at_hi.lo());
   c_up = std::min(c_up, 1.0);
   c_dn = std::max(c_dn, -1.0);
   if (c_dn > c_up) c_dn = c_up;  // only possible through rounding of unrelated enclosures
@@ -98,29 +190,33 @@ GroundSpeedBounds ground_speed_bounds(const LegFrame& leg, const CurrentBoxTrig&
 
   // ---- upper bound on the maximum: at c_up (Lemma 1), over m by concavity (Lemma 2) ----
   {
-    const Interval c(c_up);
-    const Interval s2 = (Interval(1.0) - square(c)).nonnegative_by_construction();
+    const Interval s2 = one_minus_square(c_up);
     double up = 0.0;
     if (c_up <= 0.0) {
       // g is non-increasing in m when cos(psi) <= 0: the maximum sits at m-.
-      const GValue g = g_at(m_lo, c, s2, v_sq);
+      const GValue g = g_at(m_lo, c_up, s2, v_sq);
       up = g.discriminant_nonnegative == Verdict::Refuted ? 0.0 : g.value.hi();
     } else {
       // Always valid: g <= m c + V.
-      const double crude = (Interval(m_hi) * c + Interval(auv_speed_mps)).hi();
+      const double crude = round_up(round_up(m_hi * c_up) + auv_speed_mps);
       if (s2.lo() <= 0.0) {
         up = crude;
       } else {
-        const Interval sin_psi = sqrt_of_nonnegative_part(s2).value;
-        const Interval m_star = Interval(auv_speed_mps) * c / sin_psi;  // V cot(psi)
-        if (m_star.hi() < m_lo) {
-          const GValue g = g_at(m_lo, c, s2, v_sq);
+        double sin_lo = 0.0, sin_hi = 0.0;
+        sqrt_pair(s2.lo(), s2.hi(), sin_lo, sin_hi);
+        // m* = V cot(psi) = V c / sin(psi), enclosed.
+        const double m_star_lo = sin_hi > 0.0 ? round_down(round_down(auv_speed_mps * c_up) / sin_hi) : 0.0;
+        const double m_star_hi = sin_lo > 0.0 ? round_up(round_up(auv_speed_mps * c_up) / sin_lo)
+                                              : std::numeric_limits<double>::infinity();
+        if (m_star_hi < m_lo) {
+          const GValue g = g_at(m_lo, c_up, s2, v_sq);
           up = g.discriminant_nonnegative == Verdict::Refuted ? 0.0 : g.value.hi();
-        } else if (m_star.lo() > m_hi) {
-          const GValue g = g_at(m_hi, c, s2, v_sq);
+        } else if (m_star_lo > m_hi) {
+          const GValue g = g_at(m_hi, c_up, s2, v_sq);
           up = g.discriminant_nonnegative == Verdict::Refuted ? 0.0 : g.value.hi();
         } else {
-          up = (Interval(auv_speed_mps) / sin_psi).hi();  // the global maximum V / sin(psi)
+          // The global maximum V / sin(psi).
+          up = sin_lo > 0.0 ? round_up(auv_speed_mps / sin_lo) : std::numeric_limits<double>::infinity();
         }
         up = std::min(up, crude);
       }
@@ -128,15 +224,20 @@ GroundSpeedBounds ground_speed_bounds(const LegFrame& leg, const CurrentBoxTrig&
     out.max_upper_mps = up > 0.0 ? up : 0.0;  // g <= 0 everywhere: nothing passes
   }
 
-  // ---- lower bound on the minimum: at c_dn, at both ends of the m-range (concavity) ----
+  // ---- lower bound on the minimum: at c_dn, at the ends of the m-range (concavity) ----
   {
-    const Interval c(c_dn);
-    const Interval s2 = (Interval(1.0) - square(c)).nonnegative_by_construction();
-    const GValue g_hi = g_at(m_hi, c, s2, v_sq);
-    const GValue g_lo = g_at(m_lo, c, s2, v_sq);
-    const double low = std::min(g_hi.value.lo(), g_lo.value.lo());
-    out.all_passable = g_hi.discriminant_nonnegative == Verdict::Proven &&
-                       g_lo.discriminant_nonnegative == Verdict::Proven && low > kMinimumGroundSpeed_mps;
+    const Interval s2 = one_minus_square(c_dn);
+    const GValue g_hi = g_at(m_hi, c_dn, s2, v_sq);
+    bool proven = g_hi.discriminant_nonnegative == Verdict::Proven;
+    double low = g_hi.value.lo();
+    // For cos(psi) <= 0, g is non-increasing in m (Lemma 2): m+ alone gives the minimum, and the
+    // discriminant, decreasing in m, is non-negative at m- too. Otherwise both ends count.
+    if (c_dn > 0.0 && m_lo < m_hi) {
+      const GValue g_lo = g_at(m_lo, c_dn, s2, v_sq);
+      proven = proven && g_lo.discriminant_nonnegative == Verdict::Proven;
+      low = std::min(low, g_lo.value.lo());
+    }
+    out.all_passable = proven && low > kMinimumGroundSpeed_mps;
     out.min_lower_mps = out.all_passable ? low : 0.0;
   }
   return out;

@@ -14,12 +14,10 @@ namespace auvplan {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::size_t plain_cell(const std::vector<double>& edges, double v) noexcept {
-  const auto it = std::upper_bound(edges.begin(), edges.end(), v);
-  std::ptrdiff_t i = (it - edges.begin()) - 1;
+std::size_t plain_cell(const std::vector<double>& edges, double v, std::ptrdiff_t& hint) noexcept {
   const auto cells = static_cast<std::ptrdiff_t>(edges.size()) - 1;
-  i = std::clamp<std::ptrdiff_t>(i, 0, cells - 1);
-  return static_cast<std::size_t>(i);
+  hint = std::clamp<std::ptrdiff_t>(evaluation_detail::last_at_or_below(edges, v, hint), 0, cells - 1);
+  return static_cast<std::size_t>(hint);
 }
 }  // namespace
 
@@ -61,6 +59,8 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
   double time_hi = 0.0;
   double length = 0.0;
   double clearance = kInf;
+  std::ptrdiff_t hint[3] = {0, 0, 0};
+  std::ptrdiff_t cell_hint[3] = {0, 0, 0};
   for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
     const Vec3& p = pts[leg];
     const Vec3& q = pts[leg + 1];
@@ -89,8 +89,10 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
       }
       if (lo == hi) continue;
       // Edges strictly inside (lo, hi): from the first above lo.
-      auto it = std::upper_bound(e.begin(), e.end(), lo);
-      for (; it != e.end() && *it < hi; ++it) bp[nb++] = (*it - pa[a]) / (qa[a] - pa[a]);
+      hint[a] = evaluation_detail::last_at_or_below(e, lo, hint[a]);
+      for (auto it = static_cast<std::size_t>(hint[a] + 1); it < e.size() && e[it] < hi; ++it) {
+        bp[nb++] = (e[it] - pa[a]) / (qa[a] - pa[a]);
+      }
     }
     if (!inside) {
       violate(0.0);
@@ -106,8 +108,9 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
       const double t1 = bp[n + 1];
       if (!(t1 > t0)) continue;
       const double tm = 0.5 * (t0 + t1);
-      const std::size_t cell = cm.index(plain_cell(*edges[0], p.x + tm * d.x), plain_cell(*edges[1], p.y + tm * d.y),
-                                        plain_cell(*edges[2], p.z + tm * d.z));
+      const std::size_t cell = cm.index(plain_cell(*edges[0], p.x + tm * d.x, cell_hint[0]),
+                                        plain_cell(*edges[1], p.y + tm * d.y, cell_hint[1]),
+                                        plain_cell(*edges[2], p.z + tm * d.z, cell_hint[2]));
       const PlainCurrentBox& b = cm.plain(cell);
       if (!b.valid) {
         invalid = true;
@@ -163,11 +166,19 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
   out.min_clearance_m = clearance;
   double danger_lo = 0.0;
   double danger_hi = 0.0;
+  for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+    const Vec3 v = pts[leg + 1] - pts[leg];
+    const double vv = dot(v, v);
+    ws.leg_vector_[leg] = v;
+    ws.leg_inverse_squared_length_[leg] = vv > 0.0 ? 1.0 / vv : 0.0;
+  }
   for (const Hazard& hz : env.hazards) {
-    double best = kInf;
+    double best_sq = kInf;
     for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
-      best = std::min(best, evaluation_detail::plain_point_segment_distance(hz.centre, pts[leg], pts[leg + 1]));
+      best_sq = std::min(best_sq, evaluation_detail::plain_squared_distance(hz.centre, pts[leg], ws.leg_vector_[leg],
+                                                                             ws.leg_inverse_squared_length_[leg]));
     }
+    const double best = std::sqrt(best_sq);
     danger_hi = std::max(danger_hi, evaluation_detail::danger_plain(std::max(0.0, best - hz.uncertainty_radius_m),
                                                                    hz.l_min_m, hz.l_max_m));
     danger_lo = std::max(danger_lo, evaluation_detail::danger_plain(best + hz.uncertainty_radius_m, hz.l_min_m, hz.l_max_m));

@@ -72,7 +72,9 @@ class EvaluatorWorkspace {
   std::vector<LegRecord> legs_;
   std::vector<Crossing> crossings_;
   std::vector<double> breakpoints_;
-  std::vector<double> leg_distance_;  // per-leg plain distance to one hazard (danger pruning)
+  std::vector<double> leg_distance_;  // per-leg plain squared distance to one hazard (danger pruning)
+  std::vector<Vec3> leg_vector_;
+  std::vector<double> leg_inverse_squared_length_;
   EvaluationResult result_;
 };
 

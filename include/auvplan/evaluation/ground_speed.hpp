@@ -32,6 +32,10 @@ struct CurrentBoxTrig {
   Interval cos_hi, sin_hi;  // cos, sin of direction upper bound
   DirectionArc arc = DirectionArc::narrow;
   bool valid = false;
+  // Midpoints of the four enclosures above, and whether all four are narrower than 1e-15 (then the
+  // fast path of ground_speed_bounds may use them with a fixed error margin; docs/evaluator.md).
+  double cos_lo_mid = 1.0, sin_lo_mid = 0.0, cos_hi_mid = 1.0, sin_hi_mid = 0.0;
+  bool narrow_trig = false;
 };
 // speed must be finite with lo >= 0 (a negative lower bound is raised to 0: magnitudes are >= 0);
 // direction finite.
@@ -43,6 +47,9 @@ struct LegFrame {
   Interval length_m;             // encloses |q - p|
   Interval ex, ey;                      // enclose the horizontal components of the unit direction
   Interval horizontal_fraction;         // encloses k = |e_h| = cos(climb angle), within [0, 1]
+  double ex_mid = 0.0, ey_mid = 0.0;    // midpoints of ex, ey
+  bool narrow_direction = false;        // ex and ey narrower than 1e-14 (fast path allowed)
+  double fast_margin = 0.0;             // error bound of the fast path's two-term sums
 };
 // Encloses the exact direction of p -> q: the differences are taken as intervals, so the frame is
 // rigorous even when q - p is not exactly representable.

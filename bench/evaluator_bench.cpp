@@ -1,0 +1,136 @@
+// Evaluator cost: the rigorous evaluator beside its plain-double twin on the same routes, in the
+// same run, CPU time per evaluation (issue 8 targets: <= 15 us per rigorous evaluation on a 40 x 40 map with 100 legs and
+// >= 5 hazards, and <= 2x the plain one). Ratios are printed after the table.
+//
+//   cmake --build build -j2 --target bench_evaluator_bench && ./build/bench/bench_evaluator_bench
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "auvplan/evaluation/evaluator.hpp"
+#include "support/synthetic_environment.hpp"
+
+namespace {
+
+using namespace auvplan;
+
+struct Fixture {
+  std::shared_ptr<Environment> env;
+  Evaluator evaluator;
+  std::vector<std::vector<double>> decisions;
+};
+
+Fixture& fixture(std::size_t hazards) {
+  static std::map<std::size_t, Fixture*> cache;
+  auto it = cache.find(hazards);
+  if (it != cache.end()) return *it->second;
+  testing::SyntheticOptions o;
+  o.hazards = hazards;
+  auto env = testing::make_synthetic_environment(o);
+  EvaluatorOptions eo;
+  eo.route.samples = 101;  // 100 legs
+  auto ev = Evaluator::create(env, eo);
+  if (!ev) {
+    std::fprintf(stderr, "%s\n", ev.error().describe().c_str());
+    std::abort();
+  }
+  auto* f = new Fixture{env, std::move(*ev), {}};
+  RandomStream rs(2026);
+  const auto ub = f->evaluator.frame().upper_bounds();
+  for (int n = 0; n < 64; ++n) {
+    std::vector<double> d(ub.size());
+    for (std::size_t i = 0; i < 4; ++i) {
+      const double t = (static_cast<double>(i) + 1.0) / 5.0;
+      d[3 * i] = std::clamp(env->start.x + t * (env->end.x - env->start.x) + rs.uniform(-50e3, 50e3), 0.0, ub[3 * i]);
+      d[3 * i + 1] = std::clamp(env->start.y + t * (env->end.y - env->start.y) + rs.uniform(-50e3, 50e3), 0.0, ub[3 * i + 1]);
+      d[3 * i + 2] = rs.uniform(800.0, 1590.0);
+    }
+    f->decisions.push_back(d);
+  }
+  cache[hazards] = f;
+  return *f;
+}
+
+void BM_RigorousEvaluation(benchmark::State& state) {
+  Fixture& f = fixture(static_cast<std::size_t>(state.range(0)));
+  auto ws = f.evaluator.make_workspace();
+  std::size_t n = 0;
+  std::size_t feasible = 0;
+  for (auto _ : state) {
+    const EvaluationResult& r = f.evaluator.evaluate(f.decisions[n++ % f.decisions.size()], ws);
+    feasible += r.feasible();
+    benchmark::DoNotOptimize(r.time_s);
+  }
+  std::size_t pieces = 0;
+  for (const LegRecord& leg : ws.legs()) pieces += leg.pieces;
+  state.counters["cell_pieces"] = static_cast<double>(pieces);
+  state.counters["evals_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["feasible_share"] = static_cast<double>(feasible) / static_cast<double>(state.iterations());
+}
+
+void BM_PlainEvaluation(benchmark::State& state) {
+  Fixture& f = fixture(static_cast<std::size_t>(state.range(0)));
+  auto ws = f.evaluator.make_workspace();
+  const PlainEvaluator plain(f.evaluator);
+  std::size_t n = 0;
+  for (auto _ : state) {
+    const PlainEvaluationResult r = plain.evaluate(f.decisions[n++ % f.decisions.size()], ws);
+    benchmark::DoNotOptimize(r.time_hi_s);
+  }
+  state.counters["evals_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_RealisationEvaluation(benchmark::State& state) {
+  Fixture& f = fixture(static_cast<std::size_t>(state.range(0)));
+  auto ws = f.evaluator.make_workspace();
+  RandomStream rs(5);
+  Realisation real;
+  f.evaluator.sample_realisation(rs, RealisationSampling::uniform, real);
+  std::size_t n = 0;
+  for (auto _ : state) {
+    const RealisedValues v = f.evaluator.evaluate_realisation(f.decisions[n++ % f.decisions.size()], real, ws);
+    benchmark::DoNotOptimize(v.time_s);
+  }
+}
+
+BENCHMARK(BM_RigorousEvaluation)->Arg(5)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlainEvaluation)->Arg(5)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RealisationEvaluation)->Arg(10)->Unit(benchmark::kMicrosecond);
+
+// Collects per-run times so that the ratios can be printed from the same run.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      if (run.run_type == Run::RT_Iteration) times_[run.benchmark_name()] = run.GetAdjustedCPUTime();
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void print_ratios() const {
+    for (const char* arg : {"5", "10"}) {
+      const auto r = times_.find(std::string("BM_RigorousEvaluation/") + arg);
+      const auto p = times_.find(std::string("BM_PlainEvaluation/") + arg);
+      if (r != times_.end() && p != times_.end()) {
+        std::printf("hazards=%s rigorous_cpu_us=%.3f plain_cpu_us=%.3f ratio=%.3f\n", arg, r->second, p->second,
+                    r->second / p->second);
+      }
+    }
+  }
+
+ private:
+  std::map<std::string, double> times_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.print_ratios();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,61 @@
+// No heap allocation per evaluation after set-up (issue 8): a counting global operator new.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "auvplan/evaluation/evaluator.hpp"
+#include "support/synthetic_environment.hpp"
+
+namespace {
+std::atomic<std::size_t> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace auvplan {
+namespace {
+
+TEST(EvaluatorAllocation, EvaluateAllocatesNothingAfterTheWorkspaceIsMade) {
+  auto env = testing::make_synthetic_environment();
+  auto ev = Evaluator::create(env, {});
+  ASSERT_TRUE(ev);
+  auto ws = ev->make_workspace();
+  const PlainEvaluator plain(*ev);
+  RandomStream rs(99);
+  std::vector<std::vector<double>> decisions;
+  const auto ub = ev->frame().upper_bounds();
+  for (int n = 0; n < 200; ++n) {
+    std::vector<double> d(ub.size());
+    for (std::size_t i = 0; i < d.size(); ++i) d[i] = rs.uniform(0.0, ub[i]);
+    decisions.push_back(d);
+  }
+  Realisation real;
+  ev->sample_realisation(rs, RealisationSampling::uniform, real);
+  (void)ev->evaluate(decisions[0], ws);  // first use (nothing lazy should remain, but be fair)
+  std::size_t violations_seen = 0;
+  const std::size_t before = g_allocations.load();
+  for (const auto& d : decisions) {
+    const EvaluationResult& r = ev->evaluate(d, ws);
+    violations_seen += r.violation_count;
+    (void)plain.evaluate(d, ws);
+    (void)ev->evaluate_realisation(d, real, ws);
+  }
+  ev->sample_realisation(rs, RealisationSampling::extremes, real);  // already sized: no allocation
+  const std::size_t after = g_allocations.load();
+  EXPECT_EQ(after - before, 0u);
+  EXPECT_GT(violations_seen, 0u);  // the loop did exercise the reason recording
+}
+
+}  // namespace
+}  // namespace auvplan
