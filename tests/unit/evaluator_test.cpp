@@ -168,6 +168,49 @@ TEST(Evaluator, StrongHeadCurrentGivesInfiniteUpperTimeWithReason) {
   EXPECT_GT(r.constraint_violation, 0.0);
 }
 
+TEST(Evaluator, AdversarialRealisationsReachTheTimeBoundsButNeverCrossThem) {
+  // One straight, climbing leg through 4 x 3 x 2 cells of identical boxes: the worst and best
+  // realisations (found by a dense search over the box for this leg's direction) give times equal
+  // to T+ and T- up to rounding, and never outside.
+  const double m = 0.5, a = 2.5, phi = 0.1, theta = 0.4;
+  auto env = small_environment(4, 3, 2, m, a, phi, theta);
+  env->start = {150, 170, -190};
+  env->end = {3850, 2790, -20};
+  auto ev = Evaluator::create(env, straight_leg_options());
+  ASSERT_TRUE(ev);
+  auto ws = ev->make_workspace();
+  const std::vector<Vec3> free = {{2000, 1500, -100}};
+  const EvaluationResult& r = ev->evaluate_free_points(free, ws);
+  ASSERT_TRUE(std::isfinite(r.time_s.hi()));
+  const Interval time = r.time_s;
+  const Vec3 d = env->end - env->start;
+  const double len = norm(d);
+  double best_g = 0.0, worst_g = 1e300, best_e = 0, best_n = 0, worst_e = 0, worst_n = 0;
+  for (int i = 0; i <= 400; ++i) {
+    for (int j = 0; j <= 400; ++j) {
+      const double mm = m - phi + 2 * phi * i / 400.0;
+      const double aa = a - theta + 2 * theta * j / 400.0;
+      const double ce = mm * std::cos(aa), cn = mm * std::sin(aa);
+      const double g = realised_ground_speed(ce, cn, d.x / len, d.y / len, 0.9);
+      if (g > best_g) { best_g = g; best_e = ce; best_n = cn; }
+      if (g < worst_g) { worst_g = g; worst_e = ce; worst_n = cn; }
+    }
+  }
+  Realisation worst = nominal_realisation(*ev), best = nominal_realisation(*ev);
+  for (std::size_t c = 0; c < worst.current_east_mps.size(); ++c) {
+    worst.current_east_mps[c] = worst_e;
+    worst.current_north_mps[c] = worst_n;
+    best.current_east_mps[c] = best_e;
+    best.current_north_mps[c] = best_n;
+  }
+  const double t_worst = ev->evaluate_realisation_free_points(free, worst, ws).time_s;
+  const double t_best = ev->evaluate_realisation_free_points(free, best, ws).time_s;
+  EXPECT_LE(t_worst, time.hi() * (1 + 1e-12));
+  EXPECT_GE(t_best, time.lo() * (1 - 1e-12));
+  EXPECT_NEAR(t_worst, time.hi(), 1e-5 * time.hi());  // the grid search resolution
+  EXPECT_NEAR(t_best, time.lo(), 1e-5 * time.lo());
+}
+
 TEST(Evaluator, LegAlongACellFaceUsesBothCells) {
   // The leg runs exactly on the face y = 1000 between row 0 (still water) and row 1 (head current).
   auto env = small_environment(4, 2, 1, 0.0, 0.0, 0.0, 0.0);
