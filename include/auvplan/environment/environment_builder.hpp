@@ -1,0 +1,74 @@
+// Building the evaluator's model (environment.hpp) from a Scenario: geographic data into the local
+// frame (docs/scenarios.md "From data to the model", docs/frames.md).
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+
+#include "auvplan/config.hpp"
+#include "auvplan/environment/current_grid.hpp"
+#include "auvplan/environment/environment.hpp"
+#include "auvplan/environment/geo_data.hpp"
+#include "auvplan/environment/local_frame.hpp"
+#include "auvplan/environment/scenario.hpp"
+#include "auvplan/expected.hpp"
+#include "auvplan/geometry/height_field.hpp"
+
+namespace auvplan {
+
+// How the interval current of a cell is made from the data (paper Eq. 1-4, docs/scenarios.md):
+// index mode: the chosen snapshot's speed s and direction d give [max(0, s - phi), s + phi] and
+// [d - theta, d + theta]; envelope mode: the hull over every snapshot of those boxes (with
+// phi = theta = 0 it is the plain range over the snapshots).
+struct CurrentUncertainty {
+  double phi_mps = 0.05;
+  double theta_deg = 10.0;
+  CurrentTimeMode mode = CurrentTimeMode::index;
+  std::size_t time_index = 0;
+};
+
+// Geographic bathymetry -> regular local height field over `region` with nx x ny nodes (>= 2).
+// conservative_max: each node takes the maximum source value over the source cells that meet any
+// local cell touching the node, so the triangulated field is never below the source's bilinear
+// surface (proof in docs/scenarios.md); bilinear: interpolated at the node (not conservative).
+// Missing (NaN) source nodes count as land at land_elevation_m. position_outside_data if a node
+// falls outside the source grid.
+Expected<std::vector<double>> resample_bathymetry(const GeoBathymetry& bathymetry, const LocalFrame& frame,
+                                                  const RegionBox& region, std::size_t nx, std::size_t ny,
+                                                  ResampleMode mode, double land_elevation_m);
+Expected<HeightField> height_field_from_geo(const GeoBathymetry& bathymetry, const LocalFrame& frame,
+                                            const RegionBox& region, std::size_t nx, std::size_t ny,
+                                            ResampleMode mode, double land_elevation_m);
+
+// The seabed implied by a current file's fill mask (the paper's way): per column, the depth of the
+// deepest level that is valid at every snapshot together with all levels above it (the shallowest
+// seabed the mask allows, so conservative); NaN (land) where the top level is missing.
+Expected<GeoBathymetry> bathymetry_from_fill_mask(const GeoCurrentData& currents);
+
+// Geographic currents -> CurrentGrid on nx x ny local cells over `region` and the data's depth
+// levels (cell edges halfway between levels, 0 at the top, the last level plus half the last gap
+// at the bottom). A cell's box is the hull of the boxes of the source nodes whose cells meet it,
+// each node's direction rotated by the frame's meridian convergence there; the nominal current is
+// their mean; the cell is invalid when the source node nearest its centre is missing (NaN) or no
+// node of its footprint is valid.
+Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, const LocalFrame& frame,
+                                            const RegionBox& region, std::size_t nx, std::size_t ny,
+                                            const CurrentUncertainty& uncertainty);
+
+// Where data files are read; the default uses the NetCDF readers of src/io/. Tests inject their
+// own to build from synthetic geographic data.
+struct DataReaders {
+  std::function<Expected<GeoCurrentData>(const CurrentSource&)> read_currents;
+  std::function<Expected<GeoBathymetry>(const BathymetrySource&)> read_bathymetry;
+};
+DataReaders default_data_readers();
+
+// Scenario -> Environment: frame about the origin, region box (the largest local rectangle inside
+// the lon/lat box), seabed, currents, hazards, start and end, with every check of docs/scenarios.md
+// "Errors" (start or end outside the data, on land, under the seabed; region outside the files;
+// empty data). Both endpoints are checked and reported together.
+Expected<Environment> build_environment(const Scenario& scenario);
+Expected<Environment> build_environment(const Scenario& scenario, const DataReaders& readers);
+
+}  // namespace auvplan

@@ -1,0 +1,614 @@
+// Scenario -> Environment (environment_builder.hpp; docs/scenarios.md "From data to the model").
+#include "auvplan/environment/environment_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "auvplan/environment/builtin_scenarios.hpp"
+#include "direction_hull.hpp"
+#include "environment_readers.hpp"
+#include "source_grid_locator.hpp"
+
+namespace auvplan {
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+// Pad (in source index units) of a footprint's bounding box: the image of a local cell edge bends
+// away from the chord between its end nodes by far less than this (docs/scenarios.md).
+constexpr double kFootprintPad = 0.01;
+
+std::string source_of(const DataProvenance& p) { return p.path.empty() ? std::string("data") : p.path; }
+
+// Local node coordinates over the region: nodes at min + i * (max - min) / (n - 1).
+double node_coordinate(double lo, double hi, std::size_t i, std::size_t n) {
+  if (i + 1 == n) return hi;
+  return lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1);
+}
+
+// Fractional source indices of every point of an (nx x ny) lattice of local positions.
+struct IndexLattice {
+  std::size_t nx = 0, ny = 0;
+  std::vector<double> fi, fj;
+};
+
+Expected<IndexLattice> locate_lattice(const detail::SourceGridLocator& locator, const LocalFrame& frame,
+                                      double x0, double x1, double y0, double y1, std::size_t nx, std::size_t ny,
+                                      const std::string& source) {
+  IndexLattice lat;
+  lat.nx = nx;
+  lat.ny = ny;
+  lat.fi.resize(nx * ny);
+  lat.fj.resize(nx * ny);
+  for (std::size_t j = 0; j < ny; ++j) {
+    for (std::size_t i = 0; i < nx; ++i) {
+      const Vec3 p{node_coordinate(x0, x1, i, nx), node_coordinate(y0, y1, j, ny), 0.0};
+      const GeoPoint g = frame.to_geographic(p);
+      const auto at = locator.locate(g.lon_deg, g.lat_deg);
+      if (!at) {
+        return fail(ErrorCode::position_outside_data,
+                    "the region reaches outside the data (lon " + std::to_string(g.lon_deg) + ", lat " +
+                        std::to_string(g.lat_deg) + " is not covered); shrink the region or use data covering it",
+                    source, "region");
+      }
+      lat.fi[j * nx + i] = at->first;
+      lat.fj[j * nx + i] = at->second;
+    }
+  }
+  return lat;
+}
+
+// Default local resolution: about one local step per source step at the region's centre.
+std::size_t default_count(const detail::SourceGridLocator& locator, const LocalFrame& frame, const RegionBox& region,
+                          bool along_x) {
+  const double cx = 0.5 * (region.min_x_m + region.max_x_m);
+  const double cy = 0.5 * (region.min_y_m + region.max_y_m);
+  const double step = 1000.0;
+  const GeoPoint a = frame.to_geographic({cx, cy, 0.0});
+  const GeoPoint b = frame.to_geographic({cx + (along_x ? step : 0.0), cy + (along_x ? 0.0 : step), 0.0});
+  const auto ia = locator.locate(a.lon_deg, a.lat_deg);
+  const auto ib = locator.locate(b.lon_deg, b.lat_deg);
+  if (!ia || !ib) return 2;
+  const double d = std::hypot(ib->first - ia->first, ib->second - ia->second);  // source steps per km
+  const double extent = along_x ? region.max_x_m - region.min_x_m : region.max_y_m - region.min_y_m;
+  const double count = d * extent / step;
+  return std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(count)));
+}
+
+double bilinear(const std::vector<double>& v, std::size_t nx, std::size_t ny, double fi, double fj,
+                double missing_value) {
+  const std::size_t i0 = std::min(static_cast<std::size_t>(std::floor(fi)), nx - 2);
+  const std::size_t j0 = std::min(static_cast<std::size_t>(std::floor(fj)), ny - 2);
+  const double s = fi - static_cast<double>(i0);
+  const double t = fj - static_cast<double>(j0);
+  auto at = [&](std::size_t i, std::size_t j) {
+    const double x = v[j * nx + i];
+    return std::isnan(x) ? missing_value : x;
+  };
+  return (1 - s) * (1 - t) * at(i0, j0) + s * (1 - t) * at(i0 + 1, j0) + (1 - s) * t * at(i0, j0 + 1) +
+         s * t * at(i0 + 1, j0 + 1);
+}
+
+// Seabed elevation under (x, y) on the height field's triangles (validation only, not rigorous).
+double height_field_elevation(const HeightField& hf, double x, double y) {
+  const double fi = (x - hf.origin_x_m()) / hf.spacing_x_m();
+  const double fj = (y - hf.origin_y_m()) / hf.spacing_y_m();
+  const std::size_t i = std::min(static_cast<std::size_t>(std::max(0.0, std::floor(fi))), hf.nx() - 2);
+  const std::size_t j = std::min(static_cast<std::size_t>(std::max(0.0, std::floor(fj))), hf.ny() - 2);
+  const double s = fi - static_cast<double>(i);
+  const double t = fj - static_cast<double>(j);
+  const double z00 = hf.node_elevation_m(i, j), z10 = hf.node_elevation_m(i + 1, j);
+  const double z01 = hf.node_elevation_m(i, j + 1), z11 = hf.node_elevation_m(i + 1, j + 1);
+  // Diagonal from (i, j) to (i+1, j+1): the lower-right triangle when s >= t.
+  if (s >= t) return z00 + s * (z10 - z00) + t * (z11 - z10);
+  return z00 + t * (z01 - z00) + s * (z11 - z01);
+}
+
+// z edges (local, increasing, deepest first) from depth levels (positive down, increasing).
+std::vector<double> z_edges_from_levels(const std::vector<double>& levels) {
+  const std::size_t n = levels.size();
+  std::vector<double> depth_edges(n + 1);
+  depth_edges[0] = 0.0;
+  for (std::size_t k = 1; k < n; ++k) depth_edges[k] = 0.5 * (levels[k - 1] + levels[k]);
+  const double last_gap = n >= 2 ? levels[n - 1] - levels[n - 2] : std::max(1.0, 2.0 * levels[0]);
+  depth_edges[n] = levels[n - 1] + 0.5 * last_gap;
+  std::vector<double> z(n + 1);
+  for (std::size_t k = 0; k <= n; ++k) z[k] = -depth_edges[n - k];
+  z[n] = 0.0;
+  return z;
+}
+
+// The box of one source node: [max(0, s - phi), s + phi] x [d - theta, d + theta] (paper Eq. 1-4).
+struct NodeBox {
+  bool valid = false;
+  double speed_lo = 0, speed_hi = 0, dir_lo = 0, dir_hi = 0;
+  double mean_x = 0, mean_y = 0;  // nominal local vector
+};
+
+}  // namespace
+
+// ---- bathymetry ------------------------------------------------------------------------------
+
+Expected<std::vector<double>> resample_bathymetry(const GeoBathymetry& bathymetry, const LocalFrame& frame,
+                                                  const RegionBox& region, std::size_t nx, std::size_t ny,
+                                                  ResampleMode mode, double land_elevation_m) {
+  const std::string source = source_of(bathymetry.provenance);
+  if (nx < 2 || ny < 2) return fail(ErrorCode::invalid_argument, "the height field needs nx, ny >= 2", source, "grid");
+  if (bathymetry.elevation_m.size() != bathymetry.grid.nx * bathymetry.grid.ny || bathymetry.elevation_m.empty()) {
+    return fail(ErrorCode::invalid_data, "bathymetry is empty or its size does not match its grid", source,
+                bathymetry.provenance.variable);
+  }
+  auto locator = detail::SourceGridLocator::create(bathymetry.grid, source);
+  if (!locator) return Unexpected(locator.error());
+  auto lattice = locate_lattice(*locator, frame, region.min_x_m, region.max_x_m, region.min_y_m, region.max_y_m, nx,
+                                ny, source);
+  if (!lattice) return Unexpected(lattice.error());
+  const std::size_t snx = bathymetry.grid.nx;
+  const std::size_t sny = bathymetry.grid.ny;
+  std::vector<double> out(nx * ny);
+  std::size_t finite = 0;
+  for (double e : bathymetry.elevation_m) finite += std::isfinite(e) ? 1 : 0;
+  if (finite == 0) return fail(ErrorCode::invalid_data, "bathymetry holds no valid value", source, bathymetry.provenance.variable);
+  for (std::size_t j = 0; j < ny; ++j) {
+    for (std::size_t i = 0; i < nx; ++i) {
+      if (mode == ResampleMode::bilinear) {
+        out[j * nx + i] = bilinear(bathymetry.elevation_m, snx, sny, lattice->fi[j * nx + i], lattice->fj[j * nx + i],
+                                   land_elevation_m);
+        continue;
+      }
+      // conservative_max: the local cells touching node (i, j) are covered by the lattice nodes
+      // i-1..i+1, j-1..j+1; the source cells meeting them lie within the padded bounding box of
+      // those nodes' images; take the maximum over those cells' corner nodes.
+      double fi_lo = std::numeric_limits<double>::infinity(), fi_hi = -fi_lo;
+      double fj_lo = fi_lo, fj_hi = -fi_lo;
+      for (std::size_t b = (j == 0 ? 0 : j - 1); b <= std::min(j + 1, ny - 1); ++b) {
+        for (std::size_t a = (i == 0 ? 0 : i - 1); a <= std::min(i + 1, nx - 1); ++a) {
+          fi_lo = std::min(fi_lo, lattice->fi[b * nx + a]);
+          fi_hi = std::max(fi_hi, lattice->fi[b * nx + a]);
+          fj_lo = std::min(fj_lo, lattice->fj[b * nx + a]);
+          fj_hi = std::max(fj_hi, lattice->fj[b * nx + a]);
+        }
+      }
+      const auto clampi = [](double v, std::size_t n) {
+        return static_cast<std::size_t>(std::clamp(v, 0.0, static_cast<double>(n - 1)));
+      };
+      const std::size_t i0 = clampi(std::floor(fi_lo - kFootprintPad), snx);
+      const std::size_t i1 = clampi(std::ceil(fi_hi + kFootprintPad), snx);
+      const std::size_t j0 = clampi(std::floor(fj_lo - kFootprintPad), sny);
+      const std::size_t j1 = clampi(std::ceil(fj_hi + kFootprintPad), sny);
+      double m = -std::numeric_limits<double>::infinity();
+      for (std::size_t b = j0; b <= j1; ++b) {
+        for (std::size_t a = i0; a <= i1; ++a) {
+          const double e = bathymetry.elevation_m[b * snx + a];
+          m = std::max(m, std::isnan(e) ? land_elevation_m : e);
+        }
+      }
+      out[j * nx + i] = m;
+    }
+  }
+  return out;
+}
+
+Expected<HeightField> height_field_from_geo(const GeoBathymetry& bathymetry, const LocalFrame& frame,
+                                            const RegionBox& region, std::size_t nx, std::size_t ny,
+                                            ResampleMode mode, double land_elevation_m) {
+  auto values = resample_bathymetry(bathymetry, frame, region, nx, ny, mode, land_elevation_m);
+  if (!values) return Unexpected(values.error());
+  return HeightField::create(region.min_x_m, region.min_y_m, (region.max_x_m - region.min_x_m) / static_cast<double>(nx - 1),
+                             (region.max_y_m - region.min_y_m) / static_cast<double>(ny - 1), nx, ny, std::move(*values));
+}
+
+Expected<GeoBathymetry> bathymetry_from_fill_mask(const GeoCurrentData& currents) {
+  const std::string source = source_of(currents.provenance);
+  const std::size_t nx = currents.grid.nx, ny = currents.grid.ny, nz = currents.depth_m.size();
+  const std::size_t nt = currents.time_s.size();
+  if (nx == 0 || ny == 0 || nz == 0 || nt == 0 || currents.east_mps.size() != nt * nz * ny * nx ||
+      currents.north_mps.size() != currents.east_mps.size()) {
+    return fail(ErrorCode::invalid_data, "current data is empty or its size does not match its axes", source,
+                currents.provenance.variable);
+  }
+  GeoBathymetry out;
+  out.grid = currents.grid;
+  out.provenance = currents.provenance;
+  out.provenance.assumptions.push_back(
+      "seabed from the current fill mask: depth of the deepest level valid at every snapshot with all levels above it "
+      "(the shallowest seabed the mask allows)");
+  out.elevation_m.assign(nx * ny, std::nan(""));
+  std::size_t water = 0;
+  for (std::size_t j = 0; j < ny; ++j) {
+    for (std::size_t i = 0; i < nx; ++i) {
+      std::size_t deepest = nz;  // none
+      for (std::size_t k = 0; k < nz; ++k) {
+        bool valid = true;
+        for (std::size_t t = 0; t < nt && valid; ++t) {
+          const std::size_t idx = ((t * nz + k) * ny + j) * nx + i;
+          valid = std::isfinite(currents.east_mps[idx]) && std::isfinite(currents.north_mps[idx]);
+        }
+        if (!valid) break;
+        deepest = k;
+      }
+      if (deepest < nz) {
+        out.elevation_m[j * nx + i] = -currents.depth_m[deepest];
+        ++water;
+      }
+    }
+  }
+  if (water == 0) return fail(ErrorCode::invalid_data, "the current data has no valid (water) column", source, "");
+  return out;
+}
+
+// ---- currents ----------------------------------------------------------------------------------
+
+Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, const LocalFrame& frame,
+                                            const RegionBox& region, std::size_t nx, std::size_t ny,
+                                            const CurrentUncertainty& unc) {
+  const std::string source = source_of(currents.provenance);
+  const std::size_t snx = currents.grid.nx, sny = currents.grid.ny, snz = currents.depth_m.size();
+  const std::size_t snt = currents.time_s.size();
+  if (snx == 0 || sny == 0 || snz == 0 || snt == 0 || currents.east_mps.size() != snt * snz * sny * snx ||
+      currents.north_mps.size() != currents.east_mps.size()) {
+    return fail(ErrorCode::invalid_data, "current data is empty or its size does not match its axes", source,
+                currents.provenance.variable);
+  }
+  for (std::size_t k = 0; k < snz; ++k) {
+    if (!std::isfinite(currents.depth_m[k]) || currents.depth_m[k] < 0.0 ||
+        (k > 0 && !(currents.depth_m[k] > currents.depth_m[k - 1]))) {
+      return fail(ErrorCode::invalid_data, "depth levels must be finite, >= 0 and strictly increasing", source, "depth");
+    }
+  }
+  if (unc.mode == CurrentTimeMode::index && unc.time_index >= snt) {
+    return fail(ErrorCode::invalid_argument,
+                "time index " + std::to_string(unc.time_index) + " is beyond the " + std::to_string(snt) +
+                    " snapshots of the data",
+                source, "currents.time.index");
+  }
+  if (nx < 1 || ny < 1) return fail(ErrorCode::invalid_argument, "the current grid needs nx, ny >= 1", source, "grid");
+  auto locator = detail::SourceGridLocator::create(currents.grid, source);
+  if (!locator) return Unexpected(locator.error());
+  // Cell corners and centres in source index space.
+  auto corners = locate_lattice(*locator, frame, region.min_x_m, region.max_x_m, region.min_y_m, region.max_y_m, nx + 1,
+                                ny + 1, source);
+  if (!corners) return Unexpected(corners.error());
+  const double hx = 0.5 * (region.max_x_m - region.min_x_m) / static_cast<double>(nx);
+  const double hy = 0.5 * (region.max_y_m - region.min_y_m) / static_cast<double>(ny);
+  auto centres = locate_lattice(*locator, frame, region.min_x_m + hx, region.max_x_m - hx, region.min_y_m + hy,
+                                region.max_y_m - hy, nx, ny, source);
+  if (!centres) return Unexpected(centres.error());
+
+  // Per source column: meridian convergence (rotation from geographic east to local x).
+  std::vector<double> gamma_rad(snx * sny);
+  for (std::size_t j = 0; j < sny; ++j) {
+    for (std::size_t i = 0; i < snx; ++i) {
+      const auto [lon, lat] = locator->node_lon_lat(i, j);
+      gamma_rad[j * snx + i] = frame.convergence_deg(lon, lat) * kDegToRad;
+    }
+  }
+  const double phi = unc.phi_mps;
+  const double theta = unc.theta_deg * kDegToRad;
+  auto node_box = [&](std::size_t k, std::size_t j, std::size_t i) {
+    NodeBox box;
+    const std::size_t t0 = unc.mode == CurrentTimeMode::index ? unc.time_index : 0;
+    const std::size_t t1 = unc.mode == CurrentTimeMode::index ? unc.time_index + 1 : snt;
+    detail::DirectionHull dirs;
+    box.speed_lo = std::numeric_limits<double>::infinity();
+    box.speed_hi = 0.0;
+    const double g = gamma_rad[j * snx + i];
+    for (std::size_t t = t0; t < t1; ++t) {
+      const std::size_t idx = ((t * snz + k) * sny + j) * snx + i;
+      const double u = currents.east_mps[idx];
+      const double v = currents.north_mps[idx];
+      if (!std::isfinite(u) || !std::isfinite(v)) return NodeBox{};
+      const double s = std::hypot(u, v);
+      const double d = std::atan2(v, u) + g;
+      box.speed_lo = std::min(box.speed_lo, std::max(0.0, round_down(s - phi)));
+      box.speed_hi = std::max(box.speed_hi, round_up(s + phi));
+      dirs.add(round_down(d - theta), round_up(d + theta));
+      box.mean_x += s * std::cos(d);
+      box.mean_y += s * std::sin(d);
+    }
+    const Interval hull = dirs.hull();
+    box.dir_lo = hull.lo();
+    box.dir_hi = hull.hi();
+    box.mean_x /= static_cast<double>(t1 - t0);
+    box.mean_y /= static_cast<double>(t1 - t0);
+    box.valid = true;
+    return box;
+  };
+  std::vector<NodeBox> boxes(snz * sny * snx);
+  for (std::size_t k = 0; k < snz; ++k)
+    for (std::size_t j = 0; j < sny; ++j)
+      for (std::size_t i = 0; i < snx; ++i) boxes[(k * sny + j) * snx + i] = node_box(k, j, i);
+
+  CurrentGrid grid;
+  grid.x_edges_m.resize(nx + 1);
+  grid.y_edges_m.resize(ny + 1);
+  for (std::size_t i = 0; i <= nx; ++i) grid.x_edges_m[i] = node_coordinate(region.min_x_m, region.max_x_m, i, nx + 1);
+  for (std::size_t j = 0; j <= ny; ++j) grid.y_edges_m[j] = node_coordinate(region.min_y_m, region.max_y_m, j, ny + 1);
+  grid.z_edges_m = z_edges_from_levels(currents.depth_m);
+  grid.times_s = {0.0};
+  grid.cells.resize(snz * ny * nx);
+  std::size_t valid_cells = 0;
+  for (std::size_t j = 0; j < ny; ++j) {
+    for (std::size_t i = 0; i < nx; ++i) {
+      // Footprint: source nodes whose (Voronoi) cells [n - 1/2, n + 1/2] meet the padded bounding
+      // box of the local cell's corner images.
+      double fi_lo = std::numeric_limits<double>::infinity(), fi_hi = -fi_lo, fj_lo = fi_lo, fj_hi = -fi_lo;
+      for (std::size_t b = j; b <= j + 1; ++b) {
+        for (std::size_t a = i; a <= i + 1; ++a) {
+          fi_lo = std::min(fi_lo, corners->fi[b * (nx + 1) + a]);
+          fi_hi = std::max(fi_hi, corners->fi[b * (nx + 1) + a]);
+          fj_lo = std::min(fj_lo, corners->fj[b * (nx + 1) + a]);
+          fj_hi = std::max(fj_hi, corners->fj[b * (nx + 1) + a]);
+        }
+      }
+      const auto clampi = [](double v, std::size_t n) {
+        return static_cast<std::size_t>(std::clamp(v, 0.0, static_cast<double>(n - 1)));
+      };
+      const std::size_t i0 = clampi(std::ceil(fi_lo - 0.5 - kFootprintPad), snx);
+      const std::size_t i1 = clampi(std::floor(fi_hi + 0.5 + kFootprintPad), snx);
+      const std::size_t j0 = clampi(std::ceil(fj_lo - 0.5 - kFootprintPad), sny);
+      const std::size_t j1 = clampi(std::floor(fj_hi + 0.5 + kFootprintPad), sny);
+      const std::size_t ni = clampi(std::round(centres->fi[j * nx + i]), snx);
+      const std::size_t nj = clampi(std::round(centres->fj[j * nx + i]), sny);
+      for (std::size_t k = 0; k < snz; ++k) {
+        CurrentCell cell;
+        const NodeBox& nearest = boxes[(k * sny + nj) * snx + ni];
+        if (nearest.valid) {
+          detail::DirectionHull dirs;
+          double lo = std::numeric_limits<double>::infinity(), hi = 0.0, mx = 0.0, my = 0.0;
+          std::size_t count = 0;
+          for (std::size_t b = j0; b <= j1; ++b) {
+            for (std::size_t a = i0; a <= i1; ++a) {
+              const NodeBox& nb = boxes[(k * sny + b) * snx + a];
+              if (!nb.valid) continue;
+              lo = std::min(lo, nb.speed_lo);
+              hi = std::max(hi, nb.speed_hi);
+              dirs.add(nb.dir_lo, nb.dir_hi);
+              mx += nb.mean_x;
+              my += nb.mean_y;
+              ++count;
+            }
+          }
+          if (count > 0) {
+            cell.valid = true;
+            cell.speed_mps = Interval(lo, hi);
+            cell.direction_rad = dirs.hull();
+            cell.east_mps = mx / static_cast<double>(count);
+            cell.north_mps = my / static_cast<double>(count);
+            ++valid_cells;
+          }
+        }
+        // Local layer index runs from the deepest (0) to the surface.
+        grid.cells[grid.index(0, snz - 1 - k, j, i)] = cell;
+      }
+    }
+  }
+  if (valid_cells == 0) {
+    return fail(ErrorCode::invalid_data, "the current data has no valid (water) value in the region", source, "region");
+  }
+  return grid;
+}
+
+// ---- scenario -> environment -----------------------------------------------------------------
+
+namespace {
+
+Expected<HeightField> builtin_seabed(const std::string& name, const RegionBox& region, std::size_t nx, std::size_t ny) {
+  std::vector<double> elevation(nx * ny);
+  for (std::size_t j = 0; j < ny; ++j) {
+    for (std::size_t i = 0; i < nx; ++i) {
+      elevation[j * nx + i] = synthetic_seabed_elevation_m(name, static_cast<double>(i) / static_cast<double>(nx - 1),
+                                                           static_cast<double>(j) / static_cast<double>(ny - 1));
+    }
+  }
+  return HeightField::create(region.min_x_m, region.min_y_m, (region.max_x_m - region.min_x_m) / static_cast<double>(nx - 1),
+                             (region.max_y_m - region.min_y_m) / static_cast<double>(ny - 1), nx, ny, std::move(elevation));
+}
+
+CurrentGrid builtin_currents(const std::string& name, const RegionBox& region, std::size_t nx, std::size_t ny,
+                             double phi_mps, double theta_rad) {
+  const std::vector<double>& levels = builtin_depth_levels_m();
+  const std::size_t nz = levels.size();
+  CurrentGrid grid;
+  grid.x_edges_m.resize(nx + 1);
+  grid.y_edges_m.resize(ny + 1);
+  for (std::size_t i = 0; i <= nx; ++i) grid.x_edges_m[i] = node_coordinate(region.min_x_m, region.max_x_m, i, nx + 1);
+  for (std::size_t j = 0; j <= ny; ++j) grid.y_edges_m[j] = node_coordinate(region.min_y_m, region.max_y_m, j, ny + 1);
+  grid.z_edges_m = z_edges_from_levels(levels);
+  grid.times_s = {0.0};
+  grid.cells.resize(nz * ny * nx);
+  for (std::size_t j = 0; j < ny; ++j) {
+    for (std::size_t i = 0; i < nx; ++i) {
+      const double xi = (static_cast<double>(i) + 0.5) / static_cast<double>(nx);
+      const double eta = (static_cast<double>(j) + 0.5) / static_cast<double>(ny);
+      const double seabed = synthetic_seabed_elevation_m(name, xi, eta);
+      for (std::size_t k = 0; k < nz; ++k) {
+        CurrentCell cell;
+        const double depth = levels[k];
+        // The node is water when it lies above the seabed (the reanalysis' NaN masking).
+        if (-depth > seabed) {
+          const SyntheticCurrent c = synthetic_current(name, xi, eta, depth, seabed);
+          const double s = std::hypot(c.east_mps, c.north_mps);
+          const double d = std::atan2(c.north_mps, c.east_mps);
+          cell.valid = true;
+          cell.east_mps = c.east_mps;
+          cell.north_mps = c.north_mps;
+          cell.speed_mps = Interval(std::max(0.0, round_down(s - phi_mps)), round_up(s + phi_mps));
+          cell.direction_rad = Interval(round_down(d - theta_rad), round_up(d + theta_rad));
+        }
+        grid.cells[grid.index(0, nz - 1 - k, j, i)] = cell;
+      }
+    }
+  }
+  return grid;
+}
+
+// The cell of the current grid containing p, or nullptr outside.
+const CurrentCell* cell_at(const CurrentGrid& g, const Vec3& p) {
+  auto find = [](const std::vector<double>& e, double v) -> std::optional<std::size_t> {
+    if (e.size() < 2 || v < e.front() || v > e.back()) return std::nullopt;
+    auto it = std::upper_bound(e.begin(), e.end(), v);
+    std::size_t k = static_cast<std::size_t>(it - e.begin());
+    if (k == 0) k = 1;
+    if (k >= e.size()) k = e.size() - 1;
+    return k - 1;
+  };
+  const auto i = find(g.x_edges_m, p.x), j = find(g.y_edges_m, p.y), k = find(g.z_edges_m, p.z);
+  if (!i || !j || !k) return nullptr;
+  return &g.cell(0, *k, *j, *i);
+}
+
+// Checks of one endpoint; returns an error description or nothing.
+std::optional<Error> check_endpoint(const Environment& env, const Vec3& p, const GeoPoint& geo, const char* field) {
+  const std::string where = std::string(field) + " (lon " + std::to_string(geo.lon_deg) + ", lat " +
+                            std::to_string(geo.lat_deg) + ", depth " + std::to_string(geo.depth_m) + " m)";
+  const RegionBox& r = env.region;
+  if (p.x < r.min_x_m || p.x > r.max_x_m || p.y < r.min_y_m || p.y > r.max_y_m || p.z < r.min_z_m || p.z > r.max_z_m) {
+    return make_error(ErrorCode::position_outside_data,
+                      where + " is outside the planning box (the largest local rectangle inside the region)", "scenario",
+                      field);
+  }
+  const CurrentCell* cell = cell_at(env.currents, p);
+  if (cell == nullptr) {
+    return make_error(ErrorCode::position_outside_data, where + " is outside the current data", "scenario", field);
+  }
+  if (env.seabed) {
+    const double seabed = height_field_elevation(*env.seabed, p.x, p.y);
+    if (seabed >= 0.0) {
+      return make_error(ErrorCode::position_on_land,
+                        where + " is on land (seabed elevation " + std::to_string(seabed) + " m)", "scenario", field);
+    }
+    if (seabed >= p.z) {
+      return make_error(ErrorCode::position_on_land,
+                        where + " is under the seabed (seabed at depth " + std::to_string(-seabed) + " m)", "scenario",
+                        field);
+    }
+  }
+  if (!cell->valid) {
+    const CurrentCell* top = cell_at(env.currents, {p.x, p.y, 0.0});
+    const bool land = top == nullptr || !top->valid;
+    return make_error(ErrorCode::position_on_land,
+                      where + (land ? " is on land in the current data (no valid current at the surface)"
+                                    : " is in a cell the current data marks as under the seabed"),
+                      "scenario", field);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Expected<Environment> build_environment(const Scenario& scenario) {
+  return build_environment(scenario, default_data_readers());
+}
+
+Expected<Environment> build_environment(const Scenario& sc, const DataReaders& readers) {
+  const double origin_lon = sc.origin_lon_deg.value_or(0.5 * (sc.region.lon_min_deg + sc.region.lon_max_deg));
+  const double origin_lat = sc.origin_lat_deg.value_or(0.5 * (sc.region.lat_min_deg + sc.region.lat_max_deg));
+  auto frame = LocalFrame::create(origin_lon, origin_lat);
+  if (!frame) return Unexpected(frame.error());
+  Environment env;
+  env.name = sc.name;
+  env.frame = frame->info(sc.region);
+  env.region = frame->inner_region(sc.region, sc.depth_min_m, sc.depth_max_m);
+  env.auv_speed_mps = sc.auv_speed_mps;
+  const bool uncertain = sc.uncertainty.enabled;
+  const double phi = uncertain ? sc.uncertainty.phi_mps : 0.0;
+  const double theta_deg = uncertain ? sc.uncertainty.theta_deg : 0.0;
+
+  // Currents (read once; the fill-mask seabed reuses them).
+  std::optional<GeoCurrentData> geo_currents;
+  if (sc.currents.kind == CurrentSourceKind::builtin) {
+    env.currents = builtin_currents(sc.currents.builtin, env.region, sc.currents.nx ? sc.currents.nx : 40,
+                                    sc.currents.ny ? sc.currents.ny : 40, phi, theta_deg * kDegToRad);
+  } else {
+    if (!readers.read_currents) return fail(ErrorCode::internal, "no current reader configured", sc.source, "currents");
+    auto data = readers.read_currents(sc.currents);
+    if (!data) return Unexpected(data.error());
+    geo_currents = std::move(*data);
+    auto locator = detail::SourceGridLocator::create(geo_currents->grid, source_of(geo_currents->provenance));
+    if (!locator) return Unexpected(locator.error());
+    const std::size_t nx = sc.currents.nx ? sc.currents.nx : default_count(*locator, *frame, env.region, true);
+    const std::size_t ny = sc.currents.ny ? sc.currents.ny : default_count(*locator, *frame, env.region, false);
+    auto grid = current_grid_from_geo(*geo_currents, *frame, env.region, nx, ny,
+                                      {phi, theta_deg, sc.currents.time_mode, sc.currents.time_index});
+    if (!grid) return Unexpected(grid.error());
+    env.currents = std::move(*grid);
+  }
+  if (env.region.min_z_m < env.currents.z_edges_m.front()) {
+    return fail(ErrorCode::position_outside_data,
+                "region.depth_max_m (" + std::to_string(sc.depth_max_m) + " m) is deeper than the current data (" +
+                    std::to_string(-env.currents.z_edges_m.front()) + " m)",
+                sc.source, "region.depth_max_m");
+  }
+
+  // Seabed.
+  switch (sc.bathymetry.kind) {
+    case BathymetrySourceKind::builtin: {
+      auto hf = builtin_seabed(sc.bathymetry.builtin, env.region, sc.bathymetry.nx ? sc.bathymetry.nx : 41,
+                               sc.bathymetry.ny ? sc.bathymetry.ny : 41);
+      if (!hf) return Unexpected(hf.error());
+      env.seabed = std::move(*hf);
+      break;
+    }
+    case BathymetrySourceKind::file:
+    case BathymetrySourceKind::from_current_fill_mask: {
+      GeoBathymetry bathymetry;
+      if (sc.bathymetry.kind == BathymetrySourceKind::file) {
+        if (!readers.read_bathymetry) return fail(ErrorCode::internal, "no bathymetry reader configured", sc.source, "bathymetry");
+        auto data = readers.read_bathymetry(sc.bathymetry);
+        if (!data) return Unexpected(data.error());
+        bathymetry = std::move(*data);
+      } else {
+        if (!geo_currents) {
+          return fail(ErrorCode::invalid_scenario, "from_current_fill_mask needs currents from files", sc.source,
+                      "bathymetry.source");
+        }
+        auto data = bathymetry_from_fill_mask(*geo_currents);
+        if (!data) return Unexpected(data.error());
+        bathymetry = std::move(*data);
+      }
+      auto locator = detail::SourceGridLocator::create(bathymetry.grid, source_of(bathymetry.provenance));
+      if (!locator) return Unexpected(locator.error());
+      const std::size_t nx = sc.bathymetry.nx ? sc.bathymetry.nx : default_count(*locator, *frame, env.region, true) + 1;
+      const std::size_t ny = sc.bathymetry.ny ? sc.bathymetry.ny : default_count(*locator, *frame, env.region, false) + 1;
+      auto hf = height_field_from_geo(bathymetry, *frame, env.region, nx, ny, sc.bathymetry.resample,
+                                      sc.bathymetry.land_elevation_m);
+      if (!hf) return Unexpected(hf.error());
+      env.seabed = std::move(*hf);
+      break;
+    }
+    case BathymetrySourceKind::mesh:
+      return fail(ErrorCode::invalid_scenario,
+                  "triangle-mesh seabeds are not yet assembled into an Environment (the mesh reader lands separately); "
+                  "use a gridded bathymetry",
+                  sc.source, "bathymetry.source");
+  }
+
+  // Hazards.
+  for (const HazardSpec& h : sc.hazards) {
+    Hazard hz;
+    hz.name = h.name;
+    hz.centre = frame->to_local({h.lon_deg, h.lat_deg, h.depth_m});
+    hz.uncertainty_radius_m = uncertain ? h.uncertainty_radius_m.value_or(sc.uncertainty.hazard_radius_m) : 0.0;
+    hz.l_min_m = h.l_min_m;
+    hz.l_max_m = h.l_max_m;
+    env.hazards.push_back(hz);
+  }
+
+  // Start and end, both checked, reported together.
+  env.start = frame->to_local(sc.start);
+  env.end = frame->to_local(sc.end);
+  const auto start_problem = check_endpoint(env, env.start, sc.start, "start");
+  const auto end_problem = check_endpoint(env, env.end, sc.end, "end");
+  if (start_problem || end_problem) {
+    Error e = start_problem ? *start_problem : *end_problem;
+    if (start_problem && end_problem) e.message = start_problem->message + "; " + end_problem->message;
+    e.source = sc.source;
+    return Unexpected(e);
+  }
+  return env;
+}
+
+}  // namespace auvplan
