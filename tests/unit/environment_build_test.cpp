@@ -1,0 +1,379 @@
+// build_environment: the built-in paper maps (facts of their seabed, currents and hazards) and
+// the errors for endpoints on land, under the seabed or outside the data, and for data that does
+// not cover the region, using synthetic geographic data injected through DataReaders.
+// Links HeightField::create (geometry/height_field.cpp).
+#include "auvplan/environment/environment_builder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "auvplan/environment/builtin_scenarios.hpp"
+
+namespace auvplan {
+namespace {
+
+double distance_point_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  double t = dot(p - a, ab) / dot(ab, ab);
+  t = std::clamp(t, 0.0, 1.0);
+  return norm(p - (a + t * ab));
+}
+
+class BuiltinMaps : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BuiltinMaps, BuildWithStartAndEndInWaterInsideTheRegion) {
+  auto sc = builtin_scenario(GetParam());
+  ASSERT_TRUE(sc) << sc.error().describe();
+  auto env = build_environment(*sc);
+  ASSERT_TRUE(env) << env.error().describe();
+  EXPECT_EQ(env->currents.nx(), 40u);
+  EXPECT_EQ(env->currents.ny(), 40u);
+  EXPECT_EQ(env->currents.nz(), 24u);
+  ASSERT_TRUE(env->seabed.has_value());
+  EXPECT_EQ(env->seabed->nx(), 41u);
+  EXPECT_EQ(env->auv_speed_mps, 0.9);
+  for (const Vec3& p : {env->start, env->end}) {
+    auto seabed = seabed_elevation(FpEnvironmentGuard(), *env->seabed, p.x, p.y);
+    ASSERT_TRUE(seabed);
+    EXPECT_LT(seabed->hi(), p.z - 50.0) << "at least 50 m of water below the endpoint";
+    EXPECT_GE(p.x, env->region.min_x_m);
+    EXPECT_LE(p.x, env->region.max_x_m);
+  }
+  EXPECT_LT(env->frame.max_distance_distortion, 1e-3);
+  // The straight route is long: about 434 km (Map 1) / 391 km (Map 2) in the paper's frame.
+  const double straight = norm(env->end - env->start);
+  EXPECT_GT(straight, 380e3);
+  EXPECT_LT(straight, 450e3);
+}
+
+TEST_P(BuiltinMaps, HazardsSitNearTheStraightRouteAndTheFastCorridor) {
+  auto env = build_environment(*builtin_scenario(GetParam()));
+  ASSERT_TRUE(env);
+  ASSERT_EQ(env->hazards.size(), 5u);
+  int near_line = 0;
+  for (const Hazard& h : env->hazards) {
+    EXPECT_EQ(h.uncertainty_radius_m, 5000.0);
+    EXPECT_EQ(h.l_min_m, 2000.0);
+    EXPECT_EQ(h.l_max_m, 20000.0);
+    if (distance_point_segment(h.centre, env->start, env->end) < h.l_max_m + h.uncertainty_radius_m) ++near_line;
+  }
+  EXPECT_GE(near_line, 1) << "the straight route must carry some danger";
+  // The fastest cells (the jet) pass within l_max of some hazard: speed costs danger.
+  const CurrentGrid& g = env->currents;
+  double best = 0.0;
+  Vec3 fastest;
+  for (std::size_t j = 0; j < g.ny(); ++j) {
+    for (std::size_t i = 0; i < g.nx(); ++i) {
+      const CurrentCell& c = g.cell(0, g.nz() - 1, j, i);
+      if (c.valid && std::hypot(c.east_mps, c.north_mps) > best) {
+        best = std::hypot(c.east_mps, c.north_mps);
+        fastest = {0.5 * (g.x_edges_m[i] + g.x_edges_m[i + 1]), 0.5 * (g.y_edges_m[j] + g.y_edges_m[j + 1]), 0.0};
+      }
+    }
+  }
+  EXPECT_GT(best, 0.5);
+  EXPECT_LT(best, 0.9 - 0.05) << "every cell stays passable at V = 0.9 with phi = 0.05";
+  double nearest = 1e30;
+  for (const Hazard& h : env->hazards) nearest = std::min(nearest, std::hypot(h.centre.x - fastest.x, h.centre.y - fastest.y));
+  EXPECT_LT(nearest, 60e3);
+}
+
+TEST_P(BuiltinMaps, CurrentsWeakenWithDepthAndReverseNearTheSeabed) {
+  auto env = build_environment(*builtin_scenario(GetParam()));
+  ASSERT_TRUE(env);
+  const CurrentGrid& g = env->currents;
+  const std::size_t top = g.nz() - 1;
+  double surface = 0.0, deep = 0.0;
+  std::size_t reversed = 0, deep_pairs = 0, invalid_below = 0;
+  for (std::size_t j = 0; j < g.ny(); ++j) {
+    for (std::size_t i = 0; i < g.nx(); ++i) {
+      const CurrentCell& s = g.cell(0, top, j, i);
+      if (!s.valid) continue;
+      surface += std::hypot(s.east_mps, s.north_mps);
+      const CurrentCell& d = g.cell(0, top - 10, j, i);  // 250 m
+      if (d.valid) deep += std::hypot(d.east_mps, d.north_mps);
+      // Lowest valid cell of a column whose seabed lies inside the grid, deeper than 400 m: there
+      // the flow opposes the surface flow (the counter-current).
+      bool seabed_in_grid = false;
+      for (std::size_t k = 0; k < top; ++k) {
+        const CurrentCell& b = g.cell(0, k, j, i);
+        if (!b.valid) {
+          ++invalid_below;
+          seabed_in_grid = true;
+          continue;
+        }
+        const double depth = builtin_depth_levels_m()[g.nz() - 1 - k];
+        if (seabed_in_grid && std::hypot(s.east_mps, s.north_mps) > 0.1 && depth >= 400.0) {
+          ++deep_pairs;
+          if (b.east_mps * s.east_mps + b.north_mps * s.north_mps < 0.0) ++reversed;
+        }
+        break;
+      }
+    }
+  }
+  EXPECT_GT(surface, 2.0 * deep) << "shear: the surface layer is at least twice as fast as 250 m";
+  ASSERT_GT(deep_pairs, 10u);
+  EXPECT_GT(static_cast<double>(reversed), 0.8 * static_cast<double>(deep_pairs)) << "counter-current at the seabed";
+  EXPECT_GT(invalid_below, 0u) << "cells under the seabed are invalid";
+  // Boxes: phi and theta around the nominal value.
+  const CurrentCell& c = g.cell(0, top, g.ny() / 2, g.nx() / 2);
+  ASSERT_TRUE(c.valid);
+  EXPECT_NEAR(c.speed_mps.hi() - std::hypot(c.east_mps, c.north_mps), 0.05, 1e-9);
+  EXPECT_NEAR(c.direction_rad.width(), 20.0 * M_PI / 180.0, 1e-9);
+}
+
+TEST_P(BuiltinMaps, SeabedHasShelfDeepWaterSeamountsAndAnIsland) {
+  const std::string field = GetParam();
+  double lo = 0.0, hi = -1e9;
+  for (int j = 0; j <= 100; ++j) {
+    for (int i = 0; i <= 100; ++i) {
+      const double e = synthetic_seabed_elevation_m(field, i / 100.0, j / 100.0);
+      lo = std::min(lo, e);
+      hi = std::max(hi, e);
+    }
+  }
+  EXPECT_LT(lo, -2500.0) << "deep water";
+  EXPECT_GT(hi, 100.0) << "an island above the surface";
+  auto env = build_environment(*builtin_scenario(field));
+  ASSERT_TRUE(env);
+  std::size_t land_cells = 0;
+  const CurrentGrid& g = env->currents;
+  for (std::size_t j = 0; j < g.ny(); ++j)
+    for (std::size_t i = 0; i < g.nx(); ++i) land_cells += g.cell(0, g.nz() - 1, j, i).valid ? 0 : 1;
+  EXPECT_GT(land_cells, 0u) << "the island masks surface cells";
+  EXPECT_LT(land_cells, 80u);
+}
+
+TEST(BuiltinMap1, SeamountRisesOnTheStraightRouteAndTheShelfHoldsTheStart) {
+  // Seamount S1 at (0.42, 0.40) tops out near 250 m depth, surrounded by deep water.
+  EXPECT_NEAR(synthetic_seabed_elevation_m("paper-map1", 0.42, 0.40), -250.0, 40.0);
+  EXPECT_LT(synthetic_seabed_elevation_m("paper-map1", 0.42, 0.52), -2000.0);
+  EXPECT_GT(synthetic_seabed_elevation_m("paper-map1", 0.0625, 0.0625), -300.0);  // shelf at the start
+  EXPECT_GT(synthetic_seabed_elevation_m("paper-map1", 0.28, 0.55), 200.0);       // island
+}
+
+TEST(BuiltinMap2, CreteGrazesTheStraightRouteFromTheStart) {
+  EXPECT_GT(synthetic_seabed_elevation_m("paper-map2", 0.47, 0.82), 1000.0);
+  EXPECT_GT(synthetic_seabed_elevation_m("paper-map2", 0.22, 0.82), 0.0);  // west tip is land
+  EXPECT_LT(synthetic_seabed_elevation_m("paper-map2", 0.16, 0.82), 0.0);  // the straight route passes just west
+  EXPECT_LT(synthetic_seabed_elevation_m("paper-map2", 0.05, 0.03), -100.0);  // Libyan shelf
+  EXPECT_GT(synthetic_seabed_elevation_m("paper-map2", 0.05, 0.03), -200.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, BuiltinMaps, ::testing::Values("paper-map1", "paper-map2"));
+
+TEST(BuiltinScenarios, ListNamesEveryBuiltinWithADescriptionAndTheDefaultFirst) {
+  const auto list = list_builtin_scenarios();
+  ASSERT_GE(list.size(), 4u);
+  EXPECT_EQ(list.front().name, kDefaultScenarioName);
+  for (const auto& info : list) {
+    EXPECT_FALSE(info.description.empty());
+    EXPECT_EQ(info.description.find('\n'), std::string::npos);
+    EXPECT_TRUE(builtin_scenario(info.name)) << info.name;
+  }
+}
+
+TEST(BuiltinScenarios, MosboaVariantHasPointHazardsAndPointCurrents) {
+  auto env = build_environment(*builtin_scenario("paper-map1-mosboa"));
+  ASSERT_TRUE(env) << env.error().describe();
+  ASSERT_EQ(env->hazards.size(), 5u);
+  for (const Hazard& h : env->hazards) EXPECT_EQ(h.uncertainty_radius_m, 0.0);
+  const CurrentGrid& g = env->currents;
+  const CurrentCell& c = g.cell(0, g.nz() - 1, g.ny() / 2, g.nx() / 2);
+  ASSERT_TRUE(c.valid);
+  // Outward rounding leaves at most a few ulps.
+  EXPECT_LT(c.speed_mps.width(), 1e-12);
+  EXPECT_LT(c.direction_rad.width(), 1e-12);
+}
+
+// ---- synthetic geographic data through DataReaders ---------------------------------------------
+
+GeoCurrentData small_currents(double lon0, double lat0, std::size_t n, std::size_t nt) {
+  GeoCurrentData d;
+  d.grid.nx = n;
+  d.grid.ny = n;
+  for (std::size_t i = 0; i < n; ++i) d.grid.lon_deg.push_back(lon0 + 0.1 * static_cast<double>(i));
+  for (std::size_t j = 0; j < n; ++j) d.grid.lat_deg.push_back(lat0 + 0.1 * static_cast<double>(j));
+  d.depth_m = {0.0, 10.0, 30.0, 120.0};
+  for (std::size_t t = 0; t < nt; ++t) d.time_s.push_back(86400.0 * static_cast<double>(t));
+  const std::size_t total = nt * 4 * n * n;
+  d.east_mps.assign(total, 0.3);
+  d.north_mps.assign(total, 0.0);
+  for (std::size_t t = 0; t < nt; ++t) {
+    for (std::size_t k = 0; k < 4; ++k) {
+      for (std::size_t j = 0; j < n; ++j) {
+        for (std::size_t i = 0; i < n; ++i) {
+          const std::size_t idx = ((t * 4 + k) * n + j) * n + i;
+          d.north_mps[idx] = 0.1 * static_cast<double>(t);  // direction turns from day to day
+          if (i < 3) d.east_mps[idx] = d.north_mps[idx] = std::nan("");       // land on the west
+          if (j < 3 && k >= 2) d.east_mps[idx] = d.north_mps[idx] = std::nan("");  // shelf: seabed below 10 m
+        }
+      }
+    }
+  }
+  d.provenance.path = "synthetic.nc";
+  return d;
+}
+
+Scenario file_scenario() {
+  Scenario sc;
+  sc.name = "synthetic";
+  sc.source = "synthetic.json";
+  sc.region = {10.0, 11.5, 20.0, 21.5};
+  sc.depth_min_m = 0.0;
+  sc.depth_max_m = 100.0;
+  sc.start = {11.0, 21.0, 50.0};
+  sc.end = {11.3, 21.3, 20.0};
+  sc.currents.kind = CurrentSourceKind::files;
+  sc.currents.files = {"synthetic.nc"};
+  sc.bathymetry.kind = BathymetrySourceKind::from_current_fill_mask;
+  return sc;
+}
+
+DataReaders readers_for(GeoCurrentData data) {
+  DataReaders r;
+  r.read_currents = [data](const CurrentSource&) -> Expected<GeoCurrentData> { return data; };
+  r.read_bathymetry = [](const BathymetrySource&) -> Expected<GeoBathymetry> {
+    return fail(ErrorCode::file_not_found, "unused", "x");
+  };
+  return r;
+}
+
+TEST(EnvironmentFromData, FillMaskSeabedAndCurrentsBuildInTheLocalFrame) {
+  auto env = build_environment(file_scenario(), readers_for(small_currents(9.9, 19.9, 20, 1)));
+  ASSERT_TRUE(env) << env.error().describe();
+  // Default resolution: about one local cell per 0.1 degree source step over 1.5 degrees.
+  EXPECT_NEAR(static_cast<double>(env->currents.nx()), 15.0, 1.0);
+  EXPECT_EQ(env->currents.nz(), 4u);
+  EXPECT_EQ(env->currents.z_edges_m.front(), -165.0);
+  EXPECT_EQ(env->currents.z_edges_m.back(), 0.0);
+  ASSERT_TRUE(env->seabed);
+  // Deep columns: the deepest level (120 m) is valid, so the conservative seabed sits at -120 m.
+  auto e = seabed_elevation(FpEnvironmentGuard(), *env->seabed, env->start.x, env->start.y);
+  ASSERT_TRUE(e);
+  EXPECT_NEAR(e->midpoint(), -120.0, 1e-6);
+}
+
+TEST(EnvironmentFromData, EnvelopeCoversEveryDayAndIndexModeOnlyOne) {
+  Scenario sc = file_scenario();
+  sc.uncertainty.phi_mps = 0.0;
+  sc.uncertainty.theta_deg = 0.0;
+  sc.currents.time_mode = CurrentTimeMode::envelope;
+  auto env = build_environment(sc, readers_for(small_currents(9.9, 19.9, 20, 3)));
+  ASSERT_TRUE(env) << env.error().describe();
+  const CurrentGrid& g = env->currents;
+  const CurrentCell& c = g.cell(0, g.nz() - 1, g.ny() / 2, g.nx() / 2);
+  ASSERT_TRUE(c.valid);
+  // Days: (0.3, 0), (0.3, 0.1), (0.3, 0.2): speeds 0.3 .. 0.3606, directions 0 .. atan2(0.2, 0.3).
+  EXPECT_LE(c.speed_mps.lo(), 0.3);
+  EXPECT_GE(c.speed_mps.hi(), std::hypot(0.3, 0.2));
+  EXPECT_LT(c.speed_mps.hi(), std::hypot(0.3, 0.2) + 1e-9);
+  const double gamma = 0.02;  // the convergence here is below about 0.3 deg; allow it
+  EXPECT_LE(c.direction_rad.lo(), 0.0 + gamma);
+  EXPECT_GE(c.direction_rad.hi(), std::atan2(0.2, 0.3) - gamma);
+  EXPECT_LT(c.direction_rad.width(), std::atan2(0.2, 0.3) + 2 * gamma);
+  sc.currents.time_mode = CurrentTimeMode::index;
+  sc.currents.time_index = 2;
+  auto one = build_environment(sc, readers_for(small_currents(9.9, 19.9, 20, 3)));
+  ASSERT_TRUE(one);
+  const CurrentCell& d = one->currents.cell(0, g.nz() - 1, g.ny() / 2, g.nx() / 2);
+  EXPECT_NEAR(d.speed_mps.lo(), std::hypot(0.3, 0.2), 1e-9);
+  sc.currents.time_index = 3;
+  auto beyond = build_environment(sc, readers_for(small_currents(9.9, 19.9, 20, 3)));
+  ASSERT_FALSE(beyond);
+  EXPECT_EQ(beyond.error().field, "currents.time.index");
+}
+
+TEST(EnvironmentFromData, StartOnLandIsPositionOnLand) {
+  Scenario sc = file_scenario();
+  sc.start = {10.05, 21.0, 5.0};  // the three westernmost source columns are land
+  auto env = build_environment(sc, readers_for(small_currents(9.9, 19.9, 20, 1)));
+  ASSERT_FALSE(env);
+  EXPECT_EQ(env.error().code, ErrorCode::position_on_land) << env.error().describe();
+  EXPECT_EQ(env.error().field, "start");
+  EXPECT_NE(env.error().message.find("land"), std::string::npos);
+}
+
+TEST(EnvironmentFromData, EndUnderTheSeabedIsReportedWithTheStart) {
+  Scenario sc = file_scenario();
+  sc.end = {11.0, 20.05, 50.0};  // shelf: the seabed is at 10 m there
+  sc.start = {10.02, 21.0, 5.0}; // land
+  auto env = build_environment(sc, readers_for(small_currents(9.9, 19.9, 20, 1)));
+  ASSERT_FALSE(env);
+  EXPECT_EQ(env.error().code, ErrorCode::position_on_land);
+  EXPECT_NE(env.error().message.find("under the seabed"), std::string::npos) << env.error().message;
+  EXPECT_NE(env.error().message.find("start"), std::string::npos);
+  EXPECT_NE(env.error().message.find("end"), std::string::npos);
+}
+
+TEST(EnvironmentFromData, RegionOutsideTheFilesIsPositionOutsideData) {
+  Scenario sc = file_scenario();
+  auto env = build_environment(sc, readers_for(small_currents(10.5, 19.9, 20, 1)));  // data starts at 10.5 E
+  ASSERT_FALSE(env);
+  EXPECT_EQ(env.error().code, ErrorCode::position_outside_data);
+  EXPECT_EQ(env.error().field, "region");
+  EXPECT_EQ(env.error().source, "synthetic.nc");
+}
+
+TEST(EnvironmentFromData, RegionDeeperThanTheDataIsPositionOutsideData) {
+  Scenario sc = file_scenario();
+  sc.depth_max_m = 500.0;
+  auto env = build_environment(sc, readers_for(small_currents(9.9, 19.9, 20, 1)));
+  ASSERT_FALSE(env);
+  EXPECT_EQ(env.error().code, ErrorCode::position_outside_data);
+  EXPECT_EQ(env.error().field, "region.depth_max_m");
+}
+
+TEST(EnvironmentFromData, EmptyAndAllMissingDataAreInvalidData) {
+  GeoCurrentData empty = small_currents(9.9, 19.9, 20, 1);
+  empty.east_mps.clear();
+  auto a = build_environment(file_scenario(), readers_for(empty));
+  ASSERT_FALSE(a);
+  EXPECT_EQ(a.error().code, ErrorCode::invalid_data);
+  GeoCurrentData nan = small_currents(9.9, 19.9, 20, 1);
+  std::fill(nan.east_mps.begin(), nan.east_mps.end(), std::nan(""));
+  auto b = build_environment(file_scenario(), readers_for(nan));
+  ASSERT_FALSE(b);
+  EXPECT_EQ(b.error().code, ErrorCode::invalid_data);
+}
+
+TEST(EnvironmentFromData, ConservativeResamplingNeverLiesBelowTheSourceSurface) {
+  // A rough source seabed; the conservative height field must be >= the source's bilinear
+  // surface at every point checked, the bilinear one follows it.
+  GeoBathymetry b;
+  b.grid.nx = 34;
+  b.grid.ny = 34;
+  for (std::size_t i = 0; i < 34; ++i) b.grid.lon_deg.push_back(9.95 + 0.05 * static_cast<double>(i));
+  for (std::size_t j = 0; j < 34; ++j) b.grid.lat_deg.push_back(19.95 + 0.05 * static_cast<double>(j));
+  for (std::size_t j = 0; j < 34; ++j)
+    for (std::size_t i = 0; i < 34; ++i)
+      b.elevation_m.push_back(-500.0 + 300.0 * std::sin(1.7 * static_cast<double>(i)) * std::cos(2.3 * static_cast<double>(j)));
+  auto frame = LocalFrame::create(10.75, 20.75);
+  ASSERT_TRUE(frame);
+  const RegionBox region = frame->inner_region({10.0, 11.5, 20.0, 21.5}, 0.0, 100.0);
+  auto hf = height_field_from_geo(b, *frame, region, 23, 19, ResampleMode::conservative_max, 10.0);
+  ASSERT_TRUE(hf) << hf.error().describe();
+  std::size_t checked = 0;
+  for (int sj = 0; sj <= 60; ++sj) {
+    for (int si = 0; si <= 60; ++si) {
+      const double x = region.min_x_m + (region.max_x_m - region.min_x_m) * si / 60.0;
+      const double y = region.min_y_m + (region.max_y_m - region.min_y_m) * sj / 60.0;
+      const GeoPoint g = frame->to_geographic({x, y, 0.0});
+      const double fi = (g.lon_deg - 9.95) / 0.05, fj = (g.lat_deg - 19.95) / 0.05;
+      const auto i0 = static_cast<std::size_t>(fi), j0 = static_cast<std::size_t>(fj);
+      const double s = fi - static_cast<double>(i0), t = fj - static_cast<double>(j0);
+      auto at = [&](std::size_t i, std::size_t j) { return b.elevation_m[j * 34 + i]; };
+      const double source = (1 - s) * (1 - t) * at(i0, j0) + s * (1 - t) * at(i0 + 1, j0) + (1 - s) * t * at(i0, j0 + 1) +
+                            s * t * at(i0 + 1, j0 + 1);
+      auto e = seabed_elevation(FpEnvironmentGuard(), *hf, x, y);
+      ASSERT_TRUE(e);
+      ASSERT_GE(e->hi(), source - 1e-9) << "at (" << x << ", " << y << ")";
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 61u * 61u);
+}
+
+}  // namespace
+}  // namespace auvplan
