@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 
@@ -407,8 +408,10 @@ Expected<HeightField> builtin_seabed(const std::string& name, const RegionBox& r
                              (region.max_y_m - region.min_y_m) / static_cast<double>(ny - 1), nx, ny, std::move(elevation));
 }
 
+// seabed(xi, eta): elevation under a cell centre; the analytic field when the seabed is the same
+// built-in, else the environment's height field (so real bathymetry masks the synthetic flow).
 CurrentGrid builtin_currents(const std::string& name, const RegionBox& region, std::size_t nx, std::size_t ny,
-                             double phi_mps, double theta_rad) {
+                             double phi_mps, double theta_rad, const std::function<double(double, double)>& seabed_at) {
   const std::vector<double>& levels = builtin_depth_levels_m();
   const std::size_t nz = levels.size();
   CurrentGrid grid;
@@ -423,7 +426,7 @@ CurrentGrid builtin_currents(const std::string& name, const RegionBox& region, s
     for (std::size_t i = 0; i < nx; ++i) {
       const double xi = (static_cast<double>(i) + 0.5) / static_cast<double>(nx);
       const double eta = (static_cast<double>(j) + 0.5) / static_cast<double>(ny);
-      const double seabed = synthetic_seabed_elevation_m(name, xi, eta);
+      const double seabed = seabed_at(xi, eta);
       for (std::size_t k = 0; k < nz; ++k) {
         CurrentCell cell;
         const double depth = levels[k];
@@ -520,8 +523,7 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
   // Currents (read once; the fill-mask seabed reuses them).
   std::optional<GeoCurrentData> geo_currents;
   if (sc.currents.kind == CurrentSourceKind::builtin) {
-    env.currents = builtin_currents(sc.currents.builtin, env.region, sc.currents.nx ? sc.currents.nx : 40,
-                                    sc.currents.ny ? sc.currents.ny : 40, phi, theta_deg * kDegToRad);
+    // Built after the seabed (below), which masks it.
   } else {
     if (!readers.read_currents) return fail(ErrorCode::internal, "no current reader configured", sc.source, "currents");
     auto data = readers.read_currents(sc.currents);
@@ -536,7 +538,7 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
     if (!grid) return Unexpected(grid.error());
     env.currents = std::move(*grid);
   }
-  if (env.region.min_z_m < env.currents.z_edges_m.front()) {
+  if (sc.currents.kind == CurrentSourceKind::files && env.region.min_z_m < env.currents.z_edges_m.front()) {
     return fail(ErrorCode::position_outside_data,
                 "region.depth_max_m (" + std::to_string(sc.depth_max_m) + " m) is deeper than the current data (" +
                     std::to_string(-env.currents.z_edges_m.front()) + " m)",
@@ -584,6 +586,24 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
                   "triangle-mesh seabeds are not yet assembled into an Environment (the mesh reader lands separately); "
                   "use a gridded bathymetry",
                   sc.source, "bathymetry.source");
+  }
+
+  if (sc.currents.kind == CurrentSourceKind::builtin) {
+    std::function<double(double, double)> seabed_at;
+    if (sc.bathymetry.kind == BathymetrySourceKind::builtin && sc.bathymetry.builtin == sc.currents.builtin) {
+      seabed_at = [&](double xi, double eta) { return synthetic_seabed_elevation_m(sc.currents.builtin, xi, eta); };
+    } else {
+      seabed_at = [&](double xi, double eta) {
+        return height_field_elevation(*env.seabed, env.region.min_x_m + xi * (env.region.max_x_m - env.region.min_x_m),
+                                      env.region.min_y_m + eta * (env.region.max_y_m - env.region.min_y_m));
+      };
+    }
+    env.currents = builtin_currents(sc.currents.builtin, env.region, sc.currents.nx ? sc.currents.nx : 40,
+                                    sc.currents.ny ? sc.currents.ny : 40, phi, theta_deg * kDegToRad, seabed_at);
+    if (env.region.min_z_m < env.currents.z_edges_m.front()) {
+      return fail(ErrorCode::position_outside_data,
+                  "region.depth_max_m is deeper than the built-in current grid (1550 m)", sc.source, "region.depth_max_m");
+    }
   }
 
   // Hazards.

@@ -32,18 +32,41 @@ Expected<GeoCurrentData> concatenate_snapshots(std::vector<GeoCurrentData> parts
 
 }  // namespace auvplan::detail
 
+#if __has_include("auvplan/io/netcdf_reader.hpp")
+#include "auvplan/io/netcdf_reader.hpp"
+#define AUVPLAN_HAVE_NETCDF_READERS 1
+#endif
+
 namespace auvplan {
 
 DataReaders default_data_readers() {
   DataReaders readers;
-  readers.read_currents = [](const CurrentSource& source) -> Expected<GeoCurrentData> {
+#if defined(AUVPLAN_HAVE_NETCDF_READERS)
+  // The whole grid is read (no cut): the builder checks that the region is covered and names the
+  // file when it is not; the files of the examples are small.
+  readers.read_currents = [](const ScenarioCurrents& source) -> Expected<GeoCurrentData> {
+    CurrentSource spec;
+    spec.paths = source.files;
+    spec.east_variable = source.east_variable;
+    spec.north_variable = source.north_variable;
+    return read_currents(spec);
+  };
+  readers.read_bathymetry = [](const ScenarioBathymetry& source) -> Expected<GeoBathymetry> {
+    BathymetrySource spec;
+    spec.path = source.file;
+    spec.variable = source.variable;
+    return read_bathymetry(spec);
+  };
+#else
+  readers.read_currents = [](const ScenarioCurrents& source) -> Expected<GeoCurrentData> {
     return fail(ErrorCode::file_format, "NetCDF current reading is not available in this build yet",
                 source.files.empty() ? std::string("currents") : source.files.front(), "currents.files");
   };
-  readers.read_bathymetry = [](const BathymetrySource& source) -> Expected<GeoBathymetry> {
+  readers.read_bathymetry = [](const ScenarioBathymetry& source) -> Expected<GeoBathymetry> {
     return fail(ErrorCode::file_format, "NetCDF bathymetry reading is not available in this build yet", source.file,
                 "bathymetry.file");
   };
+#endif
   return readers;
 }
 

@@ -233,8 +233,8 @@ Scenario file_scenario() {
 
 DataReaders readers_for(GeoCurrentData data) {
   DataReaders r;
-  r.read_currents = [data](const CurrentSource&) -> Expected<GeoCurrentData> { return data; };
-  r.read_bathymetry = [](const BathymetrySource&) -> Expected<GeoBathymetry> {
+  r.read_currents = [data](const ScenarioCurrents&) -> Expected<GeoCurrentData> { return data; };
+  r.read_bathymetry = [](const ScenarioBathymetry&) -> Expected<GeoBathymetry> {
     return fail(ErrorCode::file_not_found, "unused", "x");
   };
   return r;

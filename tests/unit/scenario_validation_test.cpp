@@ -237,6 +237,16 @@ TEST(ScenarioValidation, EverySchemaPropertyDocumentsItself) {
   EXPECT_TRUE(undocumented.empty()) << undocumented.front();
 }
 
+// The examples point at ../../../shared/data from data/scenarios/, i.e. the shared folder beside
+// the project's checkout. From a checkout elsewhere (a worktree) the same text is validated with
+// its folder placed where those paths reach AUVPLAN_SHARED_DATA_DIR.
+std::string example_base_dir(const std::filesystem::path& file) {
+  const std::filesystem::path shared = std::filesystem::weakly_canonical(AUVPLAN_SHARED_DATA_DIR);
+  const std::filesystem::path natural = std::filesystem::weakly_canonical(file.parent_path() / "../../../shared/data");
+  if (natural == shared) return file.parent_path().string();
+  return (shared.parent_path().parent_path() / "project" / "data" / "scenarios").string();
+}
+
 TEST(ScenarioValidation, ShippedExampleFilesAreValid) {
   const std::filesystem::path dir = std::filesystem::path(AUVPLAN_SOURCE_DIR) / "data" / "scenarios";
   if (!std::filesystem::is_directory(std::string(AUVPLAN_SHARED_DATA_DIR))) {
@@ -246,7 +256,10 @@ TEST(ScenarioValidation, ShippedExampleFilesAreValid) {
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".json") continue;
     ++files;
-    auto sc = load_scenario(entry.path().string());
+    std::ifstream in(entry.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    auto sc = parse_scenario(text.str(), entry.path().string(), example_base_dir(entry.path()));
     EXPECT_TRUE(sc) << entry.path() << ": " << sc.error().describe();
   }
   EXPECT_GE(files, 4u);

@@ -59,8 +59,8 @@ Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, cons
 // Where data files are read; the default uses the NetCDF readers of src/io/. Tests inject their
 // own to build from synthetic geographic data.
 struct DataReaders {
-  std::function<Expected<GeoCurrentData>(const CurrentSource&)> read_currents;
-  std::function<Expected<GeoBathymetry>(const BathymetrySource&)> read_bathymetry;
+  std::function<Expected<GeoCurrentData>(const ScenarioCurrents&)> read_currents;
+  std::function<Expected<GeoBathymetry>(const ScenarioBathymetry&)> read_bathymetry;
 };
 DataReaders default_data_readers();
 

@@ -38,7 +38,7 @@ struct HazardSpec {
 enum class CurrentSourceKind { files, builtin };
 enum class CurrentTimeMode { index, envelope };
 
-struct CurrentSource {
+struct ScenarioCurrents {
   CurrentSourceKind kind = CurrentSourceKind::builtin;
   std::vector<std::string> files;  // resolved paths (relative ones against the scenario's folder)
   std::string east_variable;       // empty: found by standard_name
@@ -55,7 +55,7 @@ enum class BathymetrySourceKind { file, from_current_fill_mask, mesh, builtin };
 // conservative_max never puts the seabed below the source surface; bilinear follows the source.
 enum class ResampleMode { conservative_max, bilinear };
 
-struct BathymetrySource {
+struct ScenarioBathymetry {
   BathymetrySourceKind kind = BathymetrySourceKind::builtin;
   std::string file;                // file and mesh kinds (resolved path)
   std::string variable;            // empty: elevation / z / ROSE / depth ... (reader's choice)
@@ -90,8 +90,8 @@ struct Scenario {
   double auv_speed_mps = 0.9;
   UncertaintySpec uncertainty;
   std::vector<HazardSpec> hazards;
-  CurrentSource currents;
-  BathymetrySource bathymetry;
+  ScenarioCurrents currents;
+  ScenarioBathymetry bathymetry;
   double seabed_clearance_m = 0.0;
   VehicleLimits vehicle;
   RouteOptions route;
