@@ -1,5 +1,7 @@
 #include "io/netcdf_file.hpp"
 
+#include "io/classic_header_check.hpp"
+
 #include <netcdf.h>
 
 #include <cerrno>
@@ -120,6 +122,8 @@ Expected<NetcdfFile> NetcdfFile::open(const std::string& path) {
     return fail(code, std::move(message), path);
   }
   NetcdfFile file(ncid, path);
+  // netCDF-C reads past the end of a truncated netCDF-3 file without an error: check its size.
+  if (auto complete = check_classic_file_complete(path); !complete) return Unexpected(complete.error());
   auto loaded = file.load_metadata();
   if (!loaded) return Unexpected(loaded.error());
   return file;
