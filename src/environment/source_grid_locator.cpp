@@ -66,20 +66,42 @@ Expected<SourceGridLocator> SourceGridLocator::create(const GeoHorizontalGrid& g
                   source, "grid_mapping");
     }
     loc.projection_->angular_input = proj_angular_input(loc.projection_->pj, PJ_FWD) != 0;
-    // The projection must reproduce the file's own lon/lat of a few nodes (a check of units and
-    // definition): within a hundredth of a cell.
+    // With 2-D lon/lat in the file, the node positions are those lon/lat: the axes are their
+    // projected coordinates (mean over each column / row). The native x/y of some products are
+    // offset from their own lon/lat (Arctic-20km: by about half a cell), so they only serve when
+    // no lon/lat is given. The projected nodes must form a regular lattice within 5 % of a cell.
     if (grid.two_dimensional && grid.lon_deg.size() == grid.nx * grid.ny) {
-      for (std::size_t j : {std::size_t{0}, grid.ny / 2, grid.ny - 1}) {
-        for (std::size_t i : {std::size_t{0}, grid.nx / 2, grid.nx - 1}) {
-          const auto at = loc.locate(grid.lon_deg[j * grid.nx + i], grid.lat_deg[j * grid.nx + i]);
-          if (!at || std::fabs(at->first - static_cast<double>(i)) > 0.05 ||
-              std::fabs(at->second - static_cast<double>(j)) > 0.05) {
-            return fail(ErrorCode::invalid_data,
-                        "the grid's projection does not reproduce its longitude/latitude (units of x/y must be metres)",
-                        source, "grid_mapping");
-          }
+      std::vector<double> px(grid.nx * grid.ny), py(grid.nx * grid.ny);
+      for (std::size_t k = 0; k < px.size(); ++k) {
+        PJ_COORD c = loc.projection_->angular_input
+                         ? proj_coord(proj_torad(grid.lon_deg[k]), proj_torad(grid.lat_deg[k]), 0, 0)
+                         : proj_coord(grid.lon_deg[k], grid.lat_deg[k], 0, 0);
+        c = proj_trans(loc.projection_->pj, PJ_FWD, c);
+        px[k] = c.xy.x;
+        py[k] = c.xy.y;
+      }
+      std::vector<double> ax(grid.nx, 0.0), ay(grid.ny, 0.0);
+      for (std::size_t j = 0; j < grid.ny; ++j) {
+        for (std::size_t i = 0; i < grid.nx; ++i) {
+          ax[i] += px[j * grid.nx + i] / static_cast<double>(grid.ny);
+          ay[j] += py[j * grid.nx + i] / static_cast<double>(grid.nx);
         }
       }
+      const double cell = std::min(std::fabs(ax[1] - ax[0]), std::fabs(ay[1] - ay[0]));
+      double worst = 0.0;
+      for (std::size_t j = 0; j < grid.ny; ++j) {
+        for (std::size_t i = 0; i < grid.nx; ++i) {
+          worst = std::max(worst, std::max(std::fabs(px[j * grid.nx + i] - ax[i]), std::fabs(py[j * grid.nx + i] - ay[j])));
+        }
+      }
+      if (!std::isfinite(worst) || !(cell > 0.0) || worst > 0.05 * cell) {
+        return fail(ErrorCode::invalid_data,
+                    "the grid's longitude/latitude do not form a regular lattice in its projection '" +
+                        grid.proj_definition + "'",
+                    source, "grid_mapping");
+      }
+      loc.axis_x_ = std::move(ax);
+      loc.axis_y_ = std::move(ay);
     }
     return loc;
   }
