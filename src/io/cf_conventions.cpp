@@ -286,7 +286,24 @@ double ValueDecoder::decode(double raw) const noexcept {
 }
 
 void ValueDecoder::decode_in_place(double* values, std::size_t n) const noexcept {
-  for (std::size_t i = 0; i < n; ++i) values[i] = decode(values[i]);
+  if (fill_values.size() > 2) {
+    for (std::size_t i = 0; i < n; ++i) values[i] = decode(values[i]);
+    return;
+  }
+  // The same rule as decode(), branch-free so that the loop vectorises: NaN never compares equal,
+  // so an absent fill slot is NaN, and a NaN raw value fails the range test.
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const double f0 = fill_values.empty() ? nan : fill_values[0];
+  const double f1 = fill_values.size() < 2 ? nan : fill_values[1];
+  const double lo = valid_min.value_or(-inf), hi = valid_max.value_or(inf);
+  const double scale = packed ? scale_factor : 1.0, offset = packed ? add_offset : 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = values[i];
+    const bool missing = (r == f0) | (r == f1) | !(r >= lo) | !(r <= hi);
+    const double unpacked = packed ? r * scale + offset : r;
+    values[i] = missing ? nan : unpacked;
+  }
 }
 
 namespace {

@@ -79,23 +79,10 @@ std::uint64_t type_size(std::uint64_t nc_type) {
 
 }  // namespace
 
-Expected<void> check_classic_file_complete(const std::string& path) {
-  std::error_code ec;
-  const auto file_size = std::filesystem::file_size(path, ec);
-  if (ec) return {};  // reported by the caller's open
-  std::ifstream in(path, std::ios::binary);
-  unsigned char magic[4] = {};
-  in.read(reinterpret_cast<char*>(magic), 4);
-  if (in.gcount() != 4 || magic[0] != 'C' || magic[1] != 'D' || magic[2] != 'F') return {};
-  const int version = magic[3];
-  if (version != 1 && version != 2 && version != 5) return {};
-  // Headers are small (kilobytes); 16 MiB is far beyond any real one.
-  const std::size_t header_limit = static_cast<std::size_t>(std::min<std::uintmax_t>(file_size, 16u << 20));
-  std::vector<unsigned char> bytes(header_limit);
-  in.seekg(0);
-  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(header_limit));
-  bytes.resize(static_cast<std::size_t>(in.gcount()));
+namespace {
 
+Expected<void> check_header(const std::vector<unsigned char>& bytes, int version, std::uintmax_t file_size,
+                            const std::string& path) {
   auto truncated_header = [&] {
     return fail(ErrorCode::file_format,
                 "the netCDF-3 header ends before its end (the file is truncated or corrupt)", path, "header");
@@ -192,6 +179,35 @@ Expected<void> check_classic_file_complete(const std::string& path) {
     }
   }
   return {};
+}
+
+}  // namespace
+
+Expected<void> check_classic_file_complete(const std::string& path) {
+  std::error_code ec;
+  const auto file_size = std::filesystem::file_size(path, ec);
+  if (ec) return {};  // reported by the caller's open
+  std::ifstream in(path, std::ios::binary);
+  unsigned char magic[4] = {};
+  in.read(reinterpret_cast<char*>(magic), 4);
+  if (in.gcount() != 4 || magic[0] != 'C' || magic[1] != 'D' || magic[2] != 'F') return {};
+  const int version = magic[3];
+  if (version != 1 && version != 2 && version != 5) return {};
+  // Headers are small (kilobytes): read 64 KiB first and more only if the parse needs it.
+  std::vector<unsigned char> bytes;
+  std::size_t want = 64u << 10;
+  for (;;) {
+    const std::size_t take = static_cast<std::size_t>(std::min<std::uintmax_t>(file_size, want));
+    bytes.resize(take);
+    in.clear();
+    in.seekg(0);
+    in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(take));
+    bytes.resize(static_cast<std::size_t>(in.gcount()));
+    auto result = check_header(bytes, version, file_size, path);
+    const bool may_need_more = !result && result.error().field == "header" && take < file_size && want < (64u << 20);
+    if (!may_need_more) return result;
+    want *= 8;
+  }
 }
 
 }  // namespace auvplan::io::detail
