@@ -4,12 +4,14 @@
 // test time (never committed).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "auvplan/io/medslik_bathymetry.hpp"
 #include "auvplan/io/netcdf_file_summary.hpp"
 #include "auvplan/io/netcdf_reader.hpp"
 #include "support/synthetic_netcdf.hpp"
@@ -284,6 +286,27 @@ TEST(NetcdfBadInput, FilesOnDifferentGridsAreNotConcatenated) {
   ASSERT_FALSE(c);
   EXPECT_EQ(c.error().code, ErrorCode::invalid_data);
   EXPECT_EQ(c.error().source, b);
+}
+
+TEST(NetcdfBadInput, TruncatedOrMalformedMedslikBathymetryNamesTheLine) {
+  ScratchDir dir("bad_input");
+  const std::string path = dir.file("dtm.bath");
+  std::ofstream(path) << "comment\n-66 -62 9 13\n3 2\n10\n20\n9999\n40\n";
+  auto short_file = read_medslik_bathymetry(path);
+  ASSERT_FALSE(short_file);
+  EXPECT_EQ(short_file.error().code, ErrorCode::file_format);
+  EXPECT_EQ(short_file.error().source, path);
+  EXPECT_EQ(short_file.error().field, "line 8");
+  std::ofstream(path) << "comment\n-66 -62 9 13\n3 2\n10\n20\nabc\n40\n50\n60\n";
+  auto bad = read_medslik_bathymetry(path);
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().field, "line 6");
+  std::ofstream(path) << "comment\n-66 -62 9 13\n3 2\n10\n20\n9999\n40\n50\n60\n";
+  auto good = read_medslik_bathymetry(path);
+  ASSERT_TRUE(good) << good.error().describe();
+  EXPECT_DOUBLE_EQ(good->elevation_m[0], -40.0);  // southern row first
+  EXPECT_TRUE(std::isnan(good->elevation_m[5]));  // 9999 = land, north-east node
+  EXPECT_EQ(read_medslik_bathymetry(dir.file("absent.bath")).error().code, ErrorCode::file_not_found);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "auvplan/environment/current_envelope.hpp"
+#include "auvplan/io/medslik_bathymetry.hpp"
 #include "auvplan/io/netcdf_file_summary.hpp"
 #include "auvplan/io/netcdf_reader.hpp"
 
@@ -264,6 +265,28 @@ TEST(NetcdfRealData, PariaGebcoGridReadsElevationPositiveUpWithLandAsNaN) {
   EXPECT_DOUBLE_EQ(b->elevation_m[45 * 49 + 30], -1004.0);
   EXPECT_TRUE(std::isnan(b->elevation_m[0]));
   EXPECT_TRUE(mentions(b->provenance.assumptions, "positive = \"up\""));
+}
+
+TEST(NetcdfRealData, PariaMedslikDtmBathEqualsItsNetcdfConversionEverywhere) {
+  REQUIRE_FILE(kParia + "dtm.bath");
+  REQUIRE_FILE(kParia + "paria_gebco_bathymetry.nc");
+  auto ascii = read_medslik_bathymetry(kParia + "dtm.bath");
+  ASSERT_TRUE(ascii) << ascii.error().describe();
+  auto nc = read_bathymetry(bathymetry_of(kParia + "paria_gebco_bathymetry.nc"));
+  ASSERT_TRUE(nc) << nc.error().describe();
+  ASSERT_EQ(ascii->grid.nx, 49u);
+  ASSERT_EQ(ascii->grid.ny, 49u);
+  // SOURCE.md: the .nc is dtm.bath rewritten (depth -> -elevation, 9999 -> fill, rows south->north).
+  for (std::size_t n = 0; n < 49 * 49; ++n) {
+    if (std::isnan(nc->elevation_m[n])) {
+      EXPECT_TRUE(std::isnan(ascii->elevation_m[n])) << n;
+    } else {
+      EXPECT_DOUBLE_EQ(ascii->elevation_m[n], nc->elevation_m[n]) << n;
+    }
+  }
+  for (std::size_t i = 0; i < 49; ++i) EXPECT_NEAR(ascii->grid.lon_deg[i], nc->grid.lon_deg[i], 1e-5);
+  // dtm.bath line 4 is the north-west node (13N, 66W): 4952 m (head -4 dtm.bath).
+  EXPECT_DOUBLE_EQ(ascii->elevation_m[48 * 49 + 0], -4952.0);
 }
 
 TEST(NetcdfRealData, ArcticGridRelativeVectorsAreRotatedToEastNorth) {
