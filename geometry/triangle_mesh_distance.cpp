@@ -171,6 +171,7 @@ std::optional<std::uint32_t> fcl_seed_triangle(const mesh_detail::FclSeedModel& 
 struct TriangleDistance {
   Interval distance_m;
   bool contact = false;
+  bool exact = false;  // needed the Epeck evaluation
 };
 
 Interval to_auvplan(const CGAL::Interval_nt<false>& x) noexcept { return {x.inf(), x.sup()}; }
@@ -229,8 +230,8 @@ TriangleDistance exact_distance(const Segment3& segment, bool point_query, const
     squared = have ? min(squared, piece) : piece;
     have = true;
   });
-  if (contact) return {Interval(0.0), true};
-  return {sqrt_of_nonnegative_part(squared).value, false};
+  if (contact) return {Interval(0.0), true, true};
+  return {sqrt_of_nonnegative_part(squared).value, false, true};
 }
 
 // Interval evaluation under one rounding guard; nullopt when an interval comparison inside
@@ -325,8 +326,12 @@ Expected<MeshDistance> certified_distance(const FpEnvironmentGuard& guard, const
   std::size_t nearest = 0;
   std::optional<std::uint32_t> contact;
 
+  std::size_t certified = 0;
+  std::size_t exact_fallbacks = 0;
   auto certify = [&](std::uint32_t t) {
     const TriangleDistance d = certify_triangle(data, t, segment, point_query);
+    ++certified;
+    if (d.exact) ++exact_fallbacks;
     if (d.contact) {
       contact = t;
       return;
@@ -379,6 +384,9 @@ Expected<MeshDistance> certified_distance(const FpEnvironmentGuard& guard, const
   }
 
   MeshDistance result;
+  result.triangles_certified = certified;
+  result.exact_fallbacks = exact_fallbacks;
+  result.seeded_by_fcl = seed.has_value();
   if (contact) {
     result.distance_m = Interval(0.0);
     result.nearest_triangle = *contact;

@@ -82,6 +82,10 @@ struct MeshDistance {
                                       // (the touching triangle when in contact)
   Verdict in_contact = Verdict::Unknown;  // Proven: the segment touches or crosses the surface
                                           // (distance_m == [0, 0]); Refuted: proven disjoint
+  // Diagnostics (how the answer was obtained; not part of the enclosure):
+  std::size_t triangles_certified = 0;  // triangles whose distance was enclosed (the rest were pruned)
+  std::size_t exact_fallbacks = 0;      // of those, how many needed exact (Epeck) evaluation
+  bool seeded_by_fcl = false;           // FCL supplied the first candidate triangle
 };
 
 // Both endpoints must be in the input domain (finite, |x| <= 1e7 m): non_finite_input or
