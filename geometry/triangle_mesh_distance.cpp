@@ -55,6 +55,8 @@ struct FclSeedModel {
   std::shared_ptr<FclModel> model;
   std::vector<std::uint32_t> mesh_triangle;  // FCL triangle id -> mesh triangle index
   Vec3 origin;                               // FCL works in coordinates relative to this point
+  // Built once: constructing a CollisionObject walks every vertex (computeLocalAABB).
+  std::unique_ptr<fcl::CollisionObjectd> object;
 };
 
 namespace {
@@ -100,6 +102,7 @@ std::shared_ptr<const FclSeedModel> build_fcl_seed_model(const TriangleMeshData&
     }
     if (seed->model->addSubModel(points, triangles) != fcl::BVH_OK) return nullptr;
     if (seed->model->endModel() != fcl::BVH_OK) return nullptr;
+    seed->object = std::make_unique<fcl::CollisionObjectd>(seed->model, fcl::Transform3d::Identity());
     return seed;
   } catch (...) {
     return nullptr;  // the certification does not need the seed, only runs slower without it
@@ -150,13 +153,12 @@ std::optional<std::uint32_t> fcl_seed_triangle(const mesh_detail::FclSeedModel& 
         query->endModel() != fcl::BVH_OK) {
       return std::nullopt;
     }
-    const fcl::CollisionObjectd mesh_object(seed.model, fcl::Transform3d::Identity());
     const fcl::CollisionObjectd query_object(query, fcl::Transform3d::Identity());
     fcl::DistanceRequestd request;
     request.enable_nearest_points = false;
     request.enable_signed_distance = false;
     fcl::DistanceResultd result;
-    fcl::distance(&mesh_object, &query_object, request, result);
+    fcl::distance(seed.object.get(), &query_object, request, result);
     // Only the index is used; a non-finite or absurd distance means the answer is not a seed.
     if (!std::isfinite(result.min_distance) || result.min_distance >= 1e300) return std::nullopt;
     if (result.b1 < 0 || static_cast<std::size_t>(result.b1) >= seed.mesh_triangle.size()) return std::nullopt;
@@ -234,36 +236,141 @@ TriangleDistance exact_distance(const Segment3& segment, bool point_query, const
   return {sqrt_of_nonnegative_part(squared).value, false, true};
 }
 
-// Interval evaluation under one rounding guard; nullopt when an interval comparison inside
-// CGAL's formulas could not be decided.
-std::optional<Interval> interval_squared_distance(const Segment3& segment, bool point_query,
-                                                  const std::array<Vec3, 3>& v, bool degenerate) {
-  try {
-    const CGAL::Protect_FPU_rounding<true> upward;  // Interval_nt<false> needs rounding upward
-    bool have = false;
-    Interval squared;
-    distance_pieces<IntervalKernel>(segment, point_query, v, degenerate, [&](const CGAL::Interval_nt<false>& value) {
-      const Interval piece = to_auvplan(value);
-      squared = have ? min(squared, piece) : piece;
-      have = true;
-    });
-    if (std::isnan(squared.lo()) || std::isnan(squared.hi())) return std::nullopt;
-    return squared;
-  } catch (const CGAL::Uncertain_conversion_exception&) {
-    return std::nullopt;
+// A rigorous lower/upper pair assembled from pieces (distance intervals). Every piece is the
+// distance between a subset of the segment and a subset of the triangle, hence an upper bound of
+// the distance when it is proven applicable; the true distance equals one of the pieces that are
+// not proven inapplicable. So: lower = min lo over pieces not refuted, upper = min hi over proven.
+struct PieceBounds {
+  double lower = kInfinity;
+  double upper = kInfinity;
+  void add(const Interval& piece, Verdict applicable) noexcept {
+    if (applicable == Verdict::Refuted) return;
+    lower = std::min(lower, piece.lo());
+    if (applicable == Verdict::Proven) upper = std::min(upper, piece.hi());
   }
+};
+
+IntervalVec3 box(const Vec3& v) noexcept { return to_interval(v); }
+
+// The plane data of a non-degenerate triangle, in outward-rounded interval arithmetic.
+struct PlaneFrame {
+  IntervalVec3 t0;
+  IntervalVec3 normal;  // (t1 - t0) x (t2 - t0)
+  Interval normal_length;
+  std::array<IntervalVec3, 3> inward;  // edge_i x normal: points into the triangle from edge i
+  std::array<IntervalVec3, 3> corner;
+};
+
+PlaneFrame plane_frame(const std::array<Vec3, 3>& v) noexcept {
+  PlaneFrame f;
+  f.corner = {box(v[0]), box(v[1]), box(v[2])};
+  f.t0 = f.corner[0];
+  f.normal = cross(f.corner[1] - f.corner[0], f.corner[2] - f.corner[0]);
+  f.normal_length = sqrt_of_nonnegative_part(squared_norm(f.normal)).value;
+  for (std::size_t i = 0; i < 3; ++i) {
+    f.inward[i] = cross(f.normal, f.corner[(i + 1) % 3] - f.corner[i]);
+  }
+  return f;
 }
 
-TriangleDistance certify_triangle(const TriangleMeshData& data, std::uint32_t t, const Segment3& segment,
-                                  bool point_query) {
+// Signed distance numerator n . (p - t0) (the distance to the plane is |it| / |n|).
+Interval plane_offset(const PlaneFrame& f, const Vec3& p) noexcept { return dot(f.normal, box(p) - f.t0); }
+
+// Proven if the orthogonal projection of p onto the plane lies in the closed triangle, Refuted if
+// it lies outside, Unknown if rounding cannot tell (then it is within rounding of an edge line).
+Verdict projects_inside(const PlaneFrame& f, const Vec3& p) noexcept {
+  Verdict all = Verdict::Proven;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Interval side = dot(f.inward[i], box(p) - f.corner[i]);
+    all = verdict_and(all, side.lo() >= 0.0 ? Verdict::Proven : (side.hi() < 0.0 ? Verdict::Refuted : Verdict::Unknown));
+  }
+  return all;
+}
+
+// Lower bound of the segment-triangle distance by the distance to the triangle's plane: if both
+// endpoints are strictly on one side, every point of the segment is at least min(|na|, |nb|)/|n|
+// from the plane (the offset is affine along the segment); otherwise 0.
+double plane_lower_bound(const PlaneFrame& f, const Segment3& segment) noexcept {
+  const Interval na = plane_offset(f, segment.a);
+  const Interval nb = plane_offset(f, segment.b);
+  Interval nearer;
+  if (na.lo() > 0.0 && nb.lo() > 0.0) {
+    nearer = min(na, nb);
+  } else if (na.hi() < 0.0 && nb.hi() < 0.0) {
+    nearer = min(-na, -nb);
+  } else {
+    return 0.0;
+  }
+  const double lb = (nearer / f.normal_length).lo();
+  return lb > 0.0 ? lb : 0.0;
+}
+
+// Interval evaluation of a triangle known to be disjoint from the segment (or a degenerate one),
+// under one rounding guard; nullopt when a comparison inside CGAL's segment-segment formula could
+// not be decided or the enclosure is not tight enough to be useful.
+std::optional<Interval> interval_distance(const FpEnvironmentGuard& guard, const Segment3& segment, bool point_query,
+                                          const std::array<Vec3, 3>& v, bool degenerate, const PlaneFrame* frame) {
+  PieceBounds bounds;
+  const std::array<Segment3, 3> edges{{{v[0], v[1]}, {v[1], v[2]}, {v[2], v[0]}}};
+  if (point_query) {
+    // Our own point-segment enclosure (distance_bounds.hpp): never throws, handles a zero-length edge.
+    for (const Segment3& e : edges) bounds.add(point_segment_distance(guard, segment.a, e), Verdict::Proven);
+  } else {
+    try {
+      const CGAL::Protect_FPU_rounding<true> upward;  // Interval_nt<false> needs rounding upward
+      using P = IntervalKernel::Point_3;
+      using S = IntervalKernel::Segment_3;
+      const S query(P(segment.a.x, segment.a.y, segment.a.z), P(segment.b.x, segment.b.y, segment.b.z));
+      for (const Segment3& e : edges) {
+        const S edge(P(e.a.x, e.a.y, e.a.z), P(e.b.x, e.b.y, e.b.z));
+        const Interval squared = to_auvplan(CGAL::squared_distance(query, edge));
+        if (std::isnan(squared.lo()) || std::isnan(squared.hi())) return std::nullopt;
+        bounds.add(sqrt_of_nonnegative_part(squared).value, Verdict::Proven);
+      }
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+      return std::nullopt;
+    }
+  }
+  if (!degenerate) {
+    // An endpoint whose projection falls in the triangle: its distance to the plane.
+    for (const Vec3* end : {&segment.a, &segment.b}) {
+      if (point_query && end == &segment.b) break;
+      const Interval piece = abs(plane_offset(*frame, *end)) / frame->normal_length;
+      bounds.add(piece.nonnegative_by_construction(), projects_inside(*frame, *end));
+    }
+  }
+  const double lower = bounds.lower < 0.0 ? 0.0 : bounds.lower;
+  const double upper = bounds.upper;
+  if (!(upper < kInfinity) || !(lower <= upper)) return std::nullopt;
+  // Sound either way; a loose pair (a nearly degenerate triangle) is worth the exact evaluation.
+  if (upper - lower > 0x1p-26 * std::max(1.0, upper)) return std::nullopt;
+  return Interval(lower, upper);
+}
+
+// Certifies one triangle, or returns nullopt if a rigorous lower bound shows it cannot be nearer
+// than `upper` (pruned).
+std::optional<TriangleDistance> certify_triangle(const FpEnvironmentGuard& guard, const TriangleMeshData& data,
+                                                 std::uint32_t t, const Segment3& segment, bool point_query,
+                                                 double box_lower_bound, double upper) {
   const auto& tri = data.triangles[t];
   const std::array<Vec3, 3> v{data.vertices[tri[0]], data.vertices[tri[1]], data.vertices[tri[2]]};
   const bool degenerate = data.degenerate[t] != 0;
-  if (!degenerate && touches_exactly(segment, point_query, v)) return {Interval(0.0), true};
-  const std::optional<Interval> squared = interval_squared_distance(segment, point_query, v, degenerate);
-  // A degenerate triangle's contact is decided by its exact distance being zero.
-  if (!squared || (degenerate && squared->lo() <= 0.0)) return exact_distance(segment, point_query, v, degenerate);
-  return {sqrt_of_nonnegative_part(*squared).value, false};
+  if (degenerate) {
+    const std::optional<Interval> d = interval_distance(guard, segment, point_query, v, true, nullptr);
+    // A degenerate triangle's contact is decided by its exact distance being zero.
+    if (!d || d->lo() <= 0.0) return exact_distance(segment, point_query, v, true);
+    return TriangleDistance{*d, false, false};
+  }
+  const PlaneFrame frame = plane_frame(v);
+  const double plane_bound = plane_lower_bound(frame, segment);
+  if (plane_bound > upper) return std::nullopt;
+  // A positive rigorous lower bound excludes contact; otherwise decide it exactly.
+  if (box_lower_bound <= 0.0 && plane_bound <= 0.0 && touches_exactly(segment, point_query, v)) {
+    return TriangleDistance{Interval(0.0), true, false};
+  }
+  const std::optional<Interval> d = interval_distance(guard, segment, point_query, v, false, &frame);
+  if (!d) return exact_distance(segment, point_query, v, false);
+  return TriangleDistance{*d, false, false};
 }
 
 // ---- rigorous lower bounds for pruning ------------------------------------------------------------
@@ -328,8 +435,11 @@ Expected<MeshDistance> certified_distance(const FpEnvironmentGuard& guard, const
 
   std::size_t certified = 0;
   std::size_t exact_fallbacks = 0;
-  auto certify = [&](std::uint32_t t) {
-    const TriangleDistance d = certify_triangle(data, t, segment, point_query);
+  auto certify = [&](std::uint32_t t, double box_lower_bound) {
+    const std::optional<TriangleDistance> certified_triangle =
+        certify_triangle(guard, data, t, segment, point_query, box_lower_bound, upper);
+    if (!certified_triangle) return;  // pruned by the plane bound
+    const TriangleDistance& d = *certified_triangle;
     ++certified;
     if (d.exact) ++exact_fallbacks;
     if (d.contact) {
@@ -345,7 +455,7 @@ Expected<MeshDistance> certified_distance(const FpEnvironmentGuard& guard, const
 
   std::optional<std::uint32_t> seed;
   if (data.fcl_seed) seed = fcl_seed_triangle(*data.fcl_seed, segment);
-  if (seed) certify(*seed);
+  if (seed) certify(*seed, 0.0);
 
   struct Entry {
     std::uint32_t node;
@@ -363,8 +473,9 @@ Expected<MeshDistance> certified_distance(const FpEnvironmentGuard& guard, const
       for (std::uint32_t k = node.first; k < node.first + node.count && !contact; ++k) {
         const std::uint32_t t = data.order[k];
         if (seed && t == *seed) continue;
-        if (box_gap_lower_bound(smin, smax, data.triangle_min[t], data.triangle_max[t]) > upper) continue;
-        certify(t);
+        const double box_bound = box_gap_lower_bound(smin, smax, data.triangle_min[t], data.triangle_max[t]);
+        if (box_bound > upper) continue;
+        certify(t, box_bound);
       }
       continue;
     }
