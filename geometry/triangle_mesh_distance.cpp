@@ -34,6 +34,7 @@
 #include <CGAL/intersections.h>
 
 #include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/bvh/detail/BV_splitter.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/distance.h>
@@ -97,6 +98,11 @@ std::shared_ptr<const FclSeedModel> build_fcl_seed_model(const TriangleMeshData&
     }
     if (triangles.empty()) return nullptr;
     seed->model = std::make_shared<FclModel>();
+    // FCL builds and traverses its tree recursively; the default mean split can make the tree as
+    // deep as the triangle count on skewed input (stack overflow). The median split bounds the
+    // depth by log2 of the triangle count.
+    seed->model->bv_splitter =
+        std::make_shared<fcl::detail::BVSplitter<fcl::OBBRSSd>>(fcl::detail::SPLIT_METHOD_MEDIAN);
     if (seed->model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size())) != fcl::BVH_OK) {
       return nullptr;
     }
@@ -318,11 +324,17 @@ std::optional<Interval> interval_distance(const FpEnvironmentGuard& guard, const
   } else {
     try {
       const CGAL::Protect_FPU_rounding<true> upward;  // Interval_nt<false> needs rounding upward
+      using NT = CGAL::Interval_nt<false>;
       using P = IntervalKernel::Point_3;
       using S = IntervalKernel::Segment_3;
-      const S query(P(segment.a.x, segment.a.y, segment.a.z), P(segment.b.x, segment.b.y, segment.b.z));
+      // Distances are translation invariant: work relative to the first vertex (the translated
+      // coordinates are enclosed by interval subtraction), so that the closest points CGAL
+      // constructs carry absolute errors of the local size, not of UTM-sized coordinates.
+      const Vec3& o = v[0];
+      auto local = [&o](const Vec3& p) { return P(NT(p.x) - NT(o.x), NT(p.y) - NT(o.y), NT(p.z) - NT(o.z)); };
+      const S query(local(segment.a), local(segment.b));
       for (const Segment3& e : edges) {
-        const S edge(P(e.a.x, e.a.y, e.a.z), P(e.b.x, e.b.y, e.b.z));
+        const S edge(local(e.a), local(e.b));
         const Interval squared = to_auvplan(CGAL::squared_distance(query, edge));
         if (std::isnan(squared.lo()) || std::isnan(squared.hi())) return std::nullopt;
         bounds.add(sqrt_of_nonnegative_part(squared).value, Verdict::Proven);

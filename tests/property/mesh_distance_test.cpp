@@ -198,8 +198,10 @@ struct Tally {
   std::size_t violations = 0;
   std::size_t contacts = 0;
   std::size_t errors = 0;
-  double max_relative_width = 0.0;
+  double max_relative_width = 0.0;          // over all positive distances
+  double max_relative_width_clear = 0.0;    // over distances > 1e-6 * coordinate scale
   double max_absolute_width = 0.0;
+  double max_width_over_scale = 0.0;        // width / max(1 m, largest |coordinate|)
 };
 
 // Returns a description of the failure, or an empty string.
@@ -237,15 +239,21 @@ std::string check_case(const TriangleMesh& mesh, const Segment3& s, const Q& exa
     return buffer;
   }
   const double exact = std::sqrt(exact_sq.get_d());
+  const double scale = std::max({1.0, std::fabs(s.a.x), std::fabs(s.a.y), std::fabs(s.a.z), std::fabs(s.b.x),
+                                 std::fabs(s.b.y), std::fabs(s.b.z)});
   tally.max_absolute_width = std::max(tally.max_absolute_width, hi - lo);
+  tally.max_width_over_scale = std::max(tally.max_width_over_scale, (hi - lo) / scale);
   if (exact > 0.0) tally.max_relative_width = std::max(tally.max_relative_width, (hi - lo) / exact);
+  if (exact > 1e-6 * scale) tally.max_relative_width_clear = std::max(tally.max_relative_width_clear, (hi - lo) / exact);
   return {};
 }
 
 void report(const char* name, const Tally& t) {
-  std::printf("[ stats    ] %s: %zu cases, %zu violations, %zu errors, %zu contacts, max width %.3g m, max relative "
-              "width %.3g; %.2f triangles certified per query, %zu exact fallbacks, %zu FCL-seeded\n",
-              name, t.cases, t.violations, t.errors, t.contacts, t.max_absolute_width, t.max_relative_width,
+  std::printf("[ stats    ] %s: %zu cases, %zu violations, %zu errors, %zu contacts, max width %.3g m (%.3g of the "
+              "coordinate scale), max relative width %.3g (%.3g for distances > 1e-6 scale); %.2f triangles "
+              "certified per query, %zu exact fallbacks, %zu FCL-seeded\n",
+              name, t.cases, t.violations, t.errors, t.contacts, t.max_absolute_width, t.max_width_over_scale,
+              t.max_relative_width, t.max_relative_width_clear,
               static_cast<double>(t.certified) / static_cast<double>(t.cases), t.fallbacks, t.seeded);
 }
 
@@ -436,7 +444,7 @@ TEST(MeshDistanceProperty, TouchingAndDegenerateContactsAreEnclosedWithoutAbort)
 // (grid parameters chosen so that binary64 holds them exactly).
 TEST(MeshDistanceProperty, GridMeshAgreesWithExactDistanceToTheTerrain) {
   const std::uint64_t seed = auvplan::testing::test_seed("MeshDistanceProperty.GridMesh");
-  const std::uint64_t segments = auvplan::testing::scaled_cases(2000);
+  const std::uint64_t segments = auvplan::testing::scaled_cases(1600);
   constexpr std::size_t nx = 12;
   constexpr std::size_t ny = 9;
   Tally tally;

@@ -237,3 +237,29 @@ TEST(CertainlyClearOfMesh, ComparesTheEnclosureWithTheHullRadius) {
 }
 
 }  // namespace
+
+namespace {
+
+// FCL builds and walks its tree recursively: a skewed triangle distribution (geometric spacing)
+// must neither overflow the stack nor break the answer.
+TEST(TriangleMeshCreate, SkewedTriangleDistributionBuildsAndAnswers) {
+  std::vector<Vec3> vertices;
+  std::vector<auvplan::TriangleIndices> triangles;
+  double x = 1e6;
+  for (std::uint32_t k = 0; k < 20000; ++k) {
+    vertices.push_back({x, 0, 0});
+    vertices.push_back({x * 1.0001, 1, 0});
+    vertices.push_back({x, 0, 1});
+    triangles.push_back({3 * k, 3 * k + 1, 3 * k + 2});
+    x *= 0.999;
+  }
+  auto mesh = TriangleMesh::create(vertices, triangles);
+  ASSERT_TRUE(mesh) << mesh.error().describe();
+  auto d = auvplan::segment_mesh_distance(*mesh, Segment3{{-10, 5, 0}, {-10, 6, 0}});
+  ASSERT_TRUE(d) << d.error().describe();
+  EXPECT_EQ(d->in_contact, Verdict::Refuted);
+  EXPECT_GT(d->distance_m.lo(), 0.0);
+  EXPECT_LT(d->distance_m.hi(), 20.0);
+}
+
+}  // namespace
