@@ -90,6 +90,11 @@ file(GLOB AUVPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 add_executable(auvplan ${AUVPLAN_CLI_SOURCES})
 target_include_directories(auvplan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(auvplan PRIVATE auvplan::auvplan CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Where `auvplan plan --plots` finds the figure tool: the source tree for a build tree, the
+# installed share directory otherwise (AUVPLAN_PLOT_TOOL overrides both at run time).
+target_compile_definitions(auvplan PRIVATE
+  AUVPLAN_SOURCE_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools"
+  AUVPLAN_INSTALLED_TOOLS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/auvplan")
 auvplan_strict_warnings(auvplan)
 
 # ---- install and package config --------------------------------------------------------------
@@ -98,6 +103,7 @@ install(TARGETS auvplan_geometry auvplan_core EXPORT auvplanTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS auvplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS tools/auvplan_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/auvplan)
 install(DIRECTORY include/auvplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT auvplanTargets NAMESPACE auvplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvplan)
 configure_package_config_file(cmake/auvplanConfig.cmake.in

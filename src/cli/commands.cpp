@@ -6,18 +6,60 @@
 #include <string>
 
 #include "auvplan/auvplan.hpp"
+#include "cli/evaluate_command.hpp"
+#include "cli/info_commands.hpp"
+#include "cli/plan_command.hpp"
 #include "cli/selftest_command.hpp"
 
 namespace auvplan::cli {
 
+int exit_code_for(const Error& error) noexcept {
+  switch (error.code) {
+    case ErrorCode::invalid_argument:
+      return kExitUsage;
+    case ErrorCode::fp_environment:
+      return kExitEnvironment;
+    case ErrorCode::io_write_failed:
+      return kExitOutput;
+    case ErrorCode::internal:
+      return kExitInternal;
+    default:
+      return kExitInput;
+  }
+}
+
+int report(const Error& error) {
+  std::fprintf(stderr, "auvplan: %s\n", error.describe().c_str());
+  return exit_code_for(error);
+}
+
 int run(int argc, char** argv) {
-  CLI::App app{"auvplan: rigorous 3-D route planning for AUVs in interval currents"};
+  CLI::App app{"auvplan: rigorous 3-D route planning for AUVs in interval currents.\n"
+               "Without a subcommand it plans the embedded default scenario (the paper's Map 1)."};
   app.set_version_flag("--version", std::string(version_string()) + " (" + git_revision() + ")");
   app.require_subcommand(0, 1);
 
+  std::string command_line;
+  for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
+
+  PlanArguments plan_args;
+  plan_args.command_line = command_line;
+  CLI::App* plan = app.add_subcommand("plan", "Plan routes on a scenario and write result files");
+  add_plan_options(*plan, plan_args);
+
+  app.add_subcommand("scenarios", "List the built-in scenarios");
+
+  EvaluateArguments evaluate_args;
+  CLI::App* evaluate = app.add_subcommand("evaluate", "Evaluate a given route (route JSON or result.json) on a scenario");
+  add_evaluate_options(*evaluate, evaluate_args);
+
+  std::string inspect_path;
+  CLI::App* inspect = app.add_subcommand("inspect", "Say what a NetCDF file holds and how auvplan would read it");
+  inspect->add_option("file", inspect_path, "NetCDF file")->required();
+
+  bool selftest_quiet = false;
   CLI::App* selftest = app.add_subcommand("selftest", "Run the kernel's floating-point self-test and show its bounds");
-  bool quiet = false;
-  selftest->add_flag("--quiet", quiet, "Only the verdict line");
+  selftest->add_flag("--quiet", selftest_quiet, "Only the verdict line");
 
   try {
     app.parse(argc, argv);
@@ -26,9 +68,12 @@ int run(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitUsage;
   }
 
-  // Default job (no subcommand): the self-test and demo. Becomes `plan` on the default scenario
-  // once the planner exists.
-  return run_selftest(quiet);
+  if (*selftest) return run_selftest(selftest_quiet);
+  if (app.got_subcommand("scenarios")) return run_scenarios();
+  if (*inspect) return run_inspect(inspect_path);
+  if (*evaluate) return run_evaluate(evaluate_args);
+  // `plan`, or no subcommand: the default job on the embedded default scenario.
+  return run_plan(plan_args);
 }
 
 }  // namespace auvplan::cli

@@ -1,0 +1,133 @@
+// `auvplan evaluate ROUTE.json [SCENARIO]`: the proven intervals and constraints of a given route.
+// ROUTE.json is either a result.json of `auvplan plan` (its chosen route, or --route ID) or a route
+// file {"control_points": [{"lon_deg", "lat_deg", "depth_m"}, ...]} with the full control polygon
+// (S, S, S, F1..Fn, E, E, E) or {"free_points": [...]} with F1..Fn only (docs/cli.md).
+#include "cli/evaluate_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "auvplan/environment/builtin_scenarios.hpp"
+#include "auvplan/environment/environment_builder.hpp"
+#include "auvplan/environment/local_frame.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
+#include "auvplan/planning/planner.hpp"
+#include "cli/commands.hpp"
+
+namespace auvplan::cli {
+
+void add_evaluate_options(CLI::App& command, EvaluateArguments& args) {
+  command.add_option("route", args.route, "Route JSON, or a result.json written by auvplan plan")->required();
+  command.add_option("scenario", args.scenario, "Scenario file or built-in name (default: paper-map1)");
+  command.add_option("--route", args.route_id, "With a result.json: the route id (default: the chosen one)");
+}
+
+namespace {
+
+Expected<std::vector<GeoPoint>> read_points(const nlohmann::json& array, const std::string& source,
+                                            const std::string& field) {
+  if (!array.is_array() || array.empty()) {
+    return fail(ErrorCode::invalid_scenario, "expected a non-empty array of points", source, field);
+  }
+  std::vector<GeoPoint> points;
+  for (std::size_t k = 0; k < array.size(); ++k) {
+    const auto& p = array[k];
+    const std::string where = field + "[" + std::to_string(k) + "]";
+    for (const char* key : {"lon_deg", "lat_deg", "depth_m"}) {
+      if (!p.is_object() || !p.contains(key) || !p[key].is_number()) {
+        return fail(ErrorCode::invalid_scenario, std::string("expected a number field \"") + key + "\"", source, where);
+      }
+      if (!std::isfinite(p[key].get<double>())) {
+        return fail(ErrorCode::non_finite_input, std::string("\"") + key + "\" must be finite", source, where);
+      }
+    }
+    points.push_back({p["lon_deg"].get<double>(), p["lat_deg"].get<double>(), p["depth_m"].get<double>()});
+  }
+  return points;
+}
+
+// The free control points F1..Fn of the route file.
+Expected<std::vector<GeoPoint>> read_free_points(const std::string& path, const std::string& route_id) {
+  std::ifstream in(path);
+  if (!in) return fail(ErrorCode::file_not_found, "cannot open the route file", path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
+  if (doc.is_discarded() || !doc.is_object()) return fail(ErrorCode::file_format, "not a JSON object", path);
+  nlohmann::json control;
+  std::string field = "control_points";
+  if (doc.value("format", "") == "auvplan-result") {
+    if (!doc.contains("routes") || !doc["routes"].is_array()) {
+      return fail(ErrorCode::file_format, "expected an array", path, "routes");
+    }
+    const std::string wanted = route_id.empty() ? doc.value("chosen_route", "") : route_id;
+    for (std::size_t k = 0; k < doc["routes"].size(); ++k) {
+      const auto& r = doc["routes"][k];
+      if (r.is_object() && r.value("id", "") == wanted) {
+        control = r.value("control_points", nlohmann::json());
+        field = "routes[" + std::to_string(k) + "].control_points";
+      }
+    }
+    if (control.is_null()) return fail(ErrorCode::invalid_argument, "no route with id \"" + wanted + "\"", path, "routes");
+  } else if (doc.contains("free_points")) {
+    return read_points(doc["free_points"], path, "free_points");
+  } else if (doc.contains("control_points")) {
+    control = doc["control_points"];
+  } else {
+    return fail(ErrorCode::file_format, "expected \"control_points\", \"free_points\" or an auvplan result", path);
+  }
+  auto points = read_points(control, path, field);
+  if (!points) return points;
+  if (points->size() < 7) {
+    return fail(ErrorCode::invalid_scenario, "a control polygon needs S x3, at least one free point and E x3", path, field);
+  }
+  return std::vector<GeoPoint>(points->begin() + 3, points->end() - 3);
+}
+
+std::string interval_text(const Interval& x, double scale) {
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "[%.6f, %s]", x.lo() / scale,
+                std::isinf(x.hi()) ? "+inf" : std::to_string(x.hi() / scale).c_str());
+  return buffer;
+}
+
+}  // namespace
+
+int run_evaluate(const EvaluateArguments& args) {
+  if (auto ready = kernel_ready(); !ready) return report(ready.error());
+  auto free_geo = read_free_points(args.route, args.route_id);
+  if (!free_geo) return report(free_geo.error());
+  auto scenario = load_scenario(args.scenario.empty() ? std::string(kDefaultScenarioName) : args.scenario);
+  if (!scenario) return report(scenario.error());
+  scenario->route.free_control_points = free_geo->size();
+  auto environment = build_environment(*scenario);
+  if (!environment) return report(environment.error());
+  auto shared = std::make_shared<const Environment>(std::move(*environment));
+  auto evaluator = Evaluator::create(shared, evaluator_options_for(*scenario));
+  if (!evaluator) return report(evaluator.error());
+  auto frame = LocalFrame::create(shared->frame.origin_lon_deg, shared->frame.origin_lat_deg);
+  if (!frame) return report(frame.error());
+  std::vector<Vec3> free_local;
+  for (const GeoPoint& g : *free_geo) free_local.push_back(frame->to_local(g));
+  EvaluatorWorkspace ws = evaluator->make_workspace();
+  const EvaluationResult& r = evaluator->evaluate_free_points(free_local, ws);
+  std::printf("route %s on %s\n", args.route.c_str(), scenario->name.c_str());
+  std::printf("  navigation time (10^3 s)  %s\n", interval_text(r.time_s, 1e3).c_str());
+  std::printf("  danger                    %s\n", interval_text(r.danger, 1.0).c_str());
+  std::printf("  length (km)               %s\n", interval_text(r.length_m, 1e3).c_str());
+  std::printf("  seabed clearance (m)      %s\n", interval_text(r.min_clearance_m, 1.0).c_str());
+  std::printf("  smoothness P1 %.4f  P2 %.4f  S %.4f\n", r.p1_rad, r.p2_rad, r.smoothness);
+  std::printf("  %s", r.feasible() ? "feasible\n" : "INFEASIBLE:\n");
+  const std::size_t recorded = std::min(r.violations.size(), r.violation_count);
+  for (std::size_t v = 0; v < recorded; ++v) {
+    std::printf("    %s at leg %zu by %g\n", std::string(constraint_name(r.violations[v].kind)).c_str(),
+                r.violations[v].leg, r.violations[v].amount);
+  }
+  return r.feasible() ? kExitOk : kExitInfeasible;
+}
+
+}  // namespace auvplan::cli

@@ -1,0 +1,17 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace auvplan::cli {
+
+struct EvaluateArguments {
+  std::string route;     // route JSON or a result.json
+  std::string scenario;  // empty: the embedded default
+  std::string route_id;  // with a result.json: which route (default: the chosen one)
+};
+
+void add_evaluate_options(CLI::App& command, EvaluateArguments& args);
+int run_evaluate(const EvaluateArguments& args);
+
+}  // namespace auvplan::cli

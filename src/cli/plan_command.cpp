@@ -1,0 +1,174 @@
+// `auvplan plan`: plan on a scenario, print the summary table, write result.json, routes.geojson,
+// route.gpx, waypoints.csv (atomically) and, with --plots, the figures.
+#include "cli/plan_command.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "auvplan/environment/builtin_scenarios.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
+#include "auvplan/output/atomic_file.hpp"
+#include "auvplan/output/route_export.hpp"
+#include "auvplan/output/sha256.hpp"
+#include "auvplan/planning/planner.hpp"
+#include "auvplan/planning/result_json.hpp"
+#include "cli/commands.hpp"
+#include "cli/summary_table.hpp"
+
+namespace auvplan::cli {
+
+void add_plan_options(CLI::App& command, PlanArguments& args) {
+  command.add_option("scenario", args.scenario, "Scenario JSON file or built-in name (default: paper-map1)");
+  command.add_option("--algorithm", args.algorithm, "sboa | woa | jaya | boa | sswo | mosboa")
+      ->check(CLI::IsMember({"sboa", "woa", "jaya", "boa", "sswo", "mosboa"}));
+  command.add_option("--seed", args.seed, "Random seed (results are identical for equal seeds)");
+  command.add_option("--population", args.population, "Population size N")->check(CLI::Range(4, 100000));
+  command.add_option("--iterations", args.iterations, "Iterations T")->check(CLI::Range(1, 10000000));
+  command.add_option("--threads", args.threads, "Evaluation threads (any number gives the same result)")
+      ->check(CLI::Range(1, 256));
+  command.add_option("--out", args.out, "Output directory (created if needed)");
+  command.add_flag("--plots", args.plots, "Also write PNG figures (needs python3 with matplotlib)");
+  command.add_flag("--quiet", args.quiet, "No progress bar and no table");
+  command.add_flag("--verbose", args.verbose, "Also print the effective options");
+}
+
+namespace {
+
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool enabled) : enabled_(enabled && ::isatty(STDERR_FILENO) == 1) {}
+  bool update(const optimise::ProgressReport& report) {
+    if (!enabled_) return true;
+    const auto now = std::chrono::steady_clock::now();
+    if (report.record.iteration != report.max_iterations && now - last_ < std::chrono::milliseconds(100)) return true;
+    last_ = now;
+    const double fraction = report.max_iterations > 0 ? static_cast<double>(report.record.iteration) /
+                                                            static_cast<double>(report.max_iterations)
+                                                      : 0.0;
+    const double elapsed = std::chrono::duration<double>(now - started_).count();
+    const double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
+    const int width = 30;
+    const int filled = static_cast<int>(fraction * width);
+    std::fprintf(stderr, "\r[%.*s%*s] it %zu/%zu  evals %zu  archive %zu  ETA %.1f s ", filled,
+                 "##############################", width - filled, "", report.record.iteration, report.max_iterations,
+                 report.record.evaluations, report.record.archive_size, eta);
+    if (report.record.iteration == report.max_iterations) std::fprintf(stderr, "\n");
+    return true;
+  }
+
+ private:
+  bool enabled_;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_{};
+};
+
+std::string plotting_tool_path() {
+  if (const char* env = std::getenv("AUVPLAN_PLOT_TOOL"); env != nullptr && *env != '\0') return env;
+#ifdef AUVPLAN_SOURCE_TOOLS_DIR
+  const std::filesystem::path in_source = std::filesystem::path(AUVPLAN_SOURCE_TOOLS_DIR) / "auvplan_plot.py";
+  if (std::filesystem::exists(in_source)) return in_source.string();
+#endif
+#ifdef AUVPLAN_INSTALLED_TOOLS_DIR
+  return (std::filesystem::path(AUVPLAN_INSTALLED_TOOLS_DIR) / "auvplan_plot.py").string();
+#else
+  return "auvplan_plot.py";
+#endif
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
+int run_plan(const PlanArguments& args) {
+  if (auto ready = kernel_ready(); !ready) return report(ready.error());
+  const std::string scenario_name = args.scenario.empty() ? std::string(kDefaultScenarioName) : args.scenario;
+  auto scenario = load_scenario(scenario_name);
+  if (!scenario) return report(scenario.error());
+
+  PlanRequest request;
+  request.strategy = args.algorithm;
+  request.optimiser.seed = args.seed;
+  request.optimiser.population_size = args.population;
+  request.optimiser.budget.max_iterations = args.iterations;
+  request.optimiser.threads = args.threads;
+  if (args.verbose) std::fprintf(stderr, "effective optimiser options:\n%s\n", request.optimiser.describe().c_str());
+
+  ProgressBar bar(!args.quiet);
+  auto plan = plan_routes(*scenario, request, [&bar](const optimise::ProgressReport& r) { return bar.update(r); });
+  if (!plan) return report(plan.error());
+
+  // Provenance: hashes of the scenario file (or of the built-in's name) and of every data file.
+  ResultProvenance provenance;
+  provenance.command = args.command_line;
+  if (std::filesystem::exists(scenario_name)) {
+    auto hash = sha256_file_hex(scenario_name);
+    if (!hash) return report(hash.error());
+    provenance.scenario_sha256 = *hash;
+  } else {
+    provenance.scenario_sha256 = sha256_hex("builtin:" + scenario->name);
+  }
+  std::vector<std::string> data_files = scenario->currents.files;
+  if (!scenario->bathymetry.file.empty()) data_files.push_back(scenario->bathymetry.file);
+  for (const std::string& path : data_files) {
+    auto hash = sha256_file_hex(path);
+    if (!hash) return report(hash.error());
+    provenance.data_files.emplace_back(path, *hash);
+  }
+
+  auto json = plan_result_json(*plan, provenance);
+  if (!json) return report(json.error());
+  auto routes = exported_routes(*plan);
+  if (!routes) return report(routes.error());
+  const std::filesystem::path out(args.out);
+  if (auto made = ensure_directory(out); !made) return report(made.error());
+  const ExportedRoute* chosen = nullptr;
+  for (const ExportedRoute& r : *routes) {
+    if (r.chosen) chosen = &r;
+  }
+  std::vector<std::pair<std::filesystem::path, std::string>> files = {{out / "result.json", *json},
+                                                                      {out / "routes.geojson", to_geojson(*routes)}};
+  if (chosen != nullptr) {
+    files.emplace_back(out / "route.gpx", to_gpx(*chosen, scenario->name + " " + chosen->id));
+    files.emplace_back(out / "waypoints.csv", to_waypoints_csv(*chosen));
+  }
+  for (const auto& [path, content] : files) {
+    if (auto written = write_file_atomically(path, content); !written) return report(written.error());
+  }
+
+  if (!args.quiet) {
+    std::printf("%s", summary_table(*plan).c_str());
+    std::printf("\nwrote:");
+    for (const auto& [path, content] : files) std::printf(" %s", path.string().c_str());
+    std::printf("\n");
+  }
+  if (args.plots) {
+    const std::string command = "python3 " + shell_quote(plotting_tool_path()) + " " +
+                                shell_quote((out / "result.json").string()) + " --out " + shell_quote(out.string());
+    const int status = std::system(command.c_str());
+    if (status != 0) {
+      std::fprintf(stderr, "auvplan: the figures could not be made (%s exited with %d)\n", command.c_str(), status);
+      return kExitOutput;
+    }
+    if (!args.quiet) std::printf("figures: %s/map.png %s/route_3d.png %s/pareto.png\n", args.out.c_str(),
+                                 args.out.c_str(), args.out.c_str());
+  }
+  bool any_feasible = false;
+  for (const PlannedRoute& r : plan->routes) any_feasible = any_feasible || r.evaluation.feasible();
+  if (!any_feasible) {
+    std::fprintf(stderr, "auvplan: no feasible route was found (see the violations in %s)\n",
+                 (out / "result.json").string().c_str());
+    return kExitInfeasible;
+  }
+  return kExitOk;
+}
+
+}  // namespace auvplan::cli

@@ -1,0 +1,47 @@
+#include "cli/summary_table.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace auvplan::cli {
+
+namespace {
+std::string bound(double v, const char* format) {
+  if (std::isinf(v)) return v > 0 ? "+inf" : "-inf";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, v);
+  return buffer;
+}
+}  // namespace
+
+std::string summary_table(const PlanResult& plan) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line, "\n%s: %s, seed %llu, %zu iterations, %zu evaluations, %.2f s\n",
+                plan.scenario.name.c_str(), plan.strategy.c_str(),
+                static_cast<unsigned long long>(plan.optimiser.seed), plan.optimiser.iterations,
+                plan.optimiser.evaluations, plan.wall_time_s);
+  out += line;
+  std::snprintf(line, sizeof line, "  %-9s %11s  %-23s  %-17s  %10s  %s\n", "route", "length km", "time 10^3 s",
+                "danger", "smoothness", "feasibility");
+  out += line;
+  for (std::size_t k = 0; k < plan.routes.size(); ++k) {
+    const PlannedRoute& r = plan.routes[k];
+    const EvaluationResult& e = r.evaluation;
+    const std::string time = "[" + bound(e.time_s.lo() / 1e3, "%.4f") + ", " + bound(e.time_s.hi() / 1e3, "%.4f") + "]";
+    const std::string danger = "[" + bound(e.danger.lo(), "%.4f") + ", " + bound(e.danger.hi(), "%.4f") + "]";
+    std::string feasibility = e.feasible() ? "feasible" : "infeasible";
+    if (!e.feasible() && !e.violations.empty()) {
+      feasibility += " (" + std::string(constraint_name(e.violations.front().kind)) + ", " +
+                     std::to_string(e.violation_count) + " violations)";
+    }
+    std::snprintf(line, sizeof line, "%c %-9s %11.3f  %-23s  %-17s  %10.4f  %s\n", r.chosen ? '*' : ' ',
+                  ("route-" + std::to_string(k + 1)).c_str(), e.length_m.hi() / 1e3, time.c_str(), danger.c_str(),
+                  e.smoothness, feasibility.c_str());
+    out += line;
+  }
+  out += "  (* = chosen: the smoothest archived route; every interval is a proven enclosure)\n";
+  return out;
+}
+
+}  // namespace auvplan::cli

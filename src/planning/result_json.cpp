@@ -1,0 +1,235 @@
+#include "auvplan/planning/result_json.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "auvplan/environment/local_frame.hpp"
+#include "auvplan/version.hpp"
+
+namespace auvplan {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// JSON has no infinity: a non-finite bound is null with a note beside it.
+Json interval_json(const Interval& x) {
+  Json j;
+  for (const auto& [name, value] : {std::pair<const char*, double>{"lo", x.lo()}, {"hi", x.hi()}}) {
+    if (std::isfinite(value)) {
+      j[name] = value;
+    } else {
+      j[name] = nullptr;
+      j[std::string(name) + "_note"] = std::isnan(value) ? "nan" : (value > 0 ? "+infinity" : "-infinity");
+    }
+  }
+  return j;
+}
+
+Json number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+Json geo_json(const GeoPoint& p) { return {{"lon_deg", p.lon_deg}, {"lat_deg", p.lat_deg}, {"depth_m", p.depth_m}}; }
+
+Json map_preview(const Environment& env, const LocalFrame& frame) {
+  Json preview;
+  if (env.seabed) {
+    const HeightField& field = *env.seabed;
+    const std::size_t step_i = std::max<std::size_t>(1, (field.nx() + 79) / 80);
+    const std::size_t step_j = std::max<std::size_t>(1, (field.ny() + 79) / 80);
+    Json lon = Json::array(), lat = Json::array(), depth = Json::array();
+    for (std::size_t j = 0; j < field.ny(); j += step_j) {
+      Json lon_row = Json::array(), lat_row = Json::array(), depth_row = Json::array();
+      for (std::size_t i = 0; i < field.nx(); i += step_i) {
+        const Vec3 node{field.origin_x_m() + static_cast<double>(i) * field.spacing_x_m(),
+                        field.origin_y_m() + static_cast<double>(j) * field.spacing_y_m(), 0.0};
+        const GeoPoint g = frame.to_geographic(node);
+        lon_row.push_back(g.lon_deg);
+        lat_row.push_back(g.lat_deg);
+        depth_row.push_back(-field.node_elevation_m(i, j));
+      }
+      lon.push_back(lon_row);
+      lat.push_back(lat_row);
+      depth.push_back(depth_row);
+    }
+    preview["seabed"] = {{"lon_deg", lon}, {"lat_deg", lat}, {"depth_m", depth}};
+  }
+  const CurrentGrid& grid = env.currents;
+  if (grid.nx() > 0 && grid.ny() > 0 && grid.nz() > 0 && grid.nt() > 0) {
+    // The level that contains the start point (or the top level).
+    std::size_t level = grid.nz() - 1;
+    for (std::size_t k = 0; k < grid.nz(); ++k) {
+      if (env.start.z >= grid.z_edges_m[k] && env.start.z <= grid.z_edges_m[k + 1]) level = k;
+    }
+    const double level_depth = -0.5 * (grid.z_edges_m[level] + grid.z_edges_m[level + 1]);
+    const std::size_t step_i = std::max<std::size_t>(1, (grid.nx() + 19) / 20);
+    const std::size_t step_j = std::max<std::size_t>(1, (grid.ny() + 19) / 20);
+    Json arrows = Json::array();
+    for (std::size_t j = 0; j < grid.ny(); j += step_j) {
+      for (std::size_t i = 0; i < grid.nx(); i += step_i) {
+        const CurrentCell& cell = grid.cell(0, level, j, i);
+        if (!cell.valid) continue;
+        const Vec3 centre{0.5 * (grid.x_edges_m[i] + grid.x_edges_m[i + 1]),
+                          0.5 * (grid.y_edges_m[j] + grid.y_edges_m[j + 1]), 0.0};
+        const GeoPoint g = frame.to_geographic(centre);
+        arrows.push_back({{"lon_deg", g.lon_deg}, {"lat_deg", g.lat_deg}, {"east_mps", cell.east_mps},
+                          {"north_mps", cell.north_mps}});
+      }
+    }
+    preview["currents"] = {{"depth_m", level_depth}, {"arrows", arrows}};
+  }
+  return preview;
+}
+
+}  // namespace
+
+Expected<std::vector<ExportedRoute>> exported_routes(const PlanResult& plan) {
+  auto frame = LocalFrame::create(plan.environment->frame.origin_lon_deg, plan.environment->frame.origin_lat_deg);
+  if (!frame) return Unexpected(frame.error());
+  std::vector<ExportedRoute> routes;
+  for (std::size_t k = 0; k < plan.routes.size(); ++k) {
+    const PlannedRoute& r = plan.routes[k];
+    ExportedRoute e;
+    e.id = "route-" + std::to_string(k + 1);
+    e.chosen = r.chosen;
+    for (const Vec3& p : r.samples) {
+      const GeoPoint g = frame->to_geographic(p);
+      e.waypoints.push_back({g.lon_deg, g.lat_deg, g.depth_m});
+    }
+    const EvaluationResult& ev = r.evaluation;
+    e.numbers = {{"time_lo_s", ev.time_s.lo()},   {"time_hi_s", ev.time_s.hi()}, {"danger_lo", ev.danger.lo()},
+                 {"danger_hi", ev.danger.hi()},   {"length_m", ev.length_m.hi()}, {"smoothness", ev.smoothness},
+                 {"min_clearance_lo_m", ev.min_clearance_m.lo()}};
+    e.texts = {{"feasibility", ev.feasible() ? "feasible" : "infeasible"}};
+    routes.push_back(std::move(e));
+  }
+  return routes;
+}
+
+Expected<std::string> plan_result_json(const PlanResult& plan, const ResultProvenance& provenance) {
+  const Environment& env = *plan.environment;
+  auto frame = LocalFrame::create(env.frame.origin_lon_deg, env.frame.origin_lat_deg);
+  if (!frame) return Unexpected(frame.error());
+  const Scenario& sc = plan.scenario;
+  const optimise::OptimiserResult& opt = plan.optimiser;
+
+  Json root;
+  root["format"] = "auvplan-result";
+  root["format_version"] = 1;
+  Json prov;
+  prov["auvplan_version"] = version_string();
+  prov["git_revision"] = git_revision();
+  prov["command"] = provenance.command;
+  prov["seed"] = opt.seed;
+  prov["strategy"] = plan.strategy;
+  prov["scenario"] = {{"name", sc.name}, {"source", sc.source}, {"sha256", provenance.scenario_sha256}};
+  Json files = Json::array();
+  for (const auto& [path, hash] : provenance.data_files) files.push_back({{"path", path}, {"sha256", hash}});
+  prov["data_files"] = files;
+  root["provenance"] = prov;
+
+  Json options;
+  options["optimiser"] = opt.options.describe();
+  options["strategy_options"] = opt.strategy_options;
+  const EvaluatorOptions& eo = plan.evaluator->options();
+  options["evaluator"] = {{"free_control_points", eo.route.free_points},
+                          {"samples", eo.route.samples},
+                          {"clearance_margin_m", eo.clearance_margin_m},
+                          {"max_operating_depth_m", eo.max_operating_depth_m},
+                          {"min_depth_m", eo.min_depth_m},
+                          {"max_pitch_deg", eo.max_pitch_deg},
+                          {"min_turning_radius_m", eo.min_turning_radius_m},
+                          {"w1", eo.w1},
+                          {"w2", eo.w2}};
+  root["options"] = options;
+
+  Json scenario;
+  scenario["name"] = sc.name;
+  scenario["description"] = sc.description;
+  scenario["region"] = {{"lon_min_deg", sc.region.lon_min_deg}, {"lon_max_deg", sc.region.lon_max_deg},
+                        {"lat_min_deg", sc.region.lat_min_deg}, {"lat_max_deg", sc.region.lat_max_deg},
+                        {"depth_min_m", sc.depth_min_m},       {"depth_max_m", sc.depth_max_m}};
+  scenario["start"] = geo_json(frame->to_geographic(env.start));
+  scenario["end"] = geo_json(frame->to_geographic(env.end));
+  scenario["auv_speed_mps"] = env.auv_speed_mps;
+  scenario["uncertainty"] = {{"enabled", sc.uncertainty.enabled},
+                             {"phi_mps", sc.uncertainty.phi_mps},
+                             {"theta_deg", sc.uncertainty.theta_deg},
+                             {"hazard_radius_m", sc.uncertainty.hazard_radius_m}};
+  Json hazards = Json::array();
+  for (const Hazard& h : env.hazards) {
+    const GeoPoint g = frame->to_geographic(h.centre);
+    hazards.push_back({{"name", h.name},
+                       {"lon_deg", g.lon_deg},
+                       {"lat_deg", g.lat_deg},
+                       {"depth_m", g.depth_m},
+                       {"uncertainty_radius_m", h.uncertainty_radius_m},
+                       {"l_min_m", h.l_min_m},
+                       {"l_max_m", h.l_max_m}});
+  }
+  scenario["hazards"] = hazards;
+  scenario["frame"] = {{"origin_lon_deg", env.frame.origin_lon_deg},
+                       {"origin_lat_deg", env.frame.origin_lat_deg},
+                       {"method", env.frame.method},
+                       {"max_distance_distortion", env.frame.max_distance_distortion}};
+  root["scenario"] = scenario;
+
+  Json routes = Json::array();
+  for (std::size_t k = 0; k < plan.routes.size(); ++k) {
+    const PlannedRoute& r = plan.routes[k];
+    const EvaluationResult& ev = r.evaluation;
+    Json route;
+    route["id"] = "route-" + std::to_string(k + 1);
+    route["chosen"] = r.chosen;
+    route["feasible"] = ev.feasible();
+    route["time_s"] = interval_json(ev.time_s);
+    route["danger"] = interval_json(ev.danger);
+    route["length_m"] = interval_json(ev.length_m);
+    route["min_clearance_m"] = interval_json(ev.min_clearance_m);
+    route["smoothness"] = {{"p1_rad", ev.p1_rad}, {"p2_rad", ev.p2_rad}, {"s", ev.smoothness}};
+    route["constraint_violation"] = number_or_null(ev.constraint_violation);
+    Json violations = Json::array();
+    const std::size_t recorded = std::min(ev.violations.size(), ev.violation_count);
+    for (std::size_t v = 0; v < recorded; ++v) {
+      violations.push_back({{"constraint", std::string(constraint_name(ev.violations[v].kind))},
+                            {"leg", ev.violations[v].leg},
+                            {"amount", number_or_null(ev.violations[v].amount)}});
+    }
+    route["violations"] = violations;
+    route["violation_count"] = ev.violation_count;
+    Json control = Json::array();
+    for (const Vec3& p : r.control_points) control.push_back(geo_json(frame->to_geographic(p)));
+    route["control_points"] = control;
+    Json waypoints = Json::array();
+    for (const Vec3& p : r.samples) waypoints.push_back(geo_json(frame->to_geographic(p)));
+    route["waypoints"] = waypoints;
+    routes.push_back(route);
+  }
+  root["routes"] = routes;
+  root["chosen_route"] = plan.routes.empty() ? Json(nullptr) : Json("route-" + std::to_string(opt.chosen + 1));
+
+  Json history = Json::array();
+  for (const optimise::ConvergenceRecord& c : opt.history) {
+    history.push_back({{"iteration", c.iteration},
+                       {"evaluations", c.evaluations},
+                       {"archive_size", c.archive_size},
+                       {"feasible_in_population", c.feasible_in_population},
+                       {"hypervolume", number_or_null(c.hypervolume)}});
+  }
+  root["convergence"] = {{"iterations", opt.iterations},
+                         {"evaluations", opt.evaluations},
+                         {"hypervolume_reference", opt.hypervolume_reference},
+                         {"history", history}};
+  root["map_preview"] = map_preview(env, *frame);
+  Json credits = Json::array();
+  if (provenance.data_files.empty()) {
+    credits.push_back("auvplan built-in synthetic scenario: no external data");
+  } else {
+    for (const auto& [path, hash] : provenance.data_files) credits.push_back("data: " + path + " (credit lines: docs/data.md)");
+  }
+  root["credits"] = credits;
+  root["timing"] = {{"wall_time_s", plan.wall_time_s}};
+  return root.dump(2) + "\n";
+}
+
+}  // namespace auvplan
