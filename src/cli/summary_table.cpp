@@ -16,7 +16,7 @@ std::string bound(double v, const char* format) {
 
 std::string summary_table(const PlanResult& plan) {
   std::string out;
-  char line[256];
+  char line[512];
   std::snprintf(line, sizeof line, "\n%s: %s, seed %llu, %zu iterations, %zu evaluations, %.2f s\n",
                 plan.scenario.name.c_str(), plan.strategy.c_str(),
                 static_cast<unsigned long long>(plan.optimiser.seed), plan.optimiser.iterations,
@@ -28,16 +28,22 @@ std::string summary_table(const PlanResult& plan) {
   for (std::size_t k = 0; k < plan.routes.size(); ++k) {
     const PlannedRoute& r = plan.routes[k];
     const EvaluationResult& e = r.evaluation;
-    const std::string time = "[" + bound(e.time_s.lo() / 1e3, "%.4f") + ", " + bound(e.time_s.hi() / 1e3, "%.4f") + "]";
-    const std::string danger = "[" + bound(e.danger.lo(), "%.4f") + ", " + bound(e.danger.hi(), "%.4f") + "]";
-    std::string feasibility = e.feasible() ? "feasible" : "infeasible";
+    // snprintf rather than string concatenation: GCC 12 reports a false -Wrestrict on the latter.
+    char time[64];
+    char danger[64];
+    char feasibility[128];
+    std::snprintf(time, sizeof time, "[%s, %s]", bound(e.time_s.lo() / 1e3, "%.4f").c_str(),
+                  bound(e.time_s.hi() / 1e3, "%.4f").c_str());
+    std::snprintf(danger, sizeof danger, "[%s, %s]", bound(e.danger.lo(), "%.4f").c_str(),
+                  bound(e.danger.hi(), "%.4f").c_str());
     if (!e.feasible() && !e.violations.empty()) {
-      feasibility += " (" + std::string(constraint_name(e.violations.front().kind)) + ", " +
-                     std::to_string(e.violation_count) + " violations)";
+      std::snprintf(feasibility, sizeof feasibility, "infeasible (%s, %zu violations)",
+                    std::string(constraint_name(e.violations.front().kind)).c_str(), e.violation_count);
+    } else {
+      std::snprintf(feasibility, sizeof feasibility, "%s", e.feasible() ? "feasible" : "infeasible");
     }
-    std::snprintf(line, sizeof line, "%c %-9s %11.3f  %-23s  %-17s  %10.4f  %s\n", r.chosen ? '*' : ' ',
-                  ("route-" + std::to_string(k + 1)).c_str(), e.length_m.hi() / 1e3, time.c_str(), danger.c_str(),
-                  e.smoothness, feasibility.c_str());
+    std::snprintf(line, sizeof line, "%c route-%-3zu %11.3f  %-23s  %-17s  %10.4f  %s\n", r.chosen ? '*' : ' ', k + 1,
+                  e.length_m.hi() / 1e3, time, danger, e.smoothness, feasibility);
     out += line;
   }
   out += "  (* = chosen: the smoothest archived route; every interval is a proven enclosure)\n";

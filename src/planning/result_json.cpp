@@ -16,7 +16,8 @@ using Json = nlohmann::ordered_json;
 // JSON has no infinity: a non-finite bound is null with a note beside it.
 Json interval_json(const Interval& x) {
   Json j;
-  for (const auto& [name, value] : {std::pair<const char*, double>{"lo", x.lo()}, {"hi", x.hi()}}) {
+  const std::pair<const char*, double> bounds[2] = {{"lo", x.lo()}, {"hi", x.hi()}};
+  for (const auto& [name, value] : bounds) {
     if (std::isfinite(value)) {
       j[name] = value;
     } else {

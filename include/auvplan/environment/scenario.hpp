@@ -71,7 +71,7 @@ struct VehicleLimits {
   double min_turning_radius_m = 100.0;
 };
 
-struct RouteOptions {
+struct ScenarioRoute {
   std::size_t free_control_points = 4;
   std::size_t samples = 100;
 };
@@ -94,7 +94,7 @@ struct Scenario {
   ScenarioBathymetry bathymetry;
   double seabed_clearance_m = 0.0;
   VehicleLimits vehicle;
-  RouteOptions route;
+  ScenarioRoute route;
   std::string optimiser_json = "{}";  // the optional "optimiser" section, verbatim (validated later)
 };
 
