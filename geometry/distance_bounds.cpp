@@ -70,23 +70,21 @@ inline bool fast_distance(const Diff& d, double sd, const Diff& e, double se, Sq
   // sd, se <= 2^100 bound every |d_i|, |e_i|, |f_i| by 2^51: no intermediate below can overflow.
   if (!(sd >= kMinSquaredLength && sd <= kMaxSquaredLength && se <= kMaxSquaredLength)) return false;
   const double ae = dot3(d, e);  // D.E up to gamma_5 |D||E| + 4 eta
-  const double tolerance_e = (sd * se) * kSignToleranceScale + kSignToleranceFloor;
   if (ae <= 0.0) {
     // Before a: certain only if |ae| exceeds the error bound (squared form, no sqrt).
-    if (!(ae * ae > tolerance_e)) return false;
+    if (!(ae * ae > (sd * se) * kSignToleranceScale + kSignToleranceFloor)) return false;
     out = widen(std::sqrt(se), kAbsoluteFloor);
     return true;
   }
   // D.F = D.E - |D|^2, up to gamma_5 (|D||E| + |D|^2) + 8 eta + u |af|.
   const double af = ae - sd;
-  const double tolerance_f = (sd * (se + sd)) * kSignToleranceScale + kSignToleranceFloor;
-  if (!(af * af > tolerance_f)) return false;
+  if (!(af * af > (sd * (se + sd)) * kSignToleranceScale + kSignToleranceFloor)) return false;
   if (af > 0.0) {
     out = widen(std::sqrt(squared_f()), kAbsoluteFloor);
     return true;
   }
   // Interior: 0 < D.E < |D|^2, both signs certain.
-  if (!(ae * ae > tolerance_e)) return false;
+  if (!(ae * ae > (sd * se) * kSignToleranceScale + kSignToleranceFloor)) return false;
   const double cx = d.y * e.z - d.z * e.y;
   const double cy = d.z * e.x - d.x * e.z;
   const double cz = d.x * e.y - d.y * e.x;
@@ -144,6 +142,17 @@ inline Interval distance_one(const Vec3& p, const Vec3& a, const Vec3& b) noexce
   return interval_distance(p, a, b);
 }
 
+// Ball step for a distance enclosure with 0 <= lo <= hi (docs/numerics-intervals.md, section 5.3):
+// in round-to-nearest, fl(fl(hi + r) (1 + 2^-51)) >= hi + r and, when t = fl(lo - r) > 0,
+// fl(t (1 - 2^-51)) <= lo - r (a subnormal t is exact and the product cannot round past it).
+constexpr double kBallUp = 1.0 + 0x1p-51;
+constexpr double kBallDown = 1.0 - 0x1p-51;
+inline Interval ball_range_nonnegative(const Interval& rho, double radius_m) noexcept {
+  if (!(radius_m >= 0.0)) return {0.0, kInfinity};
+  const double t = rho.lo() - radius_m;
+  return {t > 0.0 ? t * kBallDown : 0.0, (rho.hi() + radius_m) * kBallUp};
+}
+
 inline Interval ball_range(const Interval& rho, double radius_m) noexcept {
   if (!(radius_m >= 0.0) || !(rho.hi() >= 0.0)) return {0.0, kInfinity};
   const double nearest = round_down(rho.lo() - radius_m);
@@ -197,7 +206,9 @@ Interval point_segment_distance(const Vec3& p, const Segment3& s) noexcept {
 
 Interval segment_ball_distance_range(const FpEnvironmentGuard& /*guard*/, const Segment3& s,
                                      const Ball& ball) noexcept {
-  return ball_range(distance_one(ball.centre, s.a, s.b), ball.radius_m);
+  Interval rho;
+  if (fast_one(ball.centre, s.a, s.b, rho)) return ball_range_nonnegative(rho, ball.radius_m);
+  return ball_range(interval_distance(ball.centre, s.a, s.b), ball.radius_m);
 }
 
 Interval segment_ball_distance_range(const Segment3& s, const Ball& ball) noexcept {
