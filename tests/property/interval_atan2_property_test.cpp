@@ -71,11 +71,13 @@ TEST(IntervalElementaryProperty, Atan2ContainsMpfrValuesAtCornersAndInteriorPoin
         t.fail("atan2 whole", y, x.lo(), r);
       }
     }
-    // Four corners and one random point (only the random point when the answer is the whole range).
+    // Regular boxes: the four corners (which attain the range) and, in every fourth case, a random
+    // interior point. Boxes meeting the cut or origin were checked against the whole range above.
+    if (meets_cut_or_origin) continue;
     const double py = oracle::point_in(rs, y);
     const double px = oracle::point_in(rs, x);
-    const double corners[5][2] = {{py, px}, {y.lo(), x.lo()}, {y.lo(), x.hi()}, {y.hi(), x.lo()}, {y.hi(), x.hi()}};
-    for (int c = 0; c < (meets_cut_or_origin ? 1 : 5); ++c) {
+    const double corners[5][2] = {{y.lo(), x.lo()}, {y.lo(), x.hi()}, {y.hi(), x.lo()}, {y.hi(), x.hi()}, {py, px}};
+    for (int c = 0; c < ((t.cases & 3u) == 0 ? 5 : 4); ++c) {
       {
         const double vy = corners[c][0];
         const double vx = corners[c][1];

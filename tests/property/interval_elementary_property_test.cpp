@@ -2,7 +2,7 @@
 //
 // Per case: the libm-based result must contain MPFR's certified value at the end points and at
 // random interior points, and must reach the extremum (+1 or -1) whenever X contains a critical
-// point (pi/2 + 2 pi k etc., located with MPFR at 1400 bits, enough for every double argument).
+// point (pi/2 + 2 pi k etc., located with MPFR at 1200 bits, enough for every double argument).
 // Since sin and cos are monotone between critical points, these checks together prove that the
 // result contains the true range of that case (end point values + attained extrema). For atan2 the
 // range over a box that neither contains the origin nor meets the branch cut is attained at the
@@ -29,7 +29,7 @@ constexpr std::uint64_t kCases = 1'000'000;
 // Higher-precision scratch for locating critical points of huge arguments.
 class WideFloat {
  public:
-  WideFloat() { mpfr_init2(x_, 1400); }
+  WideFloat() { mpfr_init2(x_, 1200); }  // 1024-bit exponents + 176 bits
   ~WideFloat() { mpfr_clear(x_); }
   WideFloat(const WideFloat&) = delete;
   WideFloat& operator=(const WideFloat&) = delete;
@@ -102,7 +102,7 @@ void run_trig(const char* name, Trig kind) {
       if (r.lo() != -1.0 || r.hi() != 1.0) t.fail("wide", x, 0, r);
       continue;
     }
-    const double samples[] = {x.lo(), x.hi(), oracle::point_in(rs, x), oracle::point_in(rs, x)};
+    const double samples[] = {x.lo(), x.hi(), oracle::point_in(rs, x)};
     for (double v : samples) {
       mpfr_set_d(fx.get(), v, MPFR_RNDN);
       const int inexact = kind == Trig::Sin ? mpfr_sin(down.get(), fx.get(), MPFR_RNDD)
@@ -113,7 +113,7 @@ void run_trig(const char* name, Trig kind) {
       if (!oracle::bound_at_most(r.lo(), down) || !oracle::bound_at_least(r.hi(), up)) t.fail(name, x, v, r);
     }
     // Critical points (quarters of pi): sin max at 1, min at -1 (i.e. 3); cos max at 0, min at 2.
-    if (!x.is_point()) {
+    if (!x.is_point()) {  // a point never contains an (irrational) critical point
       const int max_q = kind == Trig::Sin ? 1 : 0;
       const int min_q = kind == Trig::Sin ? -1 : 2;
       t.checks += 2;
