@@ -1,4 +1,4 @@
-// Enclosures of sin, cos and atan2 (docs/numerics.md, "Elementary functions").
+// Enclosures of sin, cos and atan2 (docs/numerics-intervals.md, section 4).
 //
 // Method: the libm value at an end point, widened outwards by at least two ulps (glibc documents
 // sin, cos and atan2 as accurate to within one ulp on x86-64; the widening bound is what the MPFR

@@ -1,12 +1,17 @@
 // Interval: a closed interval of reals [lo, hi] with outward-rounded arithmetic.
 //
-// Rigour (docs/numerics.md, "How each enclosure is proven"): +, -, *, / and sqrt of IEEE-754
-// binary64 are correctly rounded, so the exact result of one operation lies within one unit in the
-// last place (ulp) of the computed one in any rounding mode. round_down / round_up move a computed
-// bound outwards by at least one ulp (|r| * 2^-52 >= ulp(r) for normal r; DBL_MIN covers the
-// subnormal and flushed range), hence every operation below returns an interval that contains the
-// exact result for every pair of points of its operands. The only requirement is that subnormal
-// *inputs* are not read as zero (DAZ), which FpEnvironmentGuard ensures at every kernel entry.
+// Rigour (docs/numerics-intervals.md, sections 2 and 3): +, -, *, / and sqrt of IEEE-754 binary64
+// are correctly rounded, so the exact result of one operation lies strictly between the neighbours
+// of the computed one in any rounding mode. round_down / round_up move a computed bound outwards by
+// at least one ulp (|r| * 2^-52 >= ulp(r) for normal r; DBL_MIN covers the subnormal and flushed
+// range), hence every operation below returns an interval that contains the exact result for every
+// pair of points of its operands.
+//
+// REQUIREMENT: these inline operators need the kernel environment (round-to-nearest, no FTZ/DAZ).
+// Under DAZ a subnormal operand is read as zero; in FE_DOWNWARD / FE_TOWARDZERO an overflowing upper
+// bound becomes DBL_MAX. They do not check the environment (that would cost more than the operation):
+// kernel entry points establish it with FpEnvironmentGuard, and code that calls these operators
+// directly must hold a guard (tests/unit/fp_hostile_environment_test.cpp).
 //
 // No silent clamps: sqrt of an interval reaching below zero is an error (checked_sqrt), division by
 // an interval containing zero yields the whole line, and NaN bounds are never produced from
