@@ -1,10 +1,10 @@
 // Enclosures of sin, cos and atan2 (docs/numerics-intervals.md, section 4).
 //
-// Method: the libm value at an end point, widened outwards by at least two ulps (glibc documents
-// sin, cos and atan2 as accurate to within one ulp on x86-64; the widening bound is what the MPFR
-// property tests in tests/property verify), plus the extrema of the function inside the interval,
-// located with rigorous interval arithmetic on pi. Results are intersected with the function's
-// range.
+// Method: the libm value at an end point, widened outwards by two outward steps of at least one ulp
+// each (glibc's manual lists errors of at most 1 ulp measured for these functions on x86-64; it does
+// not promise them, so the widening is verified against MPFR by tests/property), plus the extrema of
+// the function inside the interval, located with rigorous interval arithmetic on pi and refined by
+// the sign of the derivative at the ends. Results are intersected with the function's range.
 #include "auvplan/geometry/interval_math.hpp"
 
 #include <cmath>
