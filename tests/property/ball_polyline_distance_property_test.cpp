@@ -23,7 +23,10 @@ double hostile_radius(RandomStream& rs) {
   switch (rs.uniform_index(5)) {
     case 0: return 0.0;
     case 1: return rs.uniform(0.0, 1.0);
-    case 2: return std::ldexp(rs.uniform01(), -1022 - static_cast<int>(rs.uniform_index(52)));  // subnormal
+    case 2: {  // subnormal
+      const double m = rs.uniform01();
+      return std::ldexp(m, -1022 - static_cast<int>(rs.uniform_index(52)));
+    }
     default: return rs.uniform(0.0, 2e4);  // hazard balls of up to 20 km
   }
 }

@@ -152,7 +152,8 @@ inline SegmentCase hostile_segment_case_of(RandomStream& rs, int family) {
       Vec3 perp = cross(d, w);
       const double scale = rs.uniform(0.0, 5e3) / (norm(perp) + 1e-300);
       perp = scale * perp;
-      const Vec3 nudge = std::ldexp(rs.uniform(-1.0, 1.0), -static_cast<int>(rs.uniform_index(80))) * d;
+      const double nudge_mantissa = rs.uniform(-1.0, 1.0);
+      const Vec3 nudge = std::ldexp(nudge_mantissa, -static_cast<int>(rs.uniform_index(80))) * d;
       return {((rs.next_u64() & 1u) != 0 ? a : b) + perp + nudge, a, b};
     }
     case 4: {  // degenerate or ulp-short segments
@@ -168,7 +169,10 @@ inline SegmentCase hostile_segment_case_of(RandomStream& rs, int family) {
       return {a + rs.uniform(-2.0, 3.0) * (b - a), a, b};
     }
     case 6: {  // subnormal-range and tiny coordinates
-      const auto tiny = [&] { return std::ldexp(rs.uniform(-1.0, 1.0), -1022 - static_cast<int>(rs.uniform_index(52))); };
+      const auto tiny = [&] {
+        const double m = rs.uniform(-1.0, 1.0);
+        return std::ldexp(m, -1022 - static_cast<int>(rs.uniform_index(52)));
+      };
       return {{tiny(), tiny(), tiny()}, {tiny(), tiny(), tiny()}, {tiny(), tiny(), tiny()}};
     }
     case 7: return {hostile_vec(rs), hostile_vec(rs), hostile_vec(rs)};

@@ -100,6 +100,9 @@ inline bool bound_at_least(double bound, const BigFloat& v) {
 
 // ---- hostile inputs -----------------------------------------------------------------------------
 
+// Every random draw is sequenced in its own statement (argument evaluation order is unspecified, and
+// the same seed must give the same cases with g++ and clang).
+//
 // A double drawn from one of several hostile families: ordinary, UTM-sized (1e6 m), subnormal,
 // near DBL_MIN, signed zeros, log-uniform over the whole range, exact small integers, huge.
 inline double hostile_double(RandomStream& rs, bool allow_huge = true) {
@@ -111,13 +114,25 @@ inline double hostile_double(RandomStream& rs, bool allow_huge = true) {
       const auto bits = rs.next_u64() & ((1ULL << 52) - 1);
       return sign * std::ldexp(static_cast<double>(bits), -1074);
     }
-    case 3: return sign * std::ldexp(1.0 + rs.uniform01(), -1022 - static_cast<int>(rs.uniform_index(3)));
+    case 3: {
+      const double m = 1.0 + rs.uniform01();
+      return sign * std::ldexp(m, -1022 - static_cast<int>(rs.uniform_index(3)));
+    }
     case 4: return sign * 0.0;  // +0 or -0
-    case 5: return sign * std::ldexp(0.5 + 0.5 * rs.uniform01(), static_cast<int>(rs.uniform_index(120)) - 60);
+    case 5: {
+      const double m = 0.5 + 0.5 * rs.uniform01();
+      return sign * std::ldexp(m, static_cast<int>(rs.uniform_index(120)) - 60);
+    }
     case 6: return sign * static_cast<double>(rs.uniform_index(17));
     case 7: return rs.uniform(-1e7, 1e7);  // the input domain
-    case 8: return sign * std::ldexp(0.5 + 0.5 * rs.uniform01(), static_cast<int>(rs.uniform_index(2098)) - 1074);
-    default: return sign * std::ldexp(0.5 + 0.5 * rs.uniform01(), 900 + static_cast<int>(rs.uniform_index(124)));
+    case 8: {
+      const double m = 0.5 + 0.5 * rs.uniform01();
+      return sign * std::ldexp(m, static_cast<int>(rs.uniform_index(2098)) - 1074);
+    }
+    default: {
+      const double m = 0.5 + 0.5 * rs.uniform01();
+      return sign * std::ldexp(m, 900 + static_cast<int>(rs.uniform_index(124)));
+    }
   }
 }
 
@@ -129,7 +144,10 @@ inline Interval hostile_interval(RandomStream& rs, bool allow_huge = true) {
     case 0: return Interval(x);
     case 1: return Interval(x, std::nextafter(x, kInf));
     case 2: return Interval::spanning(x, hostile_double(rs, allow_huge));
-    case 3: return Interval(-rs.uniform(0.0, 1e7), rs.uniform(0.0, 1e7));
+    case 3: {
+      const double lo = -rs.uniform(0.0, 1e7);
+      return Interval(lo, rs.uniform(0.0, 1e7));
+    }
     case 4: return Interval(-0.0, 0.0);
     case 5: return (rs.next_u64() & 1u) != 0 ? Interval(-0.0, std::fabs(x)) : Interval(-std::fabs(x), 0.0);
     case 6: return Interval::spanning(x, x * (1.0 + rs.uniform(-1e-12, 1e-12)));

@@ -75,7 +75,8 @@ Interval trig_interval(RandomStream& rs) {
   if ((rs.next_u64() & 1u) != 0) return oracle::hostile_interval(rs);
   const double k = static_cast<double>(static_cast<std::int64_t>(rs.uniform_index(2'000'001)) - 1'000'000);
   const double centre = k * (M_PI / 2.0) * ((rs.next_u64() & 1u) != 0 ? 1.0 : 1e-3);
-  const double half_width = std::ldexp(rs.uniform01(), -static_cast<int>(rs.uniform_index(60)));
+  const double half_width_mantissa = rs.uniform01();
+  const double half_width = std::ldexp(half_width_mantissa, -static_cast<int>(rs.uniform_index(60)));
   const double offset = rs.uniform(-1.0, 1.0) * half_width;
   return Interval::spanning(centre + offset - half_width, centre + offset + 4.0 * half_width * rs.uniform01());
 }
