@@ -313,16 +313,19 @@ Expected<void> check_segment(const HeightField& f, const Segment3& s, const Segm
     double last;
     const char* name;
     double value;
-    double lo, hi;
-  } checks[] = {{g.u0, last_u, "segment.a.x", s.a.x, f.origin_x_m(), f.max_x_m()},
-                {g.v0, last_v, "segment.a.y", s.a.y, f.origin_y_m(), f.max_y_m()},
-                {g.u1, last_u, "segment.b.x", s.b.x, f.origin_x_m(), f.max_x_m()},
-                {g.v1, last_v, "segment.b.y", s.b.y, f.origin_y_m(), f.max_y_m()}};
+    bool is_x;
+  } checks[] = {{g.u0, last_u, "segment.a.x", s.a.x, true},
+                {g.v0, last_v, "segment.a.y", s.a.y, false},
+                {g.u1, last_u, "segment.b.x", s.b.x, true},
+                {g.v1, last_v, "segment.b.y", s.b.y, false}};
   for (const auto& c : checks) {
     if (c.grid.hi() < 0.0 || c.grid.lo() > c.last) {
+      // The extent is computed only for the message (max_*_m() takes a guard of its own).
+      const double lo = c.is_x ? f.origin_x_m() : f.origin_y_m();
+      const double hi = c.is_x ? f.max_x_m() : f.max_y_m();
       return fail(ErrorCode::position_outside_data,
-                  "expected a coordinate inside the height field [" + std::to_string(c.lo) + ", " +
-                      std::to_string(c.hi) + "] m, got " + std::to_string(c.value),
+                  "expected a coordinate inside the height field [" + std::to_string(lo) + ", " +
+                      std::to_string(hi) + "] m, got " + std::to_string(c.value),
                   source, c.name);
     }
   }
@@ -484,6 +487,13 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
   double best_t = 0.0;
   std::size_t cells = 0;
 
+  struct Candidate {
+    double lo = std::numeric_limits<double>::infinity();
+    std::size_t m = 0, j = 0;
+    int half = 0;
+    TRange range;
+    Interval um, vj;
+  } best_candidate;
   auto offer_upper = [&](double value_hi, double t) {
     if (value_hi < best_hi) {
       best_hi = value_hi;
@@ -498,6 +508,34 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
   const std::int64_t m_step = forward_u ? 1 : -1;
   const std::int64_t m_begin = forward_u ? m_first : m_last;
   const std::int64_t m_end = forward_u ? m_last + 1 : m_first - 1;
+  // Upper bound of one triangle's clearance at certified points of its range (or, for a sliver or
+  // boundary contact, by box evaluation at its superset's ends).
+  auto offer_triangle_upper = [&](std::size_t mi, std::size_t ji, int half, const TRange& r, const Interval& um,
+                                  const Interval& vj) {
+    TrianglePlane p;
+    if (exact_slopes) {
+      const double h00 = field.node_elevation_m(mi, ji);
+      const double h11 = field.node_elevation_m(mi + 1, ji + 1);
+      const double corner = half == 0 ? field.node_elevation_m(mi + 1, ji) : field.node_elevation_m(mi, ji + 1);
+      p = {Interval(h00), Interval(half == 0 ? corner - h00 : h11 - corner),
+           Interval(half == 0 ? h11 - corner : corner - h00)};
+    } else {
+      p = half == 0 ? plane_lr(field, mi, ji) : plane_ul(field, mi, ji);
+    }
+    const Interval c0 = g.z0 - (p.h00 + p.g1 * um + p.g2 * vj);
+    const Interval c1 = g.dz - (p.g1 * g.du + p.g2 * g.dv);
+    if (r.certainly_nonempty()) {
+      offer_upper(linear_hi(c0, c1, r.sub_lo), r.sub_lo);
+      offer_upper(linear_hi(c0, c1, r.sub_hi), r.sub_hi);
+    } else {
+      offer_upper(clearance_hi_at(field, g, r.sup_lo), r.sup_lo);
+      offer_upper(clearance_hi_at(field, g, r.sup_hi), r.sup_hi);
+    }
+  };
+
+  // The walk. With in_loop_upper, every triangle whose lower bound beats the current upper bound
+  // also offers its upper bound (the slower, always tight variant).
+  auto walk = [&](bool in_loop_upper) {
   Interval cross_m;
   Interval cross_m1;
   if (g.du_sign != 0) cross_m = u_cross(forward_u ? m_begin : m_begin + 1);
@@ -583,7 +621,7 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
                                           round_down(g.z0.lo() + round_down(t_last * g.dz.lo())));
         const double cell_top = std::max(std::max(field.node_elevation_m(mi, ji), field.node_elevation_m(mi + 1, ji)),
                                          std::max(field.node_elevation_m(mi, ji + 1), field.node_elevation_m(mi + 1, ji + 1)));
-        if (round_down(seg_z_lo - cell_top) >= best_lo) continue;
+        if (round_down(seg_z_lo - cell_top) >= (in_loop_upper ? best_hi : best_lo)) continue;
       }
       const Interval vj = g.v0 - Interval(jd);
       for (int half = 0; half < 2; ++half) {
@@ -592,7 +630,7 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
         // would be mispredicted about half the time (many cells are met in one triangle only).
         // c_T(t) = C0 + t C1 with C0 = z0 - S(P(0)) on this plane, C1 = dz - g1 du - g2 dv.
         // Lower bounds first: C0.lo = z0 - (h00 + g1 um + g2 vj).hi, C1.lo likewise.
-        double s0_hi = 0.0, s1_hi = 0.0, s0_lo = 0.0, s1_lo = 0.0;
+        double s0_hi = 0.0, s1_hi = 0.0;
         const double h00 = field.node_elevation_m(mi, ji);
         TrianglePlane p;
         double g1 = 0.0, g2 = 0.0;
@@ -615,26 +653,27 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
                                          round_down(c0_lo + round_down(r.sup_hi * c1_lo)));
         const double lo = r.possibly_nonempty() ? lo_value : std::numeric_limits<double>::infinity();
         best_lo = std::min(best_lo, lo);
-        if (!(lo < best_hi)) continue;  // cannot improve the upper bound
-        if (exact_slopes) {
-          s0_lo = round_down(round_down(h00 + point_product_lo(g1, um)) + point_product_lo(g2, vj));
-          s1_lo = round_down(point_product_lo(g1, g.du) + point_product_lo(g2, g.dv));
-        } else {
-          s0_lo = round_down(round_down(p.h00.lo() + product_lo(p.g1, um)) + product_lo(p.g2, vj));
-          s1_lo = round_down(product_lo(p.g1, g.du) + product_lo(p.g2, g.dv));
-        }
-        const Interval c0(c0_lo, round_up(g.z0.hi() - s0_lo));
-        const Interval c1(c1_lo, round_up(g.dz.hi() - s1_lo));
-        if (r.certainly_nonempty()) {
-          offer_upper(linear_hi(c0, c1, r.sub_lo), r.sub_lo);
-          offer_upper(linear_hi(c0, c1, r.sub_hi), r.sub_hi);
-        } else {
-          // Only a sliver or a boundary contact is known: evaluate the surface by box there.
-          offer_upper(clearance_hi_at(field, g, r.sup_lo), r.sup_lo);
-          offer_upper(clearance_hi_at(field, g, r.sup_hi), r.sup_hi);
-        }
+        if (lo < best_candidate.lo) best_candidate = {lo, mi, ji, half, r, um, vj};
+        if (in_loop_upper && lo < best_hi) offer_triangle_upper(mi, ji, half, r, um, vj);
       }
     }
+  }
+  };
+
+  walk(false);
+  // Upper bound from the triangle that gave the least lower bound: its clearance at certified
+  // points of its range is normally within rounding of that lower bound, and the upper-bound work
+  // is then done once per segment. When its range is poorly known (segments almost along a
+  // diagonal, slivers) the interval can come out loose; the walk is then repeated with every
+  // record-low triangle offering its upper bound.
+  if (std::isfinite(best_candidate.lo)) {
+    const Candidate& c = best_candidate;
+    offer_triangle_upper(c.m, c.j, c.half, c.range, c.um, c.vj);
+  }
+  const double tight = 1e-9 * (1.0 + std::fabs(segment.a.z) + std::fabs(segment.b.z) + std::fabs(best_lo));
+  if (!(best_hi - best_lo <= tight)) {
+    cells = 0;
+    walk(true);
   }
   if (!std::isfinite(best_hi)) {
     // No certified point was found (cannot happen for a segment inside the grid, but the end
