@@ -4,6 +4,10 @@
 //   build/bench/bench_height_field_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/intersections.h>
+#include <CGAL/squared_distance_3.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -156,6 +160,75 @@ void run(benchmark::State& state, bool rigorous, bool legs) {
   state.counters["cells_per_segment"] = benchmark::Counter(cells / std::max(segs, 1.0));
   state.counters["time_per_cell"] = benchmark::Counter(cells, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+
+// Peer baseline for surface_distance: what one writes with CGAL's plain double kernel: the
+// triangles of the cells within the (plain) vertical clearance of the segment's bounding box,
+// exact-looking formulas in doubles, no enclosure.
+double plain_surface_distance(const HeightField& f, const Segment3& s) {
+  using K = CGAL::Simple_cartesian<double>;
+  const double vc = plain_vertical_clearance(f, s).min_clearance_m;
+  if (vc <= 0.0) return 0.0;
+  const double hx = f.spacing_x_m(), hy = f.spacing_y_m();
+  auto idx = [](double q, std::size_t n) {
+    return static_cast<std::size_t>(std::clamp(std::floor(q), 0.0, static_cast<double>(n - 2)));
+  };
+  const std::size_t i0 = idx((std::min(s.a.x, s.b.x) - vc - f.origin_x_m()) / hx, f.nx());
+  const std::size_t i1 = idx((std::max(s.a.x, s.b.x) + vc - f.origin_x_m()) / hx, f.nx());
+  const std::size_t j0 = idx((std::min(s.a.y, s.b.y) - vc - f.origin_y_m()) / hy, f.ny());
+  const std::size_t j1 = idx((std::max(s.a.y, s.b.y) + vc - f.origin_y_m()) / hy, f.ny());
+  const K::Point_3 a(s.a.x, s.a.y, s.a.z), b(s.b.x, s.b.y, s.b.z);
+  const K::Segment_3 seg(a, b);
+  auto node = [&](std::size_t i, std::size_t j) {
+    return K::Point_3(f.origin_x_m() + static_cast<double>(i) * hx, f.origin_y_m() + static_cast<double>(j) * hy,
+                      f.node_elevation_m(i, j));
+  };
+  double best = vc * vc;
+  for (std::size_t j = j0; j <= j1; ++j) {
+    for (std::size_t i = i0; i <= i1; ++i) {
+      for (int upper = 0; upper < 2; ++upper) {
+        const K::Triangle_3 tri(node(i, j), upper == 0 ? node(i + 1, j) : node(i, j + 1), node(i + 1, j + 1));
+        if (CGAL::do_intersect(seg, tri)) return 0.0;
+        best = std::min(best, CGAL::squared_distance(a, tri));
+        best = std::min(best, CGAL::squared_distance(b, tri));
+        for (int e = 0; e < 3; ++e) {
+          best = std::min(best, CGAL::squared_distance(seg, K::Segment_3(tri.vertex(e), tri.vertex((e + 1) % 3))));
+        }
+      }
+    }
+  }
+  return std::sqrt(best);
+}
+
+// Route legs about 6 cells long, 10-60 m above the seabed under their start (the final check of
+// a planned route's legs).
+void run_distance(benchmark::State& state, bool rigorous) {
+  const HeightField& f = terrain(static_cast<std::size_t>(state.range(0)));
+  std::vector<Segment3> segments = make_segments(f, true);
+  auvplan::RandomStream rng(0xd157);
+  for (Segment3& s : segments) {
+    const auvplan::FpEnvironmentGuard g;
+    const double ground = auvplan::seabed_elevation(g, f, s.a.x, s.a.y)->hi();
+    s.a.z = ground + rng.uniform(10.0, 60.0);
+    s.b.z = s.a.z + rng.uniform(-20.0, 20.0);
+  }
+  const auvplan::FpEnvironmentGuard guard;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Segment3& s = segments[k++ & 255u];
+    if (rigorous) {
+      const auto d = auvplan::surface_distance(guard, f, s);
+      benchmark::DoNotOptimize(d);
+    } else {
+      const double d = plain_surface_distance(f, s);
+      benchmark::DoNotOptimize(d);
+    }
+  }
+}
+
+void BM_Rigorous_SurfaceDistance_Leg(benchmark::State& s) { run_distance(s, true); }
+void BM_PlainDoublePeer_SurfaceDistance_Leg(benchmark::State& s) { run_distance(s, false); }
+BENCHMARK(BM_Rigorous_SurfaceDistance_Leg)->Arg(40)->Arg(500);
+BENCHMARK(BM_PlainDoublePeer_SurfaceDistance_Leg)->Arg(40)->Arg(500);
 
 void BM_Rigorous_Crossing(benchmark::State& s) { run(s, true, false); }
 void BM_PlainDouble_Crossing(benchmark::State& s) { run(s, false, false); }

@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <exception>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "auvplan/geometry/height_field.hpp"
@@ -35,9 +36,24 @@ using IntervalKernel = CGAL::Simple_cartesian<CGAL::Interval_nt<false>>;
 using ExactKernel = CGAL::Simple_cartesian<CGAL::Gmpq>;
 using In = CGAL::Interval_nt<false>;
 
-// Node coordinate x0 + i h: exact in rationals, enclosed in intervals (the product and sum round).
-In node_coordinate(double origin, double spacing, std::size_t i) {
-  return In(origin) + In(static_cast<double>(i)) * In(spacing);
+// A double within `error` of an exact coordinate (computed under upward rounding, so the width
+// sup - inf is rounded up).
+struct NearCoordinate {
+  double value = 0.0;
+  double error = 0.0;
+};
+inline NearCoordinate near(const In& enclosure) {
+  return {enclosure.inf(), enclosure.sup() - enclosure.inf()};
+}
+
+// Node coordinate x0 + i h - shift. Distances are translation invariant; shifting by the segment's
+// start keeps magnitudes small (metres, not 1e6 m UTM offsets). The interval kernel is fed POINT
+// coordinates (a double near the exact one) so that equal coordinates stay exactly equal (an
+// interval minus itself is not zero, which would make CGAL's tests for parallel or axis-aligned
+// edges undecidable); the displacement is accounted for afterwards: moving every vertex and end
+// point by at most delta changes the segment-triangle distance by at most 2 delta.
+NearCoordinate node_coordinate(double origin, double spacing, std::size_t i, double shift) {
+  return near((In(origin) - In(shift)) + In(static_cast<double>(i)) * In(spacing));
 }
 CGAL::Gmpq exact_node_coordinate(double origin, double spacing, std::size_t i) {
   return CGAL::Gmpq(origin) + CGAL::Gmpq(static_cast<double>(i)) * CGAL::Gmpq(spacing);
@@ -83,6 +99,87 @@ struct SquaredDistance {
   double hi = 0.0;
 };
 
+// ---- interval distance formulas over double (point) coordinates ------------------------------
+// Each returns an interval that contains the exact squared distance, formed as the hull of every
+// case (clamping region) that the interval signs cannot exclude: the true value is one of the
+// cases' values, so the hull contains it. nullopt: a degenerate configuration (zero-length edge,
+// possibly parallel lines) for which the caller takes the exact path.
+
+std::optional<Interval> point_segment_squared(const IntervalVec3& p, const IntervalVec3& a, const IntervalVec3& b) {
+  const IntervalVec3 ap = p - a;
+  const IntervalVec3 d = b - a;
+  const Interval dd = squared_norm(d);
+  if (!(dd.lo() > 0.0)) return std::nullopt;
+  const Interval along = dot(ap, d);
+  const Interval beyond = along - dd;
+  bool have = false;
+  Interval result;
+  auto include = [&](const Interval& piece) {
+    result = have ? hull(result, piece) : piece;
+    have = true;
+  };
+  if (along.lo() <= 0.0) include(squared_norm(ap));
+  if (beyond.hi() >= 0.0) include(squared_norm(p - b));
+  if (along.hi() > 0.0 && beyond.lo() < 0.0) include((squared_norm(cross(d, ap)) / dd).nonnegative_by_construction());
+  return result;
+}
+
+std::optional<Interval> point_triangle_squared(const IntervalVec3& p, const IntervalVec3& t0, const IntervalVec3& t1,
+                                               const IntervalVec3& t2) {
+  const IntervalVec3 n = cross(t1 - t0, t2 - t0);
+  const Interval nn = squared_norm(n);
+  if (!(nn.lo() > 0.0)) return std::nullopt;
+  const auto e0 = point_segment_squared(p, t0, t1);
+  const auto e1 = point_segment_squared(p, t1, t2);
+  const auto e2 = point_segment_squared(p, t2, t0);
+  if (!e0 || !e1 || !e2) return std::nullopt;
+  const Interval edges = min(min(*e0, *e1), *e2);
+  // The projection of p lies in the triangle iff it is on the inner side of all three edges.
+  const Interval s0 = dot(cross(t1 - t0, p - t0), n);
+  const Interval s1 = dot(cross(t2 - t1, p - t1), n);
+  const Interval s2 = dot(cross(t0 - t2, p - t2), n);
+  const bool certainly_inside = s0.lo() >= 0.0 && s1.lo() >= 0.0 && s2.lo() >= 0.0;
+  const bool certainly_outside = s0.hi() < 0.0 || s1.hi() < 0.0 || s2.hi() < 0.0;
+  if (certainly_outside) return edges;
+  const Interval plane = (square(dot(p - t0, n)) / nn).nonnegative_by_construction();
+  if (certainly_inside) return plane;
+  return hull(plane, edges);
+}
+
+std::optional<Interval> segment_segment_squared(const IntervalVec3& p0, const IntervalVec3& p1,
+                                                const IntervalVec3& q0, const IntervalVec3& q1) {
+  const auto b0 = point_segment_squared(p0, q0, q1);
+  const auto b1 = point_segment_squared(p1, q0, q1);
+  const auto b2 = point_segment_squared(q0, p0, p1);
+  const auto b3 = point_segment_squared(q1, p0, p1);
+  if (!b0 || !b1 || !b2 || !b3) return std::nullopt;
+  const Interval boundary = min(min(*b0, *b1), min(*b2, *b3));
+  // Stationary point of |P(s) - Q(t)|^2 (a convex quadratic on the unit square): s = s_num / nn,
+  // t = t_num / nn with nn = |u x v|^2; if it lies in the square it is the minimum (the line-line
+  // distance), otherwise the minimum is on the boundary.
+  const IntervalVec3 u = p1 - p0;
+  const IntervalVec3 v = q1 - q0;
+  const IntervalVec3 w = p0 - q0;
+  const IntervalVec3 n = cross(u, v);
+  const Interval nn = squared_norm(n);
+  if (!(nn.lo() > 0.0)) {
+    // Possibly parallel: exactly parallel segments attain their minimum on the boundary, but a
+    // nearly parallel pair may not; only an exact computation can tell.
+    return std::nullopt;
+  }
+  const Interval a = dot(u, u), b = dot(u, v), c = dot(v, v), d = dot(u, w), e = dot(v, w);
+  const Interval s_num = b * e - c * d;
+  const Interval t_num = a * e - b * d;
+  const bool certainly_inside =
+      s_num.lo() >= 0.0 && (s_num - nn).hi() <= 0.0 && t_num.lo() >= 0.0 && (t_num - nn).hi() <= 0.0;
+  const bool certainly_outside =
+      s_num.hi() < 0.0 || (s_num - nn).lo() > 0.0 || t_num.hi() < 0.0 || (t_num - nn).lo() > 0.0;
+  if (certainly_outside) return boundary;
+  const Interval interior = (square(dot(w, n)) / nn).nonnegative_by_construction();
+  if (certainly_inside) return interior;
+  return hull(interior, boundary);
+}
+
 SquaredDistance exact_triangle_squared_distance(const HeightField& f, const Segment3& s, std::size_t m, std::size_t j,
                                                 bool upper) {
   auto x = [&](std::size_t i) { return exact_node_coordinate(f.origin_x_m(), f.spacing_x_m(), i); };
@@ -90,7 +187,7 @@ SquaredDistance exact_triangle_squared_distance(const HeightField& f, const Segm
   const auto tri = make_triangle<ExactKernel>(f, m, j, upper, x, y);
   const ExactKernel::Point_3 a(s.a.x, s.a.y, s.a.z);
   const ExactKernel::Point_3 b(s.b.x, s.b.y, s.b.z);
-  const CGAL::Gmpq d = squared_segment_triangle_distance<ExactKernel>(a, b, tri);
+  const CGAL::Gmpq d = squared_segment_triangle_distance<ExactKernel>(a, b, tri);  // exact: no shift needed
   const std::pair<double, double> enclosure = CGAL::to_interval(d);
   return {enclosure.first, enclosure.second};
 }
@@ -98,25 +195,59 @@ SquaredDistance exact_triangle_squared_distance(const HeightField& f, const Segm
 SquaredDistance triangle_squared_distance(const HeightField& f, const Segment3& s, std::size_t m, std::size_t j,
                                           bool upper, bool degenerate) {
   try {
-    auto x = [&](std::size_t i) { return node_coordinate(f.origin_x_m(), f.spacing_x_m(), i); };
-    auto y = [&](std::size_t i) { return node_coordinate(f.origin_y_m(), f.spacing_y_m(), i); };
-    const auto tri = make_triangle<IntervalKernel>(f, m, j, upper, x, y);
-    const IntervalKernel::Point_3 a(s.a.x, s.a.y, s.a.z);
-    const IntervalKernel::Point_3 b(s.b.x, s.b.y, s.b.z);
-    const In d = degenerate ? CGAL::squared_distance(a, tri) : [&] {
-      const IntervalKernel::Segment_3 seg(a, b);
-      if (CGAL::do_intersect(seg, tri)) return In(0);
-      In best = CGAL::squared_distance(a, tri);
-      best = CGAL::min(best, CGAL::squared_distance(b, tri));
-      for (int e = 0; e < 3; ++e) {
-        const IntervalKernel::Segment_3 edge(tri.vertex(e), tri.vertex((e + 1) % 3));
-        best = CGAL::min(best, CGAL::squared_distance(seg, edge));
-      }
-      return best;
-    }();
-    if (std::isfinite(d.inf()) && std::isfinite(d.sup())) return {d.inf(), d.sup()};
+    using P = IntervalKernel::Point_3;
+    const NearCoordinate x0 = node_coordinate(f.origin_x_m(), f.spacing_x_m(), m, s.a.x);
+    const NearCoordinate x1 = node_coordinate(f.origin_x_m(), f.spacing_x_m(), m + 1, s.a.x);
+    const NearCoordinate y0 = node_coordinate(f.origin_y_m(), f.spacing_y_m(), j, s.a.y);
+    const NearCoordinate y1 = node_coordinate(f.origin_y_m(), f.spacing_y_m(), j + 1, s.a.y);
+    const NearCoordinate bx = near(In(s.b.x) - In(s.a.x));
+    const NearCoordinate by = near(In(s.b.y) - In(s.a.y));
+    // Largest displacement of a vertex (x and y errors add up to at most their sum) plus that of
+    // the segment's end b (a is exact at the origin).
+    const double vertex_shift = std::max(x0.error, x1.error) + std::max(y0.error, y1.error);
+    const double end_shift = bx.error + by.error;
+    const double delta = vertex_shift + end_shift;  // rounded upward (protected block)
+    const P p00(x0.value, y0.value, f.node_elevation_m(m, j));
+    const P p11(x1.value, y1.value, f.node_elevation_m(m + 1, j + 1));
+    const P corner = upper ? P(x0.value, y1.value, f.node_elevation_m(m, j + 1))
+                           : P(x1.value, y0.value, f.node_elevation_m(m + 1, j));
+    const IntervalKernel::Triangle_3 tri(p00, corner, p11);
+    const P a(0.0, 0.0, s.a.z);
+    const P b(bx.value, by.value, s.b.z);
+    // Intersection by CGAL's filtered predicates; the distances by our own case-hull formulas
+    // (CGAL's point-triangle distance compares two edge distances that are exactly equal when the
+    // nearest point is a vertex, which intervals cannot decide).
+    const IntervalVec3 va{Interval(0.0), Interval(0.0), Interval(s.a.z)};
+    const IntervalVec3 vb{Interval(bx.value), Interval(by.value), Interval(s.b.z)};
+    auto to_vec = [](const P& q) {
+      return IntervalVec3{Interval(q.x().inf()), Interval(q.y().inf()), Interval(q.z().inf())};
+    };
+    const IntervalVec3 t0 = to_vec(tri.vertex(0)), t1 = to_vec(tri.vertex(1)), t2 = to_vec(tri.vertex(2));
+    std::optional<Interval> dist2;
+    if (degenerate) {
+      dist2 = point_triangle_squared(va, t0, t1, t2);
+    } else if (!CGAL::do_intersect(IntervalKernel::Segment_3(a, b), tri)) {
+      const auto da = point_triangle_squared(va, t0, t1, t2);
+      const auto db = point_triangle_squared(vb, t0, t1, t2);
+      const auto e0 = segment_segment_squared(va, vb, t0, t1);
+      const auto e1 = segment_segment_squared(va, vb, t1, t2);
+      const auto e2 = segment_segment_squared(va, vb, t2, t0);
+      if (da && db && e0 && e1 && e2) dist2 = min(min(min(*da, *db), min(*e0, *e1)), *e2);
+    } else {
+      dist2 = Interval(0.0);
+    }
+    const In d = dist2 ? In(dist2->lo(), dist2->hi()) : In(std::numeric_limits<double>::quiet_NaN());
+    if (dist2 && std::isfinite(d.inf()) && std::isfinite(d.sup())) {
+      // Distance of the displaced geometry, then +-delta for the displacement (upward rounding is
+      // in effect; round_down works in any mode).
+      const double q_lo = d.inf() > 0.0 ? d.inf() : 0.0;
+      const double dist_lo = round_down(round_down(std::sqrt(q_lo)) - delta);
+      const double dist_hi = std::sqrt(d.sup() > 0.0 ? d.sup() : 0.0) + delta;
+      const double lo = dist_lo > 0.0 ? round_down(dist_lo * dist_lo) : 0.0;
+      return {lo > 0.0 ? lo : 0.0, dist_hi * dist_hi};
+    }
   } catch (const CGAL::Uncertain_conversion_exception&) {
-    // Undecided comparison: fall through to the exact computation.
+    // Undecided comparison (a degenerate or touching configuration): decide it exactly.
   }
   return exact_triangle_squared_distance(f, s, m, j, upper);
 }
@@ -233,12 +364,12 @@ Expected<Interval> surface_distance(const FpEnvironmentGuard& guard, const Heigh
     // Near contact the squared distance's interval can be [0, tiny], whose square root is much
     // wider: the few triangles that can still attain the minimum and are loosely enclosed are
     // recomputed in exact rationals.
-    if (any && best_hi > 0.0 && !(best_lo > 0.0 && best_hi - best_lo <= 1e-12 * best_hi)) {
+    if (any && best_hi > 0.0 && !(best_lo > 0.0 && best_hi - best_lo <= 1e-9 * best_hi)) {
       double lo = std::numeric_limits<double>::infinity(), hi = best_hi;
       for (const Candidate& c : candidates) {
         if (c.d.lo > best_hi) continue;
         SquaredDistance d = c.d;
-        if (!(d.lo > 0.0 && d.hi - d.lo <= 1e-12 * d.hi)) {
+        if (!(d.lo > 0.0 && d.hi - d.lo <= 1e-9 * d.hi)) {
           try {
             d = exact_triangle_squared_distance(field, segment, c.m, c.j, c.upper);
           } catch (const std::exception& e) {
