@@ -9,7 +9,8 @@
 // three segment-edge distances (the closest pair of two disjoint convex sets can be moved to a
 // pair in which one point is a segment end or the triangle point is on an edge); each is
 // evaluated with CGAL's interval kernel under one rounding guard, and recomputed with exact
-// rationals when an interval comparison cannot be decided.
+// rationals when an interval comparison cannot be decided. The interval evaluation uses our own
+// case-hull formulas on point coordinates near the exact ones, widened by the displacement bound.
 #include <CGAL/FPU.h>
 #include <CGAL/Gmpq.h>
 #include <CGAL/Interval_nt.h>
@@ -50,8 +51,9 @@ inline NearCoordinate near(const In& enclosure) {
 // start keeps magnitudes small (metres, not 1e6 m UTM offsets). The interval kernel is fed POINT
 // coordinates (a double near the exact one) so that equal coordinates stay exactly equal (an
 // interval minus itself is not zero, which would make CGAL's tests for parallel or axis-aligned
-// edges undecidable); the displacement is accounted for afterwards: moving every vertex and end
-// point by at most delta changes the segment-triangle distance by at most 2 delta.
+// edges undecidable); the displacement is accounted for afterwards: if every triangle vertex moves
+// by at most dv and every segment end by at most ds, every point of either set moves by at most dv
+// (ds) (convex combinations), so the segment-triangle distance changes by at most dv + ds.
 NearCoordinate node_coordinate(double origin, double spacing, std::size_t i, double shift) {
   return near((In(origin) - In(shift)) + In(static_cast<double>(i)) * In(spacing));
 }
