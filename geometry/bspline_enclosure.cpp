@@ -170,6 +170,11 @@ SpanBezier extract_all(const CubicBSpline& spline, std::size_t s, double a, doub
           extract<1>(u, s, c.second, a, b, none)};
 }
 
+CurvePiece extract_all_curve(const CubicBSpline& spline, std::size_t s, double a, double b) noexcept {
+  const LocalCoefficients c = local_coefficients(spline, s, 0);
+  return extract<3>(spline.knots(), s, c.curve, a, b, c.origin);
+}
+
 Expected<void> check_span(const CubicBSpline& spline, std::size_t span, const char* function) {
   if (span >= spline.span_count()) {
     return fail(ErrorCode::invalid_argument,
@@ -550,6 +555,40 @@ Expected<std::vector<IntervalVec3>> span_enclosures(const FpEnvironmentGuard& gu
 Expected<std::vector<IntervalVec3>> span_enclosures(const CubicBSpline& spline, std::size_t span, unsigned depth) {
   const FpEnvironmentGuard guard;
   return span_enclosures(guard, spline, span, depth);
+}
+
+Expected<IntervalVec3> range_enclosure(const FpEnvironmentGuard& /*guard*/, const CubicBSpline& spline, double u0,
+                                       double u1) {
+  const auto first = spline.find_span(u0);
+  if (!first) return Unexpected(first.error());
+  const auto last = spline.find_span(u1);
+  if (!last) return Unexpected(last.error());
+  if (u1 < u0) {
+    return fail(ErrorCode::invalid_argument, "range must satisfy u0 <= u1", "range_enclosure", "u0, u1");
+  }
+  bool have = false;
+  IntervalVec3 box;
+  for (std::size_t span = *first; span <= *last; ++span) {
+    const double a = std::max(u0, spline.span_u_lo(span));
+    const double b = std::min(u1, spline.span_u_hi(span));
+    IntervalVec3 piece_box;
+    if (a < b) {
+      piece_box = hull_box(extract_all_curve(spline, spline.span_knot_index(span), a, b));
+    } else {
+      // A single parameter (u0 == u1, or the range touches this span only at its lower knot).
+      const std::size_t s = spline.span_knot_index(span);
+      const LocalCoefficients c = local_coefficients(spline, s, 0);
+      piece_box = blossom<3>(spline.knots(), s, c.curve, {a, a, a}) + to_interval(c.origin);
+    }
+    box = have ? hull(box, piece_box) : piece_box;
+    have = true;
+  }
+  return box;
+}
+
+Expected<IntervalVec3> range_enclosure(const CubicBSpline& spline, double u0, double u1) {
+  const FpEnvironmentGuard guard;
+  return range_enclosure(guard, spline, u0, u1);
 }
 
 // ---- length ------------------------------------------------------------------------------------

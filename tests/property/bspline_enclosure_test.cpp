@@ -271,6 +271,37 @@ TEST(BSplineEnclosureProperty, SubSpanBlossomPiecesContainTheExactSubSpan) {
   EXPECT_EQ(tally.violations, 0U);
 }
 
+TEST(BSplineEnclosureProperty, RangeEnclosureAcrossKnotsContainsTheExactCurve) {
+  const std::uint64_t seed = testing::test_seed("BSplineEnclosureProperty.RangeEnclosure");
+  RandomStream rng(seed);
+  const std::uint64_t curves = testing::scaled_cases(1000);
+  Tally tally;
+  const FpEnvironmentGuard guard;
+  for (std::uint64_t c = 0; c < curves; ++c) {
+    const CubicBSpline spline = random_curve(rng);
+    const ExactSpline exact_spline(spline);
+    const double width = spline.u_max() - spline.u_min();
+    double u0 = spline.u_min() + width * rng.uniform01();
+    double u1 = c % 10 == 0 ? u0 : spline.u_min() + width * rng.uniform01();
+    if (u1 < u0) std::swap(u0, u1);
+    u1 = std::min(u1, spline.u_max());
+    const IntervalVec3 box = range_enclosure(guard, spline, u0, u1).value();
+    for (int k = 0; k <= 20; ++k) {
+      const mpq_class u = mpq_class(u0) + (mpq_class(u1) - mpq_class(u0)) * testing::rational(k, 20);
+      // The span of u (closed spans: at a knot either neighbour gives the same point).
+      const std::size_t span = spline.find_span(std::clamp(u.get_d(), u0, u1)).value();
+      std::size_t chosen = span;
+      if (cmp(u, spline.span_u_lo(span)) < 0 && span > 0) chosen = span - 1;
+      if (cmp(u, spline.span_u_hi(chosen)) > 0 && chosen + 1 < spline.span_count()) chosen = chosen + 1;
+      const auto jet = exact_jet(exact_spline, spline.span_knot_index(chosen), u);
+      tally.check(box_contains_exact(box, jet.value));
+    }
+  }
+  std::printf("[ result   ] range enclosures across knots: %llu checks, %llu violations\n",
+              static_cast<unsigned long long>(tally.checks), static_cast<unsigned long long>(tally.violations));
+  EXPECT_EQ(tally.violations, 0U);
+}
+
 TEST(BSplineEnclosureProperty, EnclosuresHoldUnderUpwardRoundingAndFlushToZero) {
   // The self-guarded overloads must restore the kernel's environment whatever the caller left.
   const std::uint64_t seed = testing::test_seed("BSplineEnclosureProperty.HostileEnvironment");

@@ -125,6 +125,11 @@ TEST(BSpline, ParameterOutsideTheDomainIsAnError) {
   EXPECT_EQ(span_bezier(spline, 7).error().code, ErrorCode::invalid_argument);
   EXPECT_EQ(span_bezier(spline, 0, 0.1, 0.2).error().code, ErrorCode::invalid_argument);  // beyond 1/7
   EXPECT_EQ(span_enclosures(spline, 0, kMaxSubdivisionDepth + 1).error().code, ErrorCode::invalid_argument);
+  EXPECT_EQ(range_enclosure(spline, 0.6, 0.5).error().code, ErrorCode::invalid_argument);
+  EXPECT_EQ(range_enclosure(spline, -0.5, 0.5).error().code, ErrorCode::out_of_domain);
+  EXPECT_EQ(range_enclosure(spline, 0.5, std::nan("")).error().code, ErrorCode::non_finite_input);
+  EXPECT_TRUE(box_contains(range_enclosure(spline, 0.0, 0.0).value(), kStart));
+  EXPECT_TRUE(box_contains(range_enclosure(spline, 1.0, 1.0).value(), kEnd));
   const FpEnvironmentGuard guard;
   const CurvePiece piece = span_bezier(guard, spline, 0).value().curve;
   EXPECT_EQ(split(guard, piece, piece.u_lo).error().code, ErrorCode::invalid_argument);

@@ -69,8 +69,8 @@ Expected<std::vector<double>> clamped_uniform_knots(std::size_t control_point_co
 // clamped_uniform_knots (10 control points for 4 free points). At least one free point.
 Expected<CubicBSpline> route_spline(const Vec3& start, const std::vector<Vec3>& free_points, const Vec3& end);
 
-// Plain double de Boor evaluation (algorithms.md section 4), u clamped into the domain. Not an
-// enclosure: for sampling, heuristics and as the baseline of benchmarks.
+// Plain double de Boor evaluation (algorithms.md section 4), u clamped into the domain (NaN gives
+// NaN coordinates). Not an enclosure: for sampling, heuristics and as the baseline of benchmarks.
 Vec3 evaluate_plain(const CubicBSpline& spline, double u) noexcept;
 
 // ---- rigorous point values -------------------------------------------------------------------
@@ -151,6 +151,13 @@ Expected<std::vector<SpanBezier>> subdivide(const FpEnvironmentGuard& guard, con
 Expected<std::vector<IntervalVec3>> span_enclosures(const FpEnvironmentGuard& guard, const CubicBSpline& spline,
                                                     std::size_t span, unsigned depth);
 Expected<std::vector<IntervalVec3>> span_enclosures(const CubicBSpline& spline, std::size_t span, unsigned depth);
+
+// A box containing C(u) for every u in [u0, u1] (u_min <= u0 <= u1 <= u_max), which may cross
+// knots: the hull of the sub-span Bezier boxes of every span it meets (depth 0; split the range
+// for tighter boxes). out_of_domain / non_finite_input / invalid_argument for bad ranges.
+Expected<IntervalVec3> range_enclosure(const FpEnvironmentGuard& guard, const CubicBSpline& spline, double u0,
+                                       double u1);
+Expected<IntervalVec3> range_enclosure(const CubicBSpline& spline, double u0, double u1);
 
 // ---- length ----------------------------------------------------------------------------------
 
