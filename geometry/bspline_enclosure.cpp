@@ -22,7 +22,6 @@ namespace {
 constexpr std::size_t kP = kBSplineDegree;
 constexpr const char* kSource = "CubicBSpline";
 
-
 // x * s for a scalar s with s.lo() >= 0 (the affine weights alpha, 1 - alpha, t, 1 - t): the extreme
 // products are known from the signs of x's bounds, two multiplications instead of four. Falls
 // back to the general product if a bound is not finite.
@@ -45,7 +44,9 @@ IntervalVec3 intersect_or_keep(const IntervalVec3& a, const IntervalVec3& b) noe
 }
 
 // The affine ratio alpha = (x - a) / (b - a) for a <= x <= b, a < b: in [0, 1] exactly, so the
-// computed interval is intersected with [0, 1]; the end cases are exact.
+// computed interval is intersected with [0, 1]; the end cases are exact. Precondition (every
+// caller guarantees it from the span structure): a <= x <= b. Knots closer than DBL_MIN give the
+// sound [0, 1].
 Interval affine_ratio(double x, double a, double b) noexcept {
   if (x == a) return Interval(0.0);
   if (x == b) return Interval(1.0);
@@ -65,8 +66,10 @@ Interval affine_ratio(double x, double a, double b) noexcept {
 // local coefficients d[0..Q] (coefficients of the basis functions N_{s-Q..s, Q}) and the original
 // knot vector: de Boor's recursion with argument x_r at level r (algorithms.md section 4 for
 // x_r = u; the derivative splines of degree Q < 3 use the same knots, shifted, which gives the
-// same index formula). Each x_r lies in [u_s, u_{s+1}], so every alpha is in [0, 1].
-// One level r of the recursion with argument x, in place on d[r..Q].
+// same index formula). Each x_r lies in [u_s, u_{s+1}] and, for r <= j <= Q,
+// u_{s-Q+j} <= u_s < u_{s+1} <= u_{s+1+j-r}, so every alpha is in [0, 1].
+//
+// blossom_level: one level r of the recursion with argument x, in place on d[r..Q].
 template <std::size_t Q>
 void blossom_level(const std::vector<double>& u, std::size_t s, std::array<IntervalVec3, Q + 1>& d, std::size_t r,
                    double x) noexcept {
@@ -83,7 +86,9 @@ IntervalVec3 blossom(const std::vector<double>& u, std::size_t s, std::array<Int
   return d[Q];
 }
 
-// ((3 or 2) / (b - a)) for knots b > a, as an interval of positive numbers.
+// numerator / (b - a) for knots b > a, as an interval of positive numbers (the general division,
+// which may give the whole line, only for knots closer than DBL_MIN; scale_nonnegative then falls
+// back to the general product because the bounds are not finite).
 Interval positive_reciprocal_times(double numerator, double a, double b) noexcept {
   const double den_lo = round_down(b - a);
   const double den_hi = round_up(b - a);
@@ -200,13 +205,15 @@ Expected<CubicBSpline> CubicBSpline::create(std::vector<Vec3> control_points, st
                 "a cubic B-spline needs at least 4 control points, got " + std::to_string(count), kSource,
                 "control_points");
   }
+  // (The field name is built only on failure: construction sits in the optimiser's hot path.)
+  auto point_field = [](std::size_t i) { return "control_points[" + std::to_string(i) + "]"; };
   for (std::size_t i = 0; i < count; ++i) {
-    const std::string field = "control_points[" + std::to_string(i) + "]";
     if (!is_finite(control_points[i])) {
-      return fail(ErrorCode::non_finite_input, "control point coordinates must be finite", kSource, field);
+      return fail(ErrorCode::non_finite_input, "control point coordinates must be finite", kSource, point_field(i));
     }
     if (!in_input_domain(control_points[i])) {
-      return fail(ErrorCode::out_of_domain, "control point coordinates must satisfy |x| <= 1e7 m", kSource, field);
+      return fail(ErrorCode::out_of_domain, "control point coordinates must satisfy |x| <= 1e7 m", kSource,
+                  point_field(i));
     }
   }
   const std::size_t n = count - 1;
