@@ -22,10 +22,35 @@ namespace {
 constexpr std::size_t kP = kBSplineDegree;
 constexpr const char* kSource = "CubicBSpline";
 
+// Exact zeros. Outward rounding turns 0 - 0 into [-DBL_MIN, DBL_MIN]; but the difference of two
+// equal exact values, a product with an exact zero and a sum with an exact zero are exact. Keeping
+// them exact lets the hodograph of a clamped end (S, S, S: C'(0) = 0) carry an exactly zero
+// Bezier point, which pitch_enclosure_rad can then set aside (see there).
+bool is_exact_zero(const Interval& x) noexcept { return x.lo() == 0.0 && x.hi() == 0.0; }
+bool is_exact_zero(const IntervalVec3& v) noexcept {
+  return is_exact_zero(v.x) && is_exact_zero(v.y) && is_exact_zero(v.z);
+}
+Interval exact_aware_difference(const Interval& a, const Interval& b) noexcept {
+  if (a.is_point() && b.is_point() && a.lo() == b.lo()) return Interval(0.0);  // v - v = 0 exactly
+  return a - b;
+}
+IntervalVec3 difference(const IntervalVec3& a, const IntervalVec3& b) noexcept {
+  return {exact_aware_difference(a.x, b.x), exact_aware_difference(a.y, b.y), exact_aware_difference(a.z, b.z)};
+}
+Interval exact_aware_sum(const Interval& a, const Interval& b) noexcept {
+  if (is_exact_zero(a)) return b;
+  if (is_exact_zero(b)) return a;
+  return a + b;
+}
+IntervalVec3 sum(const IntervalVec3& a, const IntervalVec3& b) noexcept {
+  return {exact_aware_sum(a.x, b.x), exact_aware_sum(a.y, b.y), exact_aware_sum(a.z, b.z)};
+}
+
 // x * s for a scalar s with s.lo() >= 0 (the affine weights alpha, 1 - alpha, t, 1 - t): the extreme
 // products are known from the signs of x's bounds, two multiplications instead of four. Falls
 // back to the general product if a bound is not finite.
 Interval times_nonnegative(const Interval& x, const Interval& s) noexcept {
+  if (is_exact_zero(x) || is_exact_zero(s)) return Interval(0.0);  // 0 times any real is 0
   const double lo = x.lo() >= 0.0 ? x.lo() * s.lo() : x.lo() * s.hi();
   const double hi = x.hi() >= 0.0 ? x.hi() * s.hi() : x.hi() * s.lo();
   if (!std::isfinite(lo) || !std::isfinite(hi)) return x * s;
@@ -75,7 +100,12 @@ void blossom_level(const std::vector<double>& u, std::size_t s, std::array<Inter
                    double x) noexcept {
   for (std::size_t j = Q; j >= r; --j) {
     const Interval alpha = affine_ratio(x, u[s - Q + j], u[s + 1 + j - r]);
-    d[j] = d[j - 1] + scale_nonnegative(d[j] - d[j - 1], alpha);
+    // alpha exactly 0 or 1 (arguments at knots, as in Bezier extraction) selects a point exactly.
+    if (alpha.hi() == 0.0) {
+      d[j] = d[j - 1];
+    } else if (alpha.lo() != 1.0) {
+      d[j] = sum(d[j - 1], scale_nonnegative(difference(d[j], d[j - 1]), alpha));
+    }
   }
 }
 
@@ -118,13 +148,13 @@ LocalCoefficients local_coefficients(const CubicBSpline& spline, std::size_t s, 
   // [u_s, u_{s+1}], so it is positive.
   for (std::size_t j = 0; j <= 2; ++j) {
     const Interval factor = positive_reciprocal_times(3.0, u[s - 2 + j], u[s + 1 + j]);
-    c.first[j] = scale_nonnegative(to_interval(p[s - 2 + j]) - to_interval(p[s - 3 + j]), factor);
+    c.first[j] = scale_nonnegative(difference(to_interval(p[s - 2 + j]), to_interval(p[s - 3 + j])), factor);
   }
   if (highest_order < 2) return c;
   // R_{s-3+j} = 2 (Q_{s-2+j} - Q_{s-3+j}) / (u_{s+1+j} - u_{s-1+j}).
   for (std::size_t j = 0; j <= 1; ++j) {
     const Interval factor = positive_reciprocal_times(2.0, u[s - 1 + j], u[s + 1 + j]);
-    c.second[j] = scale_nonnegative(c.first[j + 1] - c.first[j], factor);
+    c.second[j] = scale_nonnegative(difference(c.first[j + 1], c.first[j]), factor);
   }
   return c;
 }
@@ -456,12 +486,19 @@ Expected<std::pair<BezierBoxes<Degree>, BezierBoxes<Degree>>> split(const FpEnvi
   right.u_hi = piece.u_hi;
   left.control[0] = piece.control[0];
   right.control[Degree] = piece.control[Degree];
+  // Exactly zero control points (C'(0) = 0 at a clamped end) stay exactly zero in the children
+  // where every point they combine is zero; the translation would otherwise blur them.
+  std::array<bool, Degree + 1> zero{};
+  for (std::size_t k = 0; k <= Degree; ++k) zero[k] = is_exact_zero(piece.control[k]);
+  const IntervalVec3 exact_zero{};
   for (std::size_t r = 1; r <= Degree; ++r) {
     for (std::size_t j = 0; j + r <= Degree; ++j) {
       level[j] = scale_nonnegative(level[j], one_minus_t) + scale_nonnegative(level[j + 1], t);
+      zero[j] = zero[j] && zero[j + 1];
     }
-    left.control[r] = intersect_or_keep(level[0] + origin_box, parent);
-    right.control[Degree - r] = intersect_or_keep(level[Degree - r] + origin_box, parent);
+    left.control[r] = zero[0] ? exact_zero : intersect_or_keep(level[0] + origin_box, parent);
+    right.control[Degree - r] =
+        zero[Degree - r] ? exact_zero : intersect_or_keep(level[Degree - r] + origin_box, parent);
   }
   return std::pair{left, right};
 }
@@ -648,10 +685,24 @@ Interval speed_enclosure(const FirstDerivativePiece& first) noexcept {
 }
 
 Interval pitch_enclosure_rad(const FirstDerivativePiece& first) noexcept {
-  const IntervalVec3 v = hull_box(first);
+  // Pitch is invariant under positive scaling. C'(u) = sum_k B_k(t) q_k; leaving out the exactly
+  // zero q_k, C'(u) = W * (a convex combination of the others) with W = sum of their weights, and
+  // W > 0 wherever C'(u) != 0 (where C'(u) = 0 the pitch is undefined). So the hull of the
+  // non-zero control boxes bounds the pitch: at a clamped end this removes C'(0) = 0 and leaves
+  // the direction F1 - S of the straight first span (algorithms.md section 4).
+  const Interval half_pi = interval_pi() / Interval(2.0);
+  const Interval all{-half_pi.hi(), half_pi.hi()};  // atan2(z, h >= 0) lies in [-pi/2, pi/2]
+  bool have = false;
+  IntervalVec3 v;
+  for (const auto& q : first.control) {
+    if (is_exact_zero(q)) continue;
+    v = have ? hull(v, q) : q;
+    have = true;
+  }
+  if (!have) return all;  // C' vanishes on the whole piece
   const Interval horizontal =
       sqrt_of_nonnegative_part((square(v.x) + square(v.y)).nonnegative_by_construction()).value;
-  return atan2(v.z, horizontal);
+  return intersect_or_keep(atan2(v.z, horizontal), all);
 }
 
 Interval curvature_enclosure(const FirstDerivativePiece& first, const SecondDerivativePiece& second) noexcept {

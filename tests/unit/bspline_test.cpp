@@ -358,6 +358,42 @@ TEST(BSpline, ClampedEndsHaveZeroVelocityAndUnboundedCurvature) {
   EXPECT_EQ(speed_enclosure(first.first_derivative).lo(), 0.0);
   EXPECT_EQ(curvature_enclosure(first.first_derivative, first.second_derivative).hi(),
             std::numeric_limits<double>::infinity());
+  // C'(0) and C'(1) are carried as exactly zero Bezier points.
+  const SpanBezier last = span_bezier(spline, spline.span_count() - 1).value();
+  for (const Interval& c : {first.first_derivative.control[0].x, first.first_derivative.control[0].y,
+                            first.first_derivative.control[0].z, last.first_derivative.control[2].x,
+                            last.first_derivative.control[2].y, last.first_derivative.control[2].z}) {
+    EXPECT_EQ(c.lo(), 0.0);
+    EXPECT_EQ(c.hi(), 0.0);
+  }
+}
+
+TEST(BSpline, PitchOfTheClampedEndSpansIsThatOfTheirStraightDirection) {
+  // The first span runs straight from S towards F1 and the last from F4 into E (algorithms.md
+  // section 4), so their pitch is that of F1 - S and E - F4, although C' vanishes at the ends.
+  const CubicBSpline spline = default_route();
+  const FpEnvironmentGuard guard;
+  const auto pitch_of = [](const Vec3& d) { return std::atan2(d.z, std::hypot(d.x, d.y)); };
+  const double first_pitch = pitch_of(kFree[0] - kStart);
+  const double last_pitch = pitch_of(kEnd - kFree[3]);
+  const SpanBezier first = span_bezier(guard, spline, 0).value();
+  const SpanBezier last = span_bezier(guard, spline, spline.span_count() - 1).value();
+  for (unsigned depth = 0; depth <= 4; ++depth) {
+    const auto first_pieces = subdivide(guard, first.first_derivative, depth).value();
+    const auto last_pieces = subdivide(guard, last.first_derivative, depth).value();
+    const Interval p0 = pitch_enclosure_rad(first_pieces.front());
+    const Interval p1 = pitch_enclosure_rad(last_pieces.back());
+    EXPECT_NEAR(p0.midpoint(), first_pitch, 1e-12) << "depth " << depth;
+    EXPECT_LT(p0.width(), 1e-9) << "depth " << depth;
+    EXPECT_NEAR(p1.midpoint(), last_pitch, 1e-12) << "depth " << depth;
+    EXPECT_LT(p1.width(), 1e-9) << "depth " << depth;
+  }
+  // A piece whose derivative boxes are all exactly zero: the pitch is undefined, the whole range.
+  const Vec3 p{10.0, 20.0, -30.0};
+  const CubicBSpline still = route_spline(p, {p}, p).value();
+  const Interval undefined = pitch_enclosure_rad(span_bezier(guard, still, 0).value().first_derivative);
+  EXPECT_LE(undefined.lo(), -1.5707963267948966);
+  EXPECT_GE(undefined.hi(), 1.5707963267948966);
 }
 
 }  // namespace

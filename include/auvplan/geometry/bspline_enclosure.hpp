@@ -178,8 +178,11 @@ Expected<Interval> curve_length_enclosure(const CubicBSpline& spline, unsigned d
 
 // |C'(u)| (metres per unit of u). Its product with (u_hi - u_lo) also bounds the piece's length.
 Interval speed_enclosure(const FirstDerivativePiece& first) noexcept;
-// Pitch angle atan2(z', sqrt(x'^2 + y'^2)) in radians, z up (positive = climbing). Where C' may
-// vanish (the clamped ends: C'(0) = 0) the box touches the origin and the result is wide.
+// Pitch angle atan2(z', sqrt(x'^2 + y'^2)) in radians, z up (positive = climbing), wherever
+// C' != 0, as a subset of [-pi/2, pi/2]. Control boxes that are exactly zero are left out (pitch
+// is scale invariant), so the pieces at the clamped ends of a route (C'(0) = 0) get the
+// direction of F1 - S (resp. E - F4); a piece whose other boxes touch the origin gets a wide
+// result.
 Interval pitch_enclosure_rad(const FirstDerivativePiece& first) noexcept;
 // Curvature |C' x C''| / |C'|^3 (1/m); its reciprocal bounds the turning radius. [lo, +inf) when
 // the speed may vanish on the piece.
