@@ -637,7 +637,7 @@ Expected<IntervalVec3> range_enclosure(const CubicBSpline& spline, double u0, do
 
 // ---- length ------------------------------------------------------------------------------------
 
-Interval length_enclosure(const CurvePiece& piece) noexcept {
+Interval length_enclosure(const FpEnvironmentGuard& /*guard*/, const CurvePiece& piece) noexcept {
   const Interval chord = distance_between(piece.control[0], piece.control[3]);
   Interval polygon(0.0);
   for (std::size_t k = 0; k < 3; ++k) polygon += distance_between(piece.control[k], piece.control[k + 1]);
@@ -653,7 +653,7 @@ Expected<Interval> span_length_enclosure(const FpEnvironmentGuard& guard, const 
   Interval lower(0.0);
   Interval upper(0.0);
   for (const auto& piece : *pieces) {
-    const Interval l = length_enclosure(piece);
+    const Interval l = length_enclosure(guard, piece);
     lower += Interval(l.lo());
     upper += Interval(l.hi());
   }
@@ -680,11 +680,11 @@ Expected<Interval> curve_length_enclosure(const CubicBSpline& spline, unsigned d
 
 // ---- quantities from derivative boxes ----------------------------------------------------------
 
-Interval speed_enclosure(const FirstDerivativePiece& first) noexcept {
+Interval speed_enclosure(const FpEnvironmentGuard& /*guard*/, const FirstDerivativePiece& first) noexcept {
   return sqrt_of_nonnegative_part(squared_norm(hull_box(first))).value;
 }
 
-Interval pitch_enclosure_rad(const FirstDerivativePiece& first) noexcept {
+Interval pitch_enclosure_rad(const FpEnvironmentGuard& /*guard*/, const FirstDerivativePiece& first) noexcept {
   // Pitch is invariant under positive scaling. C'(u) = sum_k B_k(t) q_k; leaving out the exactly
   // zero q_k, C'(u) = W * (a convex combination of the others) with W = sum of their weights, and
   // W > 0 wherever C'(u) != 0 (where C'(u) = 0 the pitch is undefined). So the hull of the
@@ -705,7 +705,8 @@ Interval pitch_enclosure_rad(const FirstDerivativePiece& first) noexcept {
   return intersect_or_keep(atan2(v.z, horizontal), all);
 }
 
-Interval curvature_enclosure(const FirstDerivativePiece& first, const SecondDerivativePiece& second) noexcept {
+Interval curvature_enclosure(const FpEnvironmentGuard& /*guard*/, const FirstDerivativePiece& first,
+                             const SecondDerivativePiece& second) noexcept {
   const IntervalVec3 v = hull_box(first);
   const IntervalVec3 a = hull_box(second);
   const Interval numerator = sqrt_of_nonnegative_part(squared_norm(cross(v, a))).value;
@@ -718,6 +719,75 @@ Interval curvature_enclosure(const FirstDerivativePiece& first, const SecondDeri
     return {lower < 0.0 ? 0.0 : lower, interval_detail::infinity};
   }
   return (numerator / cubed).nonnegative_by_construction();
+}
+
+// ---- self-guarding overloads -------------------------------------------------------------------
+
+Interval length_enclosure(const CurvePiece& piece) noexcept {
+  const FpEnvironmentGuard guard;
+  return length_enclosure(guard, piece);
+}
+
+Expected<Interval> span_length_enclosure(const CubicBSpline& spline, std::size_t span, unsigned depth) {
+  const FpEnvironmentGuard guard;
+  return span_length_enclosure(guard, spline, span, depth);
+}
+
+Interval speed_enclosure(const FirstDerivativePiece& first) noexcept {
+  const FpEnvironmentGuard guard;
+  return speed_enclosure(guard, first);
+}
+
+Interval pitch_enclosure_rad(const FirstDerivativePiece& first) noexcept {
+  const FpEnvironmentGuard guard;
+  return pitch_enclosure_rad(guard, first);
+}
+
+Interval curvature_enclosure(const FirstDerivativePiece& first, const SecondDerivativePiece& second) noexcept {
+  const FpEnvironmentGuard guard;
+  return curvature_enclosure(guard, first, second);
+}
+
+template <std::size_t Degree>
+Expected<std::pair<BezierBoxes<Degree>, BezierBoxes<Degree>>> split(const BezierBoxes<Degree>& piece, double u_split) {
+  const FpEnvironmentGuard guard;
+  return split(guard, piece, u_split);
+}
+
+template <std::size_t Degree>
+Expected<std::pair<BezierBoxes<Degree>, BezierBoxes<Degree>>> split_midpoint(const BezierBoxes<Degree>& piece) {
+  const FpEnvironmentGuard guard;
+  return split_midpoint(guard, piece);
+}
+
+template <std::size_t Degree>
+Expected<std::vector<BezierBoxes<Degree>>> subdivide(const BezierBoxes<Degree>& piece, unsigned depth) {
+  const FpEnvironmentGuard guard;
+  return subdivide(guard, piece, depth);
+}
+
+#define AUVPLAN_INSTANTIATE_SELF_GUARDED(D)                                                                        \
+  template Expected<std::pair<BezierBoxes<D>, BezierBoxes<D>>> split<D>(const BezierBoxes<D>&, double);          \
+  template Expected<std::pair<BezierBoxes<D>, BezierBoxes<D>>> split_midpoint<D>(const BezierBoxes<D>&);         \
+  template Expected<std::vector<BezierBoxes<D>>> subdivide<D>(const BezierBoxes<D>&, unsigned);
+AUVPLAN_INSTANTIATE_SELF_GUARDED(1)
+AUVPLAN_INSTANTIATE_SELF_GUARDED(2)
+AUVPLAN_INSTANTIATE_SELF_GUARDED(3)
+#undef AUVPLAN_INSTANTIATE_SELF_GUARDED
+
+Expected<std::pair<SpanBezier, SpanBezier>> split(const SpanBezier& piece, double u_split) {
+  const FpEnvironmentGuard guard;
+  return split(guard, piece, u_split);
+}
+
+Expected<std::pair<SpanBezier, SpanBezier>> split_midpoint(const SpanBezier& piece) {
+  const FpEnvironmentGuard guard;
+  return split_midpoint(guard, piece);
+}
+
+Expected<std::vector<SpanBezier>> subdivide(const SpanBezier& piece, unsigned depth) {
+  const FpEnvironmentGuard guard;
+  return subdivide(guard, piece, depth);
 }
 
 }  // namespace auvplan

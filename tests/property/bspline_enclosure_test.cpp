@@ -87,21 +87,22 @@ struct Tally {
 // The exact speed |C'|, curvature |C' x C''| / |C'|^3 and pitch atan2(z', |(x', y')|) at the
 // oracle's jet lie in the piece's derived enclosures: speed and curvature compared exactly through
 // their squares (rational), pitch through MPFR at 256 bits.
-void check_derived_bounds(const SpanBezier& piece, const testing::ExactJet& jet, Tally& tally) {
+void check_derived_bounds(const FpEnvironmentGuard& guard, const SpanBezier& piece, const testing::ExactJet& jet,
+                          Tally& tally) {
   const auto& v = jet.first;
   const auto& a = jet.second;
   const mpq_class speed2 = v.x * v.x + v.y * v.y + v.z * v.z;
-  const Interval speed = speed_enclosure(piece.first_derivative);
+  const Interval speed = speed_enclosure(guard, piece.first_derivative);
   tally.check(cmp(mpq_class(speed.lo()) * mpq_class(speed.lo()), speed2) <= 0 &&
               cmp(mpq_class(speed.hi()) * mpq_class(speed.hi()), speed2) >= 0);
   if (sgn(speed2) == 0) return;  // curvature and pitch are undefined where C' = 0
   const mpq_class cx = v.y * a.z - v.z * a.y, cy = v.z * a.x - v.x * a.z, cz = v.x * a.y - v.y * a.x;
   const mpq_class cross2 = cx * cx + cy * cy + cz * cz;
   const mpq_class curvature2 = cross2 / (speed2 * speed2 * speed2);
-  const Interval curvature = curvature_enclosure(piece.first_derivative, piece.second_derivative);
+  const Interval curvature = curvature_enclosure(guard, piece.first_derivative, piece.second_derivative);
   const bool upper_ok = std::isinf(curvature.hi()) || cmp(mpq_class(curvature.hi()) * mpq_class(curvature.hi()), curvature2) >= 0;
   tally.check(cmp(mpq_class(curvature.lo()) * mpq_class(curvature.lo()), curvature2) <= 0 && upper_ok);
-  const Interval pitch = pitch_enclosure_rad(piece.first_derivative);
+  const Interval pitch = pitch_enclosure_rad(guard, piece.first_derivative);
   mpfr_t z, h, t, angle;
   mpfr_inits2(256, z, h, t, angle, static_cast<mpfr_ptr>(nullptr));
   mpfr_set_q(z, v.z.get_mpq_t(), MPFR_RNDN);
@@ -180,7 +181,7 @@ TEST(BSplineEnclosureProperty, ExactPointsAndDerivativesLieInEveryEnclosureThatC
             (d == 0 ? second_box : second_piece)
                 .check(box_contains_exact(hull_box(piece.second_derivative), jet.second));
             // (one parameter per span: the derived checks cost more than the box checks)
-            if (k == 1 && (d == 0 || d == kDepth)) check_derived_bounds(piece, jet, derived);
+            if (k == 1 && (d == 0 || d == kDepth)) check_derived_bounds(guard, piece, jet, derived);
           }
         }
         if (k == 2) {

@@ -150,6 +150,28 @@ TEST(BSpline, FindSpanUsesHalfOpenSpansAndClosesTheLast) {
   EXPECT_EQ(multi.find_span(0.5).value(), 1U);
 }
 
+TEST(BSpline, SelfGuardedOverloadsGiveTheSameBoxesAsTheGuardedOnes) {
+  const CubicBSpline spline = default_route();
+  const FpEnvironmentGuard guard;
+  const SpanBezier b = span_bezier(guard, spline, 2).value();
+  const double middle = 0.5 * (b.curve.u_lo + b.curve.u_hi);
+  const auto same = [](const IntervalVec3& p, const IntervalVec3& q) { return box_contains(p, q) && box_contains(q, p); };
+  EXPECT_TRUE(same(hull_box(split(b.curve, middle).value().first), hull_box(split(guard, b.curve, middle).value().first)));
+  EXPECT_TRUE(same(hull_box(split_midpoint(b.first_derivative).value().second),
+                   hull_box(split_midpoint(guard, b.first_derivative).value().second)));
+  EXPECT_TRUE(same(hull_box(subdivide(b.second_derivative, 3).value()[5]),
+                   hull_box(subdivide(guard, b.second_derivative, 3).value()[5])));
+  EXPECT_TRUE(same(hull_box(split(b, middle).value().second.curve), hull_box(split(guard, b, middle).value().second.curve)));
+  EXPECT_TRUE(same(hull_box(split_midpoint(b).value().first.curve), hull_box(split_midpoint(guard, b).value().first.curve)));
+  EXPECT_EQ(subdivide(b, 2).value().size(), 4U);
+  EXPECT_EQ(span_length_enclosure(spline, 2, 3).value(), span_length_enclosure(guard, spline, 2, 3).value());
+  EXPECT_EQ(length_enclosure(b.curve), length_enclosure(guard, b.curve));
+  EXPECT_EQ(speed_enclosure(b.first_derivative), speed_enclosure(guard, b.first_derivative));
+  EXPECT_EQ(pitch_enclosure_rad(b.first_derivative), pitch_enclosure_rad(guard, b.first_derivative));
+  EXPECT_EQ(curvature_enclosure(b.first_derivative, b.second_derivative),
+            curvature_enclosure(guard, b.first_derivative, b.second_derivative));
+}
+
 // ---- facts of algorithms.md section 4 ------------------------------------------------------------
 
 TEST(BSpline, EndPointsAreInterpolated) {

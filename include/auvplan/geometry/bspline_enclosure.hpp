@@ -128,24 +128,33 @@ template <std::size_t Degree>
 Expected<std::pair<BezierBoxes<Degree>, BezierBoxes<Degree>>> split(const FpEnvironmentGuard& guard,
                                                                     const BezierBoxes<Degree>& piece,
                                                                     double u_split);
+template <std::size_t Degree>
+Expected<std::pair<BezierBoxes<Degree>, BezierBoxes<Degree>>> split(const BezierBoxes<Degree>& piece, double u_split);
 // Split at the double nearest the middle of [u_lo, u_hi].
 template <std::size_t Degree>
 Expected<std::pair<BezierBoxes<Degree>, BezierBoxes<Degree>>> split_midpoint(const FpEnvironmentGuard& guard,
                                                                              const BezierBoxes<Degree>& piece);
+template <std::size_t Degree>
+Expected<std::pair<BezierBoxes<Degree>, BezierBoxes<Degree>>> split_midpoint(const BezierBoxes<Degree>& piece);
 // 2^depth pieces covering [u_lo, u_hi] in order, by repeated midpoint splits. depth <= 20;
 // invalid_argument if a piece becomes too short to split (adjacent doubles).
 inline constexpr unsigned kMaxSubdivisionDepth = 20;
 template <std::size_t Degree>
 Expected<std::vector<BezierBoxes<Degree>>> subdivide(const FpEnvironmentGuard& guard,
                                                       const BezierBoxes<Degree>& piece, unsigned depth);
+template <std::size_t Degree>
+Expected<std::vector<BezierBoxes<Degree>>> subdivide(const BezierBoxes<Degree>& piece, unsigned depth);
 
 // The same for all three pieces of a span at once (the curve and both derivatives split at the
 // same parameter, so that the k-th pieces of each cover the same [u_lo, u_hi]).
 Expected<std::pair<SpanBezier, SpanBezier>> split(const FpEnvironmentGuard& guard, const SpanBezier& piece,
                                                   double u_split);
+Expected<std::pair<SpanBezier, SpanBezier>> split(const SpanBezier& piece, double u_split);
 Expected<std::pair<SpanBezier, SpanBezier>> split_midpoint(const FpEnvironmentGuard& guard, const SpanBezier& piece);
+Expected<std::pair<SpanBezier, SpanBezier>> split_midpoint(const SpanBezier& piece);
 Expected<std::vector<SpanBezier>> subdivide(const FpEnvironmentGuard& guard, const SpanBezier& piece,
                                             unsigned depth);
+Expected<std::vector<SpanBezier>> subdivide(const SpanBezier& piece, unsigned depth);
 
 // Boxes of the 2^depth sub-spans of span `span` at depth `depth` (depth 0: the span's box).
 Expected<std::vector<IntervalVec3>> span_enclosures(const FpEnvironmentGuard& guard, const CubicBSpline& spline,
@@ -164,11 +173,13 @@ Expected<IntervalVec3> range_enclosure(const CubicBSpline& spline, double u0, do
 // Encloses the arc length of the piece: lower bound the chord |b_3 - b_0| (the straight line is
 // the shortest path), upper bound the control polygon length sum |b_{k+1} - b_k| (de Casteljau
 // corner cutting never lengthens the polygon, and the polygons converge to the curve).
+Interval length_enclosure(const FpEnvironmentGuard& guard, const CurvePiece& piece) noexcept;
 Interval length_enclosure(const CurvePiece& piece) noexcept;
 // Arc length of span `span` or of the whole curve from 2^depth pieces per span (sum of the
 // pieces' enclosures; the width shrinks about 4x per level of depth).
 Expected<Interval> span_length_enclosure(const FpEnvironmentGuard& guard, const CubicBSpline& spline,
                                          std::size_t span, unsigned depth);
+Expected<Interval> span_length_enclosure(const CubicBSpline& spline, std::size_t span, unsigned depth);
 Expected<Interval> curve_length_enclosure(const FpEnvironmentGuard& guard, const CubicBSpline& spline,
                                           unsigned depth);
 Expected<Interval> curve_length_enclosure(const CubicBSpline& spline, unsigned depth);
@@ -177,15 +188,19 @@ Expected<Interval> curve_length_enclosure(const CubicBSpline& spline, unsigned d
 // Each uses the hull box of the derivative piece(s), so it holds at every u of the piece.
 
 // |C'(u)| (metres per unit of u). Its product with (u_hi - u_lo) also bounds the piece's length.
+Interval speed_enclosure(const FpEnvironmentGuard& guard, const FirstDerivativePiece& first) noexcept;
 Interval speed_enclosure(const FirstDerivativePiece& first) noexcept;
 // Pitch angle atan2(z', sqrt(x'^2 + y'^2)) in radians, z up (positive = climbing), wherever
 // C' != 0, as a subset of [-pi/2, pi/2]. Control boxes that are exactly zero are left out (pitch
 // is scale invariant), so the pieces at the clamped ends of a route (C'(0) = 0) get the
 // direction of F1 - S (resp. E - F4); a piece whose other boxes touch the origin gets a wide
 // result.
+Interval pitch_enclosure_rad(const FpEnvironmentGuard& guard, const FirstDerivativePiece& first) noexcept;
 Interval pitch_enclosure_rad(const FirstDerivativePiece& first) noexcept;
 // Curvature |C' x C''| / |C'|^3 (1/m); its reciprocal bounds the turning radius. [lo, +inf) when
 // the speed may vanish on the piece.
+Interval curvature_enclosure(const FpEnvironmentGuard& guard, const FirstDerivativePiece& first,
+                             const SecondDerivativePiece& second) noexcept;
 Interval curvature_enclosure(const FirstDerivativePiece& first, const SecondDerivativePiece& second) noexcept;
 
 // ---- small box helpers -----------------------------------------------------------------------
