@@ -22,11 +22,35 @@ namespace {
 constexpr std::size_t kP = kBSplineDegree;
 constexpr const char* kSource = "CubicBSpline";
 
+// Exact zeros. Outward rounding turns 0 - 0 into [-DBL_MIN, DBL_MIN]; but the difference of two
+// equal exact values, a product with an exact zero and a sum with an exact zero are exact. Keeping
+// them exact lets the hodograph of a clamped end (S, S, S: C'(0) = 0) carry an exactly zero
+// Bezier point, which pitch_enclosure_rad can then set aside (see there).
+bool is_exact_zero(const Interval& x) noexcept { return x.lo() == 0.0 && x.hi() == 0.0; }
+bool is_exact_zero(const IntervalVec3& v) noexcept {
+  return is_exact_zero(v.x) && is_exact_zero(v.y) && is_exact_zero(v.z);
+}
+Interval exact_aware_difference(const Interval& a, const Interval& b) noexcept {
+  if (a.is_point() && b.is_point() && a.lo() == b.lo()) return Interval(0.0);  // v - v = 0 exactly
+  return a - b;
+}
+IntervalVec3 difference(const IntervalVec3& a, const IntervalVec3& b) noexcept {
+  return {exact_aware_difference(a.x, b.x), exact_aware_difference(a.y, b.y), exact_aware_difference(a.z, b.z)};
+}
+Interval exact_aware_sum(const Interval& a, const Interval& b) noexcept {
+  if (is_exact_zero(a)) return b;
+  if (is_exact_zero(b)) return a;
+  return a + b;
+}
+IntervalVec3 sum(const IntervalVec3& a, const IntervalVec3& b) noexcept {
+  return {exact_aware_sum(a.x, b.x), exact_aware_sum(a.y, b.y), exact_aware_sum(a.z, b.z)};
+}
 
 // x * s for a scalar s with s.lo() >= 0 (the affine weights alpha, 1 - alpha, t, 1 - t): the extreme
 // products are known from the signs of x's bounds, two multiplications instead of four. Falls
 // back to the general product if a bound is not finite.
 Interval times_nonnegative(const Interval& x, const Interval& s) noexcept {
+  if (is_exact_zero(x) || is_exact_zero(s)) return Interval(0.0);  // 0 times any real is 0
   const double lo = x.lo() >= 0.0 ? x.lo() * s.lo() : x.lo() * s.hi();
   const double hi = x.hi() >= 0.0 ? x.hi() * s.hi() : x.hi() * s.lo();
   if (!std::isfinite(lo) || !std::isfinite(hi)) return x * s;
@@ -45,7 +69,9 @@ IntervalVec3 intersect_or_keep(const IntervalVec3& a, const IntervalVec3& b) noe
 }
 
 // The affine ratio alpha = (x - a) / (b - a) for a <= x <= b, a < b: in [0, 1] exactly, so the
-// computed interval is intersected with [0, 1]; the end cases are exact.
+// computed interval is intersected with [0, 1]; the end cases are exact. Precondition (every
+// caller guarantees it from the span structure): a <= x <= b. Knots closer than DBL_MIN give the
+// sound [0, 1].
 Interval affine_ratio(double x, double a, double b) noexcept {
   if (x == a) return Interval(0.0);
   if (x == b) return Interval(1.0);
@@ -65,14 +91,21 @@ Interval affine_ratio(double x, double a, double b) noexcept {
 // local coefficients d[0..Q] (coefficients of the basis functions N_{s-Q..s, Q}) and the original
 // knot vector: de Boor's recursion with argument x_r at level r (algorithms.md section 4 for
 // x_r = u; the derivative splines of degree Q < 3 use the same knots, shifted, which gives the
-// same index formula). Each x_r lies in [u_s, u_{s+1}], so every alpha is in [0, 1].
-// One level r of the recursion with argument x, in place on d[r..Q].
+// same index formula). Each x_r lies in [u_s, u_{s+1}] and, for r <= j <= Q,
+// u_{s-Q+j} <= u_s < u_{s+1} <= u_{s+1+j-r}, so every alpha is in [0, 1].
+//
+// blossom_level: one level r of the recursion with argument x, in place on d[r..Q].
 template <std::size_t Q>
 void blossom_level(const std::vector<double>& u, std::size_t s, std::array<IntervalVec3, Q + 1>& d, std::size_t r,
                    double x) noexcept {
   for (std::size_t j = Q; j >= r; --j) {
     const Interval alpha = affine_ratio(x, u[s - Q + j], u[s + 1 + j - r]);
-    d[j] = d[j - 1] + scale_nonnegative(d[j] - d[j - 1], alpha);
+    // alpha exactly 0 or 1 (arguments at knots, as in Bezier extraction) selects a point exactly.
+    if (alpha.hi() == 0.0) {
+      d[j] = d[j - 1];
+    } else if (alpha.lo() != 1.0) {
+      d[j] = sum(d[j - 1], scale_nonnegative(difference(d[j], d[j - 1]), alpha));
+    }
   }
 }
 
@@ -83,7 +116,9 @@ IntervalVec3 blossom(const std::vector<double>& u, std::size_t s, std::array<Int
   return d[Q];
 }
 
-// ((3 or 2) / (b - a)) for knots b > a, as an interval of positive numbers.
+// numerator / (b - a) for knots b > a, as an interval of positive numbers (the general division,
+// which may give the whole line, only for knots closer than DBL_MIN; scale_nonnegative then falls
+// back to the general product because the bounds are not finite).
 Interval positive_reciprocal_times(double numerator, double a, double b) noexcept {
   const double den_lo = round_down(b - a);
   const double den_hi = round_up(b - a);
@@ -113,13 +148,13 @@ LocalCoefficients local_coefficients(const CubicBSpline& spline, std::size_t s, 
   // [u_s, u_{s+1}], so it is positive.
   for (std::size_t j = 0; j <= 2; ++j) {
     const Interval factor = positive_reciprocal_times(3.0, u[s - 2 + j], u[s + 1 + j]);
-    c.first[j] = scale_nonnegative(to_interval(p[s - 2 + j]) - to_interval(p[s - 3 + j]), factor);
+    c.first[j] = scale_nonnegative(difference(to_interval(p[s - 2 + j]), to_interval(p[s - 3 + j])), factor);
   }
   if (highest_order < 2) return c;
   // R_{s-3+j} = 2 (Q_{s-2+j} - Q_{s-3+j}) / (u_{s+1+j} - u_{s-1+j}).
   for (std::size_t j = 0; j <= 1; ++j) {
     const Interval factor = positive_reciprocal_times(2.0, u[s - 1 + j], u[s + 1 + j]);
-    c.second[j] = scale_nonnegative(c.first[j + 1] - c.first[j], factor);
+    c.second[j] = scale_nonnegative(difference(c.first[j + 1], c.first[j]), factor);
   }
   return c;
 }
@@ -170,6 +205,11 @@ SpanBezier extract_all(const CubicBSpline& spline, std::size_t s, double a, doub
           extract<1>(u, s, c.second, a, b, none)};
 }
 
+CurvePiece extract_all_curve(const CubicBSpline& spline, std::size_t s, double a, double b) noexcept {
+  const LocalCoefficients c = local_coefficients(spline, s, 0);
+  return extract<3>(spline.knots(), s, c.curve, a, b, c.origin);
+}
+
 Expected<void> check_span(const CubicBSpline& spline, std::size_t span, const char* function) {
   if (span >= spline.span_count()) {
     return fail(ErrorCode::invalid_argument,
@@ -195,13 +235,15 @@ Expected<CubicBSpline> CubicBSpline::create(std::vector<Vec3> control_points, st
                 "a cubic B-spline needs at least 4 control points, got " + std::to_string(count), kSource,
                 "control_points");
   }
+  // (The field name is built only on failure: construction sits in the optimiser's hot path.)
+  auto point_field = [](std::size_t i) { return "control_points[" + std::to_string(i) + "]"; };
   for (std::size_t i = 0; i < count; ++i) {
-    const std::string field = "control_points[" + std::to_string(i) + "]";
     if (!is_finite(control_points[i])) {
-      return fail(ErrorCode::non_finite_input, "control point coordinates must be finite", kSource, field);
+      return fail(ErrorCode::non_finite_input, "control point coordinates must be finite", kSource, point_field(i));
     }
     if (!in_input_domain(control_points[i])) {
-      return fail(ErrorCode::out_of_domain, "control point coordinates must satisfy |x| <= 1e7 m", kSource, field);
+      return fail(ErrorCode::out_of_domain, "control point coordinates must satisfy |x| <= 1e7 m", kSource,
+                  point_field(i));
     }
   }
   const std::size_t n = count - 1;
@@ -444,12 +486,19 @@ Expected<std::pair<BezierBoxes<Degree>, BezierBoxes<Degree>>> split(const FpEnvi
   right.u_hi = piece.u_hi;
   left.control[0] = piece.control[0];
   right.control[Degree] = piece.control[Degree];
+  // Exactly zero control points (C'(0) = 0 at a clamped end) stay exactly zero in the children
+  // where every point they combine is zero; the translation would otherwise blur them.
+  std::array<bool, Degree + 1> zero{};
+  for (std::size_t k = 0; k <= Degree; ++k) zero[k] = is_exact_zero(piece.control[k]);
+  const IntervalVec3 exact_zero{};
   for (std::size_t r = 1; r <= Degree; ++r) {
     for (std::size_t j = 0; j + r <= Degree; ++j) {
       level[j] = scale_nonnegative(level[j], one_minus_t) + scale_nonnegative(level[j + 1], t);
+      zero[j] = zero[j] && zero[j + 1];
     }
-    left.control[r] = intersect_or_keep(level[0] + origin_box, parent);
-    right.control[Degree - r] = intersect_or_keep(level[Degree - r] + origin_box, parent);
+    left.control[r] = zero[0] ? exact_zero : intersect_or_keep(level[0] + origin_box, parent);
+    right.control[Degree - r] =
+        zero[Degree - r] ? exact_zero : intersect_or_keep(level[Degree - r] + origin_box, parent);
   }
   return std::pair{left, right};
 }
@@ -552,9 +601,43 @@ Expected<std::vector<IntervalVec3>> span_enclosures(const CubicBSpline& spline, 
   return span_enclosures(guard, spline, span, depth);
 }
 
+Expected<IntervalVec3> range_enclosure(const FpEnvironmentGuard& /*guard*/, const CubicBSpline& spline, double u0,
+                                       double u1) {
+  const auto first = spline.find_span(u0);
+  if (!first) return Unexpected(first.error());
+  const auto last = spline.find_span(u1);
+  if (!last) return Unexpected(last.error());
+  if (u1 < u0) {
+    return fail(ErrorCode::invalid_argument, "range must satisfy u0 <= u1", "range_enclosure", "u0, u1");
+  }
+  bool have = false;
+  IntervalVec3 box;
+  for (std::size_t span = *first; span <= *last; ++span) {
+    const double a = std::max(u0, spline.span_u_lo(span));
+    const double b = std::min(u1, spline.span_u_hi(span));
+    IntervalVec3 piece_box;
+    if (a < b) {
+      piece_box = hull_box(extract_all_curve(spline, spline.span_knot_index(span), a, b));
+    } else {
+      // A single parameter (u0 == u1, or the range touches this span only at its lower knot).
+      const std::size_t s = spline.span_knot_index(span);
+      const LocalCoefficients c = local_coefficients(spline, s, 0);
+      piece_box = blossom<3>(spline.knots(), s, c.curve, {a, a, a}) + to_interval(c.origin);
+    }
+    box = have ? hull(box, piece_box) : piece_box;
+    have = true;
+  }
+  return box;
+}
+
+Expected<IntervalVec3> range_enclosure(const CubicBSpline& spline, double u0, double u1) {
+  const FpEnvironmentGuard guard;
+  return range_enclosure(guard, spline, u0, u1);
+}
+
 // ---- length ------------------------------------------------------------------------------------
 
-Interval length_enclosure(const CurvePiece& piece) noexcept {
+Interval length_enclosure(const FpEnvironmentGuard& /*guard*/, const CurvePiece& piece) noexcept {
   const Interval chord = distance_between(piece.control[0], piece.control[3]);
   Interval polygon(0.0);
   for (std::size_t k = 0; k < 3; ++k) polygon += distance_between(piece.control[k], piece.control[k + 1]);
@@ -570,7 +653,7 @@ Expected<Interval> span_length_enclosure(const FpEnvironmentGuard& guard, const 
   Interval lower(0.0);
   Interval upper(0.0);
   for (const auto& piece : *pieces) {
-    const Interval l = length_enclosure(piece);
+    const Interval l = length_enclosure(guard, piece);
     lower += Interval(l.lo());
     upper += Interval(l.hi());
   }
@@ -597,18 +680,33 @@ Expected<Interval> curve_length_enclosure(const CubicBSpline& spline, unsigned d
 
 // ---- quantities from derivative boxes ----------------------------------------------------------
 
-Interval speed_enclosure(const FirstDerivativePiece& first) noexcept {
+Interval speed_enclosure(const FpEnvironmentGuard& /*guard*/, const FirstDerivativePiece& first) noexcept {
   return sqrt_of_nonnegative_part(squared_norm(hull_box(first))).value;
 }
 
-Interval pitch_enclosure_rad(const FirstDerivativePiece& first) noexcept {
-  const IntervalVec3 v = hull_box(first);
+Interval pitch_enclosure_rad(const FpEnvironmentGuard& /*guard*/, const FirstDerivativePiece& first) noexcept {
+  // Pitch is invariant under positive scaling. C'(u) = sum_k B_k(t) q_k; leaving out the exactly
+  // zero q_k, C'(u) = W * (a convex combination of the others) with W = sum of their weights, and
+  // W > 0 wherever C'(u) != 0 (where C'(u) = 0 the pitch is undefined). So the hull of the
+  // non-zero control boxes bounds the pitch: at a clamped end this removes C'(0) = 0 and leaves
+  // the direction F1 - S of the straight first span (algorithms.md section 4).
+  const Interval half_pi = interval_pi() / Interval(2.0);
+  const Interval all{-half_pi.hi(), half_pi.hi()};  // atan2(z, h >= 0) lies in [-pi/2, pi/2]
+  bool have = false;
+  IntervalVec3 v;
+  for (const auto& q : first.control) {
+    if (is_exact_zero(q)) continue;
+    v = have ? hull(v, q) : q;
+    have = true;
+  }
+  if (!have) return all;  // C' vanishes on the whole piece
   const Interval horizontal =
       sqrt_of_nonnegative_part((square(v.x) + square(v.y)).nonnegative_by_construction()).value;
-  return atan2(v.z, horizontal);
+  return intersect_or_keep(atan2(v.z, horizontal), all);
 }
 
-Interval curvature_enclosure(const FirstDerivativePiece& first, const SecondDerivativePiece& second) noexcept {
+Interval curvature_enclosure(const FpEnvironmentGuard& /*guard*/, const FirstDerivativePiece& first,
+                             const SecondDerivativePiece& second) noexcept {
   const IntervalVec3 v = hull_box(first);
   const IntervalVec3 a = hull_box(second);
   const Interval numerator = sqrt_of_nonnegative_part(squared_norm(cross(v, a))).value;
@@ -621,6 +719,75 @@ Interval curvature_enclosure(const FirstDerivativePiece& first, const SecondDeri
     return {lower < 0.0 ? 0.0 : lower, interval_detail::infinity};
   }
   return (numerator / cubed).nonnegative_by_construction();
+}
+
+// ---- self-guarding overloads -------------------------------------------------------------------
+
+Interval length_enclosure(const CurvePiece& piece) noexcept {
+  const FpEnvironmentGuard guard;
+  return length_enclosure(guard, piece);
+}
+
+Expected<Interval> span_length_enclosure(const CubicBSpline& spline, std::size_t span, unsigned depth) {
+  const FpEnvironmentGuard guard;
+  return span_length_enclosure(guard, spline, span, depth);
+}
+
+Interval speed_enclosure(const FirstDerivativePiece& first) noexcept {
+  const FpEnvironmentGuard guard;
+  return speed_enclosure(guard, first);
+}
+
+Interval pitch_enclosure_rad(const FirstDerivativePiece& first) noexcept {
+  const FpEnvironmentGuard guard;
+  return pitch_enclosure_rad(guard, first);
+}
+
+Interval curvature_enclosure(const FirstDerivativePiece& first, const SecondDerivativePiece& second) noexcept {
+  const FpEnvironmentGuard guard;
+  return curvature_enclosure(guard, first, second);
+}
+
+template <std::size_t Degree>
+Expected<std::pair<BezierBoxes<Degree>, BezierBoxes<Degree>>> split(const BezierBoxes<Degree>& piece, double u_split) {
+  const FpEnvironmentGuard guard;
+  return split(guard, piece, u_split);
+}
+
+template <std::size_t Degree>
+Expected<std::pair<BezierBoxes<Degree>, BezierBoxes<Degree>>> split_midpoint(const BezierBoxes<Degree>& piece) {
+  const FpEnvironmentGuard guard;
+  return split_midpoint(guard, piece);
+}
+
+template <std::size_t Degree>
+Expected<std::vector<BezierBoxes<Degree>>> subdivide(const BezierBoxes<Degree>& piece, unsigned depth) {
+  const FpEnvironmentGuard guard;
+  return subdivide(guard, piece, depth);
+}
+
+#define AUVPLAN_INSTANTIATE_SELF_GUARDED(D)                                                                        \
+  template Expected<std::pair<BezierBoxes<D>, BezierBoxes<D>>> split<D>(const BezierBoxes<D>&, double);          \
+  template Expected<std::pair<BezierBoxes<D>, BezierBoxes<D>>> split_midpoint<D>(const BezierBoxes<D>&);         \
+  template Expected<std::vector<BezierBoxes<D>>> subdivide<D>(const BezierBoxes<D>&, unsigned);
+AUVPLAN_INSTANTIATE_SELF_GUARDED(1)
+AUVPLAN_INSTANTIATE_SELF_GUARDED(2)
+AUVPLAN_INSTANTIATE_SELF_GUARDED(3)
+#undef AUVPLAN_INSTANTIATE_SELF_GUARDED
+
+Expected<std::pair<SpanBezier, SpanBezier>> split(const SpanBezier& piece, double u_split) {
+  const FpEnvironmentGuard guard;
+  return split(guard, piece, u_split);
+}
+
+Expected<std::pair<SpanBezier, SpanBezier>> split_midpoint(const SpanBezier& piece) {
+  const FpEnvironmentGuard guard;
+  return split_midpoint(guard, piece);
+}
+
+Expected<std::vector<SpanBezier>> subdivide(const SpanBezier& piece, unsigned depth) {
+  const FpEnvironmentGuard guard;
+  return subdivide(guard, piece, depth);
 }
 
 }  // namespace auvplan

@@ -87,21 +87,22 @@ struct Tally {
 // The exact speed |C'|, curvature |C' x C''| / |C'|^3 and pitch atan2(z', |(x', y')|) at the
 // oracle's jet lie in the piece's derived enclosures: speed and curvature compared exactly through
 // their squares (rational), pitch through MPFR at 256 bits.
-void check_derived_bounds(const SpanBezier& piece, const testing::ExactJet& jet, Tally& tally) {
+void check_derived_bounds(const FpEnvironmentGuard& guard, const SpanBezier& piece, const testing::ExactJet& jet,
+                          Tally& tally) {
   const auto& v = jet.first;
   const auto& a = jet.second;
   const mpq_class speed2 = v.x * v.x + v.y * v.y + v.z * v.z;
-  const Interval speed = speed_enclosure(piece.first_derivative);
+  const Interval speed = speed_enclosure(guard, piece.first_derivative);
   tally.check(cmp(mpq_class(speed.lo()) * mpq_class(speed.lo()), speed2) <= 0 &&
               cmp(mpq_class(speed.hi()) * mpq_class(speed.hi()), speed2) >= 0);
   if (sgn(speed2) == 0) return;  // curvature and pitch are undefined where C' = 0
   const mpq_class cx = v.y * a.z - v.z * a.y, cy = v.z * a.x - v.x * a.z, cz = v.x * a.y - v.y * a.x;
   const mpq_class cross2 = cx * cx + cy * cy + cz * cz;
   const mpq_class curvature2 = cross2 / (speed2 * speed2 * speed2);
-  const Interval curvature = curvature_enclosure(piece.first_derivative, piece.second_derivative);
+  const Interval curvature = curvature_enclosure(guard, piece.first_derivative, piece.second_derivative);
   const bool upper_ok = std::isinf(curvature.hi()) || cmp(mpq_class(curvature.hi()) * mpq_class(curvature.hi()), curvature2) >= 0;
   tally.check(cmp(mpq_class(curvature.lo()) * mpq_class(curvature.lo()), curvature2) <= 0 && upper_ok);
-  const Interval pitch = pitch_enclosure_rad(piece.first_derivative);
+  const Interval pitch = pitch_enclosure_rad(guard, piece.first_derivative);
   mpfr_t z, h, t, angle;
   mpfr_inits2(256, z, h, t, angle, static_cast<mpfr_ptr>(nullptr));
   mpfr_set_q(z, v.z.get_mpq_t(), MPFR_RNDN);
@@ -180,7 +181,7 @@ TEST(BSplineEnclosureProperty, ExactPointsAndDerivativesLieInEveryEnclosureThatC
             (d == 0 ? second_box : second_piece)
                 .check(box_contains_exact(hull_box(piece.second_derivative), jet.second));
             // (one parameter per span: the derived checks cost more than the box checks)
-            if (k == 1 && (d == 0 || d == kDepth)) check_derived_bounds(piece, jet, derived);
+            if (k == 1 && (d == 0 || d == kDepth)) check_derived_bounds(guard, piece, jet, derived);
           }
         }
         if (k == 2) {
@@ -267,6 +268,37 @@ TEST(BSplineEnclosureProperty, SubSpanBlossomPiecesContainTheExactSubSpan) {
     }
   }
   std::printf("[ result   ] sub-span blossom pieces: %llu checks, %llu violations\n",
+              static_cast<unsigned long long>(tally.checks), static_cast<unsigned long long>(tally.violations));
+  EXPECT_EQ(tally.violations, 0U);
+}
+
+TEST(BSplineEnclosureProperty, RangeEnclosureAcrossKnotsContainsTheExactCurve) {
+  const std::uint64_t seed = testing::test_seed("BSplineEnclosureProperty.RangeEnclosure");
+  RandomStream rng(seed);
+  const std::uint64_t curves = testing::scaled_cases(1000);
+  Tally tally;
+  const FpEnvironmentGuard guard;
+  for (std::uint64_t c = 0; c < curves; ++c) {
+    const CubicBSpline spline = random_curve(rng);
+    const ExactSpline exact_spline(spline);
+    const double width = spline.u_max() - spline.u_min();
+    double u0 = spline.u_min() + width * rng.uniform01();
+    double u1 = c % 10 == 0 ? u0 : spline.u_min() + width * rng.uniform01();
+    if (u1 < u0) std::swap(u0, u1);
+    u1 = std::min(u1, spline.u_max());
+    const IntervalVec3 box = range_enclosure(guard, spline, u0, u1).value();
+    for (int k = 0; k <= 20; ++k) {
+      const mpq_class u = mpq_class(u0) + (mpq_class(u1) - mpq_class(u0)) * testing::rational(k, 20);
+      // The span of u (closed spans: at a knot either neighbour gives the same point).
+      const std::size_t span = spline.find_span(std::clamp(u.get_d(), u0, u1)).value();
+      std::size_t chosen = span;
+      if (cmp(u, spline.span_u_lo(span)) < 0 && span > 0) chosen = span - 1;
+      if (cmp(u, spline.span_u_hi(chosen)) > 0 && chosen + 1 < spline.span_count()) chosen = chosen + 1;
+      const auto jet = exact_jet(exact_spline, spline.span_knot_index(chosen), u);
+      tally.check(box_contains_exact(box, jet.value));
+    }
+  }
+  std::printf("[ result   ] range enclosures across knots: %llu checks, %llu violations\n",
               static_cast<unsigned long long>(tally.checks), static_cast<unsigned long long>(tally.violations));
   EXPECT_EQ(tally.violations, 0U);
 }

@@ -125,6 +125,11 @@ TEST(BSpline, ParameterOutsideTheDomainIsAnError) {
   EXPECT_EQ(span_bezier(spline, 7).error().code, ErrorCode::invalid_argument);
   EXPECT_EQ(span_bezier(spline, 0, 0.1, 0.2).error().code, ErrorCode::invalid_argument);  // beyond 1/7
   EXPECT_EQ(span_enclosures(spline, 0, kMaxSubdivisionDepth + 1).error().code, ErrorCode::invalid_argument);
+  EXPECT_EQ(range_enclosure(spline, 0.6, 0.5).error().code, ErrorCode::invalid_argument);
+  EXPECT_EQ(range_enclosure(spline, -0.5, 0.5).error().code, ErrorCode::out_of_domain);
+  EXPECT_EQ(range_enclosure(spline, 0.5, std::nan("")).error().code, ErrorCode::non_finite_input);
+  EXPECT_TRUE(box_contains(range_enclosure(spline, 0.0, 0.0).value(), kStart));
+  EXPECT_TRUE(box_contains(range_enclosure(spline, 1.0, 1.0).value(), kEnd));
   const FpEnvironmentGuard guard;
   const CurvePiece piece = span_bezier(guard, spline, 0).value().curve;
   EXPECT_EQ(split(guard, piece, piece.u_lo).error().code, ErrorCode::invalid_argument);
@@ -143,6 +148,28 @@ TEST(BSpline, FindSpanUsesHalfOpenSpansAndClosesTheLast) {
   EXPECT_EQ(multi.span_count(), 3U);
   EXPECT_EQ(multi.span_u_lo(1), 0.5);
   EXPECT_EQ(multi.find_span(0.5).value(), 1U);
+}
+
+TEST(BSpline, SelfGuardedOverloadsGiveTheSameBoxesAsTheGuardedOnes) {
+  const CubicBSpline spline = default_route();
+  const FpEnvironmentGuard guard;
+  const SpanBezier b = span_bezier(guard, spline, 2).value();
+  const double middle = 0.5 * (b.curve.u_lo + b.curve.u_hi);
+  const auto same = [](const IntervalVec3& p, const IntervalVec3& q) { return box_contains(p, q) && box_contains(q, p); };
+  EXPECT_TRUE(same(hull_box(split(b.curve, middle).value().first), hull_box(split(guard, b.curve, middle).value().first)));
+  EXPECT_TRUE(same(hull_box(split_midpoint(b.first_derivative).value().second),
+                   hull_box(split_midpoint(guard, b.first_derivative).value().second)));
+  EXPECT_TRUE(same(hull_box(subdivide(b.second_derivative, 3).value()[5]),
+                   hull_box(subdivide(guard, b.second_derivative, 3).value()[5])));
+  EXPECT_TRUE(same(hull_box(split(b, middle).value().second.curve), hull_box(split(guard, b, middle).value().second.curve)));
+  EXPECT_TRUE(same(hull_box(split_midpoint(b).value().first.curve), hull_box(split_midpoint(guard, b).value().first.curve)));
+  EXPECT_EQ(subdivide(b, 2).value().size(), 4U);
+  EXPECT_EQ(span_length_enclosure(spline, 2, 3).value(), span_length_enclosure(guard, spline, 2, 3).value());
+  EXPECT_EQ(length_enclosure(b.curve), length_enclosure(guard, b.curve));
+  EXPECT_EQ(speed_enclosure(b.first_derivative), speed_enclosure(guard, b.first_derivative));
+  EXPECT_EQ(pitch_enclosure_rad(b.first_derivative), pitch_enclosure_rad(guard, b.first_derivative));
+  EXPECT_EQ(curvature_enclosure(b.first_derivative, b.second_derivative),
+            curvature_enclosure(guard, b.first_derivative, b.second_derivative));
 }
 
 // ---- facts of algorithms.md section 4 ------------------------------------------------------------
@@ -353,6 +380,42 @@ TEST(BSpline, ClampedEndsHaveZeroVelocityAndUnboundedCurvature) {
   EXPECT_EQ(speed_enclosure(first.first_derivative).lo(), 0.0);
   EXPECT_EQ(curvature_enclosure(first.first_derivative, first.second_derivative).hi(),
             std::numeric_limits<double>::infinity());
+  // C'(0) and C'(1) are carried as exactly zero Bezier points.
+  const SpanBezier last = span_bezier(spline, spline.span_count() - 1).value();
+  for (const Interval& c : {first.first_derivative.control[0].x, first.first_derivative.control[0].y,
+                            first.first_derivative.control[0].z, last.first_derivative.control[2].x,
+                            last.first_derivative.control[2].y, last.first_derivative.control[2].z}) {
+    EXPECT_EQ(c.lo(), 0.0);
+    EXPECT_EQ(c.hi(), 0.0);
+  }
+}
+
+TEST(BSpline, PitchOfTheClampedEndSpansIsThatOfTheirStraightDirection) {
+  // The first span runs straight from S towards F1 and the last from F4 into E (algorithms.md
+  // section 4), so their pitch is that of F1 - S and E - F4, although C' vanishes at the ends.
+  const CubicBSpline spline = default_route();
+  const FpEnvironmentGuard guard;
+  const auto pitch_of = [](const Vec3& d) { return std::atan2(d.z, std::hypot(d.x, d.y)); };
+  const double first_pitch = pitch_of(kFree[0] - kStart);
+  const double last_pitch = pitch_of(kEnd - kFree[3]);
+  const SpanBezier first = span_bezier(guard, spline, 0).value();
+  const SpanBezier last = span_bezier(guard, spline, spline.span_count() - 1).value();
+  for (unsigned depth = 0; depth <= 4; ++depth) {
+    const auto first_pieces = subdivide(guard, first.first_derivative, depth).value();
+    const auto last_pieces = subdivide(guard, last.first_derivative, depth).value();
+    const Interval p0 = pitch_enclosure_rad(first_pieces.front());
+    const Interval p1 = pitch_enclosure_rad(last_pieces.back());
+    EXPECT_NEAR(p0.midpoint(), first_pitch, 1e-12) << "depth " << depth;
+    EXPECT_LT(p0.width(), 1e-9) << "depth " << depth;
+    EXPECT_NEAR(p1.midpoint(), last_pitch, 1e-12) << "depth " << depth;
+    EXPECT_LT(p1.width(), 1e-9) << "depth " << depth;
+  }
+  // A piece whose derivative boxes are all exactly zero: the pitch is undefined, the whole range.
+  const Vec3 p{10.0, 20.0, -30.0};
+  const CubicBSpline still = route_spline(p, {p}, p).value();
+  const Interval undefined = pitch_enclosure_rad(span_bezier(guard, still, 0).value().first_derivative);
+  EXPECT_LE(undefined.lo(), -1.5707963267948966);
+  EXPECT_GE(undefined.hi(), 1.5707963267948966);
 }
 
 }  // namespace
