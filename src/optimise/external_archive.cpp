@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "auvplan/optimise/ranking.hpp"
@@ -22,6 +23,114 @@ struct Pooled {
   std::span<const double> decision;
   const IntervalFitness* fitness = nullptr;
 };
+
+// Iterative truncation (algorithms.md 2.5) of one non-dominated set to `capacity` members: remove
+// the member of smallest crowding (ties: larger width, then later position), recompute, repeat.
+// Returns the positions of the survivors in increasing order.
+//
+// Equivalent to recomputing front_crowding after every removal, but incremental for the midpoint
+// rule: while no extreme is removed the ranges (hence the normalised widths and every sort order)
+// stay the same, and only the two neighbours of the removed member in each objective change. Their
+// crowding is re-summed from per-objective contributions in the same order as front_crowding, so
+// the values are bit-identical; removing an extreme, or the bounds rule, recomputes in full.
+std::vector<std::size_t> truncate_by_crowding(std::span<const IntervalFitness> fitness, std::size_t capacity,
+                                              CrowdingRule rule) {
+  const std::size_t m_count = fitness.size();
+  std::vector<std::size_t> alive(m_count);
+  std::iota(alive.begin(), alive.end(), std::size_t{0});
+  if (m_count <= capacity) return alive;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  constexpr std::size_t none = static_cast<std::size_t>(-1);
+  const std::size_t k_count = fitness[0].objective_count;
+  std::vector<IntervalFitness> sub;
+  std::vector<std::size_t> sub_index;
+  std::vector<double> crowding(m_count), width(m_count), c_sub, w_sub;
+  // Per objective: linked order and contribution of each member (midpoint rule only).
+  std::vector<std::vector<std::size_t>> prev(k_count, std::vector<std::size_t>(m_count, none));
+  std::vector<std::vector<std::size_t>> next(k_count, std::vector<std::size_t>(m_count, none));
+  std::vector<std::vector<double>> contribution(k_count, std::vector<double>(m_count, 0.0));
+  std::vector<double> range(k_count, 0.0);
+  std::vector<std::size_t> order;
+  auto mid_of = [&](std::size_t m, std::size_t k) {
+    return 0.5 * fitness[m].objectives[k].lo() + 0.5 * fitness[m].objectives[k].hi();
+  };
+  auto contribution_of = [&](std::size_t k, std::size_t m) {
+    if (prev[k][m] == none || next[k][m] == none) return inf;
+    if (!(range[k] > 0.0) || !std::isfinite(range[k])) return 0.0;
+    return (mid_of(next[k][m], k) - mid_of(prev[k][m], k)) / range[k];
+  };
+  auto resum = [&](std::size_t m) {
+    double total = 0.0;
+    for (std::size_t k = 0; k < k_count; ++k) {
+      const double c = contribution[k][m];
+      total = c == inf ? inf : total + c;
+    }
+    crowding[m] = total;
+  };
+  // Full recomputation on the alive set (front_crowding itself, plus the linked orders).
+  auto rebuild = [&]() {
+    sub.clear();
+    for (std::size_t m : alive) sub.push_back(fitness[m]);
+    sub_index.resize(alive.size());
+    std::iota(sub_index.begin(), sub_index.end(), std::size_t{0});
+    c_sub.resize(alive.size());
+    w_sub.resize(alive.size());
+    front_crowding(sub, sub_index, rule, c_sub, w_sub);
+    for (std::size_t a = 0; a < alive.size(); ++a) {
+      crowding[alive[a]] = c_sub[a];
+      width[alive[a]] = w_sub[a];
+    }
+    if (rule != CrowdingRule::midpoint) return;
+    for (std::size_t k = 0; k < k_count; ++k) {
+      order = alive;
+      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        const double ka = mid_of(a, k);
+        const double kb = mid_of(b, k);
+        if (ka != kb) return ka < kb;
+        if (width[a] != width[b]) return width[a] < width[b];
+        return a < b;
+      });
+      for (std::size_t j = 0; j < order.size(); ++j) {
+        prev[k][order[j]] = j == 0 ? none : order[j - 1];
+        next[k][order[j]] = j + 1 == order.size() ? none : order[j + 1];
+      }
+      range[k] = mid_of(order.back(), k) - mid_of(order.front(), k);
+      for (std::size_t m : alive) contribution[k][m] = contribution_of(k, m);
+    }
+  };
+  rebuild();
+  while (alive.size() > capacity) {
+    std::size_t victim_pos = 0;
+    for (std::size_t a = 1; a < alive.size(); ++a) {
+      const std::size_t m = alive[a];
+      const std::size_t v = alive[victim_pos];
+      if (crowding[m] < crowding[v] || (crowding[m] == crowding[v] && width[m] >= width[v])) victim_pos = a;
+    }
+    const std::size_t victim = alive[victim_pos];
+    alive.erase(alive.begin() + static_cast<std::ptrdiff_t>(victim_pos));
+    bool extreme = rule != CrowdingRule::midpoint || alive.size() < 2;
+    for (std::size_t k = 0; k < k_count && !extreme; ++k) {
+      extreme = prev[k][victim] == none || next[k][victim] == none;
+    }
+    if (extreme) {
+      rebuild();
+      continue;
+    }
+    for (std::size_t k = 0; k < k_count; ++k) {
+      const std::size_t p = prev[k][victim];
+      const std::size_t n = next[k][victim];
+      next[k][p] = n;
+      prev[k][n] = p;
+      contribution[k][p] = contribution_of(k, p);
+      contribution[k][n] = contribution_of(k, n);
+    }
+    for (std::size_t k = 0; k < k_count; ++k) {
+      resum(prev[k][victim]);
+      resum(next[k][victim]);
+    }
+  }
+  return alive;
+}
 
 }  // namespace
 
@@ -49,7 +158,9 @@ void ExternalArchive::update(const CandidateRows& candidates) {
   std::vector<Pooled> pool;
   pool.reserve(members_.size() + candidates.fitness.size());
   for (const ArchiveMember& m : members_) pool.push_back({m.position, m.decision, &m.fitness});
-  for (std::size_t i = 0; i < candidates.fitness.size(); ++i) {
+  const std::size_t offered = candidates.rows.empty() ? candidates.fitness.size() : candidates.rows.size();
+  for (std::size_t r = 0; r < offered; ++r) {
+    const std::size_t i = candidates.rows.empty() ? r : candidates.rows[r];
     pool.push_back({candidates.positions.subspan(i * candidates.position_dimension, candidates.position_dimension),
                     candidates.decisions.subspan(i * candidates.decision_dimension, candidates.decision_dimension),
                     &candidates.fitness[i]});
@@ -74,37 +185,30 @@ void ExternalArchive::update(const CandidateRows& candidates) {
 
   std::vector<std::size_t> selected;
   if (any_feasible) {
-    // Non-dominated members of C.
-    for (std::size_t i : kept) {
-      bool dominated = false;
-      for (std::size_t j : kept) {
-        if (j != i && constrained_dominates(*pool[j].fitness, *pool[i].fitness, dominance_)) {
-          dominated = true;
-          break;
-        }
+    // Non-dominated members of C (each unordered pair compared once).
+    std::vector<char> dominated(kept.size(), 0);
+    for (std::size_t a = 0; a < kept.size(); ++a) {
+      for (std::size_t b = a + 1; b < kept.size(); ++b) {
+        if (dominated[a] != 0 && dominated[b] != 0) continue;
+        const DominanceRelation relation =
+            constrained_dominance_relation(*pool[kept[a]].fitness, *pool[kept[b]].fitness, dominance_);
+        if (relation == DominanceRelation::first_dominates) dominated[b] = 1;
+        if (relation == DominanceRelation::second_dominates) dominated[a] = 1;
       }
-      if (!dominated) selected.push_back(i);
+    }
+    for (std::size_t a = 0; a < kept.size(); ++a) {
+      if (dominated[a] == 0) selected.push_back(kept[a]);
     }
     // Iterative truncation: drop the most crowded member, recompute, repeat.
-    std::vector<IntervalFitness> front_fitness;
-    std::vector<std::size_t> front_index;
-    std::vector<double> crowding;
-    std::vector<double> width;
-    while (selected.size() > capacity_) {
-      front_fitness.clear();
+    if (selected.size() > capacity_) {
+      std::vector<IntervalFitness> front_fitness;
+      front_fitness.reserve(selected.size());
       for (std::size_t i : selected) front_fitness.push_back(*pool[i].fitness);
-      front_index.resize(selected.size());
-      std::iota(front_index.begin(), front_index.end(), std::size_t{0});
-      crowding.resize(selected.size());
-      width.resize(selected.size());
-      front_crowding(front_fitness, front_index, crowding_, crowding, width);
-      std::size_t victim = 0;
-      for (std::size_t m = 1; m < selected.size(); ++m) {
-        if (crowding[m] < crowding[victim] || (crowding[m] == crowding[victim] && width[m] >= width[victim])) {
-          victim = m;  // smaller crowding; tie: larger width, then the later member
-        }
-      }
-      selected.erase(selected.begin() + static_cast<std::ptrdiff_t>(victim));
+      const std::vector<std::size_t> survivors = truncate_by_crowding(front_fitness, capacity_, crowding_);
+      std::vector<std::size_t> kept_selected;
+      kept_selected.reserve(survivors.size());
+      for (std::size_t m : survivors) kept_selected.push_back(selected[m]);
+      selected = std::move(kept_selected);
     }
   } else {
     // Nothing feasible yet: the `capacity` smallest-CV members (stable: earlier first on ties).

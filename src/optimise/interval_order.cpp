@@ -66,17 +66,49 @@ double possibility_less_equal(const Interval& a, const Interval& b) noexcept {
   return std::clamp(p, 0.0, 1.0);
 }
 
-PossibilityPreference possibility_preference(const Interval& a, const Interval& b) noexcept {
+namespace detail {
+PossibilityPreference possibility_preference_exact(const Interval& a, const Interval& b) noexcept {
   const bool both_points = a.lo() == a.hi() && b.lo() == b.hi();
-  int order = 0;
-  if (both_points) {
-    order = degenerate_order(a.lo(), b.lo());
-  } else {
-    // P(A <= B) > 0.5  <=>  (a- + a+) - (b- + b+) < 0 (algorithms.md 2.1, property 3).
-    order = exact_sign_of_sum(a.lo(), a.hi(), -b.lo(), -b.hi());
-  }
+  // P(A <= B) > 0.5  <=>  (a- + a+) - (b- + b+) < 0 (algorithms.md 2.1, property 3), decided by
+  // the error-free expansion; two points use the degenerate rule of Z1.
+  const int order = both_points ? degenerate_order(a.lo(), b.lo()) : exact_sign_of_sum(a.lo(), a.hi(), -b.lo(), -b.hi());
   return order < 0 ? PossibilityPreference::first
                    : (order > 0 ? PossibilityPreference::second : PossibilityPreference::tie);
+}
+}  // namespace detail
+
+DominanceRelation constrained_dominance_relation(const IntervalFitness& x, const IntervalFitness& y,
+                                                 DominanceRule rule) noexcept {
+  if (x.feasible != y.feasible) return x.feasible ? DominanceRelation::first_dominates : DominanceRelation::second_dominates;
+  if (!x.feasible) {
+    if (x.constraint_violation < y.constraint_violation) return DominanceRelation::first_dominates;
+    if (y.constraint_violation < x.constraint_violation) return DominanceRelation::second_dominates;
+    return DominanceRelation::neither;
+  }
+  const std::size_t k_count = std::min(x.objective_count, y.objective_count);
+  if (k_count == 0) return DominanceRelation::neither;
+  if (rule == DominanceRule::bounds) {
+    if (dominates(x, y, rule)) return DominanceRelation::first_dominates;
+    if (dominates(y, x, rule)) return DominanceRelation::second_dominates;
+    return DominanceRelation::neither;
+  }
+  std::size_t first = 0;
+  std::size_t second = 0;
+  for (std::size_t k = 0; k < k_count; ++k) {
+    const PossibilityPreference p = possibility_preference(x.objectives[k], y.objectives[k]);
+    if (p == PossibilityPreference::first) ++first;
+    if (p == PossibilityPreference::second) ++second;
+    if (first > 0 && second > 0) return DominanceRelation::neither;
+  }
+  if (rule == DominanceRule::pareto_possibility) {
+    if (first > 0 && second == 0) return DominanceRelation::first_dominates;
+    if (second > 0 && first == 0) return DominanceRelation::second_dominates;
+    return DominanceRelation::neither;
+  }
+  // strict_both: strictly preferred in every objective.
+  if (first == k_count) return DominanceRelation::first_dominates;
+  if (second == k_count) return DominanceRelation::second_dominates;
+  return DominanceRelation::neither;
 }
 
 bool dominates(const IntervalFitness& x, const IntervalFitness& y, DominanceRule rule) noexcept {

@@ -111,7 +111,9 @@ class Run {
   std::vector<std::vector<double>> shifted_;  // per worker: strategy position + offset, before decoding
   std::optional<detail::ThreadPool> pool_;
   ExternalArchive archive_;
-  PopulationRanking ranking_;
+  PopulationRanking ranking_;               // full ranking (when the strategy uses it)
+  std::vector<std::size_t> front_;          // first front of the population as it stands
+  std::vector<char> in_front_;
 
   std::size_t iteration_ = 0;
   std::size_t evaluations_ = 0;
@@ -119,6 +121,7 @@ class Run {
 
 Expected<void> Run::prepare() {
   if (auto ok = options_.validate(); !ok) return Unexpected(ok.error());
+  if (auto ok = strategy_.validate(); !ok) return Unexpected(ok.error());
   ddim_ = problem_.dimension();
   k_ = problem_.objective_count();
   if (ddim_ < 1) return bad_problem("dimension", "expected at least one decision variable");
@@ -270,8 +273,24 @@ void Run::accept(std::size_t phase, std::size_t i) {
   }
 }
 
+// Ranks the population as it now stands (the ranking the next phase and the mutation start from)
+// and offers the archive its first front: with any feasible member that front holds exactly the
+// feasible non-dominated members (algorithms.md 2.5); without one, every member is offered so
+// that the archive can keep the smallest violations. Members of later fronts are dominated by a
+// first-front member, so offering them would change nothing.
 void Run::update_archive() {
-  archive_.update(CandidateRows{pos_, dim_, dec_, ddim_, fit_});
+  if (strategy_.uses_population_ranking()) {
+    rank_population(fit_, options_.dominance, options_.crowding, ranking_);
+    front_ = ranking_.fronts.front();
+  } else {
+    first_front(fit_, options_.dominance, front_);
+  }
+  in_front_.assign(n_, 0);
+  for (std::size_t i : front_) in_front_[i] = 1;
+  const bool any_feasible = std::any_of(fit_.begin(), fit_.end(), [](const IntervalFitness& f) { return f.feasible; });
+  CandidateRows rows{pos_, dim_, dec_, ddim_, fit_};
+  if (any_feasible) rows.rows = front_;
+  archive_.update(rows);
 }
 
 std::size_t Run::remaining_evaluations() const noexcept {
@@ -281,12 +300,12 @@ std::size_t Run::remaining_evaluations() const noexcept {
 
 // Single-point Gaussian mutation of the disadvantaged members (seed Eq. 18, Z10, algorithms.md 2.9).
 Expected<void> Run::mutation_step() {
-  rank_population(fit_, options_.dominance, options_.crowding, ranking_);
+  // ranking_ is that of the population after the last phase (update_archive()).
   const std::size_t block = options_.mutation.block_size;
   const std::size_t blocks = dim_ / block;
   std::vector<std::size_t> mutants;
   for (std::size_t i = 0; i < n_; ++i) {
-    if (fit_[i].feasible && ranking_.rank[i] == 0 && !(options_.mutation.mutate_clones && is_clone(i))) continue;
+    if (fit_[i].feasible && in_front_[i] != 0 && !(options_.mutation.mutate_clones && is_clone(i))) continue;
     RandomStream rng = RandomStream::derive(options_.seed, iteration_, i,
                                             stream_purpose(detail::mutation_phase, StreamKind::mutation));
     if (!(rng.uniform01() < options_.mutation.probability)) continue;
@@ -392,7 +411,7 @@ Expected<OptimiserResult> Run::execute() {
         budget_spent = true;
         break;
       }
-      rank_population(fit_, options_.dominance, options_.crowding, ranking_);
+      // ranking_ is that of the population as it stands (computed by the last update_archive()).
       PhaseContext::View view;
       view.iteration = iteration_;
       view.phase = phase;
@@ -403,7 +422,7 @@ Expected<OptimiserResult> Run::execute() {
       view.dimension = dim_;
       view.positions = pos_;
       view.fitness = fit_;
-      view.ranking = &ranking_;
+      view.ranking = strategy_.uses_population_ranking() ? &ranking_ : nullptr;
       view.archive = &archive_;
       view.lower = lower_;
       view.upper = upper_;

@@ -48,10 +48,11 @@ std::vector<std::vector<std::size_t>> non_dominated_fronts(std::span<const Inter
   std::vector<std::size_t> domination_count(n, 0);
   for (std::size_t p = 0; p < n; ++p) {
     for (std::size_t q = p + 1; q < n; ++q) {
-      if (constrained_dominates(fitness[p], fitness[q], rule)) {
+      const DominanceRelation relation = constrained_dominance_relation(fitness[p], fitness[q], rule);
+      if (relation == DominanceRelation::first_dominates) {
         dominated_by_me[p].push_back(q);
         ++domination_count[q];
-      } else if (constrained_dominates(fitness[q], fitness[p], rule)) {
+      } else if (relation == DominanceRelation::second_dominates) {
         dominated_by_me[q].push_back(p);
         ++domination_count[p];
       }
@@ -131,6 +132,24 @@ void rank_population(std::span<const IntervalFitness> fitness, DominanceRule rul
       out.crowding[front[m]] = c[m];
       out.width[front[m]] = w[m];
     }
+  }
+}
+
+void first_front(std::span<const IntervalFitness> fitness, DominanceRule rule, std::vector<std::size_t>& front_out) {
+  front_out.clear();
+  const std::size_t n = fitness.size();
+  // Each unordered pair once; a pair whose members are both known to be dominated is skipped.
+  std::vector<char> dominated(n, 0);
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = a + 1; b < n; ++b) {
+      if (dominated[a] != 0 && dominated[b] != 0) continue;
+      const DominanceRelation relation = constrained_dominance_relation(fitness[a], fitness[b], rule);
+      if (relation == DominanceRelation::first_dominates) dominated[b] = 1;
+      if (relation == DominanceRelation::second_dominates) dominated[a] = 1;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (dominated[i] == 0) front_out.push_back(i);
   }
 }
 

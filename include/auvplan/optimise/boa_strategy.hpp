@@ -27,6 +27,7 @@ class BoaStrategy final : public Strategy {
   explicit BoaStrategy(BoaOptions options = {});
   [[nodiscard]] std::string_view name() const noexcept override { return "boa"; }
   [[nodiscard]] std::string describe_options() const override;
+  [[nodiscard]] Expected<void> validate() const override { return options_.validate(); }
   [[nodiscard]] std::size_t phases_per_iteration() const noexcept override { return 2; }
   void propose(const PhaseContext& context, std::size_t i, RandomStream& rng, std::span<double> y) const override;
 

@@ -28,6 +28,8 @@ struct CandidateRows {
   std::span<const double> decisions;   // count * decision_dimension
   std::size_t decision_dimension = 0;
   std::span<const IntervalFitness> fitness;  // count
+  // The rows to offer (indices < count, increasing); empty: every row.
+  std::span<const std::size_t> rows{};
 };
 
 class ExternalArchive {

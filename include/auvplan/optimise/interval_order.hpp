@@ -2,6 +2,8 @@
 // interval dominance (2.2, decision Z2) and Deb's constrained domination.
 #pragma once
 
+#include <cfloat>
+#include <cmath>
 #include <cstdint>
 
 #include "auvplan/config.hpp"
@@ -31,7 +33,26 @@ enum class PossibilityPreference : std::int8_t {
   tie = 0,      // P(A <= B) = 0.5
   second = 1,   // P(A <= B) < 0.5
 };
-PossibilityPreference possibility_preference(const Interval& a, const Interval& b) noexcept;
+namespace detail {
+// The slow path of possibility_preference (points, near-ties): out of line.
+PossibilityPreference possibility_preference_exact(const Interval& a, const Interval& b) noexcept;
+}  // namespace detail
+
+// Inline fast path: each rounded sum lo + hi is within 2^-53 of its magnitude, so when the rounded
+// sums differ by more than 2^-50 (|sa| + |sb|) the sign of their difference is already exact.
+// Points (the degenerate rule) and near-ties take the exact path.
+inline PossibilityPreference possibility_preference(const Interval& a, const Interval& b) noexcept {
+  if (a.lo() == b.lo() && a.hi() == b.hi()) return PossibilityPreference::tie;  // equal intervals (clones)
+  const double sa = a.lo() + a.hi();
+  const double sb = b.lo() + b.hi();
+  const double difference = sa - sb;
+  const bool both_points = a.lo() == a.hi() && b.lo() == b.hi();
+  if (!both_points && std::fabs(difference) > 0x1p-50 * (std::fabs(sa) + std::fabs(sb)) &&
+      std::fabs(difference) <= DBL_MAX) {
+    return difference < 0.0 ? PossibilityPreference::first : PossibilityPreference::second;
+  }
+  return detail::possibility_preference_exact(a, b);
+}
 
 enum class DominanceRule : std::uint8_t {
   // Default (Z2): for all k P(f_k(x) <= f_k(y)) >= 0.5 and for some k > 0.5; equals Pareto
@@ -42,6 +63,11 @@ enum class DominanceRule : std::uint8_t {
   // Limbourg & Aponte: x- <= y- and x+ <= y+ in every objective, strict in one bound of one.
   bounds = 2,
 };
+
+// Both directions of constrained domination in one pass over the objectives.
+enum class DominanceRelation : std::int8_t { first_dominates = -1, neither = 0, second_dominates = 1 };
+DominanceRelation constrained_dominance_relation(const IntervalFitness& x, const IntervalFitness& y,
+                                                 DominanceRule rule) noexcept;
 
 // x dominates y by the objective intervals alone (feasibility ignored). Both must have the same
 // objective_count.

@@ -37,6 +37,10 @@ struct PopulationRanking {
 void rank_population(std::span<const IntervalFitness> fitness, DominanceRule rule, CrowdingRule crowding_rule,
                      PopulationRanking& out);
 
+// Only the first front (constrained non-dominated members, increasing index): the cheap part of
+// a ranking, enough for the archive update and for choosing whom to mutate.
+void first_front(std::span<const IntervalFitness> fitness, DominanceRule rule, std::vector<std::size_t>& front_out);
+
 // Crowded comparison a <_c b (algorithms.md 2.8): "a is fitter than b". Order: smaller CV (an
 // infeasible point counts as worse than any feasible one), smaller rank, larger crowding, smaller
 // width, smaller index.

@@ -47,6 +47,8 @@ class SboaStrategy final : public Strategy {
 
   [[nodiscard]] std::string_view name() const noexcept override { return name_; }
   [[nodiscard]] std::string describe_options() const override;
+  [[nodiscard]] Expected<void> validate() const override { return options_.validate(); }
+  [[nodiscard]] bool uses_population_ranking() const noexcept override { return false; }
   [[nodiscard]] std::size_t phases_per_iteration() const noexcept override { return 2; }
   [[nodiscard]] const SboaOptions& options() const noexcept { return options_; }
   void begin_phase(const PhaseContext& context, RandomStream& rng) override;

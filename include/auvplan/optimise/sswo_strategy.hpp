@@ -32,6 +32,7 @@ class SswoStrategy final : public Strategy {
   explicit SswoStrategy(SswoOptions options = {});
   [[nodiscard]] std::string_view name() const noexcept override { return "sswo"; }
   [[nodiscard]] std::string describe_options() const override;
+  [[nodiscard]] Expected<void> validate() const override { return options_.validate(); }
   [[nodiscard]] std::size_t phases_per_iteration() const noexcept override { return 1; }
   [[nodiscard]] BoundRepair bound_repair(std::size_t phase) const noexcept override;
   [[nodiscard]] std::size_t minimum_population() const noexcept override { return 3; }

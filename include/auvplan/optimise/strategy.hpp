@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "auvplan/config.hpp"
+#include "auvplan/expected.hpp"
 #include "auvplan/optimise/external_archive.hpp"
 #include "auvplan/optimise/interval_fitness.hpp"
 #include "auvplan/optimise/optimiser_options.hpp"
@@ -120,6 +121,11 @@ class Strategy {
     static_cast<void>(phase);
     return BoundRepair::clamp;
   }
+  // Whether propose()/begin_phase() use rank(), crowding(), fitter() or worst_index(). When false
+  // the framework computes only the first front of the population (cheaper); the default is true.
+  [[nodiscard]] virtual bool uses_population_ranking() const noexcept { return true; }
+  // Checks the strategy's own options; optimise() calls it before any work.
+  [[nodiscard]] virtual Expected<void> validate() const { return {}; }
   // Smallest population the moves need (e.g. 3 distinct partners).
   [[nodiscard]] virtual std::size_t minimum_population() const noexcept { return 2; }
   // Whether the strategy moves in the problem's DecisionEncoding when the problem offers one.

@@ -22,6 +22,8 @@ class WoaStrategy final : public Strategy {
   explicit WoaStrategy(WoaOptions options = {});
   [[nodiscard]] std::string_view name() const noexcept override { return "woa"; }
   [[nodiscard]] std::string describe_options() const override;
+  [[nodiscard]] Expected<void> validate() const override { return options_.validate(); }
+  [[nodiscard]] bool uses_population_ranking() const noexcept override { return false; }
   [[nodiscard]] std::size_t phases_per_iteration() const noexcept override { return 1; }
   [[nodiscard]] Acceptance acceptance(std::size_t phase) const noexcept override;
   void propose(const PhaseContext& context, std::size_t i, RandomStream& rng, std::span<double> y) const override;
