@@ -9,6 +9,7 @@
 #include "auvplan/optimise/external_archive.hpp"
 #include "auvplan/optimise/hypervolume.hpp"
 #include "auvplan/optimise/ranking.hpp"
+#include "support/test_seed.hpp"
 
 namespace auvplan::optimise {
 namespace {
@@ -166,6 +167,58 @@ TEST(Archive, TruncationTieRemovesTheWiderMember) {
   archive.update(r.view());
   ASSERT_EQ(archive.size(), 3U);
   EXPECT_EQ(archive.members()[1].fitness.objectives[0].lo(), 1.0);  // the narrow one stayed
+}
+
+// Reference: truncation by full recomputation of front_crowding after every removal.
+std::vector<double> naive_truncation(std::vector<IntervalFitness> set, std::size_t capacity, CrowdingRule rule) {
+  while (set.size() > capacity) {
+    std::vector<std::size_t> all(set.size());
+    for (std::size_t m = 0; m < set.size(); ++m) all[m] = m;
+    std::vector<double> c(set.size()), w(set.size());
+    front_crowding(set, all, rule, c, w);
+    std::size_t victim = 0;
+    for (std::size_t m = 1; m < set.size(); ++m) {
+      if (c[m] < c[victim] || (c[m] == c[victim] && w[m] >= w[victim])) victim = m;
+    }
+    set.erase(set.begin() + static_cast<std::ptrdiff_t>(victim));
+  }
+  std::vector<double> f1;
+  for (const auto& f : set) f1.push_back(f.objectives[0].lo());
+  return f1;
+}
+
+TEST(Archive, IncrementalTruncationEqualsFullRecomputation) {
+  RandomStream rng(testing::test_seed("IncrementalTruncationEqualsFullRecomputation"));
+  const std::uint64_t cases = testing::scaled_cases(300);
+  for (std::uint64_t c = 0; c < cases; ++c) {
+    const std::size_t n = 2 + static_cast<std::size_t>(rng.uniform_index(60));
+    const std::size_t capacity = 1 + static_cast<std::size_t>(rng.uniform_index(n));
+    std::vector<IntervalFitness> set;
+    for (std::size_t m = 0; m < n; ++m) {
+      // Mutually non-dominated midpoints on f2 = 1 - f1 (grid values give ties), random widths.
+      const double f1 = rng.uniform01() < 0.3 ? static_cast<double>(rng.uniform_index(8)) / 8.0 : rng.uniform01();
+      const double r = rng.uniform01() < 0.5 ? 0.0 : static_cast<double>(rng.uniform_index(4)) / 16.0;
+      IntervalFitness f;
+      f.set_objectives({Interval(f1 - r, f1 + r), Interval(1.0 - f1 - r, 1.0 - f1 + r)});
+      set.push_back(f);
+    }
+    for (CrowdingRule rule : {CrowdingRule::midpoint, CrowdingRule::bounds}) {
+      // Duplicates by objectives are removed by the archive first; drop them here the same way.
+      std::vector<IntervalFitness> unique;
+      for (const auto& f : set) {
+        bool dup = false;
+        for (const auto& u : unique) dup = dup || same_objectives(f, u, 1e-12);
+        if (!dup) unique.push_back(f);
+      }
+      ExternalArchive archive(capacity, DominanceRule::pareto_possibility, rule, 1e-12);
+      std::vector<double> positions(unique.size(), 0.0);
+      for (std::size_t m = 0; m < unique.size(); ++m) positions[m] = static_cast<double>(m);
+      archive.update(CandidateRows{positions, 1, positions, 1, unique});
+      std::vector<double> got;
+      for (const auto& m : archive.members()) got.push_back(m.fitness.objectives[0].lo());
+      ASSERT_EQ(got, naive_truncation(unique, capacity, rule)) << "case " << c;
+    }
+  }
 }
 
 TEST(Leader, TournamentPrefersLessCrowdedMembers) {
