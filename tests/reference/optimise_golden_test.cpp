@@ -46,8 +46,8 @@ TEST_P(GoldenEveryStrategy, AsynchronousModeIsDeterministicToo) {
   EXPECT_NE(one, run_hash(GetParam(), 1, UpdateMode::synchronous));  // and it is a different algorithm
 }
 
-// The fingerprint pinned across processes and builds (g++ 12 and clang 14 on x86-64 with glibc's
-// libm). It changes only when the algorithm or the random-stream scheme changes on purpose: then
+// The fingerprint pinned across processes and builds (produced with g++ 12 on x86-64 with glibc's
+// libm; another libm may change it, docs/optimiser.md section 4). It changes only when the algorithm or the random-stream scheme changes on purpose: then
 // update it here and say why in the commit message.
 TEST(Golden, SboaFingerprintIsPinned) {
   EXPECT_EQ(run_hash("sboa", 2), 0x535e75648ed304feULL);
