@@ -185,11 +185,17 @@ void ExternalArchive::update(const CandidateRows& candidates) {
 
   std::vector<std::size_t> selected;
   if (any_feasible) {
-    // Non-dominated members of C (each unordered pair compared once).
+    // Non-dominated members of C (each unordered pair compared once). Feasible archive members
+    // come from an earlier update with a feasible member, so they do not dominate one another; nor
+    // do offered rows flagged as a first front: such pairs need no comparison.
+    const std::size_t from_archive = members_.size();
     std::vector<char> dominated(kept.size(), 0);
     for (std::size_t a = 0; a < kept.size(); ++a) {
       for (std::size_t b = a + 1; b < kept.size(); ++b) {
         if (dominated[a] != 0 && dominated[b] != 0) continue;
+        const bool both_archive = kept[b] < from_archive;
+        const bool both_offered = kept[a] >= from_archive && candidates.mutually_non_dominated;
+        if (both_archive || both_offered) continue;
         const DominanceRelation relation =
             constrained_dominance_relation(*pool[kept[a]].fitness, *pool[kept[b]].fitness, dominance_);
         if (relation == DominanceRelation::first_dominates) dominated[b] = 1;

@@ -289,7 +289,10 @@ void Run::update_archive() {
   for (std::size_t i : front_) in_front_[i] = 1;
   const bool any_feasible = std::any_of(fit_.begin(), fit_.end(), [](const IntervalFitness& f) { return f.feasible; });
   CandidateRows rows{pos_, dim_, dec_, ddim_, fit_};
-  if (any_feasible) rows.rows = front_;
+  if (any_feasible) {
+    rows.rows = front_;
+    rows.mutually_non_dominated = true;
+  }
   archive_.update(rows);
 }
 

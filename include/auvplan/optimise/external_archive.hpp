@@ -30,6 +30,9 @@ struct CandidateRows {
   std::span<const IntervalFitness> fitness;  // count
   // The rows to offer (indices < count, increasing); empty: every row.
   std::span<const std::size_t> rows{};
+  // The caller guarantees that the offered rows do not dominate one another (a first front): the
+  // update then compares them only with the archive members, not with each other.
+  bool mutually_non_dominated = false;
 };
 
 class ExternalArchive {
