@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "auvplan/optimise/ranking.hpp"
+#include "optimise/dominance_keys.hpp"
 
 namespace auvplan::optimise {
 namespace {
@@ -190,14 +191,15 @@ void ExternalArchive::update(const CandidateRows& candidates) {
     // do offered rows flagged as a first front: such pairs need no comparison.
     const std::size_t from_archive = members_.size();
     std::vector<char> dominated(kept.size(), 0);
+    std::vector<detail::DominanceKey> keys(kept.size());
+    for (std::size_t a = 0; a < kept.size(); ++a) keys[a] = detail::make_dominance_key(*pool[kept[a]].fitness);
     for (std::size_t a = 0; a < kept.size(); ++a) {
       for (std::size_t b = a + 1; b < kept.size(); ++b) {
         if (dominated[a] != 0 && dominated[b] != 0) continue;
         const bool both_archive = kept[b] < from_archive;
         const bool both_offered = kept[a] >= from_archive && candidates.mutually_non_dominated;
         if (both_archive || both_offered) continue;
-        const DominanceRelation relation =
-            constrained_dominance_relation(*pool[kept[a]].fitness, *pool[kept[b]].fitness, dominance_);
+        const DominanceRelation relation = detail::keyed_relation(keys[a], keys[b], dominance_);
         if (relation == DominanceRelation::first_dominates) dominated[b] = 1;
         if (relation == DominanceRelation::second_dominates) dominated[a] = 1;
       }

@@ -1,6 +1,8 @@
 // Non-dominated sorting, interval crowding distance and crowded comparison (algorithms.md 2.3-2.4, 2.8).
 #include "auvplan/optimise/ranking.hpp"
 
+#include "optimise/dominance_keys.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -46,9 +48,11 @@ std::vector<std::vector<std::size_t>> non_dominated_fronts(std::span<const Inter
   rank_out.assign(n, 0);
   std::vector<std::vector<std::size_t>> dominated_by_me(n);
   std::vector<std::size_t> domination_count(n, 0);
+  std::vector<detail::DominanceKey> keys(n);
+  for (std::size_t i = 0; i < n; ++i) keys[i] = detail::make_dominance_key(fitness[i]);
   for (std::size_t p = 0; p < n; ++p) {
     for (std::size_t q = p + 1; q < n; ++q) {
-      const DominanceRelation relation = constrained_dominance_relation(fitness[p], fitness[q], rule);
+      const DominanceRelation relation = detail::keyed_relation(keys[p], keys[q], rule);
       if (relation == DominanceRelation::first_dominates) {
         dominated_by_me[p].push_back(q);
         ++domination_count[q];
@@ -140,10 +144,12 @@ void first_front(std::span<const IntervalFitness> fitness, DominanceRule rule, s
   const std::size_t n = fitness.size();
   // Each unordered pair once; a pair whose members are both known to be dominated is skipped.
   std::vector<char> dominated(n, 0);
+  std::vector<detail::DominanceKey> keys(n);
+  for (std::size_t i = 0; i < n; ++i) keys[i] = detail::make_dominance_key(fitness[i]);
   for (std::size_t a = 0; a < n; ++a) {
     for (std::size_t b = a + 1; b < n; ++b) {
       if (dominated[a] != 0 && dominated[b] != 0) continue;
-      const DominanceRelation relation = constrained_dominance_relation(fitness[a], fitness[b], rule);
+      const DominanceRelation relation = detail::keyed_relation(keys[a], keys[b], rule);
       if (relation == DominanceRelation::first_dominates) dominated[b] = 1;
       if (relation == DominanceRelation::second_dominates) dominated[a] = 1;
     }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "auvplan/optimise/interval_order.hpp"
+#include "optimise/dominance_keys.hpp"
 #include "support/test_seed.hpp"
 
 namespace auvplan::optimise {
@@ -190,6 +191,34 @@ TEST(Dominance, BoundsRuleNeedsBothBoundsNoWorse) {
   EXPECT_FALSE(dominates(wide, a, DominanceRule::bounds));
   EXPECT_TRUE(dominates(a, worse, DominanceRule::bounds));
   EXPECT_FALSE(dominates(a, wide, DominanceRule::pareto_possibility));  // equal midpoints
+}
+
+TEST(ConstrainedDominance, OnePassAndKeyedRelationsAgreeWithDominates) {
+  RandomStream rng(testing::test_seed("OnePassAndKeyedRelationsAgreeWithDominates"));
+  const std::uint64_t cases = testing::scaled_cases(100000);
+  for (std::uint64_t c = 0; c < cases; ++c) {
+    const bool grid = (c % 2) == 0;
+    IntervalFitness x = fitness_of({grid ? grid_interval(rng) : random_interval(rng), grid ? grid_interval(rng) : random_interval(rng)});
+    IntervalFitness y = fitness_of({grid ? grid_interval(rng) : random_interval(rng), grid ? grid_interval(rng) : random_interval(rng)});
+    if (rng.uniform01() < 0.2) {
+      x.feasible = false;
+      x.constraint_violation = static_cast<double>(rng.uniform_index(3));
+    }
+    if (rng.uniform01() < 0.2) {
+      y.feasible = false;
+      y.constraint_violation = static_cast<double>(rng.uniform_index(3));
+    }
+    for (DominanceRule rule : {DominanceRule::pareto_possibility, DominanceRule::strict_both, DominanceRule::bounds}) {
+      const bool xy = constrained_dominates(x, y, rule);
+      const bool yx = constrained_dominates(y, x, rule);
+      const DominanceRelation expected = xy ? DominanceRelation::first_dominates
+                                            : (yx ? DominanceRelation::second_dominates : DominanceRelation::neither);
+      ASSERT_EQ(constrained_dominance_relation(x, y, rule), expected);
+      const auto kx = detail::make_dominance_key(x);
+      const auto ky = detail::make_dominance_key(y);
+      ASSERT_EQ(detail::keyed_relation(kx, ky, rule), expected);
+    }
+  }
 }
 
 TEST(ConstrainedDominance, FeasibleBeatsInfeasibleAndSmallerViolationWins) {
