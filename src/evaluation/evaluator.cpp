@@ -290,10 +290,9 @@ void Evaluator::evaluate_sampled(EvaluatorWorkspace& ws) const noexcept {
 
     // Pitch |dz| <= tan(max) |d_h|: a violation unless proven within the limit.
     if (pitch_limited) {
-      const Interval horizontal = sqrt_of_nonnegative_part(square(lf.dx) + square(lf.dy)).value;
-      const Interval excess = abs(lf.dz) - tan_max_pitch_ * horizontal;
+      const Interval excess = abs(lf.dz) - tan_max_pitch_ * lf.horizontal_m;
       if (excess.hi() > 0.0) {
-        const double pitch = std::atan2(std::fabs(q.z - p.z), std::hypot(q.x - p.x, q.y - p.y));
+        const double pitch = std::atan2(std::fabs(q.z - p.z), lf.horizontal_m.midpoint());
         record(r, ConstraintKind::pitch_limit, leg, std::max(0.0, pitch - max_pitch_rad));
       }
     }
@@ -366,7 +365,7 @@ void Evaluator::evaluate_sampled(EvaluatorWorkspace& ws) const noexcept {
           if (len > 0.0) {
             leg_lo = g_max <= kMinimumGroundSpeed_mps
                          ? kInf
-                         : round_down(leg_lo + (Interval(len) * lf.length_m / Interval(g_max)).lo());
+                         : round_down(leg_lo + round_down(round_down(len * lf.length_m.lo()) / g_max));
           }
         }
         if (!all_passable) impassable = true;
@@ -374,7 +373,8 @@ void Evaluator::evaluate_sampled(EvaluatorWorkspace& ws) const noexcept {
           leg_hi = kInf;
         } else {
           const double len = (Interval(ext_b) - Interval(ext_a)).hi();
-          leg_hi = round_up(leg_hi + (Interval(len) * lf.length_m / Interval(g_min)).hi());
+          // All factors are positive: (len L+) / g-, each step rounded up.
+          leg_hi = round_up(leg_hi + round_up(round_up(len * lf.length_m.hi()) / g_min));
         }
       };
 

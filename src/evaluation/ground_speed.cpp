@@ -26,13 +26,6 @@ inline void sqrt_pair(double lo, double hi, double& root_lo, double& root_hi) no
   }
 }
 
-// a / b for b > 0 (b.lo() > 0), two divisions instead of four.
-inline Interval divide_by_positive(const Interval& a, const Interval& b) noexcept {
-  const double lo = a.lo() >= 0.0 ? a.lo() / b.hi() : a.lo() / b.lo();
-  const double hi = a.hi() >= 0.0 ? a.hi() / b.lo() : a.hi() / b.hi();
-  return {round_down(lo), round_up(hi)};
-}
-
 }  // namespace
 
 CurrentBoxTrig make_current_box_trig(const Interval& speed_mps, const Interval& direction_rad, bool valid) noexcept {
@@ -74,11 +67,14 @@ LegFrame make_leg_frame(const Vec3& p, const Vec3& q) noexcept {
   sqrt_pair(length_sq.lo(), length_sq.hi(), l_lo, l_hi);
   sqrt_pair(horizontal_sq.lo(), horizontal_sq.hi(), h_lo, h_hi);
   leg.length_m = Interval(l_lo, l_hi);
+  leg.horizontal_m = Interval(h_lo, h_hi);
   Interval k = Interval(0.0, 1.0);
   if (l_lo > 0.0) {
-    leg.ex = divide_by_positive(leg.dx, leg.length_m);
-    leg.ey = divide_by_positive(leg.dy, leg.length_m);
-    k = divide_by_positive(Interval(h_lo, h_hi), leg.length_m);
+    // 1 / |d| enclosed with two divisions, then products (cheaper than three interval divisions).
+    const Interval inverse_length(round_down(1.0 / l_hi), round_up(1.0 / l_lo));
+    leg.ex = leg.dx * inverse_length;
+    leg.ey = leg.dy * inverse_length;
+    k = Interval(round_down(h_lo * inverse_length.lo()), round_up(h_hi * inverse_length.hi()));
   } else {
     leg.ex = Interval(-1.0, 1.0);
     leg.ey = Interval(-1.0, 1.0);
@@ -204,14 +200,15 @@ GroundSpeedBounds ground_speed_bounds(const LegFrame& leg, const CurrentBoxTrig&
       } else {
         double sin_lo = 0.0, sin_hi = 0.0;
         sqrt_pair(s2.lo(), s2.hi(), sin_lo, sin_hi);
-        // m* = V cot(psi) = V c / sin(psi), enclosed.
-        const double m_star_lo = sin_hi > 0.0 ? round_down(round_down(auv_speed_mps * c_up) / sin_hi) : 0.0;
-        const double m_star_hi = sin_lo > 0.0 ? round_up(round_up(auv_speed_mps * c_up) / sin_lo)
-                                              : std::numeric_limits<double>::infinity();
-        if (m_star_hi < m_lo) {
+        // m* = V cot(psi) = V c / sin(psi) compared with m- and m+ without dividing:
+        // m* < m- certainly if (V c)+ < (m- sin(psi)-), m* > m+ certainly if (V c)- > (m+ sin(psi)+).
+        const double vc = auv_speed_mps * c_up;
+        const bool below = round_up(vc) < round_down(m_lo * sin_lo);
+        const bool above = round_down(vc) > round_up(m_hi * sin_hi);
+        if (below) {
           const GValue g = g_at(m_lo, c_up, s2, v_sq);
           up = g.discriminant_nonnegative == Verdict::Refuted ? 0.0 : g.value.hi();
-        } else if (m_star_lo > m_hi) {
+        } else if (above) {
           const GValue g = g_at(m_hi, c_up, s2, v_sq);
           up = g.discriminant_nonnegative == Verdict::Refuted ? 0.0 : g.value.hi();
         } else {

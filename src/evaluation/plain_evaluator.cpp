@@ -66,7 +66,7 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
     const Vec3& q = pts[leg + 1];
     if (p == q) continue;
     const Vec3 d = q - p;
-    const double horizontal = std::hypot(d.x, d.y);
+    const double horizontal = std::sqrt(d.x * d.x + d.y * d.y);
     const double len = std::sqrt(horizontal * horizontal + d.z * d.z);
     length += len;
     if (std::fabs(d.z) > tan_pitch * horizontal) violate(std::atan2(std::fabs(d.z), horizontal) - std::atan(tan_pitch));

@@ -64,7 +64,7 @@ ShapeSummary check_shape(std::span<const Vec3> pts, std::span<const Vec3> d1, st
   double vertical = 0.0;
   for (std::size_t s = 0; s + 1 < ns; ++s) {
     const Vec3 d = pts[s + 1] - pts[s];
-    const double horizontal = std::hypot(d.x, d.y);
+    const double horizontal = std::sqrt(d.x * d.x + d.y * d.y);
     if (horizontal >= kShortLeg_m) {
       const double h = std::atan2(d.y, d.x);
       if (have_heading) out.p1_rad += std::fabs(wrap_angle(h - heading));
@@ -78,7 +78,7 @@ ShapeSummary check_shape(std::span<const Vec3> pts, std::span<const Vec3> d1, st
         vertical = v;
         have_vertical = true;
       }
-    } else if (std::hypot(d.y, d.z) >= kShortLeg_m) {
+    } else if (d.y * d.y + d.z * d.z >= kShortLeg_m * kShortLeg_m) {
       const double v = std::atan2(d.y, d.z);
       if (have_vertical) out.p2_rad += std::fabs(wrap_angle(v - vertical));
       vertical = v;

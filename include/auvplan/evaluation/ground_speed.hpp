@@ -45,6 +45,7 @@ CurrentBoxTrig make_current_box_trig(const Interval& speed_mps, const Interval& 
 struct LegFrame {
   Interval dx, dy, dz;           // enclose the exact differences q - p
   Interval length_m;             // encloses |q - p|
+  Interval horizontal_m;         // encloses |(q - p)_h|
   Interval ex, ey;                      // enclose the horizontal components of the unit direction
   Interval horizontal_fraction;         // encloses k = |e_h| = cos(climb angle), within [0, 1]
   double ex_mid = 0.0, ey_mid = 0.0;    // midpoints of ex, ey
