@@ -9,6 +9,12 @@
 
 #include "auvplan/environment/environment_builder.hpp"
 
+#include <cmath>
+#include <numbers>
+
+#include "auvplan/environment/current_envelope.hpp"
+#include "auvplan/io/netcdf_reader.hpp"
+
 namespace auvplan {
 namespace {
 
@@ -52,6 +58,103 @@ TEST_P(RealScenario, BuildsWithEndpointsInWater) {
     ASSERT_TRUE(e);
     EXPECT_LT(e->hi(), p.z);
   }
+}
+
+
+Expected<Scenario> paria() {
+  const std::filesystem::path file = std::filesystem::path(AUVPLAN_SOURCE_DIR) / "data" / "scenarios" / "paria.json";
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), file.string(), base_dir_for(file));
+}
+
+bool have_paria() {
+  return std::filesystem::is_regular_file(std::string(AUVPLAN_SHARED_DATA_DIR) +
+                                          "/currents_cmems_glo12_paria_4x4deg/paria_gebco_bathymetry.nc");
+}
+
+TEST(RealScenarioErrors, PariaStartOnLandAndEndUnderTheShelfSeabedAreBothReported) {
+  if (!have_paria()) GTEST_SKIP() << "Paria data absent from " << AUVPLAN_SHARED_DATA_DIR;
+  auto sc = paria();
+  ASSERT_TRUE(sc) << sc.error().describe();
+  sc->region.lat_min_deg = 10.0;  // take in the Paria peninsula (land at 10.5 N, 63 W)
+  sc->start = {-63.0, 10.5, 5.0};
+  sc->end = {-64.7, 11.2, 140.0};  // on the shelf south of 11.25 N: seabed shallower than 140 m
+  auto env = build_environment(*sc);
+  ASSERT_FALSE(env);
+  EXPECT_EQ(env.error().code, ErrorCode::position_on_land) << env.error().describe();
+  EXPECT_NE(env.error().message.find("start"), std::string::npos) << env.error().message;
+  EXPECT_NE(env.error().message.find("land"), std::string::npos) << env.error().message;
+  EXPECT_NE(env.error().message.find("end"), std::string::npos) << env.error().message;
+  EXPECT_NE(env.error().message.find("under the seabed"), std::string::npos) << env.error().message;
+}
+
+TEST(RealScenarioErrors, PariaRegionBeyondTheFilesNamesTheFile) {
+  if (!have_paria()) GTEST_SKIP() << "Paria data absent from " << AUVPLAN_SHARED_DATA_DIR;
+  auto sc = paria();
+  ASSERT_TRUE(sc);
+  sc->region.lat_max_deg = 14.0;  // the files stop at 13 N
+  auto env = build_environment(*sc);
+  ASSERT_FALSE(env);
+  EXPECT_EQ(env.error().code, ErrorCode::position_outside_data);
+  EXPECT_EQ(env.error().field, "region");
+  EXPECT_NE(env.error().source.find("Paria"), std::string::npos) << env.error().describe();
+  sc = paria();
+  sc->depth_max_m = 400.0;  // levels stop at 120 m (cells to 165 m)
+  auto deep = build_environment(*sc);
+  ASSERT_FALSE(deep);
+  EXPECT_EQ(deep.error().field, "region.depth_max_m");
+}
+
+// Provenance of the expectation: the envelope of a local cell must contain, for each of the 8 days,
+// the current of every source node of its footprint, in particular of the node nearest its centre,
+// as read by read_currents (values equal to ncdump's after unpacking, netcdf branch tests).
+TEST(RealScenarioEnvelope, PariaCellBoxesContainEveryDayOfTheirNearestNode) {
+  if (!have_paria()) GTEST_SKIP() << "Paria data absent from " << AUVPLAN_SHARED_DATA_DIR;
+  auto sc = paria();
+  ASSERT_TRUE(sc);
+  sc->uncertainty.phi_mps = 0.0;
+  sc->uncertainty.theta_deg = 0.0;
+  auto env = build_environment(*sc);
+  ASSERT_TRUE(env) << env.error().describe();
+  CurrentSource spec;
+  spec.paths = sc->currents.files;
+  auto data = read_currents(spec);
+  ASSERT_TRUE(data) << data.error().describe();
+  ASSERT_EQ(data->time_s.size(), 8u);
+  auto frame = LocalFrame::create(env->frame.origin_lon_deg, env->frame.origin_lat_deg);
+  ASSERT_TRUE(frame);
+  const CurrentGrid& g = env->currents;
+  const std::size_t nx = data->grid.nx, ny = data->grid.ny, nz = data->depth_m.size();
+  std::size_t checked = 0;
+  for (std::size_t j = 0; j < g.ny(); j += 3) {
+    for (std::size_t i = 0; i < g.nx(); i += 3) {
+      const Vec3 c{0.5 * (g.x_edges_m[i] + g.x_edges_m[i + 1]), 0.5 * (g.y_edges_m[j] + g.y_edges_m[j + 1]), 0.0};
+      const GeoPoint geo = frame->to_geographic(c);
+      const auto si = static_cast<std::size_t>(std::lround((geo.lon_deg - data->grid.lon_deg[0]) * 12.0));
+      const auto sj = static_cast<std::size_t>(std::lround((geo.lat_deg - data->grid.lat_deg[0]) * 12.0));
+      ASSERT_LT(si, nx);
+      ASSERT_LT(sj, ny);
+      const double gamma = frame->convergence_deg(data->grid.lon_deg[si], data->grid.lat_deg[sj]) * std::numbers::pi / 180.0;
+      for (std::size_t k = 0; k < nz; ++k) {
+        const CurrentCell& cell = g.cell(0, nz - 1 - k, j, i);
+        for (std::size_t t = 0; t < 8; ++t) {
+          const std::size_t idx = ((t * nz + k) * ny + sj) * nx + si;
+          const double u = data->east_mps[idx], v = data->north_mps[idx];
+          if (!std::isfinite(u)) {
+            EXPECT_FALSE(cell.valid) << "a cell whose nearest node is missing is invalid";
+            continue;
+          }
+          ASSERT_TRUE(cell.valid);
+          EXPECT_TRUE(cell.speed_mps.contains(std::hypot(u, v)));
+          EXPECT_TRUE(direction_in_interval(std::atan2(v, u) + gamma, cell.direction_rad));
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 500u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, RealScenario, ::testing::Values("paria", "arctic20", "map1-etopo20", "map2-etopo20"));
