@@ -72,10 +72,7 @@ inline Interval times_nonnegative(double t, const Interval& c) noexcept {
   return {round_down(t * c.lo()), round_up(t * c.hi())};
 }
 
-// Lower (upper) bound of C0 + t C1 at a point t in [0, 1].
-inline double linear_lo(const Interval& c0, const Interval& c1, double t) noexcept {
-  return round_down(c0.lo() + round_down(t * c1.lo()));
-}
+// Upper bound of C0 + t C1 at a point t in [0, 1].
 inline double linear_hi(const Interval& c0, const Interval& c1, double t) noexcept {
   return round_up(c0.hi() + round_up(t * c1.hi()));
 }
@@ -110,16 +107,21 @@ struct SegmentInGrid {
   int dw_sign = 0;
 };
 
+// x / h for a positive point h: the quotient is monotone in x.
+inline Interval divide_by_positive(const Interval& x, double h) noexcept {
+  return {round_down(x.lo() / h), round_up(x.hi() / h)};
+}
+
 SegmentInGrid prepare(const HeightField& f, const Segment3& s) noexcept {
   SegmentInGrid g;
-  const Interval hx(f.spacing_x_m());
-  const Interval hy(f.spacing_y_m());
-  g.u0 = diff(s.a.x, f.origin_x_m()) / hx;
-  g.v0 = diff(s.a.y, f.origin_y_m()) / hy;
-  g.u1 = diff(s.b.x, f.origin_x_m()) / hx;
-  g.v1 = diff(s.b.y, f.origin_y_m()) / hy;
-  g.du = diff(s.b.x, s.a.x) / hx;
-  g.dv = diff(s.b.y, s.a.y) / hy;
+  const double hx = f.spacing_x_m();
+  const double hy = f.spacing_y_m();
+  g.u0 = divide_by_positive(diff(s.a.x, f.origin_x_m()), hx);
+  g.v0 = divide_by_positive(diff(s.a.y, f.origin_y_m()), hy);
+  g.u1 = divide_by_positive(diff(s.b.x, f.origin_x_m()), hx);
+  g.v1 = divide_by_positive(diff(s.b.y, f.origin_y_m()), hy);
+  g.du = divide_by_positive(diff(s.b.x, s.a.x), hx);
+  g.dv = divide_by_positive(diff(s.b.y, s.a.y), hy);
   g.w0 = g.u0 - g.v0;
   g.dw = g.du - g.dv;
   g.z0 = Interval(s.a.z);
@@ -147,9 +149,52 @@ struct TRange {
 };
 
 // Enclosure of the crossing parameter of q(t) = q0 + t dq with the line q = level (dq != 0).
+// The divisor's sign is known from its bounds, so each bound needs one quotient; a divisor whose
+// enclosure touches zero takes the general division (whole line).
 inline Interval crossing(const Interval& q0, const Interval& dq, double level) noexcept {
-  return (Interval(level) - q0) / dq;
+  const double n_lo = round_down(level - q0.hi());
+  const double n_hi = round_up(level - q0.lo());
+  if (dq.lo() > 0.0) {
+    return {round_down(n_lo / (n_lo >= 0.0 ? dq.hi() : dq.lo())), round_up(n_hi / (n_hi >= 0.0 ? dq.lo() : dq.hi()))};
+  }
+  if (dq.hi() < 0.0) {
+    // n / d = (-n) / (-d) with -d > 0.
+    const double m_lo = -n_hi, m_hi = -n_lo, d_lo = -dq.hi(), d_hi = -dq.lo();
+    return {round_down(m_lo / (m_lo >= 0.0 ? d_hi : d_lo)), round_up(m_hi / (m_hi >= 0.0 ? d_lo : d_hi))};
+  }
+  return Interval(n_lo, n_hi) / dq;
 }
+
+// Bounds of a product of two finite intervals, one bound at a time (the walk needs lower bounds
+// first and upper bounds only when they can improve the result).
+inline double product_hi(const Interval& a, const Interval& b) noexcept {
+  return round_up(std::max(std::max(a.lo() * b.lo(), a.lo() * b.hi()), std::max(a.hi() * b.lo(), a.hi() * b.hi())));
+}
+inline double product_lo(const Interval& a, const Interval& b) noexcept {
+  return round_down(std::min(std::min(a.lo() * b.lo(), a.lo() * b.hi()), std::min(a.hi() * b.lo(), a.hi() * b.hi())));
+}
+
+// Crossing parameters of one family of lines q = level along the segment, by multiplication with
+// an enclosure of 1 / dq (a multiplication is several times cheaper than a division, and each
+// cell needs two crossings). For dq in [a, b] not containing zero, 1/dq lies in [1/b, 1/a].
+struct CrossingSolver {
+  Interval q0;
+  Interval dq;
+  Interval inverse;
+  bool use_inverse = false;
+  CrossingSolver() = default;
+  CrossingSolver(const Interval& start, const Interval& rate) noexcept : q0(start), dq(rate) {
+    if (rate.lo() > 0.0 || rate.hi() < 0.0) {
+      inverse = Interval(round_down(1.0 / rate.hi()), round_up(1.0 / rate.lo()));
+      use_inverse = true;
+    }
+  }
+  [[nodiscard]] Interval at(double level) const noexcept {
+    if (!use_inverse) return crossing(q0, dq, level);
+    const Interval n(round_down(level - q0.hi()), round_up(level - q0.lo()));
+    return {product_lo(n, inverse), product_hi(n, inverse)};
+  }
+};
 
 // Applies "q(t) >= level" (at_least) or "q(t) <= level" to r. `sign` is the exact sign of dq (0:
 // constant; 2: undecided); `cross` encloses the crossing parameter when the sign is +-1; q0 and q1
@@ -268,20 +313,55 @@ Expected<void> check_segment(const HeightField& f, const Segment3& s, const Segm
     double last;
     const char* name;
     double value;
-    double lo, hi;
-  } checks[] = {{g.u0, last_u, "segment.a.x", s.a.x, f.origin_x_m(), f.max_x_m()},
-                {g.v0, last_v, "segment.a.y", s.a.y, f.origin_y_m(), f.max_y_m()},
-                {g.u1, last_u, "segment.b.x", s.b.x, f.origin_x_m(), f.max_x_m()},
-                {g.v1, last_v, "segment.b.y", s.b.y, f.origin_y_m(), f.max_y_m()}};
+    bool is_x;
+  } checks[] = {{g.u0, last_u, "segment.a.x", s.a.x, true},
+                {g.v0, last_v, "segment.a.y", s.a.y, false},
+                {g.u1, last_u, "segment.b.x", s.b.x, true},
+                {g.v1, last_v, "segment.b.y", s.b.y, false}};
   for (const auto& c : checks) {
     if (c.grid.hi() < 0.0 || c.grid.lo() > c.last) {
+      // The extent is computed only for the message (max_*_m() takes a guard of its own).
+      const double lo = c.is_x ? f.origin_x_m() : f.origin_y_m();
+      const double hi = c.is_x ? f.max_x_m() : f.max_y_m();
       return fail(ErrorCode::position_outside_data,
-                  "expected a coordinate inside the height field [" + std::to_string(c.lo) + ", " +
-                      std::to_string(c.hi) + "] m, got " + std::to_string(c.value),
+                  "expected a coordinate inside the height field [" + std::to_string(lo) + ", " +
+                      std::to_string(hi) + "] m, got " + std::to_string(c.value),
                   source, c.name);
     }
   }
   return {};
+}
+
+// a - b is exact iff the TwoSum error term of a + (-b) is zero (Knuth, TAOCP vol. 2, 4.2.2;
+// valid in round-to-nearest without overflow).
+bool difference_is_exact(double a, double b) noexcept {
+  const double s = a - b;
+  const double bb = s - a;
+  const double err = (a - (s - bb)) + (-b - bb);
+  return err == 0.0;
+}
+
+bool all_node_differences_exact(const HeightField& f) noexcept {
+  const FpEnvironmentGuard guard;
+  for (std::size_t j = 0; j + 1 < f.ny(); ++j) {
+    for (std::size_t i = 0; i + 1 < f.nx(); ++i) {
+      const double h00 = f.node_elevation_m(i, j), h10 = f.node_elevation_m(i + 1, j);
+      const double h01 = f.node_elevation_m(i, j + 1), h11 = f.node_elevation_m(i + 1, j + 1);
+      if (!difference_is_exact(h10, h00) || !difference_is_exact(h11, h10) || !difference_is_exact(h11, h01) ||
+          !difference_is_exact(h01, h00)) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// Bounds of g * x for a point g.
+inline double point_product_hi(double g, const Interval& x) noexcept {
+  return round_up(std::max(g * x.lo(), g * x.hi()));
+}
+inline double point_product_lo(double g, const Interval& x) noexcept {
+  return round_down(std::min(g * x.lo(), g * x.hi()));
 }
 
 }  // namespace
@@ -350,6 +430,7 @@ Expected<HeightField> HeightField::create(double origin_x_m, double origin_y_m, 
   field.nx_ = nx;
   field.ny_ = ny;
   field.elevation_m_ = std::move(elevation_m);
+  field.exact_node_differences_ = all_node_differences_exact(field);
   return field;
 }
 
@@ -400,11 +481,19 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
   const std::int64_t m_last = clamp_index(floor_index(std::max(g.u0.hi(), g.u1.hi())), 0, last_m);
   const Interval w1 = g.u1 - g.v1;
 
+  const bool exact_slopes = field.exact_node_differences();
   double best_lo = std::numeric_limits<double>::infinity();
   double best_hi = std::numeric_limits<double>::infinity();
   double best_t = 0.0;
   std::size_t cells = 0;
 
+  struct Candidate {
+    double lo = std::numeric_limits<double>::infinity();
+    std::size_t m = 0, j = 0;
+    int half = 0;
+    TRange range;
+    Interval um, vj;
+  } best_candidate;
   auto offer_upper = [&](double value_hi, double t) {
     if (value_hi < best_hi) {
       best_hi = value_hi;
@@ -413,11 +502,40 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
   };
 
   // Crossing parameters of the column lines u = m and u = m + 1 (when the segment is not parallel).
-  auto u_cross = [&](std::int64_t m) { return crossing(g.u0, g.du, static_cast<double>(m)); };
+  const CrossingSolver u_solver(g.u0, g.du), v_solver(g.v0, g.dv), w_solver(g.w0, g.dw);
+  auto u_cross = [&](std::int64_t m) { return u_solver.at(static_cast<double>(m)); };
   const bool forward_u = g.du_sign >= 0;
   const std::int64_t m_step = forward_u ? 1 : -1;
   const std::int64_t m_begin = forward_u ? m_first : m_last;
   const std::int64_t m_end = forward_u ? m_last + 1 : m_first - 1;
+  // Upper bound of one triangle's clearance at certified points of its range (or, for a sliver or
+  // boundary contact, by box evaluation at its superset's ends).
+  auto offer_triangle_upper = [&](std::size_t mi, std::size_t ji, int half, const TRange& r, const Interval& um,
+                                  const Interval& vj) {
+    TrianglePlane p;
+    if (exact_slopes) {
+      const double h00 = field.node_elevation_m(mi, ji);
+      const double h11 = field.node_elevation_m(mi + 1, ji + 1);
+      const double corner = half == 0 ? field.node_elevation_m(mi + 1, ji) : field.node_elevation_m(mi, ji + 1);
+      p = {Interval(h00), Interval(half == 0 ? corner - h00 : h11 - corner),
+           Interval(half == 0 ? h11 - corner : corner - h00)};
+    } else {
+      p = half == 0 ? plane_lr(field, mi, ji) : plane_ul(field, mi, ji);
+    }
+    const Interval c0 = g.z0 - (p.h00 + p.g1 * um + p.g2 * vj);
+    const Interval c1 = g.dz - (p.g1 * g.du + p.g2 * g.dv);
+    if (r.certainly_nonempty()) {
+      offer_upper(linear_hi(c0, c1, r.sub_lo), r.sub_lo);
+      offer_upper(linear_hi(c0, c1, r.sub_hi), r.sub_hi);
+    } else {
+      offer_upper(clearance_hi_at(field, g, r.sup_lo), r.sup_lo);
+      offer_upper(clearance_hi_at(field, g, r.sup_hi), r.sup_hi);
+    }
+  };
+
+  // The walk. With in_loop_upper, every triangle whose lower bound beats the current upper bound
+  // also offers its upper bound (the slower, always tight variant).
+  auto walk = [&](bool in_loop_upper) {
   Interval cross_m;
   Interval cross_m1;
   if (g.du_sign != 0) cross_m = u_cross(forward_u ? m_begin : m_begin + 1);
@@ -458,13 +576,13 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
     const Interval um = g.u0 - Interval(md);
     const Interval u_left0 = g.u0, u_left1 = g.u1;  // u at the ends, for the constant case
     Interval cross_v_next;
-    if (g.dv_sign != 0) cross_v_next = crossing(g.v0, g.dv, static_cast<double>(forward_v ? j_begin : j_begin + 1));
+    if (g.dv_sign != 0) cross_v_next = v_solver.at(static_cast<double>(forward_v ? j_begin : j_begin + 1));
     for (std::int64_t j = j_begin; j != j_end; j += j_step) {
       const auto jd = static_cast<double>(j);
       Interval cross_bottom;  // v = j
       Interval cross_top;     // v = j + 1
       if (g.dv_sign != 0) {
-        const Interval far = crossing(g.v0, g.dv, forward_v ? jd + 1.0 : jd);
+        const Interval far = v_solver.at(forward_v ? jd + 1.0 : jd);
         if (forward_v) {
           cross_bottom = cross_v_next;
           cross_top = far;
@@ -476,7 +594,7 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
       }
       const double k = md - jd;  // the cell's diagonal w = k
       Interval cross_diag;
-      if (g.dw_sign == 1 || g.dw_sign == -1) cross_diag = crossing(g.w0, g.dw, k);
+      if (g.dw_sign == 1 || g.dw_sign == -1) cross_diag = w_solver.at(k);
 
       // Lower-right triangle: u <= m+1, v >= j, w >= k. Upper-left: u >= m, v <= j+1, w <= k.
       TRange lr;
@@ -490,29 +608,72 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
       if (!lr.possibly_nonempty() && !ul.possibly_nonempty()) continue;
       ++cells;
 
-      const Interval vj = g.v0 - Interval(jd);
       const auto mi = static_cast<std::size_t>(m);
       const auto ji = static_cast<std::size_t>(j);
+      // Branch and bound: on this cell c(t) >= (lowest segment z over the cell's t-range) - (highest
+      // node of the cell), since each plane stays between its vertices' elevations. A cell whose
+      // bound is not below the best lower bound so far cannot lower it, nor hold a minimum that the
+      // current [best_lo, best_hi] misses (docs/numerics-heightfield.md, section 3, "Cost").
+      {
+        const double t_first = std::min(lr.possibly_nonempty() ? lr.sup_lo : 1.0, ul.possibly_nonempty() ? ul.sup_lo : 1.0);
+        const double t_last = std::max(lr.possibly_nonempty() ? lr.sup_hi : 0.0, ul.possibly_nonempty() ? ul.sup_hi : 0.0);
+        const double seg_z_lo = std::min(round_down(g.z0.lo() + round_down(t_first * g.dz.lo())),
+                                          round_down(g.z0.lo() + round_down(t_last * g.dz.lo())));
+        const double cell_top = std::max(std::max(field.node_elevation_m(mi, ji), field.node_elevation_m(mi + 1, ji)),
+                                         std::max(field.node_elevation_m(mi, ji + 1), field.node_elevation_m(mi + 1, ji + 1)));
+        if (round_down(seg_z_lo - cell_top) >= (in_loop_upper ? best_hi : best_lo)) continue;
+      }
+      const Interval vj = g.v0 - Interval(jd);
       for (int half = 0; half < 2; ++half) {
         const TRange& r = half == 0 ? lr : ul;
-        if (!r.possibly_nonempty()) continue;
-        const TrianglePlane p = half == 0 ? plane_lr(field, mi, ji) : plane_ul(field, mi, ji);
+        // Computed even for a certainly empty range and then discarded by a select: the branch
+        // would be mispredicted about half the time (many cells are met in one triangle only).
         // c_T(t) = C0 + t C1 with C0 = z0 - S(P(0)) on this plane, C1 = dz - g1 du - g2 dv.
-        const Interval c0 = g.z0 - (p.h00 + p.g1 * um + p.g2 * vj);
-        const Interval c1 = g.dz - (p.g1 * g.du + p.g2 * g.dv);
-        const double lo = std::min(linear_lo(c0, c1, r.sup_lo), linear_lo(c0, c1, r.sup_hi));
-        if (lo < best_lo) best_lo = lo;
-        if (!(lo < best_hi)) continue;  // cannot improve the upper bound
-        if (r.certainly_nonempty()) {
-          offer_upper(linear_hi(c0, c1, r.sub_lo), r.sub_lo);
-          offer_upper(linear_hi(c0, c1, r.sub_hi), r.sub_hi);
+        // Lower bounds first: C0.lo = z0 - (h00 + g1 um + g2 vj).hi, C1.lo likewise.
+        double s0_hi = 0.0, s1_hi = 0.0;
+        const double h00 = field.node_elevation_m(mi, ji);
+        TrianglePlane p;
+        double g1 = 0.0, g2 = 0.0;
+        if (exact_slopes) {
+          // Point slopes (exact differences, checked at creation).
+          const double h11 = field.node_elevation_m(mi + 1, ji + 1);
+          const double corner = half == 0 ? field.node_elevation_m(mi + 1, ji) : field.node_elevation_m(mi, ji + 1);
+          g1 = half == 0 ? corner - h00 : h11 - corner;
+          g2 = half == 0 ? h11 - corner : corner - h00;
+          s0_hi = round_up(round_up(h00 + point_product_hi(g1, um)) + point_product_hi(g2, vj));
+          s1_hi = round_up(point_product_hi(g1, g.du) + point_product_hi(g2, g.dv));
         } else {
-          // Only a sliver or a boundary contact is known: evaluate the surface by box there.
-          offer_upper(clearance_hi_at(field, g, r.sup_lo), r.sup_lo);
-          offer_upper(clearance_hi_at(field, g, r.sup_hi), r.sup_hi);
+          p = half == 0 ? plane_lr(field, mi, ji) : plane_ul(field, mi, ji);
+          s0_hi = round_up(round_up(p.h00.hi() + product_hi(p.g1, um)) + product_hi(p.g2, vj));
+          s1_hi = round_up(product_hi(p.g1, g.du) + product_hi(p.g2, g.dv));
         }
+        const double c0_lo = round_down(g.z0.lo() - s0_hi);
+        const double c1_lo = round_down(g.dz.lo() - s1_hi);
+        const double lo_value = std::min(round_down(c0_lo + round_down(r.sup_lo * c1_lo)),
+                                         round_down(c0_lo + round_down(r.sup_hi * c1_lo)));
+        const double lo = r.possibly_nonempty() ? lo_value : std::numeric_limits<double>::infinity();
+        best_lo = std::min(best_lo, lo);
+        if (lo < best_candidate.lo) best_candidate = {lo, mi, ji, half, r, um, vj};
+        if (in_loop_upper && lo < best_hi) offer_triangle_upper(mi, ji, half, r, um, vj);
       }
     }
+  }
+  };
+
+  walk(false);
+  // Upper bound from the triangle that gave the least lower bound: its clearance at certified
+  // points of its range is normally within rounding of that lower bound, and the upper-bound work
+  // is then done once per segment. When its range is poorly known (segments almost along a
+  // diagonal, slivers) the interval can come out loose; the walk is then repeated with every
+  // record-low triangle offering its upper bound.
+  if (std::isfinite(best_candidate.lo)) {
+    const Candidate& c = best_candidate;
+    offer_triangle_upper(c.m, c.j, c.half, c.range, c.um, c.vj);
+  }
+  const double tight = 1e-9 * (1.0 + std::fabs(segment.a.z) + std::fabs(segment.b.z) + std::fabs(best_lo));
+  if (!(best_hi - best_lo <= tight)) {
+    cells = 0;
+    walk(true);
   }
   if (!std::isfinite(best_hi)) {
     // No certified point was found (cannot happen for a segment inside the grid, but the end
