@@ -9,6 +9,7 @@
 
 #include "auvplan/geometry/distance_bounds.hpp"
 #include "auvplan/geometry/fp_environment.hpp"
+#include "auvplan/geometry/height_field.hpp"
 #include "auvplan/geometry/interval_math.hpp"
 #include "evaluation/evaluator_detail.hpp"
 #include "evaluation/shape_checks.hpp"
@@ -179,6 +180,21 @@ void Evaluator::sample_route(std::span<const Vec3> free_points, EvaluatorWorkspa
   const Environment& env = *environment_;
   route_.assemble_control_points(env.start, env.end, free_points, ws.control_);
   route_.sample(ws.control_, ws.points_);
+  // The curve lies in the convex hull of its control points, so for control points inside the
+  // region box a sample outside it is rounding of the weighted sum (or of region.min + d in the
+  // D-frame). Such points are moved onto the box; anything further out is a real violation and
+  // is left for the region check (docs/evaluator.md, "Route").
+  const RegionBox& b = env.region;
+  auto snap = [](double& v, double lo, double hi) {
+    const double slack = 1e-9 * (std::fabs(v) + 1.0);
+    if (v < lo && v >= lo - slack) v = lo;
+    if (v > hi && v <= hi + slack) v = hi;
+  };
+  for (Vec3& p : ws.points_) {
+    snap(p.x, b.min_x_m, b.max_x_m);
+    snap(p.y, b.min_y_m, b.max_y_m);
+    snap(p.z, b.min_z_m, b.max_z_m);
+  }
 }
 
 const EvaluationResult& Evaluator::evaluate(std::span<const double> decision, EvaluatorWorkspace& ws) const noexcept {
@@ -423,19 +439,30 @@ void Evaluator::evaluate_sampled(EvaluatorWorkspace& ws) const noexcept {
     time_lo = round_down(time_lo + leg_lo);
     time_hi = round_up(time_hi + leg_hi);
 
-    // ---- seabed clearance ----
+    // ---- seabed clearance: the kernel's exact vertical clearance over the height field ----
     if (have_seabed) {
-      const evaluation_detail::ClearanceBound cb = evaluation_detail::leg_clearance_bound(seabed, p, q);
-      if (!cb.inside) {
+      // The kernel reports a leg outside the grid as an error (an Error with a message, which
+      // allocates); decide "provably over the grid" first so that the common infeasible case
+      // stays allocation-free.
+      std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
+      const bool over_grid =
+          evaluation_detail::cell_range(seabed.origin_x_m, seabed.spacing_x_m, seabed.nx, std::min(p.x, q.x),
+                                        std::max(p.x, q.x), i0, i1) &&
+          evaluation_detail::cell_range(seabed.origin_y_m, seabed.spacing_y_m, seabed.ny, std::min(p.y, q.y),
+                                        std::max(p.y, q.y), j0, j1);
+      Expected<VerticalClearance> vc = over_grid ? vertical_clearance(guard, *env.seabed, Segment3{p, q})
+                                                 : Expected<VerticalClearance>(VerticalClearance{});
+      if (!over_grid || !vc) {
         record(r, ConstraintKind::outside_bathymetry, leg, 1.0);
         rec.clearance_m = Interval(-kInf, kInf);
         clear_lo = -kInf;
       } else {
-        rec.clearance_m = cb.clearance_m;
-        clear_lo = std::min(clear_lo, cb.clearance_m.lo());
-        clear_hi = std::min(clear_hi, cb.clearance_m.hi());
-        if (cb.clearance_m.lo() < options_.clearance_margin_m) {
-          record(r, ConstraintKind::seabed_clearance, leg, options_.clearance_margin_m - cb.clearance_m.lo());
+        const Interval c = vc->min_clearance_m;
+        rec.clearance_m = c;
+        clear_lo = std::min(clear_lo, c.lo());
+        clear_hi = std::min(clear_hi, c.hi());
+        if (c.lo() < options_.clearance_margin_m) {
+          record(r, ConstraintKind::seabed_clearance, leg, options_.clearance_margin_m - c.lo());
         }
       }
     }

@@ -70,18 +70,14 @@ inline AxisCells locate_axis(const std::vector<double>& edges, double pa, double
   return out;
 }
 
-// A view of a gridded seabed (node elevations, z up) for the clearance bound below.
+// A view of a gridded seabed (node elevations, z up): used to decide rigorously whether a leg
+// lies over the grid before asking the kernel for its clearance.
 struct SeabedGridView {
   double origin_x_m = 0.0, origin_y_m = 0.0;
   double spacing_x_m = 1.0, spacing_y_m = 1.0;
   std::size_t nx = 0, ny = 0;  // nodes
   const double* elevation_m = nullptr;
   [[nodiscard]] double node(std::size_t i, std::size_t j) const noexcept { return elevation_m[j * nx + i]; }
-};
-
-struct ClearanceBound {
-  Interval clearance_m;  // encloses the minimum vertical clearance of the leg
-  bool inside = true;    // false: the leg is not (provably) over the grid
 };
 
 // Node coordinate origin + i * spacing, enclosed.
@@ -107,33 +103,6 @@ inline bool cell_range(double origin, double spacing, std::size_t nodes, double 
   while (last + 1 < cells && node_coordinate(origin, spacing, last + 1).lo() <= hi) ++last;
   while (last > first && node_coordinate(origin, spacing, last).lo() > hi) --last;
   return true;
-}
-
-// Conservative clearance of the leg p -> q above a triangulated height field: the surface over a
-// cell lies between the cell's lowest and highest node, the leg's lowest point is an end point, so
-// clearance >= min(z) - max(node elevation over the cells under the leg's bounding box), and the
-// minimum clearance <= min(z) - min(node elevation) (at the lower end point). Interim stand-in for
-// the kernel's exact vertical_clearance (branch heightfield); see docs/evaluator.md.
-inline ClearanceBound leg_clearance_bound(const SeabedGridView& grid, const Vec3& p, const Vec3& q) noexcept {
-  ClearanceBound out;
-  std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
-  if (!cell_range(grid.origin_x_m, grid.spacing_x_m, grid.nx, std::min(p.x, q.x), std::max(p.x, q.x), i0, i1) ||
-      !cell_range(grid.origin_y_m, grid.spacing_y_m, grid.ny, std::min(p.y, q.y), std::max(p.y, q.y), j0, j1)) {
-    out.inside = false;
-    return out;
-  }
-  double highest = -std::numeric_limits<double>::infinity();
-  double lowest = std::numeric_limits<double>::infinity();
-  for (std::size_t j = j0; j <= j1 + 1; ++j) {
-    for (std::size_t i = i0; i <= i1 + 1; ++i) {
-      const double h = grid.node(i, j);
-      highest = std::max(highest, h);
-      lowest = std::min(lowest, h);
-    }
-  }
-  const Interval z_low(std::min(p.z, q.z));
-  out.clearance_m = Interval((z_low - Interval(highest)).lo(), (z_low - Interval(lowest)).hi());
-  return out;
 }
 
 // H(d) of seed Eq. 10 (algorithms.md section 6), non-increasing in d: an upper bound from a lower

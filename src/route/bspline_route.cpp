@@ -5,19 +5,19 @@
 
 namespace auvplan {
 
-Expected<void> RouteOptions::validate() const {
+Expected<void> BSplineRouteOptions::validate() const {
   if (free_points < 1) {
-    return fail(ErrorCode::invalid_argument, "at least one free control point is required", "RouteOptions",
+    return fail(ErrorCode::invalid_argument, "at least one free control point is required", "BSplineRouteOptions",
                 "free_points");
   }
   if (samples < 2 || samples > 100000) {
     return fail(ErrorCode::invalid_argument, "sample count must be between 2 and 100000, got " + std::to_string(samples),
-                "RouteOptions", "samples");
+                "BSplineRouteOptions", "samples");
   }
   return {};
 }
 
-Expected<BSplineRoute> BSplineRoute::create(const RouteOptions& options) {
+Expected<BSplineRoute> BSplineRoute::create(const BSplineRouteOptions& options) {
   if (auto ok = options.validate(); !ok) return Unexpected(ok.error());
   BSplineRoute route;
   route.options_ = options;

@@ -1,102 +1,14 @@
-// Enclosure property of the evaluator (issue 8): for random (route, realisation) pairs the
-// realised time and danger lie inside the reported intervals. Realisations are drawn inside the
-// boxes and balls, uniformly and at their extremes.
-//
-// Tolerance: the realisation oracle is plain double arithmetic over ~100-400 pieces; its own
-// rounding error is below 1e-12 relative, so a pair counts as a violation only if it lies outside
-// the interval by more than 1e-9 relative (time) or 1e-12 absolute (danger).
+// Enclosure property of the evaluator on synthetic Map-1-like environments (issue 8); the built-in
+// Map 1 and the real Paria scenario are in tests/integration/evaluator_scenarios_test.cpp.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <cstdio>
-
-#include "auvplan/evaluation/evaluator.hpp"
+#include "support/evaluator_enclosure.hpp"
 #include "support/synthetic_environment.hpp"
-#include "support/test_seed.hpp"
 
 namespace auvplan {
 namespace {
 
-struct Stored {
-  Interval time, danger;
-  bool feasible;
-};
-
-// Decision vectors: a third uniform in the whole box, the rest near the straight line at moderate
-// depth (mostly feasible, passing hazards and the jet).
-std::vector<double> random_decision(const Evaluator& ev, RandomStream& rs) {
-  const auto ub = ev.frame().upper_bounds();
-  std::vector<double> d(ub.size());
-  const Environment& env = ev.environment();
-  const bool uniform = rs.uniform01() < 0.33;
-  const std::size_t n = d.size() / 3;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (uniform) {
-      for (std::size_t a = 0; a < 3; ++a) d[3 * i + a] = rs.uniform(0.0, ub[3 * i + a]);
-    } else {
-      const double f = (static_cast<double>(i) + 1.0) / (static_cast<double>(n) + 1.0);
-      d[3 * i] = std::clamp(env.start.x + f * (env.end.x - env.start.x) + rs.uniform(-60e3, 60e3), 0.0, ub[3 * i]);
-      d[3 * i + 1] = std::clamp(env.start.y + f * (env.end.y - env.start.y) + rs.uniform(-60e3, 60e3), 0.0, ub[3 * i + 1]);
-      d[3 * i + 2] = rs.uniform(800.0, 1590.0);  // 10-800 m deep (D-frame: z - min_z)
-    }
-  }
-  return d;
-}
-
-void run_enclosure(const std::shared_ptr<Environment>& env, const char* name, std::uint64_t routes_n,
-                   std::uint64_t realisations_n) {
-  auto ev = Evaluator::create(env, {});
-  ASSERT_TRUE(ev) << ev.error().describe();
-  auto ws = ev->make_workspace();
-  RandomStream rs(auvplan::testing::test_seed(name));
-  std::vector<std::vector<double>> routes;
-  std::vector<Stored> stored;
-  std::size_t feasible = 0, infinite = 0;
-  for (std::uint64_t i = 0; i < routes_n; ++i) {
-    routes.push_back(random_decision(*ev, rs));
-    const EvaluationResult& r = ev->evaluate(routes.back(), ws);
-    stored.push_back({r.time_s, r.danger, r.feasible()});
-    feasible += r.feasible();
-    infinite += !std::isfinite(r.time_s.hi());
-  }
-  std::uint64_t pairs = 0, time_violations = 0, danger_violations = 0;
-  double worst_time_slack = 1e300;
-  Realisation real;
-  for (std::uint64_t j = 0; j < realisations_n; ++j) {
-    ev->sample_realisation(rs, j % 2 == 0 ? RealisationSampling::uniform : RealisationSampling::extremes, real);
-    for (std::size_t i = 0; i < routes.size(); ++i) {
-      const RealisedValues v = ev->evaluate_realisation(routes[i], real, ws);
-      ++pairs;
-      const Interval& t = stored[i].time;
-      const Interval& h = stored[i].danger;
-      const double tol = 1e-9 * (std::isfinite(v.time_s) ? v.time_s : 0.0);
-      if (!(v.time_s >= t.lo() - tol && v.time_s <= t.hi() + tol)) {
-        if (time_violations < 5) {
-          ADD_FAILURE() << "time " << v.time_s << " outside [" << t.lo() << ", " << t.hi() << "] route " << i
-                        << " realisation " << j;
-        }
-        ++time_violations;
-      }
-      if (std::isfinite(v.time_s) && std::isfinite(t.hi())) {
-        worst_time_slack = std::min({worst_time_slack, (v.time_s - t.lo()) / v.time_s, (t.hi() - v.time_s) / v.time_s});
-      }
-      if (!(v.danger >= h.lo() - 1e-12 && v.danger <= h.hi() + 1e-12)) {
-        if (danger_violations < 5) {
-          ADD_FAILURE() << "danger " << v.danger << " outside [" << h.lo() << ", " << h.hi() << "] route " << i;
-        }
-        ++danger_violations;
-      }
-    }
-  }
-  std::printf("[ enclosure] %s: %llu pairs, %zu routes (%zu feasible, %zu with T+ = inf), time violations %llu, "
-              "danger violations %llu, smallest relative time slack %.3e\n",
-              name, static_cast<unsigned long long>(pairs), routes.size(), feasible, infinite,
-              static_cast<unsigned long long>(time_violations), static_cast<unsigned long long>(danger_violations),
-              worst_time_slack);
-  EXPECT_EQ(time_violations, 0u);
-  EXPECT_EQ(danger_violations, 0u);
-  EXPECT_GE(pairs, routes_n * realisations_n);
-}
+using testing::run_enclosure;
 
 TEST(EvaluatorEnclosure, RealisedTimeAndDangerLieInsideTheIntervalsOnSyntheticMap1) {
   run_enclosure(testing::make_synthetic_environment(), "EvaluatorEnclosure.SyntheticMap1",

@@ -5,7 +5,10 @@
 #include <cstdlib>
 #include <new>
 
+#include "auvplan/environment/builtin_scenarios.hpp"
+#include "auvplan/environment/environment_builder.hpp"
 #include "auvplan/evaluation/evaluator.hpp"
+#include "auvplan/evaluation/scenario_options.hpp"
 #include "support/synthetic_environment.hpp"
 
 namespace {
@@ -26,9 +29,8 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 namespace auvplan {
 namespace {
 
-TEST(EvaluatorAllocation, EvaluateAllocatesNothingAfterTheWorkspaceIsMade) {
-  auto env = testing::make_synthetic_environment();
-  auto ev = Evaluator::create(env, {});
+void expect_no_allocation(const std::shared_ptr<const Environment>& env, const EvaluatorOptions& options) {
+  auto ev = Evaluator::create(env, options);
   ASSERT_TRUE(ev);
   auto ws = ev->make_workspace();
   const PlainEvaluator plain(*ev);
@@ -55,6 +57,19 @@ TEST(EvaluatorAllocation, EvaluateAllocatesNothingAfterTheWorkspaceIsMade) {
   const std::size_t after = g_allocations.load();
   EXPECT_EQ(after - before, 0u);
   EXPECT_GT(violations_seen, 0u);  // the loop did exercise the reason recording
+}
+
+TEST(EvaluatorAllocation, EvaluateAllocatesNothingAfterTheWorkspaceIsMade) {
+  expect_no_allocation(testing::make_synthetic_environment(), {});
+}
+
+TEST(EvaluatorAllocation, EvaluateWithHeightFieldClearanceAllocatesNothing) {
+  auto sc = builtin_scenario("paper-map1");
+  ASSERT_TRUE(sc);
+  auto env = build_environment(*sc);
+  ASSERT_TRUE(env);
+  ASSERT_TRUE(env->seabed.has_value());
+  expect_no_allocation(std::make_shared<Environment>(std::move(*env)), evaluator_options_for(*sc));
 }
 
 }  // namespace

@@ -135,6 +135,46 @@ TEST(Evaluator, LegThroughASeabedCellBetweenSamplesIsCaught) {
   EXPECT_TRUE(ev2->evaluate_free_points(free, ws2).feasible());
 }
 
+TEST(Evaluator, LegDippingUnderAHeightFieldRidgeBetweenSamplesIsCaught) {
+  // Flat seabed at -200 m with a ridge rising to -40 m across the middle of a 3 km leg flown at
+  // -60 m: both samples are 140 m above the seabed, the leg between them is not.
+  auto env = small_environment(3, 1, 1, 0.1, 0.0, 0.0, 0.0, 1000.0, 300.0);
+  std::vector<double> elevation;
+  const std::size_t nx = 31, ny = 11;
+  for (std::size_t j = 0; j < ny; ++j) {
+    for (std::size_t i = 0; i < nx; ++i) elevation.push_back(i == 15 ? -40.0 : -200.0);
+  }
+  auto field = HeightField::create(0.0, 0.0, 100.0, 100.0, nx, ny, elevation);
+  ASSERT_TRUE(field) << field.error().describe();
+  env->seabed = std::move(*field);
+  env->start = {100, 500, -60};
+  env->end = {2900, 500, -60};
+  auto ev = Evaluator::create(env, straight_leg_options());
+  ASSERT_TRUE(ev);
+  auto ws = ev->make_workspace();
+  const std::vector<Vec3> free = {{1500, 500, -60}};
+  const EvaluationResult& r = ev->evaluate_free_points(free, ws);
+  EXPECT_FALSE(r.feasible());
+  EXPECT_TRUE(has_reason(r, ConstraintKind::seabed_clearance));
+  EXPECT_TRUE(r.min_clearance_m.contains(-20.0));  // exact: -60 - (-40)
+  // Flown at -30 m the leg clears the ridge by 10 m, and a 15 m margin is reported as 5 m short.
+  env->start.z = env->end.z = -30;
+  EvaluatorOptions o = straight_leg_options();
+  o.clearance_margin_m = 15.0;
+  auto ev2 = Evaluator::create(env, o);
+  ASSERT_TRUE(ev2);
+  auto ws2 = ev2->make_workspace();
+  const std::vector<Vec3> free2 = {{1500, 500, -30}};
+  const EvaluationResult& r2 = ev2->evaluate_free_points(free2, ws2);
+  EXPECT_TRUE(r2.min_clearance_m.contains(10.0));
+  ASSERT_TRUE(has_reason(r2, ConstraintKind::seabed_clearance));
+  for (const auto& v : r2.violations) {
+    if (v.kind == ConstraintKind::seabed_clearance) {
+      EXPECT_NEAR(v.amount, 5.0, 1e-9);
+    }
+  }
+}
+
 TEST(Evaluator, HazardPassedBetweenSamplesIsCaught) {
   auto env = small_environment(60, 1, 1, 0.0, 0.0, 0.0, 0.0);  // 60 km long, no current
   env->start = {500, 500, -50};

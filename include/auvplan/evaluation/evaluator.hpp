@@ -28,7 +28,7 @@ enum class VerticalSmoothness : std::uint8_t {
 };
 
 struct EvaluatorOptions {
-  RouteOptions route;
+  BSplineRouteOptions route;
   double clearance_margin_m = 0.0;        // required seabed clearance (algorithms.md 8.1: default 0)
   double max_operating_depth_m = 6000.0;  // depth rating of the vehicle (6000 m class AUV)
   double min_depth_m = 0.0;               // minimum depth below the surface (0: may surface)

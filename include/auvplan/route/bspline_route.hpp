@@ -17,7 +17,7 @@
 
 namespace auvplan {
 
-struct RouteOptions {
+struct BSplineRouteOptions {
   std::size_t free_points = 4;  // free control points F1..Fn (the decision vector has 3n entries)
   std::size_t samples = 100;    // n_s sample points at u_i = i / (n_s - 1) (algorithms.md Z14)
   // Checks free_points >= 1 and 2 <= samples <= 100000.
@@ -28,9 +28,9 @@ class BSplineRoute {
  public:
   static constexpr std::size_t kDegree = 3;
 
-  static Expected<BSplineRoute> create(const RouteOptions& options);
+  static Expected<BSplineRoute> create(const BSplineRouteOptions& options);
 
-  [[nodiscard]] const RouteOptions& options() const noexcept { return options_; }
+  [[nodiscard]] const BSplineRouteOptions& options() const noexcept { return options_; }
   [[nodiscard]] std::size_t free_point_count() const noexcept { return options_.free_points; }
   [[nodiscard]] std::size_t control_point_count() const noexcept { return options_.free_points + 6; }
   [[nodiscard]] std::size_t sample_count() const noexcept { return options_.samples; }
@@ -65,7 +65,7 @@ class BSplineRoute {
     double d2[4] = {0, 0, 0, 0};    // N''_{first+j,3}(u)
   };
   double basis_recursive(std::size_t i, std::size_t degree, double u) const noexcept;
-  RouteOptions options_;
+  BSplineRouteOptions options_;
   std::vector<double> knots_;
   std::vector<double> sample_u_;
   std::vector<SampleBasis> sample_basis_;

@@ -1,0 +1,56 @@
+// Enclosure property of the evaluator (issue 8) on the built-in Map 1 and on the real Paria
+// scenario (GLO12 currents with the envelope over its 8 days, GEBCO bathymetry). Paria is skipped
+// when the shared data is absent or the NetCDF readers are not in the build.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "auvplan/environment/builtin_scenarios.hpp"
+#include "auvplan/environment/environment_builder.hpp"
+#include "auvplan/evaluation/scenario_options.hpp"
+#include "support/evaluator_enclosure.hpp"
+
+namespace auvplan {
+namespace {
+
+TEST(EvaluatorScenarios, EnclosureHoldsOnTheBuiltinMap1) {
+  auto sc = builtin_scenario("paper-map1");
+  ASSERT_TRUE(sc) << sc.error().describe();
+  auto env = build_environment(*sc);
+  ASSERT_TRUE(env) << env.error().describe();
+  ASSERT_TRUE(env->seabed.has_value());
+  testing::run_enclosure(std::make_shared<Environment>(std::move(*env)), "EvaluatorScenarios.Map1",
+                         testing::scaled_cases(500), 200, evaluator_options_for(*sc));
+}
+
+TEST(EvaluatorScenarios, EnclosureHoldsOnTheRealPariaScenario) {
+  const std::filesystem::path file = std::filesystem::path(AUVPLAN_SOURCE_DIR) / "data" / "scenarios" / "paria.json";
+  if (!std::filesystem::exists(std::string(AUVPLAN_SHARED_DATA_DIR) +
+                               "/currents_cmems_glo12_paria_4x4deg/paria_gebco_bathymetry.nc")) {
+    GTEST_SKIP() << "Paria data absent from " << AUVPLAN_SHARED_DATA_DIR;
+  }
+  std::ifstream in(file);
+  ASSERT_TRUE(in) << file;
+  std::stringstream text;
+  text << in.rdbuf();
+  // The scenario's relative data paths point at ../shared/data from the main repository; resolve
+  // them against the shared data folder of this build instead.
+  const std::filesystem::path shared = std::filesystem::weakly_canonical(AUVPLAN_SHARED_DATA_DIR);
+  const std::filesystem::path natural = std::filesystem::weakly_canonical(file.parent_path() / "../../../shared/data");
+  const std::string base = natural == shared ? file.parent_path().string()
+                                             : (shared.parent_path().parent_path() / "project" / "data" / "scenarios").string();
+  auto sc = parse_scenario(text.str(), file.string(), base);
+  ASSERT_TRUE(sc) << sc.error().describe();
+  auto env = build_environment(*sc);
+  if (!env && env.error().message.find("not available in this build yet") != std::string::npos) {
+    GTEST_SKIP() << "NetCDF readers not in this build: " << env.error().describe();
+  }
+  ASSERT_TRUE(env) << env.error().describe();
+  testing::run_enclosure(std::make_shared<Environment>(std::move(*env)), "EvaluatorScenarios.Paria",
+                         testing::scaled_cases(500), 200, evaluator_options_for(*sc));
+}
+
+}  // namespace
+}  // namespace auvplan
