@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <sstream>
 
 #include "auvplan/environment/builtin_scenarios.hpp"
 #include "direction_hull.hpp"
@@ -90,6 +91,13 @@ double bilinear(const std::vector<double>& v, std::size_t nx, std::size_t ny, do
   };
   return (1 - s) * (1 - t) * at(i0, j0) + s * (1 - t) * at(i0 + 1, j0) + (1 - s) * t * at(i0, j0 + 1) +
          s * t * at(i0 + 1, j0 + 1);
+}
+
+std::string short_number(double x) {
+  std::ostringstream out;
+  out.precision(8);
+  out << x;
+  return out.str();
 }
 
 // Seabed elevation under (x, y) on the height field's triangles (validation only, not rigorous).
@@ -465,8 +473,8 @@ const CurrentCell* cell_at(const CurrentGrid& g, const Vec3& p) {
 
 // Checks of one endpoint; returns an error description or nothing.
 std::optional<Error> check_endpoint(const Environment& env, const Vec3& p, const GeoPoint& geo, const char* field) {
-  const std::string where = std::string(field) + " (lon " + std::to_string(geo.lon_deg) + ", lat " +
-                            std::to_string(geo.lat_deg) + ", depth " + std::to_string(geo.depth_m) + " m)";
+  const std::string where = std::string(field) + " (lon " + short_number(geo.lon_deg) + ", lat " +
+                            short_number(geo.lat_deg) + ", depth " + short_number(geo.depth_m) + " m)";
   const RegionBox& r = env.region;
   if (p.x < r.min_x_m || p.x > r.max_x_m || p.y < r.min_y_m || p.y > r.max_y_m || p.z < r.min_z_m || p.z > r.max_z_m) {
     return make_error(ErrorCode::position_outside_data,
@@ -481,11 +489,11 @@ std::optional<Error> check_endpoint(const Environment& env, const Vec3& p, const
     const double seabed = height_field_elevation(*env.seabed, p.x, p.y);
     if (seabed >= 0.0) {
       return make_error(ErrorCode::position_on_land,
-                        where + " is on land (seabed elevation " + std::to_string(seabed) + " m)", "scenario", field);
+                        where + " is on land (seabed elevation " + short_number(seabed) + " m)", "scenario", field);
     }
     if (seabed >= p.z) {
       return make_error(ErrorCode::position_on_land,
-                        where + " is under the seabed (seabed at depth " + std::to_string(-seabed) + " m)", "scenario",
+                        where + " is under the seabed (seabed at depth " + short_number(-seabed) + " m)", "scenario",
                         field);
     }
   }

@@ -64,6 +64,42 @@ const valijson::Schema& compiled_schema() {
   return *schema;
 }
 
+// The sub-schema at a valijson context (["<root>", "[hazards]", "[2]", "[depth_m]"]), or null.
+const json* schema_at(const json& root, const std::vector<std::string>& context) {
+  const json* s = &root;
+  auto resolve = [&](const json* x) -> const json* {
+    if (x == nullptr) return nullptr;
+    if (auto ref = x->find("$ref"); ref != x->end() && ref->is_string()) {
+      const std::string target = ref->get<std::string>();
+      const std::string prefix = "#/definitions/";
+      if (target.rfind(prefix, 0) != 0) return nullptr;
+      auto defs = root.find("definitions");
+      if (defs == root.end()) return nullptr;
+      auto d = defs->find(target.substr(prefix.size()));
+      return d == defs->end() ? nullptr : &*d;
+    }
+    return x;
+  };
+  for (const std::string& element : context) {
+    if (element == "<root>") continue;
+    std::string name = element;
+    if (name.size() >= 2 && name.front() == '[' && name.back() == ']') name = name.substr(1, name.size() - 2);
+    const bool index = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) { return c >= '0' && c <= '9'; });
+    s = resolve(s);
+    if (s == nullptr) return nullptr;
+    if (index) {
+      auto items = s->find("items");
+      if (items == s->end()) return nullptr;
+      s = &*items;
+    } else {
+      auto props = s->find("properties");
+      if (props == s->end() || !props->contains(name)) return nullptr;
+      s = &(*props)[name];
+    }
+  }
+  return resolve(s);
+}
+
 // Every field not in the schema, at any depth (valijson stops at the first per object).
 void unknown_fields(const json& root_schema, const json& schema_in, const json& doc, const std::string& path,
                     std::vector<ScenarioIssue>& issues) {
@@ -99,6 +135,7 @@ void unknown_fields(const json& root_schema, const json& schema_in, const json& 
 // object ("Failed to validate against schema associated with property name ..."); only the leaves
 // name what was expected, so the summaries are dropped.
 void schema_issues(const json& doc, std::vector<ScenarioIssue>& issues) {
+  static const json schema_doc = json::parse(scenario_schema_text());
   valijson::Validator validator(valijson::Validator::kStrongTypes);
   valijson::ValidationResults results;
   valijson::adapters::NlohmannJsonAdapter adapter(doc);
@@ -124,9 +161,14 @@ void schema_issues(const json& doc, std::vector<ScenarioIssue>& issues) {
       field = join_path(field, name);
       message = "required field is missing";
     }
+    if (d.rfind("Value type not permitted by 'type' constraint", 0) == 0) {
+      if (const json* sub = schema_at(schema_doc, error.context); sub != nullptr && sub->contains("type")) {
+        message = "wrong type: expected " + sub->at("type").get<std::string>();
+        if (auto desc = sub->find("description"); desc != sub->end()) message += " (" + desc->get<std::string>() + ")";
+      }
+    }
     issues.push_back({field, message});
   }
-  static const json schema_doc = json::parse(scenario_schema_text());
   unknown_fields(schema_doc, schema_doc, doc, "", issues);
 }
 

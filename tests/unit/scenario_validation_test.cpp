@@ -85,6 +85,11 @@ TEST(ScenarioValidation, WrongTypesAreEachReportedWithTheirPath) {
   for (const char* f : {"auv_speed_mps", "region.lat_min_deg", "hazards[1].depth_m", "route.samples", "uncertainty.enabled"}) {
     EXPECT_TRUE(has_issue(issues, f)) << f << "\n" << dump(issues);
   }
+  // The message says what was expected, with the unit from the schema.
+  const auto speed = std::find_if(issues.begin(), issues.end(), [](const ScenarioIssue& i) { return i.field == "auv_speed_mps"; });
+  ASSERT_NE(speed, issues.end());
+  EXPECT_NE(speed->message.find("expected number"), std::string::npos) << speed->message;
+  EXPECT_NE(speed->message.find("m/s"), std::string::npos) << speed->message;
 }
 
 TEST(ScenarioValidation, EveryUnknownFieldIsReportedNotOnlyTheFirst) {
