@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "auvplan/environment/builtin_scenarios.hpp"
+#include "auvplan/environment/current_envelope.hpp"
 #include "direction_hull.hpp"
 #include "environment_readers.hpp"
 #include "source_grid_locator.hpp"
@@ -294,41 +295,41 @@ Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, cons
       gamma_rad[j * snx + i] = frame.convergence_deg(lon, lat) * kDegToRad;
     }
   }
-  const double phi = unc.phi_mps;
-  const double theta = unc.theta_deg * kDegToRad;
-  auto node_box = [&](std::size_t k, std::size_t j, std::size_t i) {
-    NodeBox box;
-    const std::size_t t0 = unc.mode == CurrentTimeMode::index ? unc.time_index : 0;
-    const std::size_t t1 = unc.mode == CurrentTimeMode::index ? unc.time_index + 1 : snt;
-    detail::DirectionHull dirs;
-    box.speed_lo = std::numeric_limits<double>::infinity();
-    box.speed_hi = 0.0;
-    const double g = gamma_rad[j * snx + i];
-    for (std::size_t t = t0; t < t1; ++t) {
-      const std::size_t idx = ((t * snz + k) * sny + j) * snx + i;
-      const double u = currents.east_mps[idx];
-      const double v = currents.north_mps[idx];
-      if (!std::isfinite(u) || !std::isfinite(v)) return NodeBox{};
-      const double s = std::hypot(u, v);
-      const double d = std::atan2(v, u) + g;
-      box.speed_lo = std::min(box.speed_lo, std::max(0.0, round_down(s - phi)));
-      box.speed_hi = std::max(box.speed_hi, round_up(s + phi));
-      dirs.add(round_down(d - theta), round_up(d + theta));
-      box.mean_x += s * std::cos(d);
-      box.mean_y += s * std::sin(d);
-    }
-    const Interval hull = dirs.hull();
-    box.dir_lo = hull.lo();
-    box.dir_hi = hull.hi();
-    box.mean_x /= static_cast<double>(t1 - t0);
-    box.mean_y /= static_cast<double>(t1 - t0);
-    box.valid = true;
-    return box;
-  };
+  // Per source node: the paper's box at one snapshot, or the envelope over every snapshot, both
+  // from current_envelope.hpp (rigorous speed and direction of each data vector, calm rule), then
+  // rotated by the node's meridian convergence into the local frame.
+  const double theta_rad = unc.theta_deg * kDegToRad;
+  Expected<GeoCurrentEnvelope> source_boxes =
+      unc.mode == CurrentTimeMode::index
+          ? current_box_at_time(currents, unc.time_index,
+                                CurrentBoxOptions{unc.phi_mps, theta_rad, unc.calm_speed_mps})
+          : current_envelope_over_times(currents, CurrentEnvelopeOptions{0, std::nullopt, unc.phi_mps, theta_rad,
+                                                                         unc.calm_speed_mps});
+  if (!source_boxes) return Unexpected(source_boxes.error());
   std::vector<NodeBox> boxes(snz * sny * snx);
-  for (std::size_t k = 0; k < snz; ++k)
-    for (std::size_t j = 0; j < sny; ++j)
-      for (std::size_t i = 0; i < snx; ++i) boxes[(k * sny + j) * snx + i] = node_box(k, j, i);
+  for (std::size_t k = 0; k < snz; ++k) {
+    for (std::size_t j = 0; j < sny; ++j) {
+      for (std::size_t i = 0; i < snx; ++i) {
+        const CurrentCell& c = source_boxes->cell(k, j, i);
+        NodeBox& b = boxes[(k * sny + j) * snx + i];
+        if (!c.valid) continue;
+        const double g = gamma_rad[j * snx + i];
+        b.valid = true;
+        b.speed_lo = c.speed_mps.lo();
+        b.speed_hi = c.speed_mps.hi();
+        if (c.direction_rad.width() >= 2.0 * std::numbers::pi) {
+          b.dir_lo = -std::numbers::pi;
+          b.dir_hi = 3.0 * std::numbers::pi;  // full circle (DirectionHull::add sees width >= 2 pi)
+        } else {
+          b.dir_lo = round_down(c.direction_rad.lo() + g);
+          b.dir_hi = round_up(c.direction_rad.hi() + g);
+        }
+        const double cg = std::cos(g), sg = std::sin(g);
+        b.mean_x = cg * c.east_mps - sg * c.north_mps;
+        b.mean_y = sg * c.east_mps + cg * c.north_mps;
+      }
+    }
+  }
 
   CurrentGrid grid;
   grid.x_edges_m.resize(nx + 1);
@@ -541,8 +542,11 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
     if (!locator) return Unexpected(locator.error());
     const std::size_t nx = sc.currents.nx ? sc.currents.nx : default_count(*locator, *frame, env.region, true);
     const std::size_t ny = sc.currents.ny ? sc.currents.ny : default_count(*locator, *frame, env.region, false);
-    auto grid = current_grid_from_geo(*geo_currents, *frame, env.region, nx, ny,
-                                      {phi, theta_deg, sc.currents.time_mode, sc.currents.time_index});
+    // Uncertainty off (MOSBOA) means a point current: one snapshot, no widening, no calm rule
+    // beyond an exactly zero vector.
+    CurrentUncertainty unc{phi, theta_deg, sc.currents.time_mode, sc.currents.time_index, uncertain ? 1e-3 : 0.0};
+    if (!uncertain) unc.mode = CurrentTimeMode::index;
+    auto grid = current_grid_from_geo(*geo_currents, *frame, env.region, nx, ny, unc);
     if (!grid) return Unexpected(grid.error());
     env.currents = std::move(*grid);
   }

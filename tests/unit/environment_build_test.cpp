@@ -285,6 +285,22 @@ TEST(EnvironmentFromData, EnvelopeCoversEveryDayAndIndexModeOnlyOne) {
   EXPECT_EQ(beyond.error().field, "currents.time.index");
 }
 
+TEST(EnvironmentFromData, UncertaintyOffGivesPointCurrentsOfOneSnapshotEvenInEnvelopeMode) {
+  Scenario sc = without_uncertainty(file_scenario());
+  sc.currents.time_mode = CurrentTimeMode::envelope;
+  sc.currents.time_index = 1;
+  auto env = build_environment(sc, readers_for(small_currents(9.9, 19.9, 20, 3)));
+  ASSERT_TRUE(env) << env.error().describe();
+  const CurrentGrid& g = env->currents;
+  const CurrentCell& c = g.cell(0, g.nz() - 1, g.ny() / 2, g.nx() / 2);
+  ASSERT_TRUE(c.valid);
+  EXPECT_LT(c.speed_mps.width(), 1e-12);
+  // Not a point in direction: the cell hulls the nodes of its footprint, each rotated by its own
+  // meridian convergence (0.1 deg of longitude at 21 N: 0.036 deg = 6.2e-4 rad apart).
+  EXPECT_LT(c.direction_rad.width(), 1e-3);
+  EXPECT_TRUE(c.speed_mps.contains(std::hypot(0.3, 0.1)));  // day 1
+}
+
 TEST(EnvironmentFromData, StartOnLandIsPositionOnLand) {
   Scenario sc = file_scenario();
   sc.start = {10.05, 21.0, 5.0};  // the three westernmost source columns are land

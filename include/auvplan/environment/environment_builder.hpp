@@ -19,13 +19,15 @@ namespace auvplan {
 
 // How the interval current of a cell is made from the data (paper Eq. 1-4, docs/scenarios.md):
 // index mode: the chosen snapshot's speed s and direction d give [max(0, s - phi), s + phi] and
-// [d - theta, d + theta]; envelope mode: the hull over every snapshot of those boxes (with
-// phi = theta = 0 it is the plain range over the snapshots).
+// [d - theta, d + theta]; envelope mode: the range of speed and the smallest arc of directions over
+// every snapshot, widened by phi and theta. Both through current_envelope.hpp; a node at most
+// calm_speed_mps fast gets every direction.
 struct CurrentUncertainty {
   double phi_mps = 0.05;
   double theta_deg = 10.0;
   CurrentTimeMode mode = CurrentTimeMode::index;
   std::size_t time_index = 0;
+  double calm_speed_mps = 1e-3;
 };
 
 // Geographic bathymetry -> regular local height field over `region` with nx x ny nodes (>= 2).
