@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace auvplan::detail {
@@ -26,6 +27,29 @@ Interval DirectionHull::hull() const {
   const double pi = std::numbers::pi;
   if (full_) return {-pi, pi};
   if (arcs_.empty()) return {0.0, 0.0};
+  // Fast path: unwrap every arc's centre to within pi of the first arc's centre; if the span of the
+  // unwrapped arcs is below pi, its complement is a gap wider than pi, hence the largest gap, and
+  // the span is the hull.
+  {
+    const double ref = arcs_.front().start + 0.5 * arcs_.front().width;
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -lo;
+    for (const Arc& a : arcs_) {
+      double c = a.start + 0.5 * a.width;
+      c -= kTwoPi * std::round((c - ref) / kTwoPi);
+      lo = std::min(lo, c - 0.5 * a.width);
+      hi = std::max(hi, c + 0.5 * a.width);
+    }
+    if (hi - lo < pi) {
+      // Shift so that lo lies in (-pi, pi].
+      const double shift = kTwoPi * std::ceil((lo - pi) / kTwoPi);
+      lo -= shift;
+      hi -= shift;
+      // Outward by more than the rounding of the centre, unwrapping and shift operations.
+      const double pad = 16.0 * kTwoPi * 0x1p-52;
+      return {lo - pad, hi + pad};
+    }
+  }
   // Replicate every arc at -2pi, 0, +2pi on the line, merge, and find the largest uncovered gap
   // whose start lies in [0, 2 pi): the hull is the complement of that gap.
   std::vector<std::pair<double, double>> spans;

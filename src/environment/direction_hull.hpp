@@ -13,6 +13,11 @@ class DirectionHull {
   // An arc from lo_rad counter-clockwise to hi_rad (hi >= lo; width >= 2 pi is the full circle).
   void add(double lo_rad, double hi_rad);
   [[nodiscard]] bool empty() const noexcept { return arcs_.empty() && !full_; }
+  // Forget every arc, keeping the storage (for reuse in a loop).
+  void clear() noexcept {
+    arcs_.clear();
+    full_ = false;
+  }
   // The hull, lo in (-pi, pi], rounded outward; the full circle is [-pi, pi].
   [[nodiscard]] Interval hull() const;
 

@@ -306,30 +306,31 @@ Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, cons
           : current_envelope_over_times(currents, CurrentEnvelopeOptions{0, std::nullopt, unc.phi_mps, theta_rad,
                                                                          unc.calm_speed_mps});
   if (!source_boxes) return Unexpected(source_boxes.error());
-  std::vector<NodeBox> boxes(snz * sny * snx);
-  for (std::size_t k = 0; k < snz; ++k) {
-    for (std::size_t j = 0; j < sny; ++j) {
-      for (std::size_t i = 0; i < snx; ++i) {
-        const CurrentCell& c = source_boxes->cell(k, j, i);
-        NodeBox& b = boxes[(k * sny + j) * snx + i];
-        if (!c.valid) continue;
-        const double g = gamma_rad[j * snx + i];
-        b.valid = true;
-        b.speed_lo = c.speed_mps.lo();
-        b.speed_hi = c.speed_mps.hi();
-        if (c.direction_rad.width() >= 2.0 * std::numbers::pi) {
-          b.dir_lo = -std::numbers::pi;
-          b.dir_hi = 3.0 * std::numbers::pi;  // full circle (DirectionHull::add sees width >= 2 pi)
-        } else {
-          b.dir_lo = round_down(c.direction_rad.lo() + g);
-          b.dir_hi = round_up(c.direction_rad.hi() + g);
-        }
-        const double cg = std::cos(g), sg = std::sin(g);
-        b.mean_x = cg * c.east_mps - sg * c.north_mps;
-        b.mean_y = sg * c.east_mps + cg * c.north_mps;
-      }
-    }
+  // Rotation of each source column, applied when a node is used (no per-node copy of the boxes).
+  std::vector<double> cos_gamma(snx * sny), sin_gamma(snx * sny);
+  for (std::size_t c = 0; c < snx * sny; ++c) {
+    cos_gamma[c] = std::cos(gamma_rad[c]);
+    sin_gamma[c] = std::sin(gamma_rad[c]);
   }
+  auto node_box = [&](std::size_t k, std::size_t j, std::size_t i) {
+    NodeBox b;
+    const CurrentCell& c = source_boxes->cell(k, j, i);
+    if (!c.valid) return b;
+    const std::size_t col = j * snx + i;
+    b.valid = true;
+    b.speed_lo = c.speed_mps.lo();
+    b.speed_hi = c.speed_mps.hi();
+    if (c.direction_rad.width() >= 2.0 * std::numbers::pi) {
+      b.dir_lo = -std::numbers::pi;
+      b.dir_hi = 3.0 * std::numbers::pi;  // full circle (DirectionHull::add sees width >= 2 pi)
+    } else {
+      b.dir_lo = round_down(c.direction_rad.lo() + gamma_rad[col]);
+      b.dir_hi = round_up(c.direction_rad.hi() + gamma_rad[col]);
+    }
+    b.mean_x = cos_gamma[col] * c.east_mps - sin_gamma[col] * c.north_mps;
+    b.mean_y = sin_gamma[col] * c.east_mps + cos_gamma[col] * c.north_mps;
+    return b;
+  };
 
   CurrentGrid grid;
   grid.x_edges_m.resize(nx + 1);
@@ -340,6 +341,7 @@ Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, cons
   grid.times_s = {0.0};
   grid.cells.resize(snz * ny * nx);
   std::size_t valid_cells = 0;
+  detail::DirectionHull dirs;
   for (std::size_t j = 0; j < ny; ++j) {
     for (std::size_t i = 0; i < nx; ++i) {
       // Footprint: source nodes whose (Voronoi) cells [n - 1/2, n + 1/2] meet the padded bounding
@@ -364,14 +366,14 @@ Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, cons
       const std::size_t nj = clampi(std::round(centres->fj[j * nx + i]), sny);
       for (std::size_t k = 0; k < snz; ++k) {
         CurrentCell cell;
-        const NodeBox& nearest = boxes[(k * sny + nj) * snx + ni];
-        if (nearest.valid) {
-          detail::DirectionHull dirs;
+        const bool nearest_valid = source_boxes->cell(k, nj, ni).valid;
+        if (nearest_valid) {
+          dirs.clear();
           double lo = std::numeric_limits<double>::infinity(), hi = 0.0, mx = 0.0, my = 0.0;
           std::size_t count = 0;
           for (std::size_t b = j0; b <= j1; ++b) {
             for (std::size_t a = i0; a <= i1; ++a) {
-              const NodeBox& nb = boxes[(k * sny + b) * snx + a];
+              const NodeBox nb = node_box(k, b, a);
               if (!nb.valid) continue;
               lo = std::min(lo, nb.speed_lo);
               hi = std::max(hi, nb.speed_hi);

@@ -1,0 +1,83 @@
+// Cost of turning geographic data into the evaluator's model: a 2000 x 2000 bathymetry resampled
+// onto a 2000 x 2000 local height field (conservative maximum beside plain bilinear, the
+// non-conservative baseline), and a 500 x 500 x 50 current grid (one snapshot) into local cells.
+// docs/scenarios.md records the numbers.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "auvplan/environment/environment_builder.hpp"
+
+namespace {
+
+using namespace auvplan;
+
+const GeoBox kBox{10.0, 14.0, 20.0, 24.0};
+
+GeoBathymetry big_bathymetry(std::size_t n) {
+  GeoBathymetry b;
+  b.grid.nx = n;
+  b.grid.ny = n;
+  const double step = 4.2 / static_cast<double>(n - 1);
+  for (std::size_t i = 0; i < n; ++i) b.grid.lon_deg.push_back(9.9 + step * static_cast<double>(i));
+  for (std::size_t j = 0; j < n; ++j) b.grid.lat_deg.push_back(19.9 + step * static_cast<double>(j));
+  b.elevation_m.resize(n * n);
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t i = 0; i < n; ++i)
+      b.elevation_m[j * n + i] = -2000.0 + 500.0 * std::sin(0.01 * static_cast<double>(i)) * std::cos(0.013 * static_cast<double>(j));
+  b.provenance.path = "synthetic";
+  return b;
+}
+
+GeoCurrentData big_currents(std::size_t n, std::size_t nz) {
+  GeoCurrentData d;
+  d.grid.nx = n;
+  d.grid.ny = n;
+  const double step = 4.2 / static_cast<double>(n - 1);
+  for (std::size_t i = 0; i < n; ++i) d.grid.lon_deg.push_back(9.9 + step * static_cast<double>(i));
+  for (std::size_t j = 0; j < n; ++j) d.grid.lat_deg.push_back(19.9 + step * static_cast<double>(j));
+  for (std::size_t k = 0; k < nz; ++k) d.depth_m.push_back(10.0 * static_cast<double>(k));
+  d.time_s = {0.0};
+  d.east_mps.resize(nz * n * n);
+  d.north_mps.resize(nz * n * n);
+  for (std::size_t c = 0; c < d.east_mps.size(); ++c) {
+    d.east_mps[c] = 0.3 * std::sin(0.001 * static_cast<double>(c));
+    d.north_mps[c] = 0.2 * std::cos(0.0007 * static_cast<double>(c));
+  }
+  d.provenance.path = "synthetic";
+  return d;
+}
+
+void resample(benchmark::State& state, ResampleMode mode) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const GeoBathymetry b = big_bathymetry(n);
+  const LocalFrame frame = *LocalFrame::create(12.0, 22.0);
+  const RegionBox region = frame.inner_region(kBox, 0.0, 1000.0);
+  for (auto _ : state) {
+    auto hf = resample_bathymetry(b, frame, region, n, n, mode, 10.0);
+    benchmark::DoNotOptimize(hf);
+  }
+  state.counters["ns_per_node"] = benchmark::Counter(static_cast<double>(n * n), benchmark::Counter::kIsIterationInvariantRate |
+                                                                                  benchmark::Counter::kInvert);
+}
+
+void BM_ResampleConservativeMax(benchmark::State& state) { resample(state, ResampleMode::conservative_max); }
+void BM_ResampleBilinear(benchmark::State& state) { resample(state, ResampleMode::bilinear); }
+BENCHMARK(BM_ResampleConservativeMax)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ResampleBilinear)->Arg(2000)->Unit(benchmark::kMillisecond);
+
+void BM_CurrentGrid(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const GeoCurrentData d = big_currents(n, 50);
+  const LocalFrame frame = *LocalFrame::create(12.0, 22.0);
+  const RegionBox region = frame.inner_region(kBox, 0.0, 400.0);
+  for (auto _ : state) {
+    auto g = current_grid_from_geo(d, frame, region, n, n, CurrentUncertainty{});
+    benchmark::DoNotOptimize(g);
+  }
+}
+BENCHMARK(BM_CurrentGrid)->Arg(500)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
