@@ -102,6 +102,17 @@ Expected<SourceGridLocator> SourceGridLocator::create(const GeoHorizontalGrid& g
       }
       loc.axis_x_ = std::move(ax);
       loc.axis_y_ = std::move(ay);
+    } else {
+      loc.node_lon_deg_.resize(grid.nx * grid.ny);
+      loc.node_lat_deg_.resize(grid.nx * grid.ny);
+      for (std::size_t j = 0; j < grid.ny; ++j) {
+        for (std::size_t i = 0; i < grid.nx; ++i) {
+          PJ_COORD c = proj_trans(loc.projection_->pj, PJ_INV, proj_coord(grid.native_x_m[i], grid.native_y_m[j], 0, 0));
+          const bool radians = proj_angular_output(loc.projection_->pj, PJ_INV) != 0;
+          loc.node_lon_deg_[j * grid.nx + i] = radians ? proj_todeg(c.lp.lam) : c.lp.lam;
+          loc.node_lat_deg_[j * grid.nx + i] = radians ? proj_todeg(c.lp.phi) : c.lp.phi;
+        }
+      }
     }
     return loc;
   }
@@ -138,6 +149,7 @@ std::optional<std::pair<double, double>> SourceGridLocator::locate(double lon_de
 }
 
 std::pair<double, double> SourceGridLocator::node_lon_lat(std::size_t i, std::size_t j) const {
+  if (!node_lon_deg_.empty()) return {node_lon_deg_[j * nx_ + i], node_lat_deg_[j * nx_ + i]};
   if (grid_->two_dimensional) return {grid_->lon_deg[j * nx_ + i], grid_->lat_deg[j * nx_ + i]};
   return {grid_->lon_deg[i], grid_->lat_deg[j]};
 }

@@ -35,6 +35,9 @@ class SourceGridLocator {
   std::vector<double> axis_x_;  // lon (deg) or native x (m)
   std::vector<double> axis_y_;
   const GeoHorizontalGrid* grid_ = nullptr;
+  // Node lon/lat computed by PROJ's inverse, for projected grids that carry no 2-D lon/lat.
+  std::vector<double> node_lon_deg_;
+  std::vector<double> node_lat_deg_;
   std::unique_ptr<Projection> projection_;
 };
 

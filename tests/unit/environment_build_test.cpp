@@ -301,6 +301,34 @@ TEST(EnvironmentFromData, UncertaintyOffGivesPointCurrentsOfOneSnapshotEvenInEnv
   EXPECT_TRUE(c.speed_mps.contains(std::hypot(0.3, 0.1)));  // day 1
 }
 
+TEST(EnvironmentFromData, ProjectedGridWithoutLonLatIsLocatedThroughProj) {
+  // Arctic-20km-like polar stereographic lattice given only by native x/y (metres).
+  GeoCurrentData d;
+  d.grid.nx = 91;
+  d.grid.ny = 51;
+  d.grid.proj_definition = "+proj=stere +a=6371000 +b=6371000 +lat_0=90 +lat_ts=60 +lon_0=58";
+  for (std::size_t i = 0; i < 91; ++i) d.grid.native_x_m.push_back(-1971e3 + 20e3 * static_cast<double>(i));
+  for (std::size_t j = 0; j < 51; ++j) d.grid.native_y_m.push_back(-1757e3 + 20e3 * static_cast<double>(j));
+  d.depth_m = {0.0, 100.0, 500.0};
+  d.time_s = {0.0};
+  d.east_mps.assign(3 * 51 * 91, 0.2);
+  d.north_mps.assign(3 * 51 * 91, 0.1);
+  d.provenance.path = "stere.nc";
+  Scenario sc = file_scenario();
+  sc.region = {5.0, 25.0, 71.0, 75.0};
+  sc.depth_max_m = 400.0;
+  sc.start = {8.0, 72.0, 100.0};
+  sc.end = {22.0, 73.5, 100.0};
+  auto env = build_environment(sc, readers_for(d));
+  ASSERT_TRUE(env) << env.error().describe();
+  // The region spans about 20 deg x cos(73 deg) x 111 km = 650 km east-west: about 30 cells of 20 km.
+  EXPECT_NEAR(static_cast<double>(env->currents.nx()), 33.0, 6.0);
+  const CurrentCell& c = env->currents.cell(0, env->currents.nz() - 1, 5, 5);
+  ASSERT_TRUE(c.valid);
+  // The nominal is the mean of footprint nodes rotated by slightly different convergences.
+  EXPECT_NEAR(std::hypot(c.east_mps, c.north_mps), std::hypot(0.2, 0.1), 1e-4);
+}
+
 TEST(EnvironmentFromData, StartOnLandIsPositionOnLand) {
   Scenario sc = file_scenario();
   sc.start = {10.05, 21.0, 5.0};  // the three westernmost source columns are land
