@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "auvplan/environment/builtin_scenarios.hpp"
@@ -251,9 +252,120 @@ Expected<GeoBathymetry> bathymetry_from_fill_mask(const GeoCurrentData& currents
 
 // ---- currents ----------------------------------------------------------------------------------
 
+namespace {
+
+// The index window of a source grid that holds the region: the bounding box of the image of the
+// region's boundary (sampled 64 times per side; the image of a closed curve encloses the image of
+// its interior), widened by 2 nodes for the sampling and the footprints' half-cells.
+struct IndexWindow {
+  std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
+};
+
+std::optional<IndexWindow> region_window(const detail::SourceGridLocator& locator, const LocalFrame& frame,
+                                         const RegionBox& region) {
+  double fi_lo = std::numeric_limits<double>::infinity(), fi_hi = -fi_lo, fj_lo = fi_lo, fj_hi = -fi_lo;
+  constexpr int samples = 64;
+  for (int s = 0; s <= samples; ++s) {
+    const double f = static_cast<double>(s) / samples;
+    const double x = region.min_x_m + f * (region.max_x_m - region.min_x_m);
+    const double y = region.min_y_m + f * (region.max_y_m - region.min_y_m);
+    for (const Vec3& p : {Vec3{x, region.min_y_m, 0.0}, Vec3{x, region.max_y_m, 0.0}, Vec3{region.min_x_m, y, 0.0},
+                          Vec3{region.max_x_m, y, 0.0}}) {
+      const GeoPoint g = frame.to_geographic(p);
+      const auto at = locator.locate(g.lon_deg, g.lat_deg);
+      if (!at) return std::nullopt;  // reported with its position by the full build
+      fi_lo = std::min(fi_lo, at->first);
+      fi_hi = std::max(fi_hi, at->first);
+      fj_lo = std::min(fj_lo, at->second);
+      fj_hi = std::max(fj_hi, at->second);
+    }
+  }
+  const auto clampi = [](double v, std::size_t n) {
+    return static_cast<std::size_t>(std::clamp(v, 0.0, static_cast<double>(n - 1)));
+  };
+  return IndexWindow{clampi(std::floor(fi_lo) - 2.0, locator.nx()), clampi(std::ceil(fi_hi) + 2.0, locator.nx()),
+                     clampi(std::floor(fj_lo) - 2.0, locator.ny()), clampi(std::ceil(fj_hi) + 2.0, locator.ny())};
+}
+
+GeoCurrentData cut_currents(const GeoCurrentData& d, const IndexWindow& w) {
+  GeoCurrentData out;
+  const std::size_t nx = d.grid.nx, ny = d.grid.ny, nz = d.depth_m.size(), nt = d.time_s.size();
+  const std::size_t cx = w.i1 - w.i0 + 1, cy = w.j1 - w.j0 + 1;
+  out.grid = d.grid;
+  out.grid.nx = cx;
+  out.grid.ny = cy;
+  if (d.grid.two_dimensional) {
+    out.grid.lon_deg.clear();
+    out.grid.lat_deg.clear();
+    if (d.grid.lon_deg.size() == nx * ny) {
+      for (std::size_t j = w.j0; j <= w.j1; ++j) {
+        for (std::size_t i = w.i0; i <= w.i1; ++i) {
+          out.grid.lon_deg.push_back(d.grid.lon_deg[j * nx + i]);
+          out.grid.lat_deg.push_back(d.grid.lat_deg[j * nx + i]);
+        }
+      }
+    }
+  } else if (d.grid.lon_deg.size() == nx && d.grid.lat_deg.size() == ny) {
+    out.grid.lon_deg.assign(d.grid.lon_deg.begin() + static_cast<std::ptrdiff_t>(w.i0),
+                            d.grid.lon_deg.begin() + static_cast<std::ptrdiff_t>(w.i1 + 1));
+    out.grid.lat_deg.assign(d.grid.lat_deg.begin() + static_cast<std::ptrdiff_t>(w.j0),
+                            d.grid.lat_deg.begin() + static_cast<std::ptrdiff_t>(w.j1 + 1));
+  }
+  if (d.grid.native_x_m.size() == nx) {
+    out.grid.native_x_m.assign(d.grid.native_x_m.begin() + static_cast<std::ptrdiff_t>(w.i0),
+                               d.grid.native_x_m.begin() + static_cast<std::ptrdiff_t>(w.i1 + 1));
+  }
+  if (d.grid.native_y_m.size() == ny) {
+    out.grid.native_y_m.assign(d.grid.native_y_m.begin() + static_cast<std::ptrdiff_t>(w.j0),
+                               d.grid.native_y_m.begin() + static_cast<std::ptrdiff_t>(w.j1 + 1));
+  }
+  out.depth_m = d.depth_m;
+  out.time_s = d.time_s;
+  out.provenance = d.provenance;
+  out.east_mps.reserve(nt * nz * cy * cx);
+  out.north_mps.reserve(nt * nz * cy * cx);
+  for (std::size_t t = 0; t < nt; ++t)
+    for (std::size_t k = 0; k < nz; ++k)
+      for (std::size_t j = w.j0; j <= w.j1; ++j) {
+        const std::size_t row = ((t * nz + k) * ny + j) * nx;
+        out.east_mps.insert(out.east_mps.end(), d.east_mps.begin() + static_cast<std::ptrdiff_t>(row + w.i0),
+                            d.east_mps.begin() + static_cast<std::ptrdiff_t>(row + w.i1 + 1));
+        out.north_mps.insert(out.north_mps.end(), d.north_mps.begin() + static_cast<std::ptrdiff_t>(row + w.i0),
+                             d.north_mps.begin() + static_cast<std::ptrdiff_t>(row + w.i1 + 1));
+      }
+  return out;
+}
+
+Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, const LocalFrame& frame,
+                                             const RegionBox& region, std::size_t nx, std::size_t ny,
+                                             const CurrentUncertainty& unc);
+
+}  // namespace
+
 Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, const LocalFrame& frame,
                                             const RegionBox& region, std::size_t nx, std::size_t ny,
                                             const CurrentUncertainty& unc) {
+  const std::string source = source_of(currents.provenance);
+  const std::size_t n = currents.grid.nx * currents.grid.ny * currents.depth_m.size() * currents.time_s.size();
+  if (n > 0 && currents.east_mps.size() == n && currents.north_mps.size() == n) {
+    // Work on the part of the source that holds the region: less time and memory for big files.
+    auto locator = detail::SourceGridLocator::create(currents.grid, source);
+    if (locator) {
+      if (auto w = region_window(*locator, frame, region)) {
+        if (w->i1 > w->i0 && w->j1 > w->j0 && (w->i1 - w->i0 + 1 < currents.grid.nx || w->j1 - w->j0 + 1 < currents.grid.ny)) {
+          return current_grid_in_window(cut_currents(currents, *w), frame, region, nx, ny, unc);
+        }
+      }
+    }
+  }
+  return current_grid_in_window(currents, frame, region, nx, ny, unc);
+}
+
+namespace {
+
+Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, const LocalFrame& frame,
+                                             const RegionBox& region, std::size_t nx, std::size_t ny,
+                                             const CurrentUncertainty& unc) {
   const std::string source = source_of(currents.provenance);
   const std::size_t snx = currents.grid.nx, sny = currents.grid.ny, snz = currents.depth_m.size();
   const std::size_t snt = currents.time_s.size();
@@ -402,6 +514,8 @@ Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, cons
   }
   return grid;
 }
+
+}  // namespace
 
 // ---- scenario -> environment -----------------------------------------------------------------
 
