@@ -6,8 +6,11 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <optional>
+#include <sstream>
 
 #include "auvplan/environment/builtin_scenarios.hpp"
+#include "auvplan/environment/current_envelope.hpp"
 #include "direction_hull.hpp"
 #include "environment_readers.hpp"
 #include "source_grid_locator.hpp"
@@ -90,6 +93,13 @@ double bilinear(const std::vector<double>& v, std::size_t nx, std::size_t ny, do
   };
   return (1 - s) * (1 - t) * at(i0, j0) + s * (1 - t) * at(i0 + 1, j0) + (1 - s) * t * at(i0, j0 + 1) +
          s * t * at(i0 + 1, j0 + 1);
+}
+
+std::string short_number(double x) {
+  std::ostringstream out;
+  out.precision(8);
+  out << x;
+  return out.str();
 }
 
 // Seabed elevation under (x, y) on the height field's triangles (validation only, not rigorous).
@@ -242,9 +252,120 @@ Expected<GeoBathymetry> bathymetry_from_fill_mask(const GeoCurrentData& currents
 
 // ---- currents ----------------------------------------------------------------------------------
 
+namespace {
+
+// The index window of a source grid that holds the region: the bounding box of the image of the
+// region's boundary (sampled 64 times per side; the image of a closed curve encloses the image of
+// its interior), widened by 2 nodes for the sampling and the footprints' half-cells.
+struct IndexWindow {
+  std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
+};
+
+std::optional<IndexWindow> region_window(const detail::SourceGridLocator& locator, const LocalFrame& frame,
+                                         const RegionBox& region) {
+  double fi_lo = std::numeric_limits<double>::infinity(), fi_hi = -fi_lo, fj_lo = fi_lo, fj_hi = -fi_lo;
+  constexpr int samples = 64;
+  for (int s = 0; s <= samples; ++s) {
+    const double f = static_cast<double>(s) / samples;
+    const double x = region.min_x_m + f * (region.max_x_m - region.min_x_m);
+    const double y = region.min_y_m + f * (region.max_y_m - region.min_y_m);
+    for (const Vec3& p : {Vec3{x, region.min_y_m, 0.0}, Vec3{x, region.max_y_m, 0.0}, Vec3{region.min_x_m, y, 0.0},
+                          Vec3{region.max_x_m, y, 0.0}}) {
+      const GeoPoint g = frame.to_geographic(p);
+      const auto at = locator.locate(g.lon_deg, g.lat_deg);
+      if (!at) return std::nullopt;  // reported with its position by the full build
+      fi_lo = std::min(fi_lo, at->first);
+      fi_hi = std::max(fi_hi, at->first);
+      fj_lo = std::min(fj_lo, at->second);
+      fj_hi = std::max(fj_hi, at->second);
+    }
+  }
+  const auto clampi = [](double v, std::size_t n) {
+    return static_cast<std::size_t>(std::clamp(v, 0.0, static_cast<double>(n - 1)));
+  };
+  return IndexWindow{clampi(std::floor(fi_lo) - 2.0, locator.nx()), clampi(std::ceil(fi_hi) + 2.0, locator.nx()),
+                     clampi(std::floor(fj_lo) - 2.0, locator.ny()), clampi(std::ceil(fj_hi) + 2.0, locator.ny())};
+}
+
+GeoCurrentData cut_currents(const GeoCurrentData& d, const IndexWindow& w) {
+  GeoCurrentData out;
+  const std::size_t nx = d.grid.nx, ny = d.grid.ny, nz = d.depth_m.size(), nt = d.time_s.size();
+  const std::size_t cx = w.i1 - w.i0 + 1, cy = w.j1 - w.j0 + 1;
+  out.grid = d.grid;
+  out.grid.nx = cx;
+  out.grid.ny = cy;
+  if (d.grid.two_dimensional) {
+    out.grid.lon_deg.clear();
+    out.grid.lat_deg.clear();
+    if (d.grid.lon_deg.size() == nx * ny) {
+      for (std::size_t j = w.j0; j <= w.j1; ++j) {
+        for (std::size_t i = w.i0; i <= w.i1; ++i) {
+          out.grid.lon_deg.push_back(d.grid.lon_deg[j * nx + i]);
+          out.grid.lat_deg.push_back(d.grid.lat_deg[j * nx + i]);
+        }
+      }
+    }
+  } else if (d.grid.lon_deg.size() == nx && d.grid.lat_deg.size() == ny) {
+    out.grid.lon_deg.assign(d.grid.lon_deg.begin() + static_cast<std::ptrdiff_t>(w.i0),
+                            d.grid.lon_deg.begin() + static_cast<std::ptrdiff_t>(w.i1 + 1));
+    out.grid.lat_deg.assign(d.grid.lat_deg.begin() + static_cast<std::ptrdiff_t>(w.j0),
+                            d.grid.lat_deg.begin() + static_cast<std::ptrdiff_t>(w.j1 + 1));
+  }
+  if (d.grid.native_x_m.size() == nx) {
+    out.grid.native_x_m.assign(d.grid.native_x_m.begin() + static_cast<std::ptrdiff_t>(w.i0),
+                               d.grid.native_x_m.begin() + static_cast<std::ptrdiff_t>(w.i1 + 1));
+  }
+  if (d.grid.native_y_m.size() == ny) {
+    out.grid.native_y_m.assign(d.grid.native_y_m.begin() + static_cast<std::ptrdiff_t>(w.j0),
+                               d.grid.native_y_m.begin() + static_cast<std::ptrdiff_t>(w.j1 + 1));
+  }
+  out.depth_m = d.depth_m;
+  out.time_s = d.time_s;
+  out.provenance = d.provenance;
+  out.east_mps.reserve(nt * nz * cy * cx);
+  out.north_mps.reserve(nt * nz * cy * cx);
+  for (std::size_t t = 0; t < nt; ++t)
+    for (std::size_t k = 0; k < nz; ++k)
+      for (std::size_t j = w.j0; j <= w.j1; ++j) {
+        const std::size_t row = ((t * nz + k) * ny + j) * nx;
+        out.east_mps.insert(out.east_mps.end(), d.east_mps.begin() + static_cast<std::ptrdiff_t>(row + w.i0),
+                            d.east_mps.begin() + static_cast<std::ptrdiff_t>(row + w.i1 + 1));
+        out.north_mps.insert(out.north_mps.end(), d.north_mps.begin() + static_cast<std::ptrdiff_t>(row + w.i0),
+                             d.north_mps.begin() + static_cast<std::ptrdiff_t>(row + w.i1 + 1));
+      }
+  return out;
+}
+
+Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, const LocalFrame& frame,
+                                             const RegionBox& region, std::size_t nx, std::size_t ny,
+                                             const CurrentUncertainty& unc);
+
+}  // namespace
+
 Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, const LocalFrame& frame,
                                             const RegionBox& region, std::size_t nx, std::size_t ny,
                                             const CurrentUncertainty& unc) {
+  const std::string source = source_of(currents.provenance);
+  const std::size_t n = currents.grid.nx * currents.grid.ny * currents.depth_m.size() * currents.time_s.size();
+  if (n > 0 && currents.east_mps.size() == n && currents.north_mps.size() == n) {
+    // Work on the part of the source that holds the region: less time and memory for big files.
+    auto locator = detail::SourceGridLocator::create(currents.grid, source);
+    if (locator) {
+      if (auto w = region_window(*locator, frame, region)) {
+        if (w->i1 > w->i0 && w->j1 > w->j0 && (w->i1 - w->i0 + 1 < currents.grid.nx || w->j1 - w->j0 + 1 < currents.grid.ny)) {
+          return current_grid_in_window(cut_currents(currents, *w), frame, region, nx, ny, unc);
+        }
+      }
+    }
+  }
+  return current_grid_in_window(currents, frame, region, nx, ny, unc);
+}
+
+namespace {
+
+Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, const LocalFrame& frame,
+                                             const RegionBox& region, std::size_t nx, std::size_t ny,
+                                             const CurrentUncertainty& unc) {
   const std::string source = source_of(currents.provenance);
   const std::size_t snx = currents.grid.nx, sny = currents.grid.ny, snz = currents.depth_m.size();
   const std::size_t snt = currents.time_s.size();
@@ -286,41 +407,42 @@ Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, cons
       gamma_rad[j * snx + i] = frame.convergence_deg(lon, lat) * kDegToRad;
     }
   }
-  const double phi = unc.phi_mps;
-  const double theta = unc.theta_deg * kDegToRad;
+  // Per source node: the paper's box at one snapshot, or the envelope over every snapshot, both
+  // from current_envelope.hpp (rigorous speed and direction of each data vector, calm rule), then
+  // rotated by the node's meridian convergence into the local frame.
+  const double theta_rad = unc.theta_deg * kDegToRad;
+  Expected<GeoCurrentEnvelope> source_boxes =
+      unc.mode == CurrentTimeMode::index
+          ? current_box_at_time(currents, unc.time_index,
+                                CurrentBoxOptions{unc.phi_mps, theta_rad, unc.calm_speed_mps})
+          : current_envelope_over_times(currents, CurrentEnvelopeOptions{0, std::nullopt, unc.phi_mps, theta_rad,
+                                                                         unc.calm_speed_mps});
+  if (!source_boxes) return Unexpected(source_boxes.error());
+  // Rotation of each source column, applied when a node is used (no per-node copy of the boxes).
+  std::vector<double> cos_gamma(snx * sny), sin_gamma(snx * sny);
+  for (std::size_t c = 0; c < snx * sny; ++c) {
+    cos_gamma[c] = std::cos(gamma_rad[c]);
+    sin_gamma[c] = std::sin(gamma_rad[c]);
+  }
   auto node_box = [&](std::size_t k, std::size_t j, std::size_t i) {
-    NodeBox box;
-    const std::size_t t0 = unc.mode == CurrentTimeMode::index ? unc.time_index : 0;
-    const std::size_t t1 = unc.mode == CurrentTimeMode::index ? unc.time_index + 1 : snt;
-    detail::DirectionHull dirs;
-    box.speed_lo = std::numeric_limits<double>::infinity();
-    box.speed_hi = 0.0;
-    const double g = gamma_rad[j * snx + i];
-    for (std::size_t t = t0; t < t1; ++t) {
-      const std::size_t idx = ((t * snz + k) * sny + j) * snx + i;
-      const double u = currents.east_mps[idx];
-      const double v = currents.north_mps[idx];
-      if (!std::isfinite(u) || !std::isfinite(v)) return NodeBox{};
-      const double s = std::hypot(u, v);
-      const double d = std::atan2(v, u) + g;
-      box.speed_lo = std::min(box.speed_lo, std::max(0.0, round_down(s - phi)));
-      box.speed_hi = std::max(box.speed_hi, round_up(s + phi));
-      dirs.add(round_down(d - theta), round_up(d + theta));
-      box.mean_x += s * std::cos(d);
-      box.mean_y += s * std::sin(d);
+    NodeBox b;
+    const CurrentCell& c = source_boxes->cell(k, j, i);
+    if (!c.valid) return b;
+    const std::size_t col = j * snx + i;
+    b.valid = true;
+    b.speed_lo = c.speed_mps.lo();
+    b.speed_hi = c.speed_mps.hi();
+    if (c.direction_rad.width() >= 2.0 * std::numbers::pi) {
+      b.dir_lo = -std::numbers::pi;
+      b.dir_hi = 3.0 * std::numbers::pi;  // full circle (DirectionHull::add sees width >= 2 pi)
+    } else {
+      b.dir_lo = round_down(c.direction_rad.lo() + gamma_rad[col]);
+      b.dir_hi = round_up(c.direction_rad.hi() + gamma_rad[col]);
     }
-    const Interval hull = dirs.hull();
-    box.dir_lo = hull.lo();
-    box.dir_hi = hull.hi();
-    box.mean_x /= static_cast<double>(t1 - t0);
-    box.mean_y /= static_cast<double>(t1 - t0);
-    box.valid = true;
-    return box;
+    b.mean_x = cos_gamma[col] * c.east_mps - sin_gamma[col] * c.north_mps;
+    b.mean_y = sin_gamma[col] * c.east_mps + cos_gamma[col] * c.north_mps;
+    return b;
   };
-  std::vector<NodeBox> boxes(snz * sny * snx);
-  for (std::size_t k = 0; k < snz; ++k)
-    for (std::size_t j = 0; j < sny; ++j)
-      for (std::size_t i = 0; i < snx; ++i) boxes[(k * sny + j) * snx + i] = node_box(k, j, i);
 
   CurrentGrid grid;
   grid.x_edges_m.resize(nx + 1);
@@ -331,6 +453,7 @@ Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, cons
   grid.times_s = {0.0};
   grid.cells.resize(snz * ny * nx);
   std::size_t valid_cells = 0;
+  detail::DirectionHull dirs;
   for (std::size_t j = 0; j < ny; ++j) {
     for (std::size_t i = 0; i < nx; ++i) {
       // Footprint: source nodes whose (Voronoi) cells [n - 1/2, n + 1/2] meet the padded bounding
@@ -355,14 +478,14 @@ Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, cons
       const std::size_t nj = clampi(std::round(centres->fj[j * nx + i]), sny);
       for (std::size_t k = 0; k < snz; ++k) {
         CurrentCell cell;
-        const NodeBox& nearest = boxes[(k * sny + nj) * snx + ni];
-        if (nearest.valid) {
-          detail::DirectionHull dirs;
+        const bool nearest_valid = source_boxes->cell(k, nj, ni).valid;
+        if (nearest_valid) {
+          dirs.clear();
           double lo = std::numeric_limits<double>::infinity(), hi = 0.0, mx = 0.0, my = 0.0;
           std::size_t count = 0;
           for (std::size_t b = j0; b <= j1; ++b) {
             for (std::size_t a = i0; a <= i1; ++a) {
-              const NodeBox& nb = boxes[(k * sny + b) * snx + a];
+              const NodeBox nb = node_box(k, b, a);
               if (!nb.valid) continue;
               lo = std::min(lo, nb.speed_lo);
               hi = std::max(hi, nb.speed_hi);
@@ -391,6 +514,8 @@ Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, cons
   }
   return grid;
 }
+
+}  // namespace
 
 // ---- scenario -> environment -----------------------------------------------------------------
 
@@ -465,8 +590,8 @@ const CurrentCell* cell_at(const CurrentGrid& g, const Vec3& p) {
 
 // Checks of one endpoint; returns an error description or nothing.
 std::optional<Error> check_endpoint(const Environment& env, const Vec3& p, const GeoPoint& geo, const char* field) {
-  const std::string where = std::string(field) + " (lon " + std::to_string(geo.lon_deg) + ", lat " +
-                            std::to_string(geo.lat_deg) + ", depth " + std::to_string(geo.depth_m) + " m)";
+  const std::string where = std::string(field) + " (lon " + short_number(geo.lon_deg) + ", lat " +
+                            short_number(geo.lat_deg) + ", depth " + short_number(geo.depth_m) + " m)";
   const RegionBox& r = env.region;
   if (p.x < r.min_x_m || p.x > r.max_x_m || p.y < r.min_y_m || p.y > r.max_y_m || p.z < r.min_z_m || p.z > r.max_z_m) {
     return make_error(ErrorCode::position_outside_data,
@@ -481,11 +606,11 @@ std::optional<Error> check_endpoint(const Environment& env, const Vec3& p, const
     const double seabed = height_field_elevation(*env.seabed, p.x, p.y);
     if (seabed >= 0.0) {
       return make_error(ErrorCode::position_on_land,
-                        where + " is on land (seabed elevation " + std::to_string(seabed) + " m)", "scenario", field);
+                        where + " is on land (seabed elevation " + short_number(seabed) + " m)", "scenario", field);
     }
     if (seabed >= p.z) {
       return make_error(ErrorCode::position_on_land,
-                        where + " is under the seabed (seabed at depth " + std::to_string(-seabed) + " m)", "scenario",
+                        where + " is under the seabed (seabed at depth " + short_number(-seabed) + " m)", "scenario",
                         field);
     }
   }
@@ -533,8 +658,11 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
     if (!locator) return Unexpected(locator.error());
     const std::size_t nx = sc.currents.nx ? sc.currents.nx : default_count(*locator, *frame, env.region, true);
     const std::size_t ny = sc.currents.ny ? sc.currents.ny : default_count(*locator, *frame, env.region, false);
-    auto grid = current_grid_from_geo(*geo_currents, *frame, env.region, nx, ny,
-                                      {phi, theta_deg, sc.currents.time_mode, sc.currents.time_index});
+    // Uncertainty off (MOSBOA) means a point current: one snapshot, no widening, no calm rule
+    // beyond an exactly zero vector.
+    CurrentUncertainty unc{phi, theta_deg, sc.currents.time_mode, sc.currents.time_index, uncertain ? 1e-3 : 0.0};
+    if (!uncertain) unc.mode = CurrentTimeMode::index;
+    auto grid = current_grid_from_geo(*geo_currents, *frame, env.region, nx, ny, unc);
     if (!grid) return Unexpected(grid.error());
     env.currents = std::move(*grid);
   }
