@@ -128,7 +128,7 @@ Expected<GeoCurrentEnvelope> current_box_at_time(const GeoCurrentData& data, std
     const PolarEnclosure p = polar(e, n);
     cell.valid = true;
     cell.speed_mps = widen_speed(p.speed, options.speed_halfwidth_mps);
-    cell.direction_rad = p.speed.lo() <= options.calm_speed_mps && p.speed.hi() <= options.calm_speed_mps
+    cell.direction_rad = p.speed.lo() <= options.calm_speed_mps
                              ? full_circle()
                              : widen_direction(p.direction, options.direction_halfwidth_rad);
     // The nominal vector is the data vector itself (the centre of the paper's box).

@@ -243,7 +243,9 @@ Expected<GeoCurrentData> read_currents(const CurrentSource& spec) {
         return fail(ErrorCode::invalid_data, "depth levels differ from those of '" + spec.paths[0] + "'", path,
                     "depth");
       }
-      if (!(times.front() > out.time_s.back())) {
+      if (spec.files_are_ensemble_members) {
+        add_note(notes, "files read as ensemble members: their times may repeat (time_s is non-decreasing)");
+      } else if (!(times.front() > out.time_s.back())) {
         return fail(ErrorCode::invalid_data,
                     "first time " + io::detail::iso8601_utc(times.front()) + " is not after the last time " +
                         io::detail::iso8601_utc(out.time_s.back()) + " of the previous file (files are concatenated "

@@ -272,6 +272,24 @@ TEST(NetcdfBadInput, RegionOutsideTheDataIsInvalidDataNamingTheFile) {
   EXPECT_NE(c.error().message.find("no grid node"), std::string::npos);
 }
 
+TEST(NetcdfBadInput, RepeatedTimesAreRejectedUnlessTheFilesAreEnsembleMembers) {
+  ScratchDir dir("bad_input");
+  const std::string a = dir.file("member1.nc"), b = dir.file("member2.nc");
+  ASSERT_TRUE(write_synthetic(a, good_currents()));
+  ASSERT_TRUE(write_synthetic(b, good_currents()));
+  CurrentSource spec;
+  spec.paths = {a, b};
+  auto c = read_currents(spec);
+  ASSERT_FALSE(c);
+  EXPECT_EQ(c.error().code, ErrorCode::invalid_data);
+  EXPECT_EQ(c.error().source, b);
+  EXPECT_EQ(c.error().field, "time");
+  spec.files_are_ensemble_members = true;
+  auto members = read_currents(spec);
+  ASSERT_TRUE(members) << members.error().describe();
+  EXPECT_EQ(members->time_s.size(), 4u);
+}
+
 TEST(NetcdfBadInput, FilesOnDifferentGridsAreNotConcatenated) {
   ScratchDir dir("bad_input");
   const std::string a = dir.file("a.nc"), b = dir.file("b.nc");

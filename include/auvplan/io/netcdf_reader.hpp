@@ -41,6 +41,10 @@ struct CurrentSource {
   // concatenated along time in the order given (e.g. the 8 daily Paria files). Times must be
   // strictly increasing across the whole sequence.
   std::vector<std::string> paths;
+  // The files are members of an ensemble (or otherwise alternative realisations) rather than
+  // successive times: their times may repeat, and they are still concatenated along the time axis,
+  // so that current_envelope_over_times spans every member. time_s is then only non-decreasing.
+  bool files_are_ensemble_members = false;
   // Explicit variable names; empty = find them by standard_name (docs/data.md, "Choosing variables").
   std::string east_variable;
   std::string north_variable;
