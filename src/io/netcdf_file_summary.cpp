@@ -9,6 +9,7 @@
 #include "auvplan/io/netcdf_reader.hpp"
 #include "io/cf_conventions.hpp"
 #include "io/netcdf_file.hpp"
+#include "io/readers_internal.hpp"
 #include "io/variable_choice.hpp"
 
 namespace auvplan {
@@ -99,7 +100,7 @@ Expected<NetcdfFileSummary> describe_netcdf_file(const std::string& path) {
   if (current_choice) {
     CurrentSource spec;
     spec.paths = {path};
-    auto currents = read_currents(spec);
+    auto currents = io::detail::read_currents_impl(spec, false);
     if (currents) {
       s.current_variables = current_choice->east->name + ", " + current_choice->north->name;
       s.current_reason = current_choice->reason + (current_choice->grid_relative ? " (grid-relative: rotated to east/north)" : "");
@@ -120,7 +121,7 @@ Expected<NetcdfFileSummary> describe_netcdf_file(const std::string& path) {
     BathymetrySource spec;
     spec.path = path;
     spec.variable = bathy_choice->variable->name;
-    auto bathy = read_bathymetry(spec);
+    auto bathy = io::detail::read_bathymetry_impl(spec, false);
     if (bathy) {
       s.bathymetry_variable = bathy_choice->variable->name;
       s.bathymetry_reason = bathy_choice->reason;

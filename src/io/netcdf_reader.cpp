@@ -9,6 +9,7 @@
 #include "io/cf_conventions.hpp"
 #include "io/grid_layout.hpp"
 #include "io/netcdf_file.hpp"
+#include "io/readers_internal.hpp"
 #include "io/variable_choice.hpp"
 
 namespace auvplan {
@@ -150,7 +151,9 @@ std::string joined(const std::vector<std::string>& items, const char* sep) {
 
 }  // namespace
 
-Expected<GeoCurrentData> read_currents(const CurrentSource& spec) {
+namespace io::detail {
+
+Expected<GeoCurrentData> read_currents_impl(const CurrentSource& spec, bool with_values) {
   if (spec.paths.empty()) {
     return fail(ErrorCode::invalid_argument, "no current file given (expected one or more paths)", "read_currents",
                 "paths");
@@ -259,11 +262,19 @@ Expected<GeoCurrentData> read_currents(const CurrentSource& spec) {
 
   out.grid = hsel.grid;
   const std::size_t nx = out.grid.nx, ny = out.grid.ny, nz = out.depth_m.size(), nt = out.time_s.size();
-  const std::size_t total = nt * nz * ny * nx;
+  const std::size_t total = with_values ? nt * nz * ny * nx : 0;
   out.east_mps.assign(total, 0.0);
   out.north_mps.assign(total, 0.0);
   std::size_t t_offset = 0;
   for (FilePlan& plan : plans) {
+    if (!with_values) {  // metadata only (describe_netcdf_file): check the units, read nothing
+      for (const NcVariable* var : {plan.east, plan.north}) {
+        Expected<void> units_ok;
+        (void)speed_factor(plan.file, *var, notes, units_ok);
+        if (!units_ok) return Unexpected(units_ok.error());
+      }
+      continue;
+    }
     const AxisSelection tsel = io::detail::whole_axis(plan.nt, false);
     const std::size_t slice = plan.nt * nz * ny * nx;
     for (int component = 0; component < 2; ++component) {
@@ -289,7 +300,7 @@ Expected<GeoCurrentData> read_currents(const CurrentSource& spec) {
     if (!angles) return Unexpected(angles.error());
     add_note(notes, "grid-relative components " + plans[0].east->name + "/" + plans[0].north->name + " " + angles->how);
     const std::size_t plane = ny * nx;
-    for (std::size_t s = 0; s < nt * nz; ++s) {
+    for (std::size_t s = 0; with_values && s < nt * nz; ++s) {
       double* u = out.east_mps.data() + s * plane;
       double* v = out.north_mps.data() + s * plane;
       for (std::size_t c = 0; c < plane; ++c) {
@@ -314,7 +325,7 @@ Expected<GeoCurrentData> read_currents(const CurrentSource& spec) {
   return out;
 }
 
-Expected<GeoBathymetry> read_bathymetry(const BathymetrySource& spec) {
+Expected<GeoBathymetry> read_bathymetry_impl(const BathymetrySource& spec, bool with_values) {
   auto opened = NetcdfFile::open(spec.path);
   if (!opened) return Unexpected(opened.error());
   const NetcdfFile& file = *opened;
@@ -338,11 +349,13 @@ Expected<GeoBathymetry> read_bathymetry(const BathymetrySource& spec) {
   GeoBathymetry out;
   std::vector<std::string> notes = layout->notes;
   out.grid = sel->grid;
-  out.elevation_m.assign(out.grid.nx * out.grid.ny, 0.0);
-  const AxisSelection one = io::detail::whole_axis(1, false);
-  auto ok = io::detail::read_selected(file, var, *axes, one, one, sel->y, sel->x, 1, 0, out.elevation_m.data());
-  if (!ok) return Unexpected(ok.error());
-  io::detail::make_decoder(var).decode_in_place(out.elevation_m.data(), out.elevation_m.size());
+  if (with_values) {
+    out.elevation_m.assign(out.grid.nx * out.grid.ny, 0.0);
+    const AxisSelection one = io::detail::whole_axis(1, false);
+    auto ok = io::detail::read_selected(file, var, *axes, one, one, sel->y, sel->x, 1, 0, out.elevation_m.data());
+    if (!ok) return Unexpected(ok.error());
+    io::detail::make_decoder(var).decode_in_place(out.elevation_m.data(), out.elevation_m.size());
+  }
 
   const std::string units = io::detail::trim(var.text("units"));
   double factor = 1.0;
@@ -372,6 +385,14 @@ Expected<GeoBathymetry> read_bathymetry(const BathymetrySource& spec) {
   out.provenance.variable = var.name + " (" + choice->reason + ")";
   out.provenance.assumptions = std::move(notes);
   return out;
+}
+
+}  // namespace io::detail
+
+Expected<GeoCurrentData> read_currents(const CurrentSource& spec) { return io::detail::read_currents_impl(spec, true); }
+
+Expected<GeoBathymetry> read_bathymetry(const BathymetrySource& spec) {
+  return io::detail::read_bathymetry_impl(spec, true);
 }
 
 Expected<GeoBathymetry> derive_seabed_from_fill_mask(const GeoCurrentData& currents) {

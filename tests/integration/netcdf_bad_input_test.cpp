@@ -212,6 +212,27 @@ TEST(NetcdfBadInput, UnknownUnitsAreUnsupportedUnitsNamingTheAttribute) {
   }
 }
 
+TEST(NetcdfBadInput, DescribeReportsWhatWouldStopAReaderWithoutFailing) {
+  ScratchDir dir("bad_input");
+  SyntheticFile f = good_currents();
+  set_attribute(*find(f, "vo"), text("units", "furlongs per fortnight"));
+  const std::string path = dir.file("describe_units.nc");
+  ASSERT_TRUE(write_synthetic(path, f));
+  auto s = describe_netcdf_file(path);
+  ASSERT_TRUE(s) << s.error().describe();
+  EXPECT_TRUE(s->current_variables.empty());
+  ASSERT_EQ(s->problems.size(), 1u);
+  EXPECT_NE(s->problems[0].find("vo:units"), std::string::npos) << s->problems[0];
+  EXPECT_NE(s->problems[0].find("unsupported_units"), std::string::npos) << s->problems[0];
+  EXPECT_NE(s->to_text().find("problem: currents"), std::string::npos);
+  const std::string text_path = dir.file("notes.nc");
+  std::ofstream(text_path) << "not a netcdf file\n";
+  auto t = describe_netcdf_file(text_path);
+  ASSERT_FALSE(t);
+  EXPECT_EQ(t.error().code, ErrorCode::file_format);
+  EXPECT_EQ(t.error().source, text_path);
+}
+
 TEST(NetcdfBadInput, NaNCoordinateIsInvalidDataNamingVariableAndIndex) {
   ScratchDir dir("bad_input");
   SyntheticFile f = good_currents();
