@@ -322,6 +322,45 @@ TEST(NetcdfRealData, ArcticGridRelativeVectorsAreRotatedToEastNorth) {
   EXPECT_TRUE(mentions(c->provenance.assumptions, "grid-relative"));
 }
 
+TEST(NetcdfRealData, ArcticRegionCutOfTheCurvilinearGridKeepsValuesAndRotation) {
+  REQUIRE_FILE(kArctic);
+  auto whole = read_currents(currents_of({kArctic}));
+  ASSERT_TRUE(whole) << whole.error().describe();
+  CurrentSource spec = currents_of({kArctic});
+  spec.region = LonLatBox{10.0, 30.0, 74.0, 80.0};  // Svalbard and the Barents Sea opening
+  spec.max_depth_m = 100.0;
+  auto cut = read_currents(spec);
+  ASSERT_TRUE(cut) << cut.error().describe();
+  EXPECT_LT(cut->grid.nx, 91u);
+  EXPECT_LT(cut->grid.ny, 51u);
+  EXPECT_EQ(cut->depth_m.back(), 100.0);
+  ASSERT_EQ(cut->grid.lon_deg.size(), cut->grid.nx * cut->grid.ny);
+  // Locate the cut's first node in the whole grid, then compare every value (rotation included).
+  std::size_t j0 = 0, i0 = 0;
+  for (std::size_t n = 0; n < 91 * 51; ++n) {
+    if (whole->grid.lon_deg[n] == cut->grid.lon_deg[0] && whole->grid.lat_deg[n] == cut->grid.lat_deg[0]) {
+      j0 = n / 91;
+      i0 = n % 91;
+    }
+  }
+  bool any_inside = false;
+  for (std::size_t j = 0; j < cut->grid.ny; ++j) {
+    for (std::size_t i = 0; i < cut->grid.nx; ++i) {
+      const double lon = cut->grid.lon_deg[j * cut->grid.nx + i], lat = cut->grid.lat_deg[j * cut->grid.nx + i];
+      any_inside = any_inside || (lon >= 10.0 && lon <= 30.0 && lat >= 74.0 && lat <= 80.0);
+      for (std::size_t k = 0; k < cut->depth_m.size(); ++k) {
+        const double a = cut->east_mps[at(*cut, 4, k, j, i)], b = whole->east_mps[at(*whole, 4, k, j0 + j, i0 + i)];
+        if (std::isnan(b)) {
+          EXPECT_TRUE(std::isnan(a));
+        } else {
+          EXPECT_DOUBLE_EQ(a, b);
+        }
+      }
+    }
+  }
+  EXPECT_TRUE(any_inside);
+}
+
 TEST(NetcdfRealData, ArcticComponentsAreLeftAloneWhenDeclaredGeographic) {
   REQUIRE_FILE(kArctic);
   auto c = read_currents(currents_of({kArctic}, VectorFrame::geographic));
