@@ -98,6 +98,10 @@ Expected<std::vector<double>> read_time_axis(const NetcdfFile& file, int t_dim) 
   if (!tu) return Unexpected(tu.error());
   auto values = io::detail::read_coordinate(file, *tc);
   if (!values) return values;
+  if (values->empty()) {
+    return fail(ErrorCode::invalid_data, "the time axis is empty (no records): the file holds no data", file.path(),
+                tc->name);
+  }
   for (double& v : *values) v = v * tu->seconds_per_unit + tu->epoch_offset_s;
   for (std::size_t i = 1; i < values->size(); ++i) {
     if (!((*values)[i] > (*values)[i - 1])) {
@@ -262,6 +266,10 @@ Expected<GeoCurrentData> read_currents_impl(const CurrentSource& spec, bool with
 
   out.grid = hsel.grid;
   const std::size_t nx = out.grid.nx, ny = out.grid.ny, nz = out.depth_m.size(), nt = out.time_s.size();
+  if (nx * ny * nz * nt == 0) {
+    return fail(ErrorCode::invalid_data, "the current variables hold no values (an axis has length 0)",
+                spec.paths[0], plans[0].east->name);
+  }
   const std::size_t total = with_values ? nt * nz * ny * nx : 0;
   out.east_mps.assign(total, 0.0);
   out.north_mps.assign(total, 0.0);

@@ -4,6 +4,7 @@
 // test time (never committed).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -309,6 +310,34 @@ TEST(NetcdfBadInput, RepeatedTimesAreRejectedUnlessTheFilesAreEnsembleMembers) {
   auto members = read_currents(spec);
   ASSERT_TRUE(members) << members.error().describe();
   EXPECT_EQ(members->time_s.size(), 4u);
+}
+
+TEST(NetcdfBadInput, EmptyDataAreInvalidDataNamingTheFile) {
+  ScratchDir dir("bad_input");
+  SyntheticFile f = good_currents();
+  f.dims[0].second = 0;  // an unlimited time dimension with no records
+  for (auto& v : f.variables) {
+    if (!v.dims.empty() && v.dims[0] == "time") v.values.clear();
+  }
+  const std::string path = dir.file("no_records.nc");
+  ASSERT_TRUE(write_synthetic(path, f));
+  const Error e = currents_error(path);
+  EXPECT_EQ(e.code, ErrorCode::invalid_data) << e.describe();
+  EXPECT_EQ(e.source, path);
+  EXPECT_EQ(e.field, "time");
+  SyntheticFile g = good_currents();
+  g.dims[1].second = 0;  // a depth axis of length 0 is not allowed as a fixed dimension: unlimited
+  g.dims[0].second = 2;
+  // netCDF-3 allows one unlimited dimension only; use a netCDF-4 file for this one.
+  g.cmode = NC_CLOBBER | NC_NETCDF4;
+  for (auto& v : g.variables) {
+    if (std::find(v.dims.begin(), v.dims.end(), "depth") != v.dims.end()) v.values.clear();
+  }
+  const std::string path2 = dir.file("no_levels.nc");
+  ASSERT_TRUE(write_synthetic(path2, g));
+  const Error e2 = currents_error(path2);
+  EXPECT_EQ(e2.code, ErrorCode::invalid_data) << e2.describe();
+  EXPECT_EQ(e2.source, path2);
 }
 
 TEST(NetcdfBadInput, FilesOnDifferentGridsAreNotConcatenated) {
