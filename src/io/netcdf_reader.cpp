@@ -389,6 +389,43 @@ Expected<GeoBathymetry> read_bathymetry_impl(const BathymetrySource& spec, bool 
   if (scale != 1.0) {
     for (double& v : out.elevation_m) v *= scale;
   }
+  // A land mask beside a model's bathymetry (ROMS-style files give h a value on land): applied only
+  // when its meaning is stated, see docs/data.md ("Land masks").
+  for (const auto& m : file.variables()) {
+    if (m.dim_ids != var.dim_ids || &m == &var) continue;
+    const std::string sn = io::detail::to_lower(io::detail::trim(m.text("standard_name")));
+    const std::string name = io::detail::to_lower(m.name);
+    double land_value = 0.0;
+    std::string meaning;
+    if (sn == "land_binary_mask") {
+      land_value = 1.0, meaning = "standard_name land_binary_mask (1 = land)";
+    } else if (sn == "sea_binary_mask") {
+      land_value = 0.0, meaning = "standard_name sea_binary_mask (0 = land)";
+    } else if (name == "mask_rho") {
+      land_value = 0.0, meaning = "ROMS mask_rho (0 = land)";
+    } else if (io::detail::to_lower(m.text("option_0")) == "land" && io::detail::to_lower(m.text("option_1")) == "water") {
+      land_value = 0.0, meaning = "option_0 = land, option_1 = water";
+    } else {
+      continue;
+    }
+    if (!with_values) {
+      notes.push_back("land mask '" + m.name + "' applied: " + meaning);
+      break;
+    }
+    std::vector<double> mask(out.elevation_m.size());
+    auto read = io::detail::read_selected(file, m, *axes, io::detail::whole_axis(1, false), io::detail::whole_axis(1, false),
+                                          sel->y, sel->x, 1, 0, mask.data());
+    if (!read) return Unexpected(read.error());
+    std::size_t masked = 0;
+    for (std::size_t n = 0; n < mask.size(); ++n) {
+      if (mask[n] == land_value && !std::isnan(out.elevation_m[n])) {
+        out.elevation_m[n] = kNaN;
+        ++masked;
+      }
+    }
+    notes.push_back("land mask '" + m.name + "' applied: " + meaning + "; " + std::to_string(masked) + " land nodes set missing");
+    break;
+  }
   out.provenance.path = spec.path;
   out.provenance.variable = var.name + " (" + choice->reason + ")";
   out.provenance.assumptions = std::move(notes);

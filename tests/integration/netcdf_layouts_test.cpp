@@ -297,6 +297,28 @@ TEST(NetcdfLayouts, BathymetrySignFollowsPositiveStandardNameLongNameAndName) {
   }
 }
 
+TEST(NetcdfLayouts, ALandMaskWithStatedMeaningMakesLandMissing) {
+  ScratchDir dir("layouts");
+  for (const bool land_is_one : {true, false}) {
+    SyntheticFile f;
+    f.dims = {{"lat", 2}, {"lon", 2}};
+    f.variables.push_back({"lat", NC_DOUBLE, {"lat"}, {text("units", "degrees_north")}, {0.0, 1.0}});
+    f.variables.push_back({"lon", NC_DOUBLE, {"lon"}, {text("units", "degrees_east")}, {0.0, 1.0}});
+    f.variables.push_back({"h", NC_FLOAT, {"lat", "lon"}, {text("units", "m"), text("standard_name", "sea_floor_depth_below_sea_level")}, {10.0, 20.0, 30.0, 40.0}});
+    f.variables.push_back({"lsm", NC_BYTE, {"lat", "lon"}, {text("standard_name", land_is_one ? "land_binary_mask" : "sea_binary_mask")},
+                           land_is_one ? std::vector<double>{1, 0, 0, 0} : std::vector<double>{0, 1, 1, 1}});
+    const std::string path = dir.file(land_is_one ? "lsm_land.nc" : "lsm_sea.nc");
+    ASSERT_TRUE(write_synthetic(path, f));
+    BathymetrySource spec;
+    spec.path = path;
+    auto b = read_bathymetry(spec);
+    ASSERT_TRUE(b) << b.error().describe();
+    EXPECT_TRUE(std::isnan(b->elevation_m[0]));
+    EXPECT_DOUBLE_EQ(b->elevation_m[1], -20.0);
+    EXPECT_TRUE(mentions(b->provenance.assumptions, "land mask 'lsm' applied"));
+  }
+}
+
 TEST(NetcdfLayouts, MissingUnitsAreAssumedAndRecorded) {
   ScratchDir dir("layouts");
   SyntheticFile f = currents_in_order("tzyx");

@@ -383,6 +383,15 @@ TEST(NetcdfRealData, ArcticSeabedFromFillMaskFollowsTheModelBathymetry) {
   ASSERT_TRUE(h) << h.error().describe();
   EXPECT_NE(h->provenance.variable.find("h "), std::string::npos);
   EXPECT_DOUBLE_EQ(h->elevation_m[25 * 91 + 45], -328.0);
+  // `mask` (option_0 = land, option_1 = water) makes land missing: SOURCE.md says the surface level is
+  // filled exactly where mask == 0, so h is NaN exactly where the fill-mask seabed is.
+  EXPECT_TRUE(mentions(h->provenance.assumptions, "land mask 'mask' applied"));
+  std::size_t land = 0;
+  for (std::size_t n = 0; n < 91 * 51; ++n) {
+    EXPECT_EQ(std::isnan(h->elevation_m[n]), std::isnan(seabed->elevation_m[n])) << n;
+    land += std::isnan(h->elevation_m[n]) ? 1 : 0;
+  }
+  EXPECT_NEAR(static_cast<double>(land) / (91 * 51), 0.078, 0.005);  // SOURCE.md: 7.8 % land
 }
 
 TEST(NetcdfRealData, Etopo20RegionCutsFindTheNamedNodes) {
