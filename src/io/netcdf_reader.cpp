@@ -9,6 +9,7 @@
 #include "io/cf_conventions.hpp"
 #include "io/grid_layout.hpp"
 #include "io/netcdf_file.hpp"
+#include "io/readers_internal.hpp"
 #include "io/variable_choice.hpp"
 
 namespace auvplan {
@@ -97,6 +98,10 @@ Expected<std::vector<double>> read_time_axis(const NetcdfFile& file, int t_dim) 
   if (!tu) return Unexpected(tu.error());
   auto values = io::detail::read_coordinate(file, *tc);
   if (!values) return values;
+  if (values->empty()) {
+    return fail(ErrorCode::invalid_data, "the time axis is empty (no records): the file holds no data", file.path(),
+                tc->name);
+  }
   for (double& v : *values) v = v * tu->seconds_per_unit + tu->epoch_offset_s;
   for (std::size_t i = 1; i < values->size(); ++i) {
     if (!((*values)[i] > (*values)[i - 1])) {
@@ -150,7 +155,9 @@ std::string joined(const std::vector<std::string>& items, const char* sep) {
 
 }  // namespace
 
-Expected<GeoCurrentData> read_currents(const CurrentSource& spec) {
+namespace io::detail {
+
+Expected<GeoCurrentData> read_currents_impl(const CurrentSource& spec, bool with_values) {
   if (spec.paths.empty()) {
     return fail(ErrorCode::invalid_argument, "no current file given (expected one or more paths)", "read_currents",
                 "paths");
@@ -243,7 +250,9 @@ Expected<GeoCurrentData> read_currents(const CurrentSource& spec) {
         return fail(ErrorCode::invalid_data, "depth levels differ from those of '" + spec.paths[0] + "'", path,
                     "depth");
       }
-      if (!(times.front() > out.time_s.back())) {
+      if (spec.files_are_ensemble_members) {
+        add_note(notes, "files read as ensemble members: their times may repeat (time_s is non-decreasing)");
+      } else if (!(times.front() > out.time_s.back())) {
         return fail(ErrorCode::invalid_data,
                     "first time " + io::detail::iso8601_utc(times.front()) + " is not after the last time " +
                         io::detail::iso8601_utc(out.time_s.back()) + " of the previous file (files are concatenated "
@@ -257,11 +266,23 @@ Expected<GeoCurrentData> read_currents(const CurrentSource& spec) {
 
   out.grid = hsel.grid;
   const std::size_t nx = out.grid.nx, ny = out.grid.ny, nz = out.depth_m.size(), nt = out.time_s.size();
-  const std::size_t total = nt * nz * ny * nx;
+  if (nx * ny * nz * nt == 0) {
+    return fail(ErrorCode::invalid_data, "the current variables hold no values (an axis has length 0)",
+                spec.paths[0], plans[0].east->name);
+  }
+  const std::size_t total = with_values ? nt * nz * ny * nx : 0;
   out.east_mps.assign(total, 0.0);
   out.north_mps.assign(total, 0.0);
   std::size_t t_offset = 0;
   for (FilePlan& plan : plans) {
+    if (!with_values) {  // metadata only (describe_netcdf_file): check the units, read nothing
+      for (const NcVariable* var : {plan.east, plan.north}) {
+        Expected<void> units_ok;
+        (void)speed_factor(plan.file, *var, notes, units_ok);
+        if (!units_ok) return Unexpected(units_ok.error());
+      }
+      continue;
+    }
     const AxisSelection tsel = io::detail::whole_axis(plan.nt, false);
     const std::size_t slice = plan.nt * nz * ny * nx;
     for (int component = 0; component < 2; ++component) {
@@ -287,7 +308,7 @@ Expected<GeoCurrentData> read_currents(const CurrentSource& spec) {
     if (!angles) return Unexpected(angles.error());
     add_note(notes, "grid-relative components " + plans[0].east->name + "/" + plans[0].north->name + " " + angles->how);
     const std::size_t plane = ny * nx;
-    for (std::size_t s = 0; s < nt * nz; ++s) {
+    for (std::size_t s = 0; with_values && s < nt * nz; ++s) {
       double* u = out.east_mps.data() + s * plane;
       double* v = out.north_mps.data() + s * plane;
       for (std::size_t c = 0; c < plane; ++c) {
@@ -312,7 +333,7 @@ Expected<GeoCurrentData> read_currents(const CurrentSource& spec) {
   return out;
 }
 
-Expected<GeoBathymetry> read_bathymetry(const BathymetrySource& spec) {
+Expected<GeoBathymetry> read_bathymetry_impl(const BathymetrySource& spec, bool with_values) {
   auto opened = NetcdfFile::open(spec.path);
   if (!opened) return Unexpected(opened.error());
   const NetcdfFile& file = *opened;
@@ -336,11 +357,13 @@ Expected<GeoBathymetry> read_bathymetry(const BathymetrySource& spec) {
   GeoBathymetry out;
   std::vector<std::string> notes = layout->notes;
   out.grid = sel->grid;
-  out.elevation_m.assign(out.grid.nx * out.grid.ny, 0.0);
-  const AxisSelection one = io::detail::whole_axis(1, false);
-  auto ok = io::detail::read_selected(file, var, *axes, one, one, sel->y, sel->x, 1, 0, out.elevation_m.data());
-  if (!ok) return Unexpected(ok.error());
-  io::detail::make_decoder(var).decode_in_place(out.elevation_m.data(), out.elevation_m.size());
+  if (with_values) {
+    out.elevation_m.assign(out.grid.nx * out.grid.ny, 0.0);
+    const AxisSelection one = io::detail::whole_axis(1, false);
+    auto ok = io::detail::read_selected(file, var, *axes, one, one, sel->y, sel->x, 1, 0, out.elevation_m.data());
+    if (!ok) return Unexpected(ok.error());
+    io::detail::make_decoder(var).decode_in_place(out.elevation_m.data(), out.elevation_m.size());
+  }
 
   const std::string units = io::detail::trim(var.text("units"));
   double factor = 1.0;
@@ -366,10 +389,55 @@ Expected<GeoBathymetry> read_bathymetry(const BathymetrySource& spec) {
   if (scale != 1.0) {
     for (double& v : out.elevation_m) v *= scale;
   }
+  // A land mask beside a model's bathymetry (ROMS-style files give h a value on land): applied only
+  // when its meaning is stated, see docs/data.md ("Land masks").
+  for (const auto& m : file.variables()) {
+    if (m.dim_ids != var.dim_ids || &m == &var) continue;
+    const std::string sn = io::detail::to_lower(io::detail::trim(m.text("standard_name")));
+    const std::string name = io::detail::to_lower(m.name);
+    double land_value = 0.0;
+    std::string meaning;
+    if (sn == "land_binary_mask") {
+      land_value = 1.0, meaning = "standard_name land_binary_mask (1 = land)";
+    } else if (sn == "sea_binary_mask") {
+      land_value = 0.0, meaning = "standard_name sea_binary_mask (0 = land)";
+    } else if (name == "mask_rho") {
+      land_value = 0.0, meaning = "ROMS mask_rho (0 = land)";
+    } else if (io::detail::to_lower(m.text("option_0")) == "land" && io::detail::to_lower(m.text("option_1")) == "water") {
+      land_value = 0.0, meaning = "option_0 = land, option_1 = water";
+    } else {
+      continue;
+    }
+    if (!with_values) {
+      notes.push_back("land mask '" + m.name + "' applied: " + meaning);
+      break;
+    }
+    std::vector<double> mask(out.elevation_m.size());
+    auto read = io::detail::read_selected(file, m, *axes, io::detail::whole_axis(1, false), io::detail::whole_axis(1, false),
+                                          sel->y, sel->x, 1, 0, mask.data());
+    if (!read) return Unexpected(read.error());
+    std::size_t masked = 0;
+    for (std::size_t n = 0; n < mask.size(); ++n) {
+      if (mask[n] == land_value && !std::isnan(out.elevation_m[n])) {
+        out.elevation_m[n] = kNaN;
+        ++masked;
+      }
+    }
+    notes.push_back("land mask '" + m.name + "' applied: " + meaning + "; " + std::to_string(masked) + " land nodes set missing");
+    break;
+  }
   out.provenance.path = spec.path;
   out.provenance.variable = var.name + " (" + choice->reason + ")";
   out.provenance.assumptions = std::move(notes);
   return out;
+}
+
+}  // namespace io::detail
+
+Expected<GeoCurrentData> read_currents(const CurrentSource& spec) { return io::detail::read_currents_impl(spec, true); }
+
+Expected<GeoBathymetry> read_bathymetry(const BathymetrySource& spec) {
+  return io::detail::read_bathymetry_impl(spec, true);
 }
 
 Expected<GeoBathymetry> derive_seabed_from_fill_mask(const GeoCurrentData& currents) {

@@ -4,6 +4,7 @@
 // test time (never committed).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -212,6 +213,27 @@ TEST(NetcdfBadInput, UnknownUnitsAreUnsupportedUnitsNamingTheAttribute) {
   }
 }
 
+TEST(NetcdfBadInput, DescribeReportsWhatWouldStopAReaderWithoutFailing) {
+  ScratchDir dir("bad_input");
+  SyntheticFile f = good_currents();
+  set_attribute(*find(f, "vo"), text("units", "furlongs per fortnight"));
+  const std::string path = dir.file("describe_units.nc");
+  ASSERT_TRUE(write_synthetic(path, f));
+  auto s = describe_netcdf_file(path);
+  ASSERT_TRUE(s) << s.error().describe();
+  EXPECT_TRUE(s->current_variables.empty());
+  ASSERT_EQ(s->problems.size(), 1u);
+  EXPECT_NE(s->problems[0].find("vo:units"), std::string::npos) << s->problems[0];
+  EXPECT_NE(s->problems[0].find("unsupported_units"), std::string::npos) << s->problems[0];
+  EXPECT_NE(s->to_text().find("problem: currents"), std::string::npos);
+  const std::string text_path = dir.file("notes.nc");
+  std::ofstream(text_path) << "not a netcdf file\n";
+  auto t = describe_netcdf_file(text_path);
+  ASSERT_FALSE(t);
+  EXPECT_EQ(t.error().code, ErrorCode::file_format);
+  EXPECT_EQ(t.error().source, text_path);
+}
+
 TEST(NetcdfBadInput, NaNCoordinateIsInvalidDataNamingVariableAndIndex) {
   ScratchDir dir("bad_input");
   SyntheticFile f = good_currents();
@@ -270,6 +292,52 @@ TEST(NetcdfBadInput, RegionOutsideTheDataIsInvalidDataNamingTheFile) {
   EXPECT_EQ(c.error().code, ErrorCode::invalid_data);
   EXPECT_EQ(c.error().source, path);
   EXPECT_NE(c.error().message.find("no grid node"), std::string::npos);
+}
+
+TEST(NetcdfBadInput, RepeatedTimesAreRejectedUnlessTheFilesAreEnsembleMembers) {
+  ScratchDir dir("bad_input");
+  const std::string a = dir.file("member1.nc"), b = dir.file("member2.nc");
+  ASSERT_TRUE(write_synthetic(a, good_currents()));
+  ASSERT_TRUE(write_synthetic(b, good_currents()));
+  CurrentSource spec;
+  spec.paths = {a, b};
+  auto c = read_currents(spec);
+  ASSERT_FALSE(c);
+  EXPECT_EQ(c.error().code, ErrorCode::invalid_data);
+  EXPECT_EQ(c.error().source, b);
+  EXPECT_EQ(c.error().field, "time");
+  spec.files_are_ensemble_members = true;
+  auto members = read_currents(spec);
+  ASSERT_TRUE(members) << members.error().describe();
+  EXPECT_EQ(members->time_s.size(), 4u);
+}
+
+TEST(NetcdfBadInput, EmptyDataAreInvalidDataNamingTheFile) {
+  ScratchDir dir("bad_input");
+  SyntheticFile f = good_currents();
+  f.dims[0].second = 0;  // an unlimited time dimension with no records
+  for (auto& v : f.variables) {
+    if (!v.dims.empty() && v.dims[0] == "time") v.values.clear();
+  }
+  const std::string path = dir.file("no_records.nc");
+  ASSERT_TRUE(write_synthetic(path, f));
+  const Error e = currents_error(path);
+  EXPECT_EQ(e.code, ErrorCode::invalid_data) << e.describe();
+  EXPECT_EQ(e.source, path);
+  EXPECT_EQ(e.field, "time");
+  SyntheticFile g = good_currents();
+  g.dims[1].second = 0;  // a depth axis of length 0 is not allowed as a fixed dimension: unlimited
+  g.dims[0].second = 2;
+  // netCDF-3 allows one unlimited dimension only; use a netCDF-4 file for this one.
+  g.cmode = NC_CLOBBER | NC_NETCDF4;
+  for (auto& v : g.variables) {
+    if (std::find(v.dims.begin(), v.dims.end(), "depth") != v.dims.end()) v.values.clear();
+  }
+  const std::string path2 = dir.file("no_levels.nc");
+  ASSERT_TRUE(write_synthetic(path2, g));
+  const Error e2 = currents_error(path2);
+  EXPECT_EQ(e2.code, ErrorCode::invalid_data) << e2.describe();
+  EXPECT_EQ(e2.source, path2);
 }
 
 TEST(NetcdfBadInput, FilesOnDifferentGridsAreNotConcatenated) {
