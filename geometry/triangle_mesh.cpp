@@ -325,6 +325,9 @@ Expected<TriangleMesh> TriangleMesh::read_file(const std::string& path) {
     return fail(ErrorCode::file_format, "mesh reader failed with an unknown exception", path);
   }
   if (polygons.empty()) return fail(ErrorCode::file_format, "mesh file contains no faces", path, "faces");
+  if (points.size() > std::numeric_limits<std::uint32_t>::max()) {
+    return fail(ErrorCode::file_format, "too many vertices (at most 2^32 are supported)", path);
+  }
   std::vector<Vec3> vertices;
   vertices.reserve(points.size());
   for (const auto& p : points) vertices.push_back({p.x(), p.y(), p.z()});
@@ -349,9 +352,6 @@ Expected<TriangleMesh> TriangleMesh::read_file(const std::string& path) {
       triangles.push_back({static_cast<std::uint32_t>(polygon[0]), static_cast<std::uint32_t>(polygon[k]),
                            static_cast<std::uint32_t>(polygon[k + 1])});
     }
-  }
-  if (points.size() > std::numeric_limits<std::uint32_t>::max()) {
-    return fail(ErrorCode::file_format, "too many vertices (at most 2^32 are supported)", path);
   }
   auto mesh = create(std::move(vertices), std::move(triangles));
   if (!mesh) return Unexpected(with_source(mesh.error(), path));

@@ -63,9 +63,9 @@ Q oracle_squared_distance(const Segment3& s, const std::array<Vec3, 3>& v) {
   const std::array<QVec, 3> g{d, scale(Q(-1), e1), scale(Q(-1), e2)};
   std::array<std::array<Q, 3>, 3> h;
   std::array<Q, 3> lin;
-  for (int i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < 3; ++i) {
     lin[i] = dotq(g[i], c0);
-    for (int j = 0; j < 3; ++j) h[i][j] = dotq(g[i], g[j]);
+    for (std::size_t j = 0; j < 3; ++j) h[i][j] = dotq(g[i], g[j]);
   }
   auto residual_sq = [&](const std::array<Q, 3>& w) {
     const QVec r = c0 + scale(w[0], g[0]) + scale(w[1], g[1]) + scale(w[2], g[2]);
@@ -99,9 +99,9 @@ Q oracle_squared_distance(const Segment3& s, const std::array<Vec3, 3>& v) {
       if (k > 0) {
         // Reduced normal equations (M^T H M) y = -M^T (lin + H base).
         std::array<Q, 3> grad;
-        for (int i = 0; i < 3; ++i) {
+        for (std::size_t i = 0; i < 3; ++i) {
           grad[i] = lin[i];
-          for (int j = 0; j < 3; ++j) grad[i] += h[i][j] * face.base[j];
+          for (std::size_t j = 0; j < 3; ++j) grad[i] += h[i][j] * face.base[j];
         }
         std::array<std::array<Q, 3>, 3> m{};
         std::array<Q, 3> rhs{};
@@ -110,12 +110,12 @@ Q oracle_squared_distance(const Segment3& s, const std::array<Vec3, 3>& v) {
         }
         for (std::size_t p = 0; p < k; ++p) {
           rhs[p] = 0;
-          for (int i = 0; i < 3; ++i) rhs[p] -= face.dirs[p][static_cast<std::size_t>(i)] * grad[i];
+          for (std::size_t i = 0; i < 3; ++i) rhs[p] -= face.dirs[p][i] * grad[i];
           for (std::size_t q = 0; q < k; ++q) {
             Q value = 0;
-            for (int i = 0; i < 3; ++i) {
-              for (int j = 0; j < 3; ++j) {
-                value += face.dirs[p][static_cast<std::size_t>(i)] * h[i][j] * face.dirs[q][static_cast<std::size_t>(j)];
+            for (std::size_t i = 0; i < 3; ++i) {
+              for (std::size_t j = 0; j < 3; ++j) {
+                value += face.dirs[p][i] * h[i][j] * face.dirs[q][j];
               }
             }
             m[p][q] = value;
@@ -526,6 +526,48 @@ TEST(MeshDistanceProperty, SingleTrianglePrimitiveMatchesTheOracle) {
   report("single triangle", tally);
   for (const auto& f : failures) ADD_FAILURE() << f;
   EXPECT_EQ(tally.violations, 0u);
+}
+
+}  // namespace
+
+namespace {
+
+// A fuzz of exactly constructed contacts (lattice coordinates keep every construction exact):
+// endpoint on a vertex, an edge midpoint or a face point, a segment through the face, a segment
+// along an edge, a point on a vertex. The design notes measured 30 libccd aborts in 289,000 such
+// contacts through FCL's GJK; here every one must be answered [0, 0] with contact Proven.
+TEST(MeshDistanceProperty, ConstructedContactsAreProvenWithoutAbort) {
+  const std::uint64_t seed = auvplan::testing::test_seed("MeshDistanceProperty.ConstructedContacts");
+  const std::uint64_t cases = auvplan::testing::scaled_cases(100000);
+  constexpr std::uint64_t kSegmentsPerMesh = 25;
+  constexpr std::array<int, 6> kContactKinds{2, 3, 4, 6, 8, 10};
+  std::size_t checked = 0;
+  std::size_t failures = 0;
+  for (std::uint64_t m = 0; m * kSegmentsPerMesh < cases; ++m) {
+    Sampler sampler{RandomStream::derive(seed, m), true, 1.0, {}};
+    sampler.scale = std::ldexp(1.0, static_cast<int>(sampler.rng.uniform_index(8)) - 3);
+    if (sampler.rng.uniform01() < 0.3) sampler.offset = {1e6, -1e6, 2.5e5};
+    const RandomMesh rm = random_mesh(sampler);
+    auto mesh = TriangleMesh::create(rm.vertices, rm.triangles);
+    ASSERT_TRUE(mesh) << mesh.error().describe();
+    for (std::uint64_t k = 0; k < kSegmentsPerMesh; ++k) {
+      const int kind = kContactKinds[sampler.rng.uniform_index(kContactKinds.size())];
+      const Segment3 s = random_segment(sampler, rm, kind);
+      const auto d = auvplan::segment_mesh_distance(*mesh, s);
+      ++checked;
+      const bool ok = d && d->distance_m == auvplan::Interval(0.0) && d->in_contact == Verdict::Proven;
+      if (!ok && ++failures <= 10) {
+        ADD_FAILURE() << "kind " << kind << " mesh " << m << ": "
+                      << (d ? "enclosure [" + std::to_string(d->distance_m.lo()) + ", " +
+                                  std::to_string(d->distance_m.hi()) + "], contact " +
+                                  std::string(auvplan::verdict_name(d->in_contact))
+                            : d.error().describe());
+      }
+    }
+  }
+  std::printf("[ stats    ] constructed contacts: %zu cases, %zu failures\n", checked, failures);
+  EXPECT_EQ(failures, 0u);
+  EXPECT_GE(checked, cases);
 }
 
 }  // namespace
