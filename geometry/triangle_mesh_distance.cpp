@@ -533,7 +533,7 @@ Expected<MeshDistance> segment_mesh_distance(const FpEnvironmentGuard& guard, co
                                              const Segment3& segment) {
   if (auto ok = validate_segment(segment); !ok) return Unexpected(ok.error());
   try {
-    return certified_distance(guard, mesh.data(), segment);
+    return certified_distance(guard, *mesh.data_, segment);
   } catch (const std::bad_alloc&) {
     return fail(ErrorCode::internal, "out of memory in the mesh distance certification", "segment_mesh_distance");
   } catch (const std::exception& e) {

@@ -32,6 +32,19 @@ struct TriangleMeshData;  // vertices, triangles, bounding-volume tree, FCL seed
 
 using TriangleIndices = std::array<std::uint32_t, 3>;
 
+// Certified Euclidean distance from a segment to a mesh.
+struct MeshDistance {
+  Interval distance_m;                // encloses min over the surface of the distance to the segment
+  std::size_t nearest_triangle = 0;   // a triangle whose certified upper bound is distance_m.hi()
+                                      // (the touching triangle when in contact)
+  Verdict in_contact = Verdict::Unknown;  // Proven: the segment touches or crosses the surface
+                                          // (distance_m == [0, 0]); Refuted: proven disjoint
+  // Diagnostics (how the answer was obtained; not part of the enclosure):
+  std::size_t triangles_certified = 0;  // triangles whose distance was enclosed (the rest were pruned)
+  std::size_t exact_fallbacks = 0;      // of those, how many needed exact (Epeck) evaluation
+  bool seeded_by_fcl = false;           // FCL supplied the first candidate triangle
+};
+
 class TriangleMesh {
  public:
   // Validates: at least one triangle, every vertex finite (non_finite_input) and inside the input
@@ -66,26 +79,14 @@ class TriangleMesh {
   [[nodiscard]] Vec3 bounds_min() const noexcept;
   [[nodiscard]] Vec3 bounds_max() const noexcept;
 
-  // Internal: the implementation's data (geometry/ only).
-  [[nodiscard]] const mesh_detail::TriangleMeshData& data() const noexcept { return *data_; }
+  // The distance computation reads the implementation's data (geometry/triangle_mesh_distance.cpp).
+  friend Expected<MeshDistance> segment_mesh_distance(const FpEnvironmentGuard& guard, const TriangleMesh& mesh,
+                                                      const Segment3& segment);
 
  private:
   explicit TriangleMesh(std::shared_ptr<const mesh_detail::TriangleMeshData> data) noexcept;
   // Immutable after construction, so copies share it.
   std::shared_ptr<const mesh_detail::TriangleMeshData> data_;
-};
-
-// Certified Euclidean distance from a segment to a mesh.
-struct MeshDistance {
-  Interval distance_m;                // encloses min over the surface of the distance to the segment
-  std::size_t nearest_triangle = 0;   // a triangle whose certified upper bound is distance_m.hi()
-                                      // (the touching triangle when in contact)
-  Verdict in_contact = Verdict::Unknown;  // Proven: the segment touches or crosses the surface
-                                          // (distance_m == [0, 0]); Refuted: proven disjoint
-  // Diagnostics (how the answer was obtained; not part of the enclosure):
-  std::size_t triangles_certified = 0;  // triangles whose distance was enclosed (the rest were pruned)
-  std::size_t exact_fallbacks = 0;      // of those, how many needed exact (Epeck) evaluation
-  bool seeded_by_fcl = false;           // FCL supplied the first candidate triangle
 };
 
 // Both endpoints must be in the input domain (finite, |x| <= 1e7 m): non_finite_input or
