@@ -444,7 +444,7 @@ TEST(MeshDistanceProperty, TouchingAndDegenerateContactsAreEnclosedWithoutAbort)
 // (grid parameters chosen so that binary64 holds them exactly).
 TEST(MeshDistanceProperty, GridMeshAgreesWithExactDistanceToTheTerrain) {
   const std::uint64_t seed = auvplan::testing::test_seed("MeshDistanceProperty.GridMesh");
-  const std::uint64_t segments = auvplan::testing::scaled_cases(1600);
+  const std::uint64_t segments = auvplan::testing::scaled_cases(3000);
   constexpr std::size_t nx = 12;
   constexpr std::size_t ny = 9;
   Tally tally;
@@ -492,6 +492,10 @@ TEST(MeshDistanceProperty, GridMeshAgreesWithExactDistanceToTheTerrain) {
                     std::round(rng.uniform(zlo, zhi) * 64.0) / 64.0};
       };
       Segment3 s{point(-110.0, -60.0), point(-110.0, -60.0)};
+      if (k % 4 != 0) {  // mostly path-like legs of up to about three cells, some across the map
+        s.b = s.a + Vec3{std::round(rng.uniform(-3.0, 3.0) * dx * 64.0) / 64.0,
+                         std::round(rng.uniform(-3.0, 3.0) * dy * 64.0) / 64.0, std::round(rng.uniform(-8.0, 8.0) * 64.0) / 64.0};
+      }
       if (k % 5 == 0) s.b = s.a;                                         // a point query
       if (k % 7 == 0) s.a = nodes[rng.uniform_index(nodes.size())];       // touching a node
       const Q exact = oracle_mesh_squared_distance(nodes, cells, s, true);
