@@ -139,7 +139,10 @@ def plot_3d(result, out_dir):
     if seabed:
         import numpy as np
 
-        lon, lat = np.meshgrid(seabed["lon_deg"], seabed["lat_deg"])
+        lon = np.array(seabed["lon_deg"], dtype=float)
+        lat = np.array(seabed["lat_deg"], dtype=float)
+        if lon.ndim == 1:
+            lon, lat = np.meshgrid(lon, lat)
         depth = np.array([[(d if d is not None else np.nan) for d in row] for row in seabed["depth_m"]])
         ax.plot_surface(lon, lat, -depth, cmap="terrain", alpha=0.5, linewidth=0)
     for route in result["routes"]:

@@ -151,7 +151,11 @@ int run_plan(const PlanArguments& args) {
     std::printf("\n");
   }
   if (args.plots) {
-    const std::string command = "python3 " + shell_quote(plotting_tool_path()) + " " +
+    // Debian's matplotlib belongs to the system interpreter; a python3 earlier on PATH (pyenv,
+    // a virtualenv) may not have it.
+    const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    std::fflush(stdout);
+    const std::string command = python + " " + shell_quote(plotting_tool_path()) + " " +
                                 shell_quote((out / "result.json").string()) + " --out " + shell_quote(out.string());
     const int status = std::system(command.c_str());
     if (status != 0) {

@@ -3,22 +3,11 @@
 #include <chrono>
 
 #include "auvplan/environment/environment_builder.hpp"
+#include "auvplan/evaluation/scenario_options.hpp"
 #include "auvplan/optimise/strategy_factory.hpp"
 #include "auvplan/planning/path_problem.hpp"
 
 namespace auvplan {
-
-EvaluatorOptions evaluator_options_for(const Scenario& scenario) {
-  EvaluatorOptions options;
-  options.route.free_points = scenario.route.free_control_points;
-  options.route.samples = scenario.route.samples;
-  options.clearance_margin_m = scenario.seabed_clearance_m;
-  options.max_operating_depth_m = scenario.depth_max_m;
-  options.min_depth_m = scenario.depth_min_m;
-  options.max_pitch_deg = scenario.vehicle.max_pitch_deg;
-  options.min_turning_radius_m = scenario.vehicle.min_turning_radius_m;
-  return options;
-}
 
 Expected<PlanResult> plan_routes_in(const Scenario& scenario, std::shared_ptr<const Environment> environment,
                                     const PlanRequest& request, const optimise::ProgressCallback& progress) {

@@ -11,6 +11,7 @@
 #include "auvplan/environment/environment.hpp"
 #include "auvplan/environment/scenario.hpp"
 #include "auvplan/evaluation/evaluator.hpp"
+#include "auvplan/evaluation/scenario_options.hpp"
 #include "auvplan/expected.hpp"
 #include "auvplan/optimise/optimiser.hpp"
 
@@ -40,10 +41,6 @@ struct PlanResult {
   std::string strategy;
   double wall_time_s = 0.0;                        // timing: not part of the deterministic content
 };
-
-// The evaluator's settings from a scenario (clearance margin, vehicle limits, route options,
-// depth limits).
-EvaluatorOptions evaluator_options_for(const Scenario& scenario);
 
 // Builds the environment of `scenario` (reading its data files) and plans. Errors name the input.
 Expected<PlanResult> plan_routes(const Scenario& scenario, const PlanRequest& request,
