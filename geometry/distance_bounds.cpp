@@ -21,7 +21,7 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// ---- fast path constants (docs/numerics-intervals.md, "Fast path: constants") -------------------
+// ---- fast path constants (docs/numerics-intervals.md, section 5.2) ------------------------------
 // Squared comparisons decide a sign: |fl(d.e) - D.E| <= gamma_5 |D||E| + 4 eta, and
 // (gamma_5 |D||E| + 4 eta)^2 <= 2^-96 * fl(sd * se) + 2^-1000 with a margin of about 20 (eta =
 // 2^-1075 is the underflow unit of a product); for D.F computed as fl(ae - sd) the bound is
