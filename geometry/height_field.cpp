@@ -469,6 +469,11 @@ Expected<Interval> seabed_elevation(const FpEnvironmentGuard& /*guard*/, const H
   return surface_over_box(field, u, v);
 }
 
+Expected<Interval> seabed_elevation(const HeightField& field, double x_m, double y_m) {
+  const FpEnvironmentGuard guard;
+  return seabed_elevation(guard, field, x_m, y_m);
+}
+
 Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard*/, const HeightField& field,
                                                const Segment3& segment) {
   constexpr const char* source = "vertical_clearance";

@@ -396,4 +396,9 @@ Expected<Interval> surface_distance(const FpEnvironmentGuard& guard, const Heigh
   return sqrt_of_nonnegative_part(squared).value;
 }
 
+Expected<Interval> surface_distance(const HeightField& field, const Segment3& segment) {
+  const FpEnvironmentGuard guard;
+  return surface_distance(guard, field, segment);
+}
+
 }  // namespace auvplan

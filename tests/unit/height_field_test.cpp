@@ -285,6 +285,22 @@ TEST(HeightFieldSurfaceDistance, CrossingOrTouchingGivesZero) {
   EXPECT_LT(touching->hi(), 1e-6);
 }
 
+TEST(HeightFieldSurfaceDistance, OverloadsWithoutGuardTakeTheirOwnAndAgree) {
+  const HeightField f = spiked();
+  const Segment3 s{{12.0, 31.0, -40.0}, {77.0, 64.0, -45.0}};
+  const FpEnvironmentGuard guard;
+  EXPECT_EQ(*surface_distance(f, s), *surface_distance(guard, f, s));
+  EXPECT_EQ(*seabed_elevation(f, 55.0, 55.0), *seabed_elevation(guard, f, 55.0, 55.0));
+}
+
+TEST(HeightFieldSurfaceDistance, SegmentLeavingTheGridIsAnError) {
+  const HeightField f = flat(-10.0);
+  const auto d = surface_distance(f, {{5.0, 5.0, 0.0}, {150.0, 5.0, 0.0}});
+  ASSERT_FALSE(d.has_value());
+  EXPECT_EQ(d.error().code, ErrorCode::position_outside_data);
+  EXPECT_EQ(d.error().source, "surface_distance");
+}
+
 TEST(HeightFieldSurfaceDistance, SegmentEntirelyBelowTheSurfaceHasPositiveDistance) {
   const HeightField f = flat(-100.0);
   const FpEnvironmentGuard guard;

@@ -63,6 +63,7 @@ struct VerticalClearance {
 
 // Rigorous seabed elevation under (x, y); out_of_domain outside the grid.
 Expected<Interval> seabed_elevation(const FpEnvironmentGuard& guard, const HeightField& field, double x_m, double y_m);
+Expected<Interval> seabed_elevation(const HeightField& field, double x_m, double y_m);
 
 // Exact (enclosed) minimum vertical clearance of a segment whose horizontal projection lies inside
 // the grid; position_outside_data if any part of it is outside.
@@ -77,5 +78,6 @@ Verdict certainly_clear_by(const VerticalClearance& clearance, double margin_m) 
 // Enclosure of the Euclidean distance from the segment to the triangulated surface (0 if they
 // touch or cross), for final checks and hull-radius certification.
 Expected<Interval> surface_distance(const FpEnvironmentGuard& guard, const HeightField& field, const Segment3& segment);
+Expected<Interval> surface_distance(const HeightField& field, const Segment3& segment);
 
 }  // namespace auvplan
