@@ -103,8 +103,10 @@ HeightField make_terrain(std::size_t n) {
   std::vector<double> z(n * n);
   for (std::size_t j = 0; j < n; ++j) {
     for (std::size_t i = 0; i < n; ++i) {
-      z[j * n + i] = -2000.0 + 300.0 * std::sin(0.05 * static_cast<double>(i)) * std::cos(0.07 * static_cast<double>(j)) +
-                     20.0 * rng.uniform01();
+      z[j * n + i] =
+          -2000.0 +
+          300.0 * std::sin(0.05 * static_cast<double>(i)) * std::cos(0.07 * static_cast<double>(j)) +
+          20.0 * rng.uniform01();
     }
   }
   // UTM-like origin: the rigorous walk must cope with large offsets at no extra cost.
@@ -125,8 +127,10 @@ std::vector<Segment3> make_segments(const HeightField& f, bool legs) {
   const double w = static_cast<double>(f.nx() - 1) * f.spacing_x_m();
   std::vector<Segment3> out;
   for (int k = 0; k < 256; ++k) {
-    const double ax = f.origin_x_m() + rng.uniform(0.01, 0.99) * w, ay = f.origin_y_m() + rng.uniform(0.01, 0.99) * w;
-    double bx = f.origin_x_m() + rng.uniform(0.01, 0.99) * w, by = f.origin_y_m() + rng.uniform(0.01, 0.99) * w;
+    const double ax = f.origin_x_m() + rng.uniform(0.01, 0.99) * w,
+                 ay = f.origin_y_m() + rng.uniform(0.01, 0.99) * w;
+    double bx = f.origin_x_m() + rng.uniform(0.01, 0.99) * w,
+           by = f.origin_y_m() + rng.uniform(0.01, 0.99) * w;
     if (legs) {
       const double angle = rng.uniform(0.0, 6.283185307179586), len = 6.0 * f.spacing_x_m();
       bx = std::clamp(ax + len * std::cos(angle), f.origin_x_m() + 1.0, f.origin_x_m() + w - 1.0);
@@ -158,7 +162,8 @@ void run(benchmark::State& state, bool rigorous, bool legs) {
     segs += 1.0;
   }
   state.counters["cells_per_segment"] = benchmark::Counter(cells / std::max(segs, 1.0));
-  state.counters["time_per_cell"] = benchmark::Counter(cells, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["time_per_cell"] =
+      benchmark::Counter(cells, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // Peer baseline for surface_distance: what one writes with CGAL's plain double kernel: the
@@ -179,8 +184,8 @@ double plain_surface_distance(const HeightField& f, const Segment3& s) {
   const K::Point_3 a(s.a.x, s.a.y, s.a.z), b(s.b.x, s.b.y, s.b.z);
   const K::Segment_3 seg(a, b);
   auto node = [&](std::size_t i, std::size_t j) {
-    return K::Point_3(f.origin_x_m() + static_cast<double>(i) * hx, f.origin_y_m() + static_cast<double>(j) * hy,
-                      f.node_elevation_m(i, j));
+    return K::Point_3(f.origin_x_m() + static_cast<double>(i) * hx,
+                      f.origin_y_m() + static_cast<double>(j) * hy, f.node_elevation_m(i, j));
   };
   double best = vc * vc;
   for (std::size_t j = j0; j <= j1; ++j) {
@@ -191,7 +196,8 @@ double plain_surface_distance(const HeightField& f, const Segment3& s) {
         best = std::min(best, CGAL::squared_distance(a, tri));
         best = std::min(best, CGAL::squared_distance(b, tri));
         for (int e = 0; e < 3; ++e) {
-          best = std::min(best, CGAL::squared_distance(seg, K::Segment_3(tri.vertex(e), tri.vertex((e + 1) % 3))));
+          best = std::min(best,
+                          CGAL::squared_distance(seg, K::Segment_3(tri.vertex(e), tri.vertex((e + 1) % 3))));
         }
       }
     }
@@ -225,15 +231,27 @@ void run_distance(benchmark::State& state, bool rigorous) {
   }
 }
 
-void BM_Rigorous_SurfaceDistance_Leg(benchmark::State& s) { run_distance(s, true); }
-void BM_PlainDoublePeer_SurfaceDistance_Leg(benchmark::State& s) { run_distance(s, false); }
+void BM_Rigorous_SurfaceDistance_Leg(benchmark::State& s) {
+  run_distance(s, true);
+}
+void BM_PlainDoublePeer_SurfaceDistance_Leg(benchmark::State& s) {
+  run_distance(s, false);
+}
 BENCHMARK(BM_Rigorous_SurfaceDistance_Leg)->Arg(40)->Arg(500);
 BENCHMARK(BM_PlainDoublePeer_SurfaceDistance_Leg)->Arg(40)->Arg(500);
 
-void BM_Rigorous_Crossing(benchmark::State& s) { run(s, true, false); }
-void BM_PlainDouble_Crossing(benchmark::State& s) { run(s, false, false); }
-void BM_Rigorous_Leg(benchmark::State& s) { run(s, true, true); }
-void BM_PlainDouble_Leg(benchmark::State& s) { run(s, false, true); }
+void BM_Rigorous_Crossing(benchmark::State& s) {
+  run(s, true, false);
+}
+void BM_PlainDouble_Crossing(benchmark::State& s) {
+  run(s, false, false);
+}
+void BM_Rigorous_Leg(benchmark::State& s) {
+  run(s, true, true);
+}
+void BM_PlainDouble_Leg(benchmark::State& s) {
+  run(s, false, true);
+}
 
 BENCHMARK(BM_Rigorous_Crossing)->Arg(40)->Arg(500)->Arg(2000);
 BENCHMARK(BM_PlainDouble_Crossing)->Arg(40)->Arg(500)->Arg(2000);

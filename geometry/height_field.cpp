@@ -38,13 +38,13 @@ constexpr std::size_t kMaxNodesPerAxis = std::size_t{1} << 26;
 
 Expected<void> check_coordinate(double value, const char* field) {
   if (!std::isfinite(value)) {
-    return fail(ErrorCode::non_finite_input, std::string("expected a finite number, got ") + std::to_string(value),
-                kCreateSource, field);
+    return fail(ErrorCode::non_finite_input,
+                std::string("expected a finite number, got ") + std::to_string(value), kCreateSource, field);
   }
   if (std::fabs(value) > kMaxCoordinateMagnitude_m) {
     return fail(ErrorCode::out_of_domain,
-                std::string("expected |value| <= 1e7 m (the input domain), got ") + std::to_string(value), kCreateSource,
-                field);
+                std::string("expected |value| <= 1e7 m (the input domain), got ") + std::to_string(value),
+                kCreateSource, field);
   }
   return {};
 }
@@ -78,7 +78,9 @@ inline double linear_hi(const Interval& c0, const Interval& c1, double t) noexce
 }
 
 // The exact difference of two doubles, enclosed.
-inline Interval diff(double a, double b) noexcept { return Interval(a) - Interval(b); }
+inline Interval diff(double a, double b) noexcept {
+  return Interval(a) - Interval(b);
+}
 
 inline std::int64_t floor_index(double x) noexcept {
   // Callers pass values proven to lie within the grid's index range up to rounding; the clamp
@@ -95,7 +97,9 @@ inline std::int64_t clamp_index(std::int64_t i, std::int64_t lo, std::int64_t hi
 
 // The sign of a difference b - a of two doubles is exact (floating subtraction of distinct
 // doubles never yields zero under gradual underflow, and preserves order).
-inline int exact_sign_of_difference(double b, double a) noexcept { return b > a ? 1 : (b < a ? -1 : 0); }
+inline int exact_sign_of_difference(double b, double a) noexcept {
+  return b > a ? 1 : (b < a ? -1 : 0);
+}
 
 // Per-segment data: grid coordinates of the start point and their rates along t, enclosed.
 struct SegmentInGrid {
@@ -155,7 +159,8 @@ inline Interval crossing(const Interval& q0, const Interval& dq, double level) n
   const double n_lo = round_down(level - q0.hi());
   const double n_hi = round_up(level - q0.lo());
   if (dq.lo() > 0.0) {
-    return {round_down(n_lo / (n_lo >= 0.0 ? dq.hi() : dq.lo())), round_up(n_hi / (n_hi >= 0.0 ? dq.lo() : dq.hi()))};
+    return {round_down(n_lo / (n_lo >= 0.0 ? dq.hi() : dq.lo())),
+            round_up(n_hi / (n_hi >= 0.0 ? dq.lo() : dq.hi()))};
   }
   if (dq.hi() < 0.0) {
     // n / d = (-n) / (-d) with -d > 0.
@@ -168,10 +173,12 @@ inline Interval crossing(const Interval& q0, const Interval& dq, double level) n
 // Bounds of a product of two finite intervals, one bound at a time (the walk needs lower bounds
 // first and upper bounds only when they can improve the result).
 inline double product_hi(const Interval& a, const Interval& b) noexcept {
-  return round_up(std::max(std::max(a.lo() * b.lo(), a.lo() * b.hi()), std::max(a.hi() * b.lo(), a.hi() * b.hi())));
+  return round_up(
+      std::max(std::max(a.lo() * b.lo(), a.lo() * b.hi()), std::max(a.hi() * b.lo(), a.hi() * b.hi())));
 }
 inline double product_lo(const Interval& a, const Interval& b) noexcept {
-  return round_down(std::min(std::min(a.lo() * b.lo(), a.lo() * b.hi()), std::min(a.hi() * b.lo(), a.hi() * b.hi())));
+  return round_down(
+      std::min(std::min(a.lo() * b.lo(), a.lo() * b.hi()), std::min(a.hi() * b.lo(), a.hi() * b.hi())));
 }
 
 // Crossing parameters of one family of lines q = level along the segment, by multiplication with
@@ -288,7 +295,8 @@ double clearance_hi_at(const HeightField& f, const SegmentInGrid& g, double t) n
   return (z - surface_over_box(f, u, v)).hi();
 }
 
-Expected<void> check_segment(const HeightField& f, const Segment3& s, const SegmentInGrid& g, const char* source) {
+Expected<void> check_segment(const HeightField& f, const Segment3& s, const SegmentInGrid& g,
+                             const char* source) {
   const struct {
     double value;
     const char* name;
@@ -296,12 +304,12 @@ Expected<void> check_segment(const HeightField& f, const Segment3& s, const Segm
                      {s.b.x, "segment.b.x"}, {s.b.y, "segment.b.y"}, {s.b.z, "segment.b.z"}};
   for (const auto& c : coordinates) {
     if (!std::isfinite(c.value)) {
-      return fail(ErrorCode::non_finite_input, "expected a finite coordinate, got " + std::to_string(c.value), source,
-                  c.name);
+      return fail(ErrorCode::non_finite_input, "expected a finite coordinate, got " + std::to_string(c.value),
+                  source, c.name);
     }
     if (std::fabs(c.value) > kMaxCoordinateMagnitude_m) {
-      return fail(ErrorCode::out_of_domain, "expected |coordinate| <= 1e7 m, got " + std::to_string(c.value), source,
-                  c.name);
+      return fail(ErrorCode::out_of_domain, "expected |coordinate| <= 1e7 m, got " + std::to_string(c.value),
+                  source, c.name);
     }
   }
   const double last_u = static_cast<double>(f.nx() - 1);
@@ -347,8 +355,8 @@ bool all_node_differences_exact(const HeightField& f) noexcept {
     for (std::size_t i = 0; i + 1 < f.nx(); ++i) {
       const double h00 = f.node_elevation_m(i, j), h10 = f.node_elevation_m(i + 1, j);
       const double h01 = f.node_elevation_m(i, j + 1), h11 = f.node_elevation_m(i + 1, j + 1);
-      if (!difference_is_exact(h10, h00) || !difference_is_exact(h11, h10) || !difference_is_exact(h11, h01) ||
-          !difference_is_exact(h01, h00)) {
+      if (!difference_is_exact(h10, h00) || !difference_is_exact(h11, h10) ||
+          !difference_is_exact(h11, h01) || !difference_is_exact(h01, h00)) {
         return false;
       }
     }
@@ -356,12 +364,9 @@ bool all_node_differences_exact(const HeightField& f) noexcept {
   return true;
 }
 
-// Bounds of g * x for a point g.
+// Upper bound of g * x for a point g.
 inline double point_product_hi(double g, const Interval& x) noexcept {
   return round_up(std::max(g * x.lo(), g * x.hi()));
-}
-inline double point_product_lo(double g, const Interval& x) noexcept {
-  return round_down(std::min(g * x.lo(), g * x.hi()));
 }
 
 }  // namespace
@@ -376,14 +381,16 @@ Expected<HeightField> HeightField::create(double origin_x_m, double origin_y_m, 
   if (auto ok = check_spacing(spacing_x_m, "spacing_x_m"); !ok) return Unexpected(ok.error());
   if (auto ok = check_spacing(spacing_y_m, "spacing_y_m"); !ok) return Unexpected(ok.error());
   if (nx < 2 || nx > kMaxNodesPerAxis) {
-    return fail(ErrorCode::invalid_argument,
-                "expected 2 <= nx <= " + std::to_string(kMaxNodesPerAxis) + " grid nodes, got " + std::to_string(nx),
-                kCreateSource, "nx");
+    return fail(
+        ErrorCode::invalid_argument,
+        "expected 2 <= nx <= " + std::to_string(kMaxNodesPerAxis) + " grid nodes, got " + std::to_string(nx),
+        kCreateSource, "nx");
   }
   if (ny < 2 || ny > kMaxNodesPerAxis) {
-    return fail(ErrorCode::invalid_argument,
-                "expected 2 <= ny <= " + std::to_string(kMaxNodesPerAxis) + " grid nodes, got " + std::to_string(ny),
-                kCreateSource, "ny");
+    return fail(
+        ErrorCode::invalid_argument,
+        "expected 2 <= ny <= " + std::to_string(kMaxNodesPerAxis) + " grid nodes, got " + std::to_string(ny),
+        kCreateSource, "ny");
   }
   if (elevation_m.size() != nx * ny) {
     return fail(ErrorCode::invalid_argument,
@@ -394,8 +401,10 @@ Expected<HeightField> HeightField::create(double origin_x_m, double origin_y_m, 
   {
     const FpEnvironmentGuard guard;
     // The far edge, outward rounded, must stay inside the input domain.
-    const Interval far_x = Interval(origin_x_m) + Interval(static_cast<double>(nx - 1)) * Interval(spacing_x_m);
-    const Interval far_y = Interval(origin_y_m) + Interval(static_cast<double>(ny - 1)) * Interval(spacing_y_m);
+    const Interval far_x =
+        Interval(origin_x_m) + Interval(static_cast<double>(nx - 1)) * Interval(spacing_x_m);
+    const Interval far_y =
+        Interval(origin_y_m) + Interval(static_cast<double>(ny - 1)) * Interval(spacing_y_m);
     if (far_x.magnitude() > kMaxCoordinateMagnitude_m) {
       return fail(ErrorCode::out_of_domain,
                   "expected the grid to end within |x| <= 1e7 m; origin_x_m + (nx - 1) * spacing_x_m = " +
@@ -415,11 +424,13 @@ Expected<HeightField> HeightField::create(double origin_x_m, double origin_y_m, 
       const std::string where = "elevation_m[" + std::to_string(k) + "]";
       const std::string node = " (node i=" + std::to_string(k % nx) + ", j=" + std::to_string(k / nx) + ")";
       if (!std::isfinite(e)) {
-        return fail(ErrorCode::non_finite_input, "expected a finite elevation" + node + ", got " + std::to_string(e),
-                    kCreateSource, where);
+        return fail(ErrorCode::non_finite_input,
+                    "expected a finite elevation" + node + ", got " + std::to_string(e), kCreateSource,
+                    where);
       }
-      return fail(ErrorCode::out_of_domain, "expected |elevation| <= 1e7 m" + node + ", got " + std::to_string(e),
-                  kCreateSource, where);
+      return fail(ErrorCode::out_of_domain,
+                  "expected |elevation| <= 1e7 m" + node + ", got " + std::to_string(e), kCreateSource,
+                  where);
     }
   }
   HeightField field;
@@ -450,7 +461,8 @@ Expected<Interval> seabed_elevation(const FpEnvironmentGuard& /*guard*/, const H
                                     double y_m) {
   constexpr const char* source = "seabed_elevation";
   if (!std::isfinite(x_m) || !std::isfinite(y_m)) {
-    return fail(ErrorCode::non_finite_input, "expected finite coordinates", source, std::isfinite(x_m) ? "y_m" : "x_m");
+    return fail(ErrorCode::non_finite_input, "expected finite coordinates", source,
+                std::isfinite(x_m) ? "y_m" : "x_m");
   }
   const Interval u = diff(x_m, field.origin_x_m()) / Interval(field.spacing_x_m());
   const Interval v = diff(y_m, field.origin_y_m()) / Interval(field.spacing_y_m());
@@ -515,13 +527,14 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
   const std::int64_t m_end = forward_u ? m_last + 1 : m_first - 1;
   // Upper bound of one triangle's clearance at certified points of its range (or, for a sliver or
   // boundary contact, by box evaluation at its superset's ends).
-  auto offer_triangle_upper = [&](std::size_t mi, std::size_t ji, int half, const TRange& r, const Interval& um,
-                                  const Interval& vj) {
+  auto offer_triangle_upper = [&](std::size_t mi, std::size_t ji, int half, const TRange& r,
+                                  const Interval& um, const Interval& vj) {
     TrianglePlane p;
     if (exact_slopes) {
       const double h00 = field.node_elevation_m(mi, ji);
       const double h11 = field.node_elevation_m(mi + 1, ji + 1);
-      const double corner = half == 0 ? field.node_elevation_m(mi + 1, ji) : field.node_elevation_m(mi, ji + 1);
+      const double corner =
+          half == 0 ? field.node_elevation_m(mi + 1, ji) : field.node_elevation_m(mi, ji + 1);
       p = {Interval(h00), Interval(half == 0 ? corner - h00 : h11 - corner),
            Interval(half == 0 ? h11 - corner : corner - h00)};
     } else {
@@ -541,128 +554,132 @@ Expected<VerticalClearance> vertical_clearance(const FpEnvironmentGuard& /*guard
   // The walk. With in_loop_upper, every triangle whose lower bound beats the current upper bound
   // also offers its upper bound (the slower, always tight variant).
   auto walk = [&](bool in_loop_upper) {
-  Interval cross_m;
-  Interval cross_m1;
-  if (g.du_sign != 0) cross_m = u_cross(forward_u ? m_begin : m_begin + 1);
+    Interval cross_m;
+    Interval cross_m1;
+    if (g.du_sign != 0) cross_m = u_cross(forward_u ? m_begin : m_begin + 1);
 
-  for (std::int64_t m = m_begin; m != m_end; m += m_step) {
-    // Column slab u in [m, m+1]: superset t-range of the segment inside it.
-    double col_lo = 0.0;
-    double col_hi = 1.0;
-    Interval cross_left;   // crossing with u = m
-    Interval cross_right;  // crossing with u = m + 1
-    if (g.du_sign != 0) {
-      cross_m1 = u_cross(forward_u ? m + 1 : m);  // the far line of this column in travel order
-      if (forward_u) {
-        cross_left = cross_m;
-        cross_right = cross_m1;
-        col_lo = std::max(0.0, cross_left.lo());
-        col_hi = std::min(1.0, cross_right.hi());
-      } else {
-        cross_right = cross_m;
-        cross_left = cross_m1;
-        col_lo = std::max(0.0, cross_right.lo());
-        col_hi = std::min(1.0, cross_left.hi());
-      }
-      cross_m = cross_m1;
-    }
-    if (col_lo > col_hi) continue;
-    // Rows met by the segment over that t-range (v is linear in t).
-    const Interval v_a = g.v0 + times_nonnegative(col_lo, g.dv);
-    const Interval v_b = g.v0 + times_nonnegative(col_hi, g.dv);
-    const std::int64_t j_first = clamp_index(floor_index(std::min(v_a.lo(), v_b.lo())), 0, last_j);
-    const std::int64_t j_last = clamp_index(floor_index(std::max(v_a.hi(), v_b.hi())), 0, last_j);
-    const bool forward_v = g.dv_sign >= 0;
-    const std::int64_t j_step = forward_v ? 1 : -1;
-    const std::int64_t j_begin = forward_v ? j_first : j_last;
-    const std::int64_t j_end = forward_v ? j_last + 1 : j_first - 1;
-
-    const auto md = static_cast<double>(m);
-    const Interval um = g.u0 - Interval(md);
-    const Interval u_left0 = g.u0, u_left1 = g.u1;  // u at the ends, for the constant case
-    Interval cross_v_next;
-    if (g.dv_sign != 0) cross_v_next = v_solver.at(static_cast<double>(forward_v ? j_begin : j_begin + 1));
-    for (std::int64_t j = j_begin; j != j_end; j += j_step) {
-      const auto jd = static_cast<double>(j);
-      Interval cross_bottom;  // v = j
-      Interval cross_top;     // v = j + 1
-      if (g.dv_sign != 0) {
-        const Interval far = v_solver.at(forward_v ? jd + 1.0 : jd);
-        if (forward_v) {
-          cross_bottom = cross_v_next;
-          cross_top = far;
+    for (std::int64_t m = m_begin; m != m_end; m += m_step) {
+      // Column slab u in [m, m+1]: superset t-range of the segment inside it.
+      double col_lo = 0.0;
+      double col_hi = 1.0;
+      Interval cross_left;   // crossing with u = m
+      Interval cross_right;  // crossing with u = m + 1
+      if (g.du_sign != 0) {
+        cross_m1 = u_cross(forward_u ? m + 1 : m);  // the far line of this column in travel order
+        if (forward_u) {
+          cross_left = cross_m;
+          cross_right = cross_m1;
+          col_lo = std::max(0.0, cross_left.lo());
+          col_hi = std::min(1.0, cross_right.hi());
         } else {
-          cross_top = cross_v_next;
-          cross_bottom = far;
+          cross_right = cross_m;
+          cross_left = cross_m1;
+          col_lo = std::max(0.0, cross_right.lo());
+          col_hi = std::min(1.0, cross_left.hi());
         }
-        cross_v_next = far;
+        cross_m = cross_m1;
       }
-      const double k = md - jd;  // the cell's diagonal w = k
-      Interval cross_diag;
-      if (g.dw_sign == 1 || g.dw_sign == -1) cross_diag = w_solver.at(k);
+      if (col_lo > col_hi) continue;
+      // Rows met by the segment over that t-range (v is linear in t).
+      const Interval v_a = g.v0 + times_nonnegative(col_lo, g.dv);
+      const Interval v_b = g.v0 + times_nonnegative(col_hi, g.dv);
+      const std::int64_t j_first = clamp_index(floor_index(std::min(v_a.lo(), v_b.lo())), 0, last_j);
+      const std::int64_t j_last = clamp_index(floor_index(std::max(v_a.hi(), v_b.hi())), 0, last_j);
+      const bool forward_v = g.dv_sign >= 0;
+      const std::int64_t j_step = forward_v ? 1 : -1;
+      const std::int64_t j_begin = forward_v ? j_first : j_last;
+      const std::int64_t j_end = forward_v ? j_last + 1 : j_first - 1;
 
-      // Lower-right triangle: u <= m+1, v >= j, w >= k. Upper-left: u >= m, v <= j+1, w <= k.
-      TRange lr;
-      TRange ul;
-      apply_constraint(lr, false, g.du_sign, cross_right, u_left0, u_left1, md + 1.0);
-      apply_constraint(lr, true, g.dv_sign, cross_bottom, g.v0, g.v1, jd);
-      apply_constraint(lr, true, g.dw_sign, cross_diag, g.w0, w1, k);
-      apply_constraint(ul, true, g.du_sign, cross_left, u_left0, u_left1, md);
-      apply_constraint(ul, false, g.dv_sign, cross_top, g.v0, g.v1, jd + 1.0);
-      apply_constraint(ul, false, g.dw_sign, cross_diag, g.w0, w1, k);
-      if (!lr.possibly_nonempty() && !ul.possibly_nonempty()) continue;
-      ++cells;
-
-      const auto mi = static_cast<std::size_t>(m);
-      const auto ji = static_cast<std::size_t>(j);
-      // Branch and bound: on this cell c(t) >= (lowest segment z over the cell's t-range) - (highest
-      // node of the cell), since each plane stays between its vertices' elevations. A cell whose
-      // bound is not below the best lower bound so far cannot lower it, nor hold a minimum that the
-      // current [best_lo, best_hi] misses (docs/numerics-heightfield.md, section 3, "Cost").
-      {
-        const double t_first = std::min(lr.possibly_nonempty() ? lr.sup_lo : 1.0, ul.possibly_nonempty() ? ul.sup_lo : 1.0);
-        const double t_last = std::max(lr.possibly_nonempty() ? lr.sup_hi : 0.0, ul.possibly_nonempty() ? ul.sup_hi : 0.0);
-        const double seg_z_lo = std::min(round_down(g.z0.lo() + round_down(t_first * g.dz.lo())),
-                                          round_down(g.z0.lo() + round_down(t_last * g.dz.lo())));
-        const double cell_top = std::max(std::max(field.node_elevation_m(mi, ji), field.node_elevation_m(mi + 1, ji)),
-                                         std::max(field.node_elevation_m(mi, ji + 1), field.node_elevation_m(mi + 1, ji + 1)));
-        if (round_down(seg_z_lo - cell_top) >= (in_loop_upper ? best_hi : best_lo)) continue;
-      }
-      const Interval vj = g.v0 - Interval(jd);
-      for (int half = 0; half < 2; ++half) {
-        const TRange& r = half == 0 ? lr : ul;
-        // Computed even for a certainly empty range and then discarded by a select: the branch
-        // would be mispredicted about half the time (many cells are met in one triangle only).
-        // c_T(t) = C0 + t C1 with C0 = z0 - S(P(0)) on this plane, C1 = dz - g1 du - g2 dv.
-        // Lower bounds first: C0.lo = z0 - (h00 + g1 um + g2 vj).hi, C1.lo likewise.
-        double s0_hi = 0.0, s1_hi = 0.0;
-        const double h00 = field.node_elevation_m(mi, ji);
-        TrianglePlane p;
-        double g1 = 0.0, g2 = 0.0;
-        if (exact_slopes) {
-          // Point slopes (exact differences, checked at creation).
-          const double h11 = field.node_elevation_m(mi + 1, ji + 1);
-          const double corner = half == 0 ? field.node_elevation_m(mi + 1, ji) : field.node_elevation_m(mi, ji + 1);
-          g1 = half == 0 ? corner - h00 : h11 - corner;
-          g2 = half == 0 ? h11 - corner : corner - h00;
-          s0_hi = round_up(round_up(h00 + point_product_hi(g1, um)) + point_product_hi(g2, vj));
-          s1_hi = round_up(point_product_hi(g1, g.du) + point_product_hi(g2, g.dv));
-        } else {
-          p = half == 0 ? plane_lr(field, mi, ji) : plane_ul(field, mi, ji);
-          s0_hi = round_up(round_up(p.h00.hi() + product_hi(p.g1, um)) + product_hi(p.g2, vj));
-          s1_hi = round_up(product_hi(p.g1, g.du) + product_hi(p.g2, g.dv));
+      const auto md = static_cast<double>(m);
+      const Interval um = g.u0 - Interval(md);
+      const Interval u_left0 = g.u0, u_left1 = g.u1;  // u at the ends, for the constant case
+      Interval cross_v_next;
+      if (g.dv_sign != 0) cross_v_next = v_solver.at(static_cast<double>(forward_v ? j_begin : j_begin + 1));
+      for (std::int64_t j = j_begin; j != j_end; j += j_step) {
+        const auto jd = static_cast<double>(j);
+        Interval cross_bottom;  // v = j
+        Interval cross_top;     // v = j + 1
+        if (g.dv_sign != 0) {
+          const Interval far = v_solver.at(forward_v ? jd + 1.0 : jd);
+          if (forward_v) {
+            cross_bottom = cross_v_next;
+            cross_top = far;
+          } else {
+            cross_top = cross_v_next;
+            cross_bottom = far;
+          }
+          cross_v_next = far;
         }
-        const double c0_lo = round_down(g.z0.lo() - s0_hi);
-        const double c1_lo = round_down(g.dz.lo() - s1_hi);
-        const double lo_value = std::min(round_down(c0_lo + round_down(r.sup_lo * c1_lo)),
-                                         round_down(c0_lo + round_down(r.sup_hi * c1_lo)));
-        const double lo = r.possibly_nonempty() ? lo_value : std::numeric_limits<double>::infinity();
-        best_lo = std::min(best_lo, lo);
-        if (lo < best_candidate.lo) best_candidate = {lo, mi, ji, half, r, um, vj};
-        if (in_loop_upper && lo < best_hi) offer_triangle_upper(mi, ji, half, r, um, vj);
+        const double k = md - jd;  // the cell's diagonal w = k
+        Interval cross_diag;
+        if (g.dw_sign == 1 || g.dw_sign == -1) cross_diag = w_solver.at(k);
+
+        // Lower-right triangle: u <= m+1, v >= j, w >= k. Upper-left: u >= m, v <= j+1, w <= k.
+        TRange lr;
+        TRange ul;
+        apply_constraint(lr, false, g.du_sign, cross_right, u_left0, u_left1, md + 1.0);
+        apply_constraint(lr, true, g.dv_sign, cross_bottom, g.v0, g.v1, jd);
+        apply_constraint(lr, true, g.dw_sign, cross_diag, g.w0, w1, k);
+        apply_constraint(ul, true, g.du_sign, cross_left, u_left0, u_left1, md);
+        apply_constraint(ul, false, g.dv_sign, cross_top, g.v0, g.v1, jd + 1.0);
+        apply_constraint(ul, false, g.dw_sign, cross_diag, g.w0, w1, k);
+        if (!lr.possibly_nonempty() && !ul.possibly_nonempty()) continue;
+        ++cells;
+
+        const auto mi = static_cast<std::size_t>(m);
+        const auto ji = static_cast<std::size_t>(j);
+        // Branch and bound: on this cell c(t) >= (lowest segment z over the cell's t-range) - (highest
+        // node of the cell), since each plane stays between its vertices' elevations. A cell whose
+        // bound is not below the best lower bound so far cannot lower it, nor hold a minimum that the
+        // current [best_lo, best_hi] misses (docs/numerics-heightfield.md, section 3, "Cost").
+        {
+          const double t_first =
+              std::min(lr.possibly_nonempty() ? lr.sup_lo : 1.0, ul.possibly_nonempty() ? ul.sup_lo : 1.0);
+          const double t_last =
+              std::max(lr.possibly_nonempty() ? lr.sup_hi : 0.0, ul.possibly_nonempty() ? ul.sup_hi : 0.0);
+          const double seg_z_lo = std::min(round_down(g.z0.lo() + round_down(t_first * g.dz.lo())),
+                                           round_down(g.z0.lo() + round_down(t_last * g.dz.lo())));
+          const double cell_top =
+              std::max(std::max(field.node_elevation_m(mi, ji), field.node_elevation_m(mi + 1, ji)),
+                       std::max(field.node_elevation_m(mi, ji + 1), field.node_elevation_m(mi + 1, ji + 1)));
+          if (round_down(seg_z_lo - cell_top) >= (in_loop_upper ? best_hi : best_lo)) continue;
+        }
+        const Interval vj = g.v0 - Interval(jd);
+        for (int half = 0; half < 2; ++half) {
+          const TRange& r = half == 0 ? lr : ul;
+          // Computed even for a certainly empty range and then discarded by a select: the branch
+          // would be mispredicted about half the time (many cells are met in one triangle only).
+          // c_T(t) = C0 + t C1 with C0 = z0 - S(P(0)) on this plane, C1 = dz - g1 du - g2 dv.
+          // Lower bounds first: C0.lo = z0 - (h00 + g1 um + g2 vj).hi, C1.lo likewise.
+          double s0_hi = 0.0, s1_hi = 0.0;
+          const double h00 = field.node_elevation_m(mi, ji);
+          TrianglePlane p;
+          double g1 = 0.0, g2 = 0.0;
+          if (exact_slopes) {
+            // Point slopes (exact differences, checked at creation).
+            const double h11 = field.node_elevation_m(mi + 1, ji + 1);
+            const double corner =
+                half == 0 ? field.node_elevation_m(mi + 1, ji) : field.node_elevation_m(mi, ji + 1);
+            g1 = half == 0 ? corner - h00 : h11 - corner;
+            g2 = half == 0 ? h11 - corner : corner - h00;
+            s0_hi = round_up(round_up(h00 + point_product_hi(g1, um)) + point_product_hi(g2, vj));
+            s1_hi = round_up(point_product_hi(g1, g.du) + point_product_hi(g2, g.dv));
+          } else {
+            p = half == 0 ? plane_lr(field, mi, ji) : plane_ul(field, mi, ji);
+            s0_hi = round_up(round_up(p.h00.hi() + product_hi(p.g1, um)) + product_hi(p.g2, vj));
+            s1_hi = round_up(product_hi(p.g1, g.du) + product_hi(p.g2, g.dv));
+          }
+          const double c0_lo = round_down(g.z0.lo() - s0_hi);
+          const double c1_lo = round_down(g.dz.lo() - s1_hi);
+          const double lo_value = std::min(round_down(c0_lo + round_down(r.sup_lo * c1_lo)),
+                                           round_down(c0_lo + round_down(r.sup_hi * c1_lo)));
+          const double lo = r.possibly_nonempty() ? lo_value : std::numeric_limits<double>::infinity();
+          best_lo = std::min(best_lo, lo);
+          if (lo < best_candidate.lo) best_candidate = {lo, mi, ji, half, r, um, vj};
+          if (in_loop_upper && lo < best_hi) offer_triangle_upper(mi, ji, half, r, um, vj);
+        }
       }
     }
-  }
   };
 
   walk(false);

@@ -16,8 +16,8 @@
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Uncertain.h>
-#include <CGAL/squared_distance_3.h>
 #include <CGAL/intersections.h>
+#include <CGAL/squared_distance_3.h>
 
 #include <algorithm>
 #include <cmath>
@@ -62,8 +62,8 @@ CGAL::Gmpq exact_node_coordinate(double origin, double spacing, std::size_t i) {
 }
 
 template <class K, class MakeX, class MakeY>
-typename K::Triangle_3 make_triangle(const HeightField& f, std::size_t m, std::size_t j, bool upper, MakeX&& x,
-                                     MakeY&& y) {
+typename K::Triangle_3 make_triangle(const HeightField& f, std::size_t m, std::size_t j, bool upper,
+                                     MakeX&& x, MakeY&& y) {
   using P = typename K::Point_3;
   using FT = typename K::FT;
   const P p00(x(m), y(j), FT(f.node_elevation_m(m, j)));
@@ -107,7 +107,8 @@ struct SquaredDistance {
 // cases' values, so the hull contains it. nullopt: a degenerate configuration (zero-length edge,
 // possibly parallel lines) for which the caller takes the exact path.
 
-std::optional<Interval> point_segment_squared(const IntervalVec3& p, const IntervalVec3& a, const IntervalVec3& b) {
+std::optional<Interval> point_segment_squared(const IntervalVec3& p, const IntervalVec3& a,
+                                              const IntervalVec3& b) {
   const IntervalVec3 ap = p - a;
   const IntervalVec3 d = b - a;
   const Interval dd = squared_norm(d);
@@ -122,12 +123,13 @@ std::optional<Interval> point_segment_squared(const IntervalVec3& p, const Inter
   };
   if (along.lo() <= 0.0) include(squared_norm(ap));
   if (beyond.hi() >= 0.0) include(squared_norm(p - b));
-  if (along.hi() > 0.0 && beyond.lo() < 0.0) include((squared_norm(cross(d, ap)) / dd).nonnegative_by_construction());
+  if (along.hi() > 0.0 && beyond.lo() < 0.0)
+    include((squared_norm(cross(d, ap)) / dd).nonnegative_by_construction());
   return result;
 }
 
-std::optional<Interval> point_triangle_squared(const IntervalVec3& p, const IntervalVec3& t0, const IntervalVec3& t1,
-                                               const IntervalVec3& t2) {
+std::optional<Interval> point_triangle_squared(const IntervalVec3& p, const IntervalVec3& t0,
+                                               const IntervalVec3& t1, const IntervalVec3& t2) {
   const IntervalVec3 n = cross(t1 - t0, t2 - t0);
   const Interval nn = squared_norm(n);
   if (!(nn.lo() > 0.0)) return std::nullopt;
@@ -182,8 +184,8 @@ std::optional<Interval> segment_segment_squared(const IntervalVec3& p0, const In
   return hull(interior, boundary);
 }
 
-SquaredDistance exact_triangle_squared_distance(const HeightField& f, const Segment3& s, std::size_t m, std::size_t j,
-                                                bool upper) {
+SquaredDistance exact_triangle_squared_distance(const HeightField& f, const Segment3& s, std::size_t m,
+                                                std::size_t j, bool upper) {
   auto x = [&](std::size_t i) { return exact_node_coordinate(f.origin_x_m(), f.spacing_x_m(), i); };
   auto y = [&](std::size_t i) { return exact_node_coordinate(f.origin_y_m(), f.spacing_y_m(), i); };
   const auto tri = make_triangle<ExactKernel>(f, m, j, upper, x, y);
@@ -194,8 +196,8 @@ SquaredDistance exact_triangle_squared_distance(const HeightField& f, const Segm
   return {enclosure.first, enclosure.second};
 }
 
-SquaredDistance triangle_squared_distance(const HeightField& f, const Segment3& s, std::size_t m, std::size_t j,
-                                          bool upper, bool degenerate) {
+SquaredDistance triangle_squared_distance(const HeightField& f, const Segment3& s, std::size_t m,
+                                          std::size_t j, bool upper, bool degenerate) {
   try {
     using P = IntervalKernel::Point_3;
     const NearCoordinate x0 = node_coordinate(f.origin_x_m(), f.spacing_x_m(), m, s.a.x);
@@ -266,7 +268,9 @@ struct Candidate {
 constexpr double kPruneSlackAbs_m = 1e-6;
 constexpr double kPruneSlackRel = 1e-9;
 
-inline double slack(double r) { return r + kPruneSlackAbs_m + kPruneSlackRel * std::fabs(r); }
+inline double slack(double r) {
+  return r + kPruneSlackAbs_m + kPruneSlackRel * std::fabs(r);
+}
 
 }  // namespace
 
@@ -352,8 +356,8 @@ Expected<Interval> surface_distance(const FpEnvironmentGuard& guard, const Heigh
           try {
             d = triangle_squared_distance(field, segment, mi, ji, upper_half == 1, degenerate);
           } catch (const std::exception& e) {
-            return fail(ErrorCode::internal, std::string("CGAL failed in segment-triangle distance: ") + e.what(),
-                        source);
+            return fail(ErrorCode::internal,
+                        std::string("CGAL failed in segment-triangle distance: ") + e.what(), source);
           }
           any = true;
           best_lo = std::min(best_lo, d.lo);
@@ -375,8 +379,8 @@ Expected<Interval> surface_distance(const FpEnvironmentGuard& guard, const Heigh
           try {
             d = exact_triangle_squared_distance(field, segment, c.m, c.j, c.upper);
           } catch (const std::exception& e) {
-            return fail(ErrorCode::internal, std::string("CGAL failed in exact segment-triangle distance: ") + e.what(),
-                        source);
+            return fail(ErrorCode::internal,
+                        std::string("CGAL failed in exact segment-triangle distance: ") + e.what(), source);
           }
         }
         lo = std::min(lo, d.lo);

@@ -27,9 +27,10 @@ struct WidthStats {
       return v.empty() ? 0.0 : v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
     };
     std::printf("[ widths   ] %s: n=%zu  absolute m: median %.3g  p90 %.3g  p99 %.3g  max %.3g\n", label,
-                absolute_m.size(), q(absolute_m, 0.5), q(absolute_m, 0.9), q(absolute_m, 0.99), q(absolute_m, 1.0));
-    std::printf("[ widths   ] %s: relative to max(|exact|, 1 m): median %.3g  p90 %.3g  p99 %.3g  max %.3g\n", label,
-                q(relative, 0.5), q(relative, 0.9), q(relative, 0.99), q(relative, 1.0));
+                absolute_m.size(), q(absolute_m, 0.5), q(absolute_m, 0.9), q(absolute_m, 0.99),
+                q(absolute_m, 1.0));
+    std::printf("[ widths   ] %s: relative to max(|exact|, 1 m): median %.3g  p90 %.3g  p99 %.3g  max %.3g\n",
+                label, q(relative, 0.5), q(relative, 0.9), q(relative, 0.99), q(relative, 1.0));
   }
 };
 
@@ -47,7 +48,8 @@ void check_against_oracle(std::uint64_t seed, std::uint64_t cases, int rounding_
     ++terrains;
     if (terrain.field.exact_node_differences()) ++point_slope_terrains;
     for (int s = 0; s < 20 && done < cases; ++s, ++done) {
-      const auto kind = static_cast<testing::SegmentKind>(rng.uniform_index(static_cast<std::uint64_t>(testing::SegmentKind::count)));
+      const auto kind = static_cast<testing::SegmentKind>(
+          rng.uniform_index(static_cast<std::uint64_t>(testing::SegmentKind::count)));
       ++per_kind[static_cast<std::size_t>(kind)];
       const Segment3 seg = testing::random_segment(rng, terrain.field, kind, terrain.exact_nodes);
       // The caller's environment may be hostile; the kernel's own guard must fix it.
@@ -68,7 +70,8 @@ void check_against_oracle(std::uint64_t seed, std::uint64_t cases, int rounding_
         }
       }
       // The reported parameter is a point whose exact clearance the upper bound covers.
-      const Rational at = testing::exact_clearance_at(terrain.field, seg, Rational(got->parameter_at_minimum));
+      const Rational at =
+          testing::exact_clearance_at(terrain.field, seg, Rational(got->parameter_at_minimum));
       if (!(at <= Rational(c.hi())) || got->parameter_at_minimum < 0.0 || got->parameter_at_minimum > 1.0) {
         ++parameter_violations;
       }
@@ -78,12 +81,14 @@ void check_against_oracle(std::uint64_t seed, std::uint64_t cases, int rounding_
     }
   }
   std::printf("[ cases    ] %s: %llu terrains (%llu with exact node differences, i.e. point slopes)\n", label,
-              static_cast<unsigned long long>(terrains), static_cast<unsigned long long>(point_slope_terrains));
+              static_cast<unsigned long long>(terrains),
+              static_cast<unsigned long long>(point_slope_terrains));
   std::printf("[ cases    ] %s: %llu segments, kinds:", label, static_cast<unsigned long long>(done));
   for (auto n : per_kind) std::printf(" %llu", static_cast<unsigned long long>(n));
-  std::printf("\n[ result   ] %s: %llu enclosure violations, %llu parameter violations, %llu cell-count shortfalls\n",
-              label, static_cast<unsigned long long>(violations), static_cast<unsigned long long>(parameter_violations),
-              static_cast<unsigned long long>(missed_cells));
+  std::printf(
+      "\n[ result   ] %s: %llu enclosure violations, %llu parameter violations, %llu cell-count shortfalls\n",
+      label, static_cast<unsigned long long>(violations),
+      static_cast<unsigned long long>(parameter_violations), static_cast<unsigned long long>(missed_cells));
   widths.print(label);
   EXPECT_EQ(violations, 0u);
   EXPECT_EQ(parameter_violations, 0u);
@@ -108,7 +113,8 @@ TEST(HeightFieldClearanceProperty, SeabedElevationEnclosesExactSurface) {
   for (std::uint64_t n = 0; n < cases;) {
     const testing::RandomTerrain terrain = testing::random_terrain(rng);
     for (int s = 0; s < 20 && n < cases; ++s, ++n) {
-      const auto kind = static_cast<testing::SegmentKind>(rng.uniform_index(static_cast<std::uint64_t>(testing::SegmentKind::count)));
+      const auto kind = static_cast<testing::SegmentKind>(
+          rng.uniform_index(static_cast<std::uint64_t>(testing::SegmentKind::count)));
       const Segment3 seg = testing::random_segment(rng, terrain.field, kind, terrain.exact_nodes);
       const FpEnvironmentGuard guard;
       const auto got = seabed_elevation(guard, terrain.field, seg.a.x, seg.a.y);

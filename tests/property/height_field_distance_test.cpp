@@ -48,7 +48,8 @@ Rational exact_squared_surface_distance(const HeightField& f, const Segment3& s)
           } else {
             d = std::min(CGAL::squared_distance(a, tri), CGAL::squared_distance(b, tri));
             for (int e = 0; e < 3; ++e) {
-              d = std::min(d, CGAL::squared_distance(seg, K::Segment_3(tri.vertex(e), tri.vertex((e + 1) % 3))));
+              d = std::min(d,
+                           CGAL::squared_distance(seg, K::Segment_3(tri.vertex(e), tri.vertex((e + 1) % 3))));
             }
           }
         }

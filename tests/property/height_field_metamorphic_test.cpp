@@ -14,7 +14,9 @@
 namespace auvplan {
 namespace {
 
-bool overlap(const Interval& a, const Interval& b) { return a.lo() <= b.hi() && b.lo() <= a.hi(); }
+bool overlap(const Interval& a, const Interval& b) {
+  return a.lo() <= b.hi() && b.lo() <= a.hi();
+}
 
 struct Case {
   testing::RandomTerrain terrain;
@@ -24,7 +26,8 @@ struct Case {
 Case make_case(std::uint64_t seed) {
   RandomStream rng(seed);
   testing::RandomTerrain terrain = testing::random_terrain(rng, 16);
-  const auto kind = static_cast<testing::SegmentKind>(rng.uniform_index(static_cast<std::uint64_t>(testing::SegmentKind::count)));
+  const auto kind = static_cast<testing::SegmentKind>(
+      rng.uniform_index(static_cast<std::uint64_t>(testing::SegmentKind::count)));
   const Segment3 segment = testing::random_segment(rng, terrain.field, kind, terrain.exact_nodes);
   return {std::move(terrain), segment};
 }
@@ -38,7 +41,8 @@ RC_GTEST_PROP(HeightFieldMetamorphic, ReversingTheSegmentKeepsTheMinimum, (std::
   RC_ASSERT(overlap(forward->min_clearance_m, backward->min_clearance_m));
 }
 
-RC_GTEST_PROP(HeightFieldMetamorphic, LiftingByAnExactHeightShiftsTheMinimum, (std::uint64_t seed, std::uint8_t lift)) {
+RC_GTEST_PROP(HeightFieldMetamorphic, LiftingByAnExactHeightShiftsTheMinimum,
+              (std::uint64_t seed, std::uint8_t lift)) {
   const Case c = make_case(seed);
   // Elevations here are at most ~5e6 m, so adding an integer up to 255 m to a z that is a double
   // near them is exact only if it lands on representable values: use powers of two of metres.
@@ -67,7 +71,8 @@ RC_GTEST_PROP(HeightFieldMetamorphic, MinimumIsAtMostTheClearanceAtEitherEnd, (s
   }
 }
 
-RC_GTEST_PROP(HeightFieldMetamorphic, EuclideanDistanceNeverExceedsPositiveVerticalClearance, (std::uint64_t seed)) {
+RC_GTEST_PROP(HeightFieldMetamorphic, EuclideanDistanceNeverExceedsPositiveVerticalClearance,
+              (std::uint64_t seed)) {
   const Case c = make_case(seed);
   const auto vc = vertical_clearance(c.terrain.field, c.segment);
   const auto d = surface_distance(c.terrain.field, c.segment);

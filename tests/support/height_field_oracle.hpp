@@ -23,8 +23,8 @@ using Rational = CGAL::Gmpq;
 
 struct ExactClearance {
   Rational minimum;
-  Rational parameter;       // a t where the minimum is attained
-  std::size_t cells = 0;    // cells with a triangle whose closed region the segment meets
+  Rational parameter;     // a t where the minimum is attained
+  std::size_t cells = 0;  // cells with a triangle whose closed region the segment meets
 };
 
 struct ExactSegmentInGrid {
@@ -45,8 +45,8 @@ inline ExactSegmentInGrid exact_segment(const HeightField& f, const Segment3& s)
 }
 
 // Clips [lo, hi] by q0 + t dq >= level (at_least) or <= level. Returns false if empty.
-inline bool exact_clip(Rational& lo, Rational& hi, const Rational& q0, const Rational& dq, const Rational& level,
-                       bool at_least) {
+inline bool exact_clip(Rational& lo, Rational& hi, const Rational& q0, const Rational& dq,
+                       const Rational& level, bool at_least) {
   if (CGAL::sign(dq) == CGAL::ZERO) {
     const bool holds = at_least ? q0 >= level : q0 <= level;
     return holds && lo <= hi;
@@ -61,15 +61,16 @@ inline bool exact_clip(Rational& lo, Rational& hi, const Rational& q0, const Rat
 }
 
 // Clearance on the plane of triangle (m, j, upper) at parameter t, exact.
-inline Rational exact_plane_clearance(const HeightField& f, const ExactSegmentInGrid& e, std::size_t m, std::size_t j,
-                                      bool upper, const Rational& t) {
+inline Rational exact_plane_clearance(const HeightField& f, const ExactSegmentInGrid& e, std::size_t m,
+                                      std::size_t j, bool upper, const Rational& t) {
   const Rational h00(f.node_elevation_m(m, j));
   const Rational h10(f.node_elevation_m(m + 1, j));
   const Rational h01(f.node_elevation_m(m, j + 1));
   const Rational h11(f.node_elevation_m(m + 1, j + 1));
   const Rational fu = e.u0 + t * e.du - Rational(static_cast<double>(m));
   const Rational fv = e.v0 + t * e.dv - Rational(static_cast<double>(j));
-  const Rational s = upper ? h00 + (h11 - h01) * fu + (h01 - h00) * fv : h00 + (h10 - h00) * fu + (h11 - h10) * fv;
+  const Rational s =
+      upper ? h00 + (h11 - h01) * fu + (h01 - h00) * fv : h00 + (h10 - h00) * fu + (h11 - h10) * fv;
   return e.z0 + t * e.dz - s;
 }
 
@@ -122,15 +123,17 @@ inline ExactClearance exact_vertical_clearance(const HeightField& f, const Segme
       bool cell_met = false;
       for (int upper = 0; upper < 2; ++upper) {
         Rational lo(0), hi(1);
-        bool ok = upper == 0 ? exact_clip(lo, hi, e.u0, e.du, md + 1, false) &&
-                                   exact_clip(lo, hi, e.v0, e.dv, jd, true) && exact_clip(lo, hi, w0, dw, k, true)
-                             : exact_clip(lo, hi, e.u0, e.du, md, true) &&
-                                   exact_clip(lo, hi, e.v0, e.dv, jd + 1, false) && exact_clip(lo, hi, w0, dw, k, false);
+        bool ok = upper == 0
+                      ? exact_clip(lo, hi, e.u0, e.du, md + 1, false) &&
+                            exact_clip(lo, hi, e.v0, e.dv, jd, true) && exact_clip(lo, hi, w0, dw, k, true)
+                      : exact_clip(lo, hi, e.u0, e.du, md, true) &&
+                            exact_clip(lo, hi, e.v0, e.dv, jd + 1, false) &&
+                            exact_clip(lo, hi, w0, dw, k, false);
         if (!ok) continue;
         cell_met = true;
         for (const Rational* t : {&lo, &hi}) {
-          const Rational c = exact_plane_clearance(f, e, static_cast<std::size_t>(m), static_cast<std::size_t>(j),
-                                                   upper == 1, *t);
+          const Rational c = exact_plane_clearance(f, e, static_cast<std::size_t>(m),
+                                                   static_cast<std::size_t>(j), upper == 1, *t);
           if (!have || c < result.minimum) {
             result.minimum = c;
             result.parameter = *t;
@@ -162,8 +165,12 @@ inline RandomTerrain random_terrain(RandomStream& rng, std::size_t max_nodes_per
     const double spacings[] = {1.0, 0.5, 2.0, 100.0, 250.0, 0.125};
     hx = spacings[rng.uniform_index(6)];
     hy = rng.uniform01() < 0.5 ? hx : spacings[rng.uniform_index(6)];
-    ox = rng.uniform01() < 0.5 ? 0.0 : static_cast<double>(500000 + 100 * static_cast<int>(rng.uniform_index(5000)));
-    oy = rng.uniform01() < 0.5 ? -1000.0 : static_cast<double>(4000000 + 100 * static_cast<int>(rng.uniform_index(5000)));
+    ox = rng.uniform01() < 0.5
+             ? 0.0
+             : static_cast<double>(500000 + 100 * static_cast<int>(rng.uniform_index(5000)));
+    oy = rng.uniform01() < 0.5
+             ? -1000.0
+             : static_cast<double>(4000000 + 100 * static_cast<int>(rng.uniform_index(5000)));
   } else {
     hx = rng.uniform(0.3, 300.0);
     hy = rng.uniform01() < 0.3 ? hx : rng.uniform(0.3, 300.0);
@@ -181,15 +188,19 @@ inline RandomTerrain random_terrain(RandomStream& rng, std::size_t max_nodes_per
       double e = base + relief * std::sin(0.3 * static_cast<double>(i) + 0.2 * static_cast<double>(j)) +
                  0.1 * relief * (rng.uniform01() - 0.5);
       switch (kind) {
-        case TerrainKind::smooth: break;
+        case TerrainKind::smooth:
+          break;
         case TerrainKind::spiky:
           if (rng.uniform01() < 0.08) e += (rng.uniform01() < 0.5 ? -1.0 : 1.0) * rng.uniform(100.0, 3000.0);
-          if (rng.uniform01() < 0.01) e += (rng.uniform01() < 0.5 ? -1.0 : 1.0) * rng.uniform(1e5, 5e6);  // extreme
+          if (rng.uniform01() < 0.01)
+            e += (rng.uniform01() < 0.5 ? -1.0 : 1.0) * rng.uniform(1e5, 5e6);  // extreme
           break;
         case TerrainKind::flat_patches:
           if ((i / 3 + j / 3) % 2 == 0) e = base;
           break;
-        case TerrainKind::integer_steps: e = std::round(e / 10.0) * 10.0; break;
+        case TerrainKind::integer_steps:
+          e = std::round(e / 10.0) * 10.0;
+          break;
       }
       z[j * nx + i] = e;
     }
@@ -198,8 +209,19 @@ inline RandomTerrain random_terrain(RandomStream& rng, std::size_t max_nodes_per
   return {std::move(field.value()), exact_nodes};
 }
 
-enum class SegmentKind { random, short_random, tiny, vertical, along_x_line, along_y_line, along_diagonal, to_node,
-                         through_node, grazing_node, count };
+enum class SegmentKind {
+  random,
+  short_random,
+  tiny,
+  vertical,
+  along_x_line,
+  along_y_line,
+  along_diagonal,
+  to_node,
+  through_node,
+  grazing_node,
+  count
+};
 
 // A segment inside the field of the given kind; z chosen near the surface so minima are small.
 // exact_nodes: node coordinates are exact doubles, so segments may lie exactly on grid lines and
@@ -222,7 +244,10 @@ inline Segment3 random_segment(RandomStream& rng, const HeightField& f, SegmentK
   Vec3 a, b;
   switch (kind) {
     case SegmentKind::random:
-    case SegmentKind::count: a = random_point(); b = random_point(); break;
+    case SegmentKind::count:
+      a = random_point();
+      b = random_point();
+      break;
     case SegmentKind::short_random: {
       a = random_point();
       b = inside(a.x + rng.uniform(-3.0, 3.0) * hx, a.y + rng.uniform(-3.0, 3.0) * hy);
@@ -233,7 +258,10 @@ inline Segment3 random_segment(RandomStream& rng, const HeightField& f, SegmentK
       b = inside(a.x + rng.uniform(-1e-9, 1e-9) * hx, a.y + rng.uniform(-1e-9, 1e-9) * hy);
       break;
     }
-    case SegmentKind::vertical: a = rng.uniform01() < 0.5 ? random_point() : random_node(); b = a; break;
+    case SegmentKind::vertical:
+      a = rng.uniform01() < 0.5 ? random_point() : random_node();
+      b = a;
+      break;
     case SegmentKind::along_x_line: {
       const Vec3 n = node(rng.uniform_index(f.nx()), 0);
       a = {n.x, oy + rng.uniform01() * wy, 0};
@@ -258,7 +286,10 @@ inline Segment3 random_segment(RandomStream& rng, const HeightField& f, SegmentK
       b = {n.x + s1 * hx, n.y + s1 * hy, 0};
       break;
     }
-    case SegmentKind::to_node: a = random_point(); b = random_node(); break;
+    case SegmentKind::to_node:
+      a = random_point();
+      b = random_node();
+      break;
     case SegmentKind::through_node: {
       const Vec3 n = random_node();
       const double dx = rng.uniform(-2.0, 2.0) * hx, dy = rng.uniform(-2.0, 2.0) * hy;
@@ -276,8 +307,10 @@ inline Segment3 random_segment(RandomStream& rng, const HeightField& f, SegmentK
   }
   // z: near the surface at the ends (above, touching or below), or exactly at a node elevation.
   auto surface_z = [&](const Vec3& p) {
-    const std::size_t i = std::min(f.nx() - 1, static_cast<std::size_t>(std::max(0.0, std::round((p.x - ox) / hx))));
-    const std::size_t j = std::min(f.ny() - 1, static_cast<std::size_t>(std::max(0.0, std::round((p.y - oy) / hy))));
+    const std::size_t i =
+        std::min(f.nx() - 1, static_cast<std::size_t>(std::max(0.0, std::round((p.x - ox) / hx))));
+    const std::size_t j =
+        std::min(f.ny() - 1, static_cast<std::size_t>(std::max(0.0, std::round((p.y - oy) / hy))));
     return f.node_elevation_m(i, j);
   };
   const double offsets[] = {0.0, 1.0, -1.0, 50.0, 1e-9, 1e-3};

@@ -19,7 +19,8 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 HeightField flat(double elevation_m, std::size_t n = 11, double spacing_m = 10.0, double origin_m = 0.0) {
-  return HeightField::create(origin_m, origin_m, spacing_m, spacing_m, n, n, std::vector<double>(n * n, elevation_m))
+  return HeightField::create(origin_m, origin_m, spacing_m, spacing_m, n, n,
+                             std::vector<double>(n * n, elevation_m))
       .value();
 }
 
@@ -60,8 +61,10 @@ TEST(HeightFieldCreate, RejectsElevationCountMismatch) {
 }
 
 TEST(HeightFieldCreate, RejectsNonFiniteOrigin) {
-  expect_error(HeightField::create(kNan, 0, 1, 1, 2, 2, {0, 0, 0, 0}), ErrorCode::non_finite_input, "origin_x_m");
-  expect_error(HeightField::create(0, -kInf, 1, 1, 2, 2, {0, 0, 0, 0}), ErrorCode::non_finite_input, "origin_y_m");
+  expect_error(HeightField::create(kNan, 0, 1, 1, 2, 2, {0, 0, 0, 0}), ErrorCode::non_finite_input,
+               "origin_x_m");
+  expect_error(HeightField::create(0, -kInf, 1, 1, 2, 2, {0, 0, 0, 0}), ErrorCode::non_finite_input,
+               "origin_y_m");
 }
 
 TEST(HeightFieldCreate, RejectsOriginOutsideInputDomain) {
@@ -69,15 +72,19 @@ TEST(HeightFieldCreate, RejectsOriginOutsideInputDomain) {
 }
 
 TEST(HeightFieldCreate, RejectsNonPositiveOrNonFiniteSpacing) {
-  expect_error(HeightField::create(0, 0, 0.0, 1, 2, 2, {0, 0, 0, 0}), ErrorCode::invalid_argument, "spacing_x_m");
-  expect_error(HeightField::create(0, 0, 1, -1.0, 2, 2, {0, 0, 0, 0}), ErrorCode::invalid_argument, "spacing_y_m");
-  expect_error(HeightField::create(0, 0, kNan, 1, 2, 2, {0, 0, 0, 0}), ErrorCode::non_finite_input, "spacing_x_m");
-  expect_error(HeightField::create(0, 0, 1, kInf, 2, 2, {0, 0, 0, 0}), ErrorCode::non_finite_input, "spacing_y_m");
+  expect_error(HeightField::create(0, 0, 0.0, 1, 2, 2, {0, 0, 0, 0}), ErrorCode::invalid_argument,
+               "spacing_x_m");
+  expect_error(HeightField::create(0, 0, 1, -1.0, 2, 2, {0, 0, 0, 0}), ErrorCode::invalid_argument,
+               "spacing_y_m");
+  expect_error(HeightField::create(0, 0, kNan, 1, 2, 2, {0, 0, 0, 0}), ErrorCode::non_finite_input,
+               "spacing_x_m");
+  expect_error(HeightField::create(0, 0, 1, kInf, 2, 2, {0, 0, 0, 0}), ErrorCode::non_finite_input,
+               "spacing_y_m");
 }
 
 TEST(HeightFieldCreate, RejectsGridReachingOutsideInputDomain) {
-  expect_error(HeightField::create(9e6, 0, 1e6, 1, 3, 2, std::vector<double>(6, 0.0)), ErrorCode::out_of_domain,
-               "spacing_x_m");
+  expect_error(HeightField::create(9e6, 0, 1e6, 1, 3, 2, std::vector<double>(6, 0.0)),
+               ErrorCode::out_of_domain, "spacing_x_m");
 }
 
 TEST(HeightFieldCreate, RejectsNonFiniteElevationNamingItsIndexAndNode) {
@@ -149,10 +156,10 @@ TEST(HeightFieldClearance, SegmentDippingUnderSpikeBetweenItsEndsIsRefuted) {
 TEST(HeightFieldClearance, SegmentTouchingANodeExactlyIsNeverRefutedAtMarginZeroNorProvenAbove) {
   // Over the spike summit exactly at its elevation: exact minimum clearance 0.
   const HeightField f = spiked();
-  for (const Segment3& s : {Segment3{{1.0, 50.0, -50.0}, {99.0, 50.0, -50.0}},    // along grid line y = 50
-                            Segment3{{13.0, 13.0, -50.0}, {87.0, 87.0, -50.0}},   // along the diagonals
-                            Segment3{{20.0, 80.0, -50.0}, {80.0, 20.0, -50.0}},   // across the diagonals
-                            Segment3{{50.0, 50.0, -50.0}, {50.0, 50.0, -10.0}},   // vertical, from the node up
+  for (const Segment3& s : {Segment3{{1.0, 50.0, -50.0}, {99.0, 50.0, -50.0}},   // along grid line y = 50
+                            Segment3{{13.0, 13.0, -50.0}, {87.0, 87.0, -50.0}},  // along the diagonals
+                            Segment3{{20.0, 80.0, -50.0}, {80.0, 20.0, -50.0}},  // across the diagonals
+                            Segment3{{50.0, 50.0, -50.0}, {50.0, 50.0, -10.0}},  // vertical, from the node up
                             Segment3{{0.0, 0.0, -50.0}, {50.0, 50.0, -50.0}}}) {  // ending on the node
     const auto c = vertical_clearance(f, s);
     ASSERT_TRUE(c.has_value());

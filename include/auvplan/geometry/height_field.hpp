@@ -58,7 +58,8 @@ class HeightField {
 struct VerticalClearance {
   Interval min_clearance_m;        // encloses the exact minimum vertical clearance
   double parameter_at_minimum = 0; // t in [0, 1] along the segment where the minimum is attained
-  std::size_t cells_crossed = 0;   // grid cells the segment's horizontal projection visits
+                                   // (to within the enclosure: the exact clearance there is <= hi)
+  std::size_t cells_crossed = 0;   // grid cells the segment's horizontal projection visits (may meet)
 };
 
 // Rigorous seabed elevation under (x, y); out_of_domain outside the grid.
