@@ -58,11 +58,13 @@ class HeightField {
 struct VerticalClearance {
   Interval min_clearance_m;        // encloses the exact minimum vertical clearance
   double parameter_at_minimum = 0; // t in [0, 1] along the segment where the minimum is attained
-  std::size_t cells_crossed = 0;   // grid cells the segment's horizontal projection visits
+                                   // (to within the enclosure: the exact clearance there is <= hi)
+  std::size_t cells_crossed = 0;   // grid cells the segment's horizontal projection visits (may meet)
 };
 
 // Rigorous seabed elevation under (x, y); out_of_domain outside the grid.
 Expected<Interval> seabed_elevation(const FpEnvironmentGuard& guard, const HeightField& field, double x_m, double y_m);
+Expected<Interval> seabed_elevation(const HeightField& field, double x_m, double y_m);
 
 // Exact (enclosed) minimum vertical clearance of a segment whose horizontal projection lies inside
 // the grid; position_outside_data if any part of it is outside.
@@ -77,5 +79,6 @@ Verdict certainly_clear_by(const VerticalClearance& clearance, double margin_m) 
 // Enclosure of the Euclidean distance from the segment to the triangulated surface (0 if they
 // touch or cross), for final checks and hull-radius certification.
 Expected<Interval> surface_distance(const FpEnvironmentGuard& guard, const HeightField& field, const Segment3& segment);
+Expected<Interval> surface_distance(const HeightField& field, const Segment3& segment);
 
 }  // namespace auvplan
