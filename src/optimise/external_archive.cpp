@@ -228,16 +228,16 @@ void ExternalArchive::update(const CandidateRows& candidates) {
     std::sort(selected.begin(), selected.end());
   }
 
-  std::vector<ArchiveMember> next;
-  next.reserve(selected.size());
-  for (std::size_t i : selected) {
-    ArchiveMember m;
-    m.position.assign(pool[i].position.begin(), pool[i].position.end());
-    m.decision.assign(pool[i].decision.begin(), pool[i].decision.end());
-    m.fitness = *pool[i].fitness;
-    next.push_back(std::move(m));
+  // Build the new member list in the spare storage (whose vectors keep their capacity from the
+  // previous update), then swap: no allocation once the sizes have settled.
+  spare_.resize(selected.size());
+  for (std::size_t m = 0; m < selected.size(); ++m) {
+    const Pooled& p = pool[selected[m]];
+    spare_[m].position.assign(p.position.begin(), p.position.end());
+    spare_[m].decision.assign(p.decision.begin(), p.decision.end());
+    spare_[m].fitness = *p.fitness;
   }
-  members_ = std::move(next);
+  members_.swap(spare_);
 
   // Crowding of the archive, for the leader tournament.
   std::vector<IntervalFitness> fitness;

@@ -61,6 +61,7 @@ class ExternalArchive {
   CrowdingRule crowding_;
   double duplicate_tolerance_;
   std::vector<ArchiveMember> members_;
+  std::vector<ArchiveMember> spare_;  // storage reused by the next update
 };
 
 // True when every objective bound of a and b agrees within the relative tolerance.
