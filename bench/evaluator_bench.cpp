@@ -9,7 +9,10 @@
 #include <map>
 #include <string>
 
+#include "auvplan/environment/builtin_scenarios.hpp"
+#include "auvplan/environment/environment_builder.hpp"
 #include "auvplan/evaluation/evaluator.hpp"
+#include "auvplan/evaluation/scenario_options.hpp"
 #include "support/synthetic_environment.hpp"
 
 namespace {
@@ -26,10 +29,23 @@ Fixture& fixture(std::size_t hazards) {
   static std::map<std::size_t, Fixture*> cache;
   auto it = cache.find(hazards);
   if (it != cache.end()) return *it->second;
-  testing::SyntheticOptions o;
-  o.hazards = hazards;
-  auto env = testing::make_synthetic_environment(o);
+  std::shared_ptr<Environment> env;
   EvaluatorOptions eo;
+  if (hazards == 0) {
+    // The built-in Map 1 (scenario branch): its own seabed (height field), currents and hazards.
+    auto sc = builtin_scenario("paper-map1");
+    auto built = sc ? build_environment(*sc) : Expected<Environment>(Unexpected(sc.error()));
+    if (!built) {
+      std::fprintf(stderr, "%s\n", built.error().describe().c_str());
+      std::abort();
+    }
+    env = std::make_shared<Environment>(std::move(*built));
+    eo = evaluator_options_for(*sc);
+  } else {
+    testing::SyntheticOptions o;
+    o.hazards = hazards;
+    env = testing::make_synthetic_environment(o);
+  }
   eo.route.samples = 101;  // 100 legs
   auto ev = Evaluator::create(env, eo);
   if (!ev) {
@@ -45,7 +61,7 @@ Fixture& fixture(std::size_t hazards) {
       const double t = (static_cast<double>(i) + 1.0) / 5.0;
       d[3 * i] = std::clamp(env->start.x + t * (env->end.x - env->start.x) + rs.uniform(-50e3, 50e3), 0.0, ub[3 * i]);
       d[3 * i + 1] = std::clamp(env->start.y + t * (env->end.y - env->start.y) + rs.uniform(-50e3, 50e3), 0.0, ub[3 * i + 1]);
-      d[3 * i + 2] = rs.uniform(800.0, 1590.0);
+      d[3 * i + 2] = ub[3 * i + 2] * rs.uniform(0.9, 0.99);  // 1-10 % of the depth range
     }
     f->decisions.push_back(d);
   }
@@ -95,8 +111,9 @@ void BM_RealisationEvaluation(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_RigorousEvaluation)->Arg(5)->Arg(10)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PlainEvaluation)->Arg(5)->Arg(10)->Unit(benchmark::kMicrosecond);
+// Arg: hazards on the synthetic 40 x 40 map (fill-mask seabed); 0 = the built-in Map 1 (height field).
+BENCHMARK(BM_RigorousEvaluation)->Arg(5)->Arg(10)->Arg(0)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlainEvaluation)->Arg(5)->Arg(10)->Arg(0)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RealisationEvaluation)->Arg(10)->Unit(benchmark::kMicrosecond);
 
 // Collects per-run times so that the ratios can be printed from the same run.
@@ -109,12 +126,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
   }
   void print_ratios() const {
-    for (const char* arg : {"5", "10"}) {
+    for (const char* arg : {"5", "10", "0"}) {
       const auto r = times_.find(std::string("BM_RigorousEvaluation/") + arg);
       const auto p = times_.find(std::string("BM_PlainEvaluation/") + arg);
       if (r != times_.end() && p != times_.end()) {
-        std::printf("hazards=%s rigorous_cpu_us=%.3f plain_cpu_us=%.3f ratio=%.3f\n", arg, r->second, p->second,
+        std::printf("%s rigorous_cpu_us=%.3f plain_cpu_us=%.3f ratio=%.3f\n",
+                    std::string(arg) == "0" ? "builtin-map1" : (std::string("synthetic-hazards=") + arg).c_str(), r->second, p->second,
                     r->second / p->second);
+        (void)0;
       }
     }
   }

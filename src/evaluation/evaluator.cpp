@@ -134,6 +134,7 @@ EvaluatorWorkspace Evaluator::make_workspace() const {
   ws.breakpoints_.resize(crossings + 2);
   ws.leg_distance_.resize(ns - 1);
   ws.leg_vector_.resize(ns - 1);
+  ws.needs_exact_clearance_.resize(ns - 1);
   ws.leg_inverse_squared_length_.resize(ns - 1);
   ws.result_.violations.reserve(options_.max_recorded_violations);
   return ws;
@@ -287,6 +288,7 @@ void Evaluator::evaluate_sampled(EvaluatorWorkspace& ws) const noexcept {
   double clear_lo = kInf;
   double clear_hi = kInf;
   const bool pitch_limited = tan_max_pitch_.is_finite();
+  double cheap_upper = kInf;
   const double max_pitch_rad = options_.max_pitch_deg * std::numbers::pi / 180.0;
 
   std::ptrdiff_t hint[3] = {0, 0, 0};
@@ -297,6 +299,8 @@ void Evaluator::evaluate_sampled(EvaluatorWorkspace& ws) const noexcept {
     rec.arrival_s = Interval(time_lo, time_hi);
     rec.pieces = 0;
     rec.clearance_m = Interval(kInf, kInf);
+    rec.clearance_exact = false;
+    ws.needs_exact_clearance_[leg] = 0;
     if (p == q) {
       rec.time_s = Interval(0.0);
       continue;
@@ -439,31 +443,66 @@ void Evaluator::evaluate_sampled(EvaluatorWorkspace& ws) const noexcept {
     time_lo = round_down(time_lo + leg_lo);
     time_hi = round_up(time_hi + leg_hi);
 
-    // ---- seabed clearance: the kernel's exact vertical clearance over the height field ----
+    // ---- seabed clearance, pass 1: a cheap rigorous bound per leg ----
+    // The kernel reports a leg outside the grid as an error (an Error with a message, which
+    // allocates); decide "provably over the grid" first so that the common infeasible case stays
+    // allocation-free. Over the grid, the surface under the leg's bounding box lies between the
+    // lowest and highest node of the cells there and the leg's lowest point is an end point, so
+    // [min z - highest node, min z - lowest node] encloses the leg's minimum clearance.
     if (have_seabed) {
-      // The kernel reports a leg outside the grid as an error (an Error with a message, which
-      // allocates); decide "provably over the grid" first so that the common infeasible case
-      // stays allocation-free.
       std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
       const bool over_grid =
           evaluation_detail::cell_range(seabed.origin_x_m, seabed.spacing_x_m, seabed.nx, std::min(p.x, q.x),
                                         std::max(p.x, q.x), i0, i1) &&
           evaluation_detail::cell_range(seabed.origin_y_m, seabed.spacing_y_m, seabed.ny, std::min(p.y, q.y),
                                         std::max(p.y, q.y), j0, j1);
-      Expected<VerticalClearance> vc = over_grid ? vertical_clearance(guard, *env.seabed, Segment3{p, q})
-                                                 : Expected<VerticalClearance>(VerticalClearance{});
-      if (!over_grid || !vc) {
+      if (!over_grid) {
         record(r, ConstraintKind::outside_bathymetry, leg, 1.0);
         rec.clearance_m = Interval(-kInf, kInf);
         clear_lo = -kInf;
       } else {
-        const Interval c = vc->min_clearance_m;
-        rec.clearance_m = c;
-        clear_lo = std::min(clear_lo, c.lo());
-        clear_hi = std::min(clear_hi, c.hi());
-        if (c.lo() < options_.clearance_margin_m) {
-          record(r, ConstraintKind::seabed_clearance, leg, options_.clearance_margin_m - c.lo());
+        double highest = -kInf;
+        double lowest = kInf;
+        for (std::size_t j = j0; j <= j1 + 1; ++j) {
+          for (std::size_t i = i0; i <= i1 + 1; ++i) {
+            const double h = seabed.node(i, j);
+            highest = std::max(highest, h);
+            lowest = std::min(lowest, h);
+          }
         }
+        const Interval z_low(std::min(p.z, q.z));
+        rec.clearance_m = Interval((z_low - Interval(highest)).lo(), (z_low - Interval(lowest)).hi());
+        ws.needs_exact_clearance_[leg] = 1;
+        cheap_upper = std::min(cheap_upper, rec.clearance_m.hi());
+      }
+    }
+  }
+
+  // ---- seabed clearance, pass 2: the kernel's exact walk where it can matter ----
+  // A leg whose cheap lower bound is at least the margin and at least the smallest cheap upper
+  // bound over all legs can neither violate the margin nor be the leg of minimum clearance: its
+  // cheap enclosure is kept. Every other leg gets the kernel's exact vertical_clearance.
+  if (have_seabed) {
+    const double skip_above = std::max(options_.clearance_margin_m, cheap_upper);
+    for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+      LegRecord& rec = ws.legs_[leg];
+      if (ws.needs_exact_clearance_[leg] == 0) continue;
+      ws.needs_exact_clearance_[leg] = 0;
+      if (rec.clearance_m.lo() < skip_above) {
+        const Expected<VerticalClearance> vc = vertical_clearance(guard, *env.seabed, Segment3{pts[leg], pts[leg + 1]});
+        if (!vc) {
+          record(r, ConstraintKind::outside_bathymetry, leg, 1.0);
+          rec.clearance_m = Interval(-kInf, kInf);
+          clear_lo = -kInf;
+          continue;
+        }
+        rec.clearance_m = vc->min_clearance_m;
+        rec.clearance_exact = true;
+      }
+      clear_lo = std::min(clear_lo, rec.clearance_m.lo());
+      clear_hi = std::min(clear_hi, rec.clearance_m.hi());
+      if (rec.clearance_m.lo() < options_.clearance_margin_m) {
+        record(r, ConstraintKind::seabed_clearance, leg, options_.clearance_margin_m - rec.clearance_m.lo());
       }
     }
   }

@@ -19,6 +19,43 @@ std::size_t plain_cell(const std::vector<double>& edges, double v, std::ptrdiff_
   hint = std::clamp<std::ptrdiff_t>(evaluation_detail::last_at_or_below(edges, v, hint), 0, cells - 1);
   return static_cast<std::size_t>(hint);
 }
+
+// Plain-double minimum vertical clearance of p -> q over the triangulated height field: the
+// clearance is linear between the crossings of the grid lines and of the cells' diagonals, so its
+// minimum is at an end point or one of those crossings (the same model as the kernel's walk,
+// without rounding control).
+double plain_seabed_height(const HeightField& f, double x, double y) noexcept {
+  const double fx = (x - f.origin_x_m()) / f.spacing_x_m();
+  const double fy = (y - f.origin_y_m()) / f.spacing_y_m();
+  const auto i = static_cast<std::size_t>(std::clamp(std::floor(fx), 0.0, static_cast<double>(f.nx() - 2)));
+  const auto j = static_cast<std::size_t>(std::clamp(std::floor(fy), 0.0, static_cast<double>(f.ny() - 2)));
+  const double u = fx - static_cast<double>(i);
+  const double v = fy - static_cast<double>(j);
+  const double h00 = f.node_elevation_m(i, j), h10 = f.node_elevation_m(i + 1, j);
+  const double h01 = f.node_elevation_m(i, j + 1), h11 = f.node_elevation_m(i + 1, j + 1);
+  return u >= v ? h00 + u * (h10 - h00) + v * (h11 - h10) : h00 + v * (h01 - h00) + u * (h11 - h01);
+}
+
+double plain_vertical_clearance(const HeightField& f, const Vec3& p, const Vec3& q) noexcept {
+  const Vec3 d = q - p;
+  auto clearance_at = [&](double t) {
+    return p.z + t * d.z - plain_seabed_height(f, p.x + t * d.x, p.y + t * d.y);
+  };
+  double best = std::min(clearance_at(0.0), clearance_at(1.0));
+  // Linear functions of t whose integer values are grid lines (x, y) and diagonals (x - y).
+  const double gx0 = (p.x - f.origin_x_m()) / f.spacing_x_m(), gx1 = (q.x - f.origin_x_m()) / f.spacing_x_m();
+  const double gy0 = (p.y - f.origin_y_m()) / f.spacing_y_m(), gy1 = (q.y - f.origin_y_m()) / f.spacing_y_m();
+  const double g0[3] = {gx0, gy0, gx0 - gy0};
+  const double g1[3] = {gx1, gy1, gx1 - gy1};
+  for (int a = 0; a < 3; ++a) {
+    if (g0[a] == g1[a]) continue;
+    const double lo = std::min(g0[a], g1[a]);
+    const double hi = std::max(g0[a], g1[a]);
+    for (double m = std::floor(lo) + 1.0; m < hi; m += 1.0) best = std::min(best, clearance_at((m - g0[a]) / (g1[a] - g0[a])));
+  }
+  return best;
+}
+
 }  // namespace
 
 PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision, EvaluatorWorkspace& ws) const noexcept {
@@ -133,28 +170,15 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
     if (impassable) violate(0.0);
     if (have_seabed) {
       const HeightField& hf = *env.seabed;
-      const double ox = hf.origin_x_m();
-      const double oy = hf.origin_y_m();
-      const double sx = hf.spacing_x_m();
-      const double sy = hf.spacing_y_m();
       const double xmin = std::min(p.x, q.x), xmax = std::max(p.x, q.x);
       const double ymin = std::min(p.y, q.y), ymax = std::max(p.y, q.y);
-      if (xmin < ox || ymin < oy || xmax > ox + static_cast<double>(hf.nx() - 1) * sx ||
-          ymax > oy + static_cast<double>(hf.ny() - 1) * sy) {
+      if (xmin < hf.origin_x_m() || ymin < hf.origin_y_m() ||
+          xmax > hf.origin_x_m() + static_cast<double>(hf.nx() - 1) * hf.spacing_x_m() ||
+          ymax > hf.origin_y_m() + static_cast<double>(hf.ny() - 1) * hf.spacing_y_m()) {
         violate(0.0);
         clearance = -kInf;
       } else {
-        const std::size_t cx = hf.nx() - 2;
-        const std::size_t cy = hf.ny() - 2;
-        const auto i0 = std::min(cx, static_cast<std::size_t>((xmin - ox) / sx));
-        const auto i1 = std::min(cx, static_cast<std::size_t>((xmax - ox) / sx));
-        const auto j0 = std::min(cy, static_cast<std::size_t>((ymin - oy) / sy));
-        const auto j1 = std::min(cy, static_cast<std::size_t>((ymax - oy) / sy));
-        double highest = -kInf;
-        for (std::size_t j = j0; j <= j1 + 1; ++j) {
-          for (std::size_t i = i0; i <= i1 + 1; ++i) highest = std::max(highest, hf.node_elevation_m(i, j));
-        }
-        const double c = std::min(p.z, q.z) - highest;
+        const double c = plain_vertical_clearance(hf, p, q);
         clearance = std::min(clearance, c);
         if (c < opt.clearance_margin_m) violate((opt.clearance_margin_m - c) / 1000.0);
       }

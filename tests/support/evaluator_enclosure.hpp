@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "auvplan/evaluation/evaluator.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
+#include "auvplan/geometry/height_field.hpp"
 #include "support/test_seed.hpp"
 
 namespace auvplan::testing {
@@ -58,10 +60,27 @@ inline void run_enclosure(const std::shared_ptr<Environment>& env, const char* n
   std::vector<std::vector<double>> routes;
   std::vector<Stored> stored;
   std::size_t feasible = 0, infinite = 0;
+  std::uint64_t clearance_points = 0, clearance_violations = 0;
   for (std::uint64_t i = 0; i < routes_n; ++i) {
     routes.push_back(random_decision(*ev, rs));
     const EvaluationResult& r = ev->evaluate(routes.back(), ws);
     stored.push_back({r.time_s, r.danger, r.feasible()});
+    // Seabed clearance: no point of the route (10 per leg) may be closer to the seabed than the
+    // reported lower bound (the kernel's seabed_elevation encloses the surface height).
+    if (env->seabed && std::isfinite(r.min_clearance_m.lo())) {
+      const FpEnvironmentGuard guard;
+      const auto pts = ws.points();
+      for (std::size_t leg = 0; leg + 1 < pts.size(); ++leg) {
+        for (int k = 0; k <= 10; ++k) {
+          const double t = k / 10.0;
+          const Vec3 p = pts[leg] + t * (pts[leg + 1] - pts[leg]);
+          const auto h = seabed_elevation(guard, *env->seabed, p.x, p.y);
+          if (!h) continue;
+          ++clearance_points;
+          if (p.z - h->lo() < r.min_clearance_m.lo() - 1e-9) ++clearance_violations;
+        }
+      }
+    }
     feasible += r.feasible();
     infinite += !std::isfinite(r.time_s.hi());
   }
@@ -99,6 +118,11 @@ inline void run_enclosure(const std::shared_ptr<Environment>& env, const char* n
               name, static_cast<unsigned long long>(pairs), routes.size(), feasible, infinite,
               static_cast<unsigned long long>(time_violations), static_cast<unsigned long long>(danger_violations),
               worst_time_slack);
+  if (clearance_points > 0) {
+    std::printf("[ enclosure] %s: %llu route points checked against the clearance lower bound, %llu below it\n", name,
+                static_cast<unsigned long long>(clearance_points), static_cast<unsigned long long>(clearance_violations));
+  }
+  EXPECT_EQ(clearance_violations, 0u);
   EXPECT_EQ(time_violations, 0u);
   EXPECT_EQ(danger_violations, 0u);
   EXPECT_GE(pairs, routes_n * realisations_n);

@@ -47,6 +47,8 @@ struct LegRecord {
   Interval arrival_s;    // [T-, T+] of the route up to the start of this leg
   Interval time_s;       // this leg's navigation time interval
   Interval clearance_m;  // this leg's seabed clearance enclosure (+inf without bathymetry)
+  bool clearance_exact = false;  // from the kernel's exact walk; false: the cheap node bound, used
+                                 // only where the leg can neither violate nor be the minimum
   std::size_t pieces = 0;  // cell pieces the leg was split into
 };
 
@@ -74,6 +76,7 @@ class EvaluatorWorkspace {
   std::vector<double> breakpoints_;
   std::vector<double> leg_distance_;  // per-leg plain squared distance to one hazard (danger pruning)
   std::vector<Vec3> leg_vector_;
+  std::vector<unsigned char> needs_exact_clearance_;
   std::vector<double> leg_inverse_squared_length_;
   EvaluationResult result_;
 };
