@@ -213,6 +213,9 @@ const EvaluationResult& Evaluator::evaluate(std::span<const double> decision, Ev
     r.constraint_violation = 1e9;
     return r;
   }
+  // The guard covers the mapping from the D-frame too: the route must not depend on the caller's
+  // rounding mode (test ResultsDoNotDependOnTheCallersRoundingModeOrFlushToZero).
+  const FpEnvironmentGuard guard;
   frame_.to_local(decision, ws.free_points_);
   return evaluate_free_points(ws.free_points_, ws);
 }
@@ -226,8 +229,11 @@ const EvaluationResult& Evaluator::evaluate_free_points(std::span<const Vec3> fr
     const double bad[1] = {nan};
     return evaluate(std::span<const double>(bad, 1), ws);
   }
+  // One guard for the whole evaluation, sampling included, so that the route and its enclosures
+  // do not depend on the caller's rounding mode or FTZ/DAZ.
+  const FpEnvironmentGuard guard;
   sample_route(free_points, ws);
-  evaluate_sampled(ws);
+  evaluate_sampled(guard, ws);
   return ws.result_;
 }
 
@@ -249,8 +255,7 @@ void sort_crossings(Crossing* c, std::size_t n) noexcept {
 
 }  // namespace
 
-void Evaluator::evaluate_sampled(EvaluatorWorkspace& ws) const noexcept {
-  const FpEnvironmentGuard guard;
+void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorkspace& ws) const noexcept {
   const Environment& env = *environment_;
   EvaluationResult& r = ws.result_;
   r.violations.clear();

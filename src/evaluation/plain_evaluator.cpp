@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "auvplan/evaluation/evaluator.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 #include "evaluation/evaluator_detail.hpp"
 #include "evaluation/shape_checks.hpp"
 
@@ -66,6 +67,7 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
     out.constraint_violation = 1e9;
     return out;
   }
+  const FpEnvironmentGuard guard;  // same sampled route as the rigorous evaluator
   ev.frame_.to_local(decision, ws.free_points_);
   ev.sample_route(ws.free_points_, ws);
   const Environment& env = *ev.environment_;

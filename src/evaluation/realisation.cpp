@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "auvplan/evaluation/evaluator.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 #include "evaluation/evaluator_detail.hpp"
 
 namespace auvplan {
@@ -25,6 +26,7 @@ std::size_t cell_of(const std::vector<double>& edges, double v) noexcept {
 RealisedValues Evaluator::evaluate_realisation(std::span<const double> decision, const Realisation& realisation,
                                                EvaluatorWorkspace& ws) const noexcept {
   if (decision.size() != decision_size()) return {kInf, 1.0, false};
+  const FpEnvironmentGuard guard;
   frame_.to_local(decision, ws.free_points_);
   return evaluate_realisation_free_points(ws.free_points_, realisation, ws);
 }
@@ -39,6 +41,7 @@ RealisedValues Evaluator::evaluate_realisation_free_points(std::span<const Vec3>
       realisation.hazard_positions.size() != environment_->hazards.size()) {
     return {kInf, 1.0, false};
   }
+  const FpEnvironmentGuard guard;  // the same route as evaluate() samples, whatever the caller's mode
   sample_route(free_points, ws);
   const std::span<const Vec3> pts = ws.points_;
   const double V = environment_->auv_speed_mps;

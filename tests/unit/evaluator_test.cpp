@@ -2,8 +2,12 @@
 // coverage between samples, hazards between samples, constraints and their reasons, smoothness.
 #include <gtest/gtest.h>
 
+#include <cfenv>
 #include <cmath>
 #include <numbers>
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
 
 #include "auvplan/evaluation/evaluator.hpp"
 #include "evaluation/shape_checks.hpp"
@@ -93,6 +97,37 @@ TEST(Evaluator, DeterministicLimitCollapsesToTheNominalTimeAndDanger) {
     EXPECT_NEAR(r.danger.hi(), v.danger, 1e-12) << n;
   }
   EXPECT_GT(finite, 50);
+}
+
+TEST(Evaluator, ResultsDoNotDependOnTheCallersRoundingModeOrFlushToZero) {
+  auto env = testing::make_synthetic_environment();
+  auto ev = Evaluator::create(env, {});
+  ASSERT_TRUE(ev);
+  auto ws = ev->make_workspace();
+  RandomStream rs(auvplan::testing::test_seed("Evaluator.CallerFpEnvironment"));
+  const auto ub = ev->frame().upper_bounds();
+  for (int n = 0; n < 50; ++n) {
+    std::vector<double> d(ub.size());
+    for (std::size_t i = 0; i < d.size(); ++i) d[i] = rs.uniform(0.0, ub[i]);
+    const EvaluationResult reference = ev->evaluate(d, ws);
+    for (int mode : {FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO}) {
+      std::fesetround(mode);
+#if defined(__SSE2__)
+      const unsigned int csr = _mm_getcsr();
+      _mm_setcsr(csr | 0x8040u);  // FTZ and DAZ on, as a -ffast-math library would leave them
+#endif
+      const EvaluationResult& r = ev->evaluate(d, ws);
+      const Interval time = r.time_s, danger = r.danger;
+      const double cv = r.constraint_violation;
+#if defined(__SSE2__)
+      _mm_setcsr(csr);
+#endif
+      std::fesetround(FE_TONEAREST);
+      EXPECT_EQ(time, reference.time_s) << n << " mode " << mode;
+      EXPECT_EQ(danger, reference.danger) << n;
+      EXPECT_EQ(cv, reference.constraint_violation) << n;
+    }
+  }
 }
 
 TEST(Evaluator, StraightLegTimeIsLengthOverGroundSpeedWithoutCurrent) {

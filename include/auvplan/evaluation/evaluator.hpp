@@ -16,6 +16,7 @@
 #include "auvplan/evaluation/current_model.hpp"
 #include "auvplan/evaluation/evaluation_result.hpp"
 #include "auvplan/expected.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/geometry/interval.hpp"
 #include "auvplan/random/random_stream.hpp"
 #include "auvplan/route/bspline_route.hpp"
@@ -135,7 +136,7 @@ class Evaluator {
             DecisionFrame frame, CurrentModel currents);
   void record(EvaluationResult& result, ConstraintKind kind, std::size_t leg, double amount) const noexcept;
   void sample_route(std::span<const Vec3> free_points, EvaluatorWorkspace& ws) const noexcept;
-  void evaluate_sampled(EvaluatorWorkspace& ws) const noexcept;
+  void evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorkspace& ws) const noexcept;
 
   std::shared_ptr<const Environment> environment_;
   EvaluatorOptions options_;
