@@ -16,6 +16,7 @@
 #include "auvplan/evaluation/current_model.hpp"
 #include "auvplan/evaluation/evaluation_result.hpp"
 #include "auvplan/expected.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/geometry/interval.hpp"
 #include "auvplan/random/random_stream.hpp"
 #include "auvplan/route/bspline_route.hpp"
@@ -47,6 +48,8 @@ struct LegRecord {
   Interval arrival_s;    // [T-, T+] of the route up to the start of this leg
   Interval time_s;       // this leg's navigation time interval
   Interval clearance_m;  // this leg's seabed clearance enclosure (+inf without bathymetry)
+  bool clearance_exact = false;  // from the kernel's exact walk; false: the cheap node bound, used
+                                 // only where the leg can neither violate nor be the minimum
   std::size_t pieces = 0;  // cell pieces the leg was split into
 };
 
@@ -74,6 +77,7 @@ class EvaluatorWorkspace {
   std::vector<double> breakpoints_;
   std::vector<double> leg_distance_;  // per-leg plain squared distance to one hazard (danger pruning)
   std::vector<Vec3> leg_vector_;
+  std::vector<unsigned char> needs_exact_clearance_;
   std::vector<double> leg_inverse_squared_length_;
   EvaluationResult result_;
 };
@@ -132,7 +136,7 @@ class Evaluator {
             DecisionFrame frame, CurrentModel currents);
   void record(EvaluationResult& result, ConstraintKind kind, std::size_t leg, double amount) const noexcept;
   void sample_route(std::span<const Vec3> free_points, EvaluatorWorkspace& ws) const noexcept;
-  void evaluate_sampled(EvaluatorWorkspace& ws) const noexcept;
+  void evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorkspace& ws) const noexcept;
 
   std::shared_ptr<const Environment> environment_;
   EvaluatorOptions options_;
