@@ -15,6 +15,9 @@ option(AUVPLAN_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
 option(AUVPLAN_SANITIZE "Build everything with ASan and UBSan" OFF)
 option(AUVPLAN_FUZZ "Build libFuzzer targets (clang only); instruments the whole build" OFF)
 
+set(AUVPLAN_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Real ocean data read in place by the integration tests and benchmarks (skipped when absent)")
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(AuvplanWarnings)
 include(GNUInstallDirs)

@@ -7,8 +7,6 @@ find_package(pugixml REQUIRED)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 include(GoogleTest)
 
-set(AUVPLAN_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
-    "Real ocean data read in place by the integration tests (skipped when absent)")
 
 function(auvplan_add_test_folder folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
@@ -25,10 +23,10 @@ function(auvplan_add_test_folder folder)
       AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       AUVPLAN_CLI_PATH="$<TARGET_FILE:auvplan>")
     auvplan_strict_warnings(${target})
-    # Tests of parallel code (file names with "parallel", "thread" or "determinism") also carry the
+    # Tests of parallel code (file names with "parallel", "thread", "determinism" or "golden") also carry the
     # label "threads", which the ThreadSanitizer run in tools/test-hardening.sh selects.
     set(labels ${folder})
-    if(name MATCHES "parallel|thread|determinism")
+    if(name MATCHES "parallel|thread|determinism|golden")
       list(APPEND labels threads)
     endif()
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")

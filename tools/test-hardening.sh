@@ -27,7 +27,16 @@ if [[ "$what" == all || "$what" == tsan ]]; then
   cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DAUVPLAN_BUILD_BENCHMARKS=OFF \
     -DCMAKE_CXX_FLAGS="-fsanitize=thread" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread"
-  cmake --build "$build" -j "$jobs"
+  # Only the executables of the parallel tests are built under TSan (same file-name rule as the
+  # "threads" label in tests/CMakeLists.txt).
+  targets=()
+  for f in "$here"/tests/{unit,property,reference,integration}/*.cpp; do
+    [[ -e "$f" ]] || continue
+    name="$(basename "$f" .cpp)"
+    folder="$(basename "$(dirname "$f")")"
+    if [[ "$name" =~ parallel|thread|determinism|golden ]]; then targets+=("${folder}_${name}"); fi
+  done
+  if ((${#targets[@]} > 0)); then cmake --build "$build" -j "$jobs" --target "${targets[@]}"; fi
   if ctest --test-dir "$build" -N -L threads | grep -q "Total Tests: [1-9]"; then
     TSAN_OPTIONS=halt_on_error=1 AUVPLAN_TEST_CASES_SCALE="${AUVPLAN_TEST_CASES_SCALE:-0.1}" \
       ctest --test-dir "$build" -j "$jobs" --output-on-failure --timeout 1200 -L threads
