@@ -50,11 +50,17 @@ ShapeSummary check_shape(std::span<const Vec3> pts, std::span<const Vec3> d1, st
       if (radius * tan_half > half_leg) on_violation(s, tan_half / half_leg - 1.0 / radius);
     }
     // Curvature of the B-spline at the samples: kappa = |C' x C''| / |C'|^3 <= 1 / R.
+    // Compared squared (kappa R > 1  <=>  |C' x C''|^2 R^2 > |C'|^6); kappa only on a violation.
+    const double radius_sq = radius * radius;
     for (std::size_t s = 0; s < ns; ++s) {
-      const double speed = norm(d1[s]);
-      if (speed < 1e-3) continue;  // C'(0) = C'(1) = 0 at the tripled end points; the end spans are straight
-      const double kappa = norm(cross(d1[s], d2[s])) / (speed * speed * speed);
-      if (kappa * radius > 1.0) on_violation(s, kappa - 1.0 / radius);
+      const double speed_sq = dot(d1[s], d1[s]);
+      if (speed_sq < 1e-6) continue;  // C'(0) = C'(1) = 0 at the tripled end points; the end spans are straight
+      const Vec3 c = cross(d1[s], d2[s]);
+      const double cross_sq = dot(c, c);
+      if (cross_sq * radius_sq > speed_sq * speed_sq * speed_sq) {
+        const double speed = std::sqrt(speed_sq);
+        on_violation(s, std::sqrt(cross_sq) / (speed * speed * speed) - 1.0 / radius);
+      }
     }
   }
   // P1: horizontal heading changes; P2: pitch changes (default) or the seed's y-z angle.
