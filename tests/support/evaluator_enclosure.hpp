@@ -61,9 +61,21 @@ inline void run_enclosure(const std::shared_ptr<Environment>& env, const char* n
   std::vector<Stored> stored;
   std::size_t feasible = 0, infinite = 0;
   std::uint64_t clearance_points = 0, clearance_violations = 0;
-  for (std::uint64_t i = 0; i < routes_n; ++i) {
-    routes.push_back(random_decision(*ev, rs));
-    const EvaluationResult& r = ev->evaluate(routes.back(), ws);
+  // routes_n routes with a finite T+ (so that their time enclosure is a real test), plus up to a
+  // quarter as many with T+ = inf (impassable, through seabed cells, outside the data).
+  std::uint64_t finite_routes = 0, infinite_routes = 0;
+  for (std::uint64_t attempt = 0; finite_routes < routes_n && attempt < 40 * routes_n; ++attempt) {
+    std::vector<double> d = random_decision(*ev, rs);
+    const EvaluationResult& r = ev->evaluate(d, ws);
+    const bool finite_time = std::isfinite(r.time_s.hi());
+    if (finite_time) {
+      ++finite_routes;
+    } else if (4 * infinite_routes < routes_n) {
+      ++infinite_routes;
+    } else {
+      continue;
+    }
+    routes.push_back(std::move(d));
     stored.push_back({r.time_s, r.danger, r.feasible()});
     // Seabed clearance: no point of the route (10 per leg) may be closer to the seabed than the
     // reported lower bound (the kernel's seabed_elevation encloses the surface height).
@@ -84,7 +96,7 @@ inline void run_enclosure(const std::shared_ptr<Environment>& env, const char* n
     feasible += r.feasible();
     infinite += !std::isfinite(r.time_s.hi());
   }
-  std::uint64_t pairs = 0, time_violations = 0, danger_violations = 0;
+  std::uint64_t pairs = 0, time_violations = 0, danger_violations = 0, finite_pairs = 0;
   double worst_time_slack = 1e300;
   Realisation real;
   for (std::uint64_t j = 0; j < realisations_n; ++j) {
@@ -102,6 +114,7 @@ inline void run_enclosure(const std::shared_ptr<Environment>& env, const char* n
         }
         ++time_violations;
       }
+      if (std::isfinite(t.hi())) ++finite_pairs;
       if (std::isfinite(v.time_s) && std::isfinite(t.hi())) {
         worst_time_slack = std::min({worst_time_slack, (v.time_s - t.lo()) / v.time_s, (t.hi() - v.time_s) / v.time_s});
       }
@@ -113,9 +126,10 @@ inline void run_enclosure(const std::shared_ptr<Environment>& env, const char* n
       }
     }
   }
-  std::printf("[ enclosure] %s: %llu pairs, %zu routes (%zu feasible, %zu with T+ = inf), time violations %llu, "
-              "danger violations %llu, smallest relative time slack %.3e\n",
-              name, static_cast<unsigned long long>(pairs), routes.size(), feasible, infinite,
+  std::printf("[ enclosure] %s: %llu pairs (%llu with finite T+), %zu routes (%zu feasible, %zu with T+ = inf), "
+              "time violations %llu, danger violations %llu, smallest relative time slack %.3e\n",
+              name, static_cast<unsigned long long>(pairs), static_cast<unsigned long long>(finite_pairs), routes.size(),
+              feasible, infinite,
               static_cast<unsigned long long>(time_violations), static_cast<unsigned long long>(danger_violations),
               worst_time_slack);
   if (clearance_points > 0) {
@@ -125,7 +139,7 @@ inline void run_enclosure(const std::shared_ptr<Environment>& env, const char* n
   EXPECT_EQ(clearance_violations, 0u);
   EXPECT_EQ(time_violations, 0u);
   EXPECT_EQ(danger_violations, 0u);
-  EXPECT_GE(pairs, routes_n * realisations_n);
+  EXPECT_GE(finite_pairs, routes_n * realisations_n);
 }
 
 }  // namespace auvplan::testing
