@@ -6,6 +6,7 @@
 #include <string>
 
 #include "auvplan/auvplan.hpp"
+#include "cli/certify_command.hpp"
 #include "cli/evaluate_command.hpp"
 #include "cli/info_commands.hpp"
 #include "cli/plan_command.hpp"
@@ -53,6 +54,10 @@ int run(int argc, char** argv) {
   CLI::App* evaluate = app.add_subcommand("evaluate", "Evaluate a given route (route JSON or result.json) on a scenario");
   add_evaluate_options(*evaluate, evaluate_args);
 
+  CertifyArguments certify_args;
+  CLI::App* certify = app.add_subcommand("certify", "Certify a route over its whole continuous curve");
+  add_certify_options(*certify, certify_args);
+
   std::string inspect_path;
   CLI::App* inspect = app.add_subcommand("inspect", "Say what a NetCDF file holds and how auvplan would read it");
   inspect->add_option("file", inspect_path, "NetCDF file")->required();
@@ -72,6 +77,7 @@ int run(int argc, char** argv) {
   if (app.got_subcommand("scenarios")) return run_scenarios();
   if (*inspect) return run_inspect(inspect_path);
   if (*evaluate) return run_evaluate(evaluate_args);
+  if (*certify) return run_certify(certify_args);
   // `plan`, or no subcommand: the default job on the embedded default scenario.
   return run_plan(plan_args);
 }

@@ -1,0 +1,90 @@
+// `auvplan certify ROUTE.json [SCENARIO] [--hull-radius M] [--out DIR]`: certifies the route's
+// whole continuous B-spline (docs/certification.md) and writes DIR/certificate.json atomically.
+// Exit code 0 when every property is Proven, 4 (kExitInfeasible) when one is Refuted or Unknown.
+#include "cli/certify_command.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "auvplan/certification/certificate_json.hpp"
+#include "auvplan/environment/builtin_scenarios.hpp"
+#include "auvplan/environment/environment_builder.hpp"
+#include "auvplan/environment/local_frame.hpp"
+#include "auvplan/evaluation/scenario_options.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
+#include "auvplan/output/atomic_file.hpp"
+#include "auvplan/output/sha256.hpp"
+#include "cli/commands.hpp"
+#include "cli/route_file.hpp"
+
+namespace auvplan::cli {
+
+void add_certify_options(CLI::App& command, CertifyArguments& args) {
+  command.add_option("route", args.route, "Route JSON, or a result.json written by auvplan plan")->required();
+  command.add_option("scenario", args.scenario, "Scenario file or built-in name (default: paper-map1)");
+  command.add_option("--route", args.route_id, "With a result.json: the route id (default: the chosen one)");
+  command.add_option("--hull-radius", args.hull_radius_m, "Hull radius (m) for the Euclidean seabed clearance")
+      ->check(CLI::NonNegativeNumber);
+  command.add_option("--out", args.out_dir, "Directory for certificate.json (default: .)");
+  command.add_option("--max-depth", args.max_depth, "Maximum subdivision depth per span (<= 20)")
+      ->check(CLI::Range(0u, 20u));
+  command.add_option("--max-boxes", args.max_boxes, "Budget of sub-span boxes over the whole route")
+      ->check(CLI::PositiveNumber);
+}
+
+int run_certify(const CertifyArguments& args) {
+  if (auto ready = kernel_ready(); !ready) return report(ready.error());
+  auto free_geo = read_route_free_points(args.route, args.route_id);
+  if (!free_geo) return report(free_geo.error());
+  const std::string scenario_name = args.scenario.empty() ? std::string(kDefaultScenarioName) : args.scenario;
+  auto scenario = load_scenario(scenario_name);
+  if (!scenario) return report(scenario.error());
+  scenario->route.free_control_points = free_geo->size();
+  auto environment = build_environment(*scenario);
+  if (!environment) return report(environment.error());
+  auto shared = std::make_shared<const Environment>(std::move(*environment));
+  CertifyOptions options = certify_options_for(evaluator_options_for(*scenario), args.hull_radius_m);
+  options.max_subdivision_depth = args.max_depth;
+  options.min_subdivision_depth = std::min(options.min_subdivision_depth, args.max_depth);
+  options.max_boxes = args.max_boxes;
+  auto certifier = Certifier::create(shared, options);
+  if (!certifier) return report(certifier.error());
+  auto frame = LocalFrame::create(shared->frame.origin_lon_deg, shared->frame.origin_lat_deg);
+  if (!frame) return report(frame.error());
+  std::vector<Vec3> free_local;
+  for (const GeoPoint& g : *free_geo) free_local.push_back(frame->to_local(g));
+  auto cert = certifier->certify_free_points(free_local);
+  if (!cert) return report(cert.error());
+
+  CertificateInputs inputs;
+  inputs.route_path = args.route;
+  auto route_hash = sha256_file_hex(args.route);
+  if (!route_hash) return report(route_hash.error());
+  inputs.route_sha256 = *route_hash;
+  inputs.scenario = scenario_name;
+  auto scenario_hash = std::filesystem::exists(scenario_name) ? sha256_file_hex(scenario_name)
+                                                              : Expected<std::string>(sha256_hex(scenario_name));
+  if (!scenario_hash) return report(scenario_hash.error());
+  inputs.scenario_sha256 = *scenario_hash;
+
+  if (auto ok = ensure_directory(args.out_dir); !ok) return report(ok.error());
+  const std::filesystem::path out = std::filesystem::path(args.out_dir) / "certificate.json";
+  if (auto ok = write_file_atomically(out, certificate_json(*cert, options, inputs)); !ok) return report(ok.error());
+
+  std::printf("certificate of %s on %s: %s\n", args.route.c_str(), scenario->name.c_str(),
+              std::string(verdict_name(cert->overall)).c_str());
+  for (std::size_t p = 0; p < kCertifiedPropertyCount; ++p) {
+    const auto kind = static_cast<CertifiedProperty>(p);
+    const PropertyCertificate& pc = cert->properties[p];
+    std::printf("  %-18s %-8s margin [%.6g, %.6g] %s\n", std::string(certified_property_name(kind)).c_str(),
+                std::string(verdict_name(pc.verdict)).c_str(), pc.margin_m.lo(), pc.margin_m.hi(),
+                std::string(certified_property_unit(kind)).c_str());
+  }
+  std::printf("  time (s) [%.6g, %.6g]  danger [%.6g, %.6g]  boxes %zu  depth %u\n", cert->time_s.lo(),
+              cert->time_s.hi(), cert->danger.lo(), cert->danger.hi(), cert->boxes, cert->max_depth_reached);
+  std::printf("  wrote %s\n", out.string().c_str());
+  return cert->overall == Verdict::Proven ? kExitOk : kExitInfeasible;
+}
+
+}  // namespace auvplan::cli
