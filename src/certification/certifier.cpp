@@ -259,7 +259,7 @@ struct Certifier::Impl {
   // a cell never exceeds the cell's highest node, so the maximum over the nodes of every cell the
   // footprint can meet (widened by one node for the rounding of the index) bounds it. false off
   // the grid.
-  bool seabed_max(const Interval& x, const Interval& y, double& out) const noexcept {
+  bool seabed_max(const FpEnvironmentGuard& guard, const Interval& x, const Interval& y, double& out) const {
     const HeightField& f = *environment->seabed;
     if (x.lo() < f.origin_x_m() || y.lo() < f.origin_y_m() || x.hi() > f.max_x_m() || y.hi() > f.max_y_m()) {
       return false;
@@ -287,7 +287,7 @@ struct Certifier::Impl {
     // the Lipschitz bound over the half widths.
     const double cx = x.midpoint();
     const double cy = y.midpoint();
-    if (auto sc = seabed_elevation(f, cx, cy)) {
+    if (auto sc = seabed_elevation(guard, f, cx, cy)) {
       const double wx = std::max(round_up(x.hi() - cx), round_up(cx - x.lo()));
       const double wy = std::max(round_up(y.hi() - cy), round_up(cy - y.lo()));
       m = std::min(m, round_up(sc->hi() + round_up(round_up(seabed_lipschitz_x * wx) + round_up(seabed_lipschitz_y * wy))));
@@ -400,7 +400,7 @@ Expected<RouteCertificate> Certifier::certify(const FpEnvironmentGuard& guard, c
       // (a) seabed: vertical lower bound z- minus the highest node under the footprint.
       if (has_seabed) {
         double smax = 0.0;
-        if (im.seabed_max(box.x, box.y, smax)) {
+        if (im.seabed_max(guard, box.x, box.y, smax)) {
           const double vlo = round_down(box.z.lo() - smax);
           vclear_lo = std::min(vclear_lo, vlo);
           lo[idx(CertifiedProperty::seabed_clearance)] = round_down(vlo - opt.clearance_margin_m);
@@ -416,7 +416,7 @@ Expected<RouteCertificate> Certifier::certify(const FpEnvironmentGuard& guard, c
           double smax_r = 0.0;
           const Interval xr(round_down(box.x.lo() - R2), round_up(box.x.hi() + R2));
           const Interval yr(round_down(box.y.lo() - R2), round_up(box.y.hi() + R2));
-          if (im.seabed_max(xr, yr, smax_r)) {
+          if (im.seabed_max(guard, xr, yr, smax_r)) {
             const double dist_lo = std::min(R2, round_down(box.z.lo() - smax_r));
             eclear_lo = std::min(eclear_lo, dist_lo);
             lo[idx(CertifiedProperty::hull_clearance)] = round_down(dist_lo - R);

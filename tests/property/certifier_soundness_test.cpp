@@ -115,10 +115,32 @@ TEST(CertifierSoundness, DenseExactSamplesNeverContradictTheCertificateOnRandomR
           ASSERT_LE(hazard.margin_m.lo(), d_hi - h.uncertainty_radius_m - h.l_min_m + 1e-6);
           if (hazard.verdict == Verdict::Proven) { ASSERT_GT(d_hi, h.uncertainty_radius_m + h.l_min_m); }
         }
+        // Pitch and curvature at the exact derivatives (where C' is certainly non-zero).
+        auto d1 = evaluate_enclosure(guard, *spline, u, 1);
+        auto d2 = evaluate_enclosure(guard, *spline, u, 2);
+        ASSERT_TRUE(d1.has_value() && d2.has_value());
+        if (squared_norm(*d1).lo() > 0.0) {
+          const Interval h = sqrt_of_nonnegative_part(square(d1->x) + square(d1->y)).value;
+          const Interval pitch = atan2(d1->z, h);
+          const double max_pitch_hi = (Interval(opt.max_pitch_deg) * interval_pi() / Interval(180.0)).hi();
+          const auto& pc = cert->at(CertifiedProperty::pitch);
+          ASSERT_LE(pc.margin_m.lo(), max_pitch_hi - pitch.mignitude() + 1e-12) << "route " << k << " u " << u;
+          const Interval sp = sqrt_of_nonnegative_part(squared_norm(*d1)).value;
+          const Interval kappa = sqrt_of_nonnegative_part(squared_norm(cross(*d1, *d2))).value / (sp * sp * sp);
+          const auto& tc = cert->at(CertifiedProperty::turning_radius);
+          if (kappa.is_finite()) {
+            ASSERT_LE(tc.margin_m.lo(), 1.0 / opt.min_turning_radius_m - kappa.lo() + 1e-12) << "route " << k;
+          }
+        }
         auto c = exact_point_clearance(guard, *env->seabed, *spline, u);
         if (c) {
           ASSERT_LE(seabed.margin_m.lo(), c->hi() - opt.clearance_margin_m) << "route " << k << " u " << u;
           ASSERT_LE(cert->min_vertical_clearance_m.lo(), c->hi());
+          // The vertical gap bounds the Euclidean distance from above.
+          ASSERT_LE(cert->min_euclidean_clearance_m.lo(), std::max(c->hi(), 0.0));
+          const auto& hull = cert->at(CertifiedProperty::hull_clearance);
+          ASSERT_LE(hull.margin_m.lo(), c->hi() - opt.hull_radius_m);
+          if (hull.verdict == Verdict::Proven) { ASSERT_GT(c->hi(), opt.hull_radius_m); }
           if (seabed.verdict == Verdict::Proven) {
             ++proven_checks;
             ASSERT_GT(c->hi(), opt.clearance_margin_m) << "Proven clearance contradicted: route " << k << " u " << u;
