@@ -12,6 +12,7 @@
 #include "auvplan/certification/route_certificate.hpp"
 #include "auvplan/environment/builtin_scenarios.hpp"
 #include "auvplan/environment/environment_builder.hpp"
+#include "auvplan/evaluation/ground_speed.hpp"
 #include "auvplan/geometry/interval_math.hpp"
 #include "auvplan/random/random_stream.hpp"
 #include "support/test_seed.hpp"
@@ -169,6 +170,39 @@ TEST(CertifierSoundness, ProvenOnAClearStraightRouteInAFlatWorld) {
   // Length at least the straight distance start -> end, time at least length / (V + max current).
   EXPECT_GE(cert->length_m.hi(), norm(env->end - env->start));
   EXPECT_GE(cert->time_s.hi(), cert->length_m.lo() / (env->auv_speed_mps + 0.1));
+}
+
+TEST(CertifierSoundness, TimeIntervalContainsTheTimeOfSampledCurrentRealisations) {
+  // Flat world, one current cell with speed in [0, 0.1] m/s towards [0, 0.5] rad. For constant
+  // realisations in that box the time along the continuous curve is approximated by 2 x 10^4
+  // chords (error far below the interval's width); it must lie in the certified [T-, T+].
+  auto env = flat_world();
+  std::vector<Vec3> free = {{2000.0, 4000.0, -500.0}, {3000.0, 5000.0, -600.0}, {5000.0, 7000.0, -400.0},
+                            {7000.0, 9000.0, -500.0}};
+  auto cert = Certifier::create(env, loose_limits())->certify_free_points(free);
+  ASSERT_TRUE(cert.has_value());
+  ASSERT_TRUE(cert->time_s.is_finite());
+  auto spline = route_spline(env->start, free, env->end);
+  RandomStream rng(testing::test_seed("CertifierSoundness.TimeInterval"));
+  constexpr int kChords = 20000;
+  std::vector<Vec3> pts;
+  for (int k = 0; k <= kChords; ++k) pts.push_back(evaluate_plain(*spline, k / static_cast<double>(kChords)));
+  for (int r = 0; r < 40; ++r) {
+    const double m = r < 4 ? (r % 2) * 0.1 : rng.uniform(0.0, 0.1);
+    const double a = r < 4 ? (r / 2) * 0.5 : rng.uniform(0.0, 0.5);
+    const double east = m * std::cos(a), north = m * std::sin(a);
+    double time = 0.0;
+    for (int k = 0; k < kChords; ++k) {
+      const Vec3 d = pts[static_cast<std::size_t>(k + 1)] - pts[static_cast<std::size_t>(k)];
+      const double len = norm(d);
+      if (len == 0.0) continue;
+      const double g = realised_ground_speed(east, north, d.x / len, d.y / len, env->auv_speed_mps);
+      ASSERT_GT(g, 0.0);
+      time += len / g;
+    }
+    EXPECT_GE(time, cert->time_s.lo() * (1 - 1e-6)) << "m " << m << " a " << a;
+    EXPECT_LE(time, cert->time_s.hi() * (1 + 1e-6)) << "m " << m << " a " << a;
+  }
 }
 
 TEST(CertifierAdversarial, DipUnderTheSeabedBetweenSamplesIsRefuted) {
