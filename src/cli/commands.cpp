@@ -64,8 +64,11 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? kExitOk : kExitUsage;
+    // --help and --version are "errors" with exit code 0; CLI11 prints them.
+    if (e.get_exit_code() == 0) return app.exit(e) == 0 ? kExitOk : kExitUsage;
+    // Anything else: one line naming the problem (docs/cli.md), not CLI11's two-line message.
+    std::fprintf(stderr, "auvplan: %s (see auvplan --help)\n", e.what());
+    return kExitUsage;
   }
 
   if (*selftest) return run_selftest(selftest_quiet);

@@ -22,7 +22,8 @@ namespace auvplan::cli {
 
 void add_evaluate_options(CLI::App& command, EvaluateArguments& args) {
   command.add_option("route", args.route, "Route JSON, or a result.json written by auvplan plan")->required();
-  command.add_option("scenario", args.scenario, "Scenario file or built-in name (default: paper-map1)");
+  command.add_option("scenario", args.scenario,
+                     "Scenario file or built-in name (default: a result.json's own scenario, else paper-map1)");
   command.add_option("--route", args.route_id, "With a result.json: the route id (default: the chosen one)");
 }
 
@@ -88,6 +89,27 @@ Expected<std::vector<GeoPoint>> read_free_points(const std::string& path, const 
   return std::vector<GeoPoint>(points->begin() + 3, points->end() - 3);
 }
 
+// The scenario a result.json was planned on ("builtin:<name>" -> "<name>"), or "" if `path` is
+// not a result.json or does not say. Evaluating a result's route on another scenario than its own
+// would report a meaningless route, so that scenario is the default.
+std::string scenario_of_result(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return {};
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
+  if (doc.is_discarded() || !doc.is_object() || doc.value("format", "") != "auvplan-result") return {};
+  const nlohmann::json* scenario = nullptr;
+  if (doc.contains("provenance") && doc["provenance"].is_object() && doc["provenance"].contains("scenario")) {
+    scenario = &doc["provenance"]["scenario"];
+  }
+  if (scenario == nullptr || !scenario->is_object()) return {};
+  const std::string source = scenario->value("source", "");
+  const std::string builtin_prefix = "builtin:";
+  if (source.rfind(builtin_prefix, 0) == 0) return source.substr(builtin_prefix.size());
+  return source;
+}
+
 std::string interval_text(const Interval& x, double scale) {
   char buffer[96];
   std::snprintf(buffer, sizeof buffer, "[%.6f, %s]", x.lo() / scale,
@@ -101,7 +123,9 @@ int run_evaluate(const EvaluateArguments& args) {
   if (auto ready = kernel_ready(); !ready) return report(ready.error());
   auto free_geo = read_free_points(args.route, args.route_id);
   if (!free_geo) return report(free_geo.error());
-  auto scenario = load_scenario(args.scenario.empty() ? std::string(kDefaultScenarioName) : args.scenario);
+  std::string scenario_name = args.scenario.empty() ? scenario_of_result(args.route) : args.scenario;
+  if (scenario_name.empty()) scenario_name = kDefaultScenarioName;
+  auto scenario = load_scenario(scenario_name);
   if (!scenario) return report(scenario.error());
   scenario->route.free_control_points = free_geo->size();
   auto environment = build_environment(*scenario);

@@ -86,6 +86,51 @@ std::string shell_quote(const std::string& s) {
   return out + "'";
 }
 
+// Creates the output directory and checks that files can be made in it.
+Expected<void> prepare_output_directory(const std::filesystem::path& out) {
+  if (auto made = ensure_directory(out); !made) return made;
+  if (::access(out.c_str(), W_OK | X_OK) != 0) {
+    return fail(ErrorCode::io_write_failed, "output directory is not writable", out.string());
+  }
+  return {};
+}
+
+// Writes every output file, or none: each is first written completely under a hidden staging
+// name (atomically), and only when all are staged are they renamed over the targets, so a
+// failure (disk full, a directory in the way) leaves the earlier result files untouched.
+Expected<void> replace_all_or_none(const std::vector<std::pair<std::filesystem::path, std::string>>& files) {
+  std::vector<std::filesystem::path> staged;
+  const auto remove_staged = [&staged] {
+    std::error_code ignored;
+    for (const std::filesystem::path& p : staged) std::filesystem::remove(p, ignored);
+  };
+  for (const auto& [path, content] : files) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+      remove_staged();
+      return fail(ErrorCode::io_write_failed, "a directory of that name is in the way", path.string());
+    }
+    std::string staging_name(".");
+    staging_name.append(path.filename().string()).append(".staged-").append(std::to_string(::getpid()));
+    const std::filesystem::path staging = path.parent_path() / staging_name;
+    if (auto written = write_file_atomically(staging, content); !written) {
+      remove_staged();
+      return fail(ErrorCode::io_write_failed, written.error().message, path.string());
+    }
+    staged.push_back(staging);
+  }
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    std::error_code ec;
+    std::filesystem::rename(staged[k], files[k].first, ec);
+    if (ec) {
+      remove_staged();
+      return fail(ErrorCode::io_write_failed, "renaming the staged file failed: " + ec.message(),
+                  files[k].first.string());
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
 int run_plan(const PlanArguments& args) {
@@ -93,6 +138,9 @@ int run_plan(const PlanArguments& args) {
   const std::string scenario_name = args.scenario.empty() ? std::string(kDefaultScenarioName) : args.scenario;
   auto scenario = load_scenario(scenario_name);
   if (!scenario) return report(scenario.error());
+  // An unusable --out is reported before the (possibly long) planning, not after it.
+  const std::filesystem::path out(args.out);
+  if (auto usable = prepare_output_directory(out); !usable) return report(usable.error());
 
   PlanRequest request;
   request.strategy = args.algorithm;
@@ -128,8 +176,6 @@ int run_plan(const PlanArguments& args) {
   if (!json) return report(json.error());
   auto routes = exported_routes(*plan);
   if (!routes) return report(routes.error());
-  const std::filesystem::path out(args.out);
-  if (auto made = ensure_directory(out); !made) return report(made.error());
   const ExportedRoute* chosen = nullptr;
   for (const ExportedRoute& r : *routes) {
     if (r.chosen) chosen = &r;
@@ -140,9 +186,7 @@ int run_plan(const PlanArguments& args) {
     files.emplace_back(out / "route.gpx", to_gpx(*chosen, scenario->name + " " + chosen->id));
     files.emplace_back(out / "waypoints.csv", to_waypoints_csv(*chosen));
   }
-  for (const auto& [path, content] : files) {
-    if (auto written = write_file_atomically(path, content); !written) return report(written.error());
-  }
+  if (auto written = replace_all_or_none(files); !written) return report(written.error());
 
   if (!args.quiet) {
     std::printf("%s", summary_table(*plan).c_str());

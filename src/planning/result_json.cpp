@@ -226,7 +226,12 @@ Expected<std::string> plan_result_json(const PlanResult& plan, const ResultProve
   if (provenance.data_files.empty()) {
     credits.push_back("auvplan built-in synthetic scenario: no external data");
   } else {
-    for (const auto& [path, hash] : provenance.data_files) credits.push_back("data: " + path + " (credit lines: docs/data.md)");
+    // Real scenarios carry their credit line in the description ("... Credits: <who>."), as
+    // data/scenarios/*.json do; the full list is in docs/data.md.
+    const std::size_t at = sc.description.find("Credits:");
+    if (at != std::string::npos) credits.push_back(sc.description.substr(at));
+    credits.push_back(std::to_string(provenance.data_files.size()) +
+                      " data files (provenance.data_files in result.json); credit lines: docs/data.md");
   }
   root["credits"] = credits;
   root["timing"] = {{"wall_time_s", plan.wall_time_s}};

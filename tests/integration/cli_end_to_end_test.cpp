@@ -1,0 +1,545 @@
+// End-to-end tests of the auvplan tool (docs/cli.md): they run the built binary (AUVPLAN_CLI_PATH)
+// into temporary directories and check what a user gets: result.json against docs/result.schema.json,
+// routes.geojson, route.gpx, waypoints.csv, the figures, byte-identical results for equal seeds, and
+// the documented exit code with a one-line message for bad command lines and bad files.
+// g++ 12 reports a false -Wrestrict inside valijson's json_pointer string handling (inlined
+// std::string::replace, GCC bug 105329); only that diagnostic is silenced, for this file only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <pugixml.hpp>
+#include <sstream>
+#include <string>
+#include <valijson/adapters/nlohmann_json_adapter.hpp>
+#include <valijson/schema.hpp>
+#include <valijson/schema_parser.hpp>
+#include <valijson/validation_results.hpp>
+#include <valijson/validator.hpp>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+// Small budgets: the tests check the files, not the quality of the routes.
+constexpr const char* kSmallBudget = "--population 8 --iterations 4";
+
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+// A fresh directory removed at the end of the test.
+class TempDir {
+ public:
+  TempDir() {
+    static std::atomic<int> counter{0};
+    path_ = fs::temp_directory_path() /
+            ("auvplan-cli-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::permissions(path_, fs::perms::owner_all, fs::perm_options::add, ec);
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] const fs::path& path() const { return path_; }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  fs::path path_;
+};
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs `auvplan ARGS` with stdout and stderr captured in files of `dir`.
+RunResult run_cli(const std::string& args, const TempDir& dir) {
+  const fs::path out = dir / "stdout.txt";
+  const fs::path err = dir / "stderr.txt";
+  const std::string command = quoted(AUVPLAN_CLI_PATH) + " " + args + " >" + quoted(out.string()) + " 2>" +
+                              quoted(err.string()) + " </dev/null";
+  const int status = std::system(command.c_str());
+  RunResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  r.out = read_text(out);
+  r.err = read_text(err);
+  return r;
+}
+
+std::string schema_path() { return std::string(AUVPLAN_SOURCE_DIR) + "/docs/result.schema.json"; }
+
+// Validates `document` against docs/result.schema.json; the messages of every failure, or "".
+std::string schema_errors(const Json& document) {
+  const Json schema_doc = Json::parse(read_text(schema_path()));
+  valijson::Schema schema;
+  valijson::SchemaParser parser;
+  valijson::adapters::NlohmannJsonAdapter schema_adapter(schema_doc);
+  parser.populateSchema(schema_adapter, schema);
+  valijson::Validator validator;
+  valijson::ValidationResults results;
+  valijson::adapters::NlohmannJsonAdapter target(document);
+  if (validator.validate(schema, target, &results)) return "";
+  std::string messages;
+  valijson::ValidationResults::Error error;
+  while (results.popError(error)) {
+    std::string where;
+    for (const std::string& part : error.context) where += part;
+    messages += where + ": " + error.description + "\n";
+  }
+  return messages;
+}
+
+// Everything before the "timing" member, which docs/result.md documents as the only
+// non-deterministic part (it is the last member of the root object).
+std::string without_timing(const std::string& text) {
+  const std::size_t at = text.find("\n  \"timing\": ");
+  if (at == std::string::npos) return text;
+  return text.substr(0, at);
+}
+
+bool python_has_matplotlib() {
+  return std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0;
+}
+
+// Checks the four output files of a plan in `out` against each other and the scenario region.
+void expect_valid_outputs(const fs::path& out) {
+  ASSERT_TRUE(fs::exists(out / "result.json"));
+  const Json result = Json::parse(read_text(out / "result.json"));
+  EXPECT_EQ(schema_errors(result), "");
+  ASSERT_TRUE(result["routes"].is_array());
+  ASSERT_FALSE(result["routes"].empty());
+  const Json& region = result["scenario"]["region"];
+  const double lon_min = region["lon_min_deg"], lon_max = region["lon_max_deg"];
+  const double lat_min = region["lat_min_deg"], lat_max = region["lat_max_deg"];
+  const double depth_max = region["depth_max_m"];
+
+  // routes.geojson: a FeatureCollection with one LineString per archived route, [lon, lat, elevation].
+  const Json geo = Json::parse(read_text(out / "routes.geojson"));
+  EXPECT_EQ(geo["type"], "FeatureCollection");
+  ASSERT_TRUE(geo["features"].is_array());
+  ASSERT_EQ(geo["features"].size(), result["routes"].size());
+  for (std::size_t k = 0; k < geo["features"].size(); ++k) {
+    const Json& f = geo["features"][k];
+    EXPECT_EQ(f["type"], "Feature");
+    EXPECT_TRUE(f["properties"].is_object());
+    ASSERT_EQ(f["geometry"]["type"], "LineString");
+    const Json& coordinates = f["geometry"]["coordinates"];
+    ASSERT_TRUE(coordinates.is_array());
+    ASSERT_GE(coordinates.size(), 2U);  // RFC 7946 3.1.4: two or more positions
+    EXPECT_EQ(coordinates.size(), result["routes"][k]["waypoints"].size());
+    for (const Json& p : coordinates) {
+      ASSERT_TRUE(p.is_array());
+      ASSERT_EQ(p.size(), 3U);
+      const double lon = p[0], lat = p[1], elevation = p[2];
+      EXPECT_GE(lon, lon_min - 1e-9);
+      EXPECT_LE(lon, lon_max + 1e-9);
+      EXPECT_GE(lat, lat_min - 1e-9);
+      EXPECT_LE(lat, lat_max + 1e-9);
+      EXPECT_LE(elevation, 1e-9);  // under water: elevation = -depth
+      EXPECT_GE(elevation, -depth_max - 1e-6);
+    }
+  }
+
+  // route.gpx: GPX 1.1 with the chosen route's waypoints as trkpt.
+  std::size_t chosen_waypoints = 0;
+  for (const Json& r : result["routes"]) {
+    if (r["chosen"].get<bool>()) chosen_waypoints = r["waypoints"].size();
+  }
+  ASSERT_GT(chosen_waypoints, 0U);
+  pugi::xml_document gpx;
+  const pugi::xml_parse_result parsed = gpx.load_file((out / "route.gpx").c_str());
+  ASSERT_TRUE(parsed) << parsed.description();
+  const pugi::xml_node root = gpx.child("gpx");
+  ASSERT_TRUE(root);
+  EXPECT_STREQ(root.attribute("version").value(), "1.1");
+  EXPECT_STREQ(root.attribute("xmlns").value(), "http://www.topografix.com/GPX/1/1");
+  std::size_t trkpt = 0;
+  for (const pugi::xml_node& p : root.child("trk").child("trkseg").children("trkpt")) {
+    ++trkpt;
+    const double lat = p.attribute("lat").as_double(1e9);
+    const double lon = p.attribute("lon").as_double(1e9);
+    EXPECT_GE(lat, lat_min - 1e-9);
+    EXPECT_LE(lat, lat_max + 1e-9);
+    EXPECT_GE(lon, lon_min - 1e-9);
+    EXPECT_LE(lon, lon_max + 1e-9);
+    EXPECT_TRUE(p.child("ele"));
+    EXPECT_TRUE(p.child("extensions").child("auvplan:depth_m"));
+  }
+  EXPECT_EQ(trkpt, chosen_waypoints);
+
+  // waypoints.csv: the header, then one row per waypoint of the chosen route.
+  std::ifstream csv(out / "waypoints.csv");
+  std::string header;
+  ASSERT_TRUE(std::getline(csv, header));
+  EXPECT_EQ(header.rfind("index,lon_deg,lat_deg,depth_m", 0), 0U) << header;
+  std::size_t rows = 0;
+  for (std::string line; std::getline(csv, line);) {
+    if (line.empty()) continue;
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), std::count(header.begin(), header.end(), ',')) << line;
+  }
+  EXPECT_EQ(rows, chosen_waypoints);
+}
+
+void expect_png(const fs::path& path) {
+  ASSERT_TRUE(fs::exists(path)) << path;
+  const std::string bytes = read_text(path);
+  ASSERT_GT(bytes.size(), 1000U) << path;
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << path;
+}
+
+// The stderr of a failed run: exactly one line "auvplan: ..." naming the problem.
+void expect_one_line_error(const RunResult& r, const std::string& naming) {
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(r.err.rfind("auvplan: ", 0), 0U) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(naming), std::string::npos) << "expected \"" << naming << "\" in: " << r.err;
+}
+
+TEST(CliEndToEnd, DefaultScenarioWritesValidResultGeoJsonGpxAndCsv) {
+  TempDir dir;
+  const RunResult r = run_cli(std::string("plan ") + kSmallBudget + " --out " + quoted((dir / "out").string()), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_valid_outputs(dir / "out");
+  const Json result = Json::parse(read_text(dir / "out" / "result.json"));
+  EXPECT_EQ(result["scenario"]["name"], "paper-map1");
+  EXPECT_EQ(result["provenance"]["seed"], 1);
+}
+
+TEST(CliEndToEnd, SummaryTableListsEveryArchivedRouteAndMarksTheChosenOne) {
+  TempDir dir;
+  const RunResult r = run_cli(std::string("plan ") + kSmallBudget + " --out " + quoted((dir / "out").string()), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json result = Json::parse(read_text(dir / "out" / "result.json"));
+  for (const char* column : {"length km", "time 10^3 s", "danger", "smoothness", "feasibility"}) {
+    EXPECT_NE(r.out.find(column), std::string::npos) << column << " missing in:\n" << r.out;
+  }
+  std::size_t marked = 0;
+  for (const Json& route : result["routes"]) {
+    const std::string id = route["id"];
+    const std::size_t at = r.out.find(" " + id + " ");
+    ASSERT_NE(at, std::string::npos) << id << " missing in:\n" << r.out;
+    const std::size_t line_start = r.out.rfind('\n', at) + 1;
+    const std::size_t line_end = r.out.find('\n', at);
+    const std::string line = r.out.substr(line_start, line_end - line_start);
+    EXPECT_EQ(line[0] == '*', route["chosen"].get<bool>()) << line;
+    marked += line[0] == '*' ? 1U : 0U;
+    EXPECT_NE(line.find(route["feasible"].get<bool>() ? "feasible" : "infeasible"), std::string::npos) << line;
+    EXPECT_NE(line.find('['), std::string::npos) << "intervals expected in: " << line;
+  }
+  EXPECT_EQ(marked, 1U);
+}
+
+TEST(CliEndToEnd, QuietPrintsNothingAndVerbosePrintsTheEffectiveOptions) {
+  TempDir dir;
+  const RunResult quiet =
+      run_cli(std::string("plan ") + kSmallBudget + " --quiet --out " + quoted((dir / "q").string()), dir);
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.out, "");
+  EXPECT_EQ(quiet.err, "");
+  EXPECT_TRUE(fs::exists(dir / "q" / "result.json"));
+  const RunResult verbose =
+      run_cli(std::string("plan ") + kSmallBudget + " --verbose --out " + quoted((dir / "v").string()), dir);
+  ASSERT_EQ(verbose.exit_code, 0) << verbose.err;
+  EXPECT_NE(verbose.err.find("effective"), std::string::npos) << verbose.err;
+  EXPECT_NE(verbose.err.find("population"), std::string::npos) << verbose.err;
+  EXPECT_NE(verbose.out.find("route-1"), std::string::npos) << verbose.out;
+}
+
+TEST(CliEndToEnd, NoProgressBarWhenStandardErrorIsNotATerminal) {
+  TempDir dir;
+  const RunResult r = run_cli(std::string("plan ") + kSmallBudget + " --out " + quoted((dir / "out").string()), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("ETA"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
+}
+
+TEST(CliEndToEnd, PlotsWritesThreeNonEmptyPngFigures) {
+  if (!python_has_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 has no matplotlib (apt install python3-matplotlib)";
+  TempDir dir;
+  const RunResult r =
+      run_cli(std::string("plan ") + kSmallBudget + " --plots --out " + quoted((dir / "out").string()), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* figure : {"map.png", "route_3d.png", "pareto.png"}) expect_png(dir / "out" / figure);
+  // No warning from matplotlib (e.g. non-monotonic pcolormesh coordinates) reaches the user.
+  EXPECT_EQ(r.err.find("Warning"), std::string::npos) << r.err;
+}
+
+// data/scenarios/paria.json names its files relative to itself (../../../shared/data/...). In the
+// main checkout that is AUVPLAN_SHARED_DATA_DIR; in another checkout the test plans a copy whose
+// paths point there.
+fs::path paria_scenario(const TempDir& dir) {
+  const fs::path file = fs::path(AUVPLAN_SOURCE_DIR) / "data" / "scenarios" / "paria.json";
+  const fs::path shared = fs::weakly_canonical(AUVPLAN_SHARED_DATA_DIR);
+  if (fs::weakly_canonical(file.parent_path() / "../../../shared/data") == shared) return file;
+  std::string text = read_text(file);
+  const std::string relative = "../../../shared/data";
+  for (std::size_t at = text.find(relative); at != std::string::npos; at = text.find(relative, at)) {
+    text.replace(at, relative.size(), shared.string());
+    at += shared.string().size();
+  }
+  const fs::path copy = dir / "paria.json";
+  write_text(copy, text);
+  return copy;
+}
+
+TEST(CliEndToEnd, RealPariaScenarioPlansWithProvenanceOfEveryDataFile) {
+  if (!fs::is_directory(AUVPLAN_SHARED_DATA_DIR)) {
+    GTEST_SKIP() << "shared data folder " << AUVPLAN_SHARED_DATA_DIR << " absent";
+  }
+  TempDir dir;
+  const fs::path scenario = paria_scenario(dir);
+  const RunResult r = run_cli("plan " + quoted(scenario.string()) + " " + kSmallBudget + " --out " +
+                                  quoted((dir / "out").string()),
+                              dir);
+  // 4: no feasible route in so small a budget is a documented outcome; the files are still written.
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 4) << r.exit_code << " " << r.err;
+  expect_valid_outputs(dir / "out");
+  const Json result = Json::parse(read_text(dir / "out" / "result.json"));
+  EXPECT_EQ(result["scenario"]["name"], "paria");
+  EXPECT_EQ(result["provenance"]["data_files"].size(), 9U);  // 8 daily current files + bathymetry
+  for (const Json& f : result["provenance"]["data_files"]) EXPECT_EQ(f["sha256"].get<std::string>().size(), 64U);
+  EXPECT_FALSE(result["map_preview"]["seabed"].is_null());
+  EXPECT_FALSE(result["map_preview"]["currents"]["arrows"].empty());
+  if (python_has_matplotlib()) {
+    const std::string plot = "/usr/bin/python3 " + quoted(std::string(AUVPLAN_SOURCE_DIR) + "/tools/auvplan_plot.py") +
+                             " " + quoted((dir / "out" / "result.json").string()) + " --out " +
+                             quoted((dir / "out").string()) + " 2>" + quoted((dir / "plot.txt").string());
+    ASSERT_EQ(std::system(plot.c_str()), 0) << read_text(dir / "plot.txt");
+    for (const char* figure : {"map.png", "route_3d.png", "pareto.png"}) expect_png(dir / "out" / figure);
+    EXPECT_EQ(read_text(dir / "plot.txt").find("Warning"), std::string::npos) << read_text(dir / "plot.txt");
+  }
+}
+
+TEST(CliEndToEnd, SameSeedGivesByteIdenticalResultApartFromTiming) {
+  TempDir dir;
+  const std::string command = std::string("plan --seed 7 ") + kSmallBudget + " --quiet --out " +
+                              quoted((dir / "out").string());
+  const RunResult first = run_cli(command, dir);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const std::string first_text = read_text(dir / "out" / "result.json");
+  const std::string first_geojson = read_text(dir / "out" / "routes.geojson");
+  const RunResult second = run_cli(command, dir);
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  const std::string second_text = read_text(dir / "out" / "result.json");
+  ASSERT_NE(without_timing(first_text).size(), first_text.size()) << "no \"timing\" member found";
+  EXPECT_EQ(without_timing(first_text), without_timing(second_text));
+  EXPECT_EQ(first_geojson, read_text(dir / "out" / "routes.geojson"));
+  // And "timing" is the only thing the comparison left out: it is the root's last member.
+  const nlohmann::ordered_json parsed = nlohmann::ordered_json::parse(first_text);
+  EXPECT_EQ(parsed.back(), parsed["timing"]);
+}
+
+TEST(CliEndToEnd, OneAndTwoThreadsGiveIdenticalRoutes) {
+  TempDir dir;
+  const std::string common = std::string("plan --seed 3 ") + kSmallBudget + " --quiet";
+  const RunResult one = run_cli(common + " --threads 1 --out " + quoted((dir / "t1").string()), dir);
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const RunResult two = run_cli(common + " --threads 2 --out " + quoted((dir / "t2").string()), dir);
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  const Json a = Json::parse(read_text(dir / "t1" / "result.json"));
+  const Json b = Json::parse(read_text(dir / "t2" / "result.json"));
+  EXPECT_EQ(a["routes"].dump(), b["routes"].dump());
+  EXPECT_EQ(a["convergence"].dump(), b["convergence"].dump());
+  EXPECT_EQ(read_text(dir / "t1" / "routes.geojson"), read_text(dir / "t2" / "routes.geojson"));
+  EXPECT_EQ(read_text(dir / "t1" / "route.gpx"), read_text(dir / "t2" / "route.gpx"));
+}
+
+// ---- bad command lines and bad files: documented exit code, one line naming the problem ----
+
+TEST(CliBadInput, UnknownOptionIsAUsageError) {
+  TempDir dir;
+  const RunResult r = run_cli("plan --no-such-option", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_line_error(r, "--no-such-option");
+}
+
+TEST(CliBadInput, ZeroPopulationIsAUsageErrorNamingTheOption) {
+  TempDir dir;
+  const RunResult r = run_cli("plan --population 0 --out " + quoted((dir / "out").string()), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_line_error(r, "--population");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(CliBadInput, UnknownAlgorithmIsAUsageErrorNamingTheValue) {
+  TempDir dir;
+  const RunResult r = run_cli("plan --algorithm nope", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_line_error(r, "nope");
+  EXPECT_NE(r.err.find("--algorithm"), std::string::npos) << r.err;
+}
+
+TEST(CliBadInput, MissingScenarioFileIsAnInputError) {
+  TempDir dir;
+  const std::string missing = (dir / "no-such-scenario.json").string();
+  const RunResult r = run_cli("plan " + quoted(missing) + " --out " + quoted((dir / "out").string()), dir);
+  EXPECT_EQ(r.exit_code, 3);
+  expect_one_line_error(r, "no-such-scenario");
+}
+
+TEST(CliBadInput, ScenarioWithWrongTypesIsAnInputErrorNamingTheField) {
+  TempDir dir;
+  const fs::path scenario = dir / "wrong-types.json";
+  write_text(scenario, R"({"name": "bad", "region": {"lon_min_deg": "west", "lon_max_deg": 1, "lat_min_deg": 0,
+    "lat_max_deg": 1, "depth_min_m": 0, "depth_max_m": 100},
+    "start": {"lon_deg": 0.1, "lat_deg": 0.1, "depth_m": 10}, "end": {"lon_deg": 0.9, "lat_deg": 0.9, "depth_m": 10},
+    "auv_speed_mps": 1})");
+  const RunResult r = run_cli("plan " + quoted(scenario.string()) + " --out " + quoted((dir / "out").string()), dir);
+  EXPECT_EQ(r.exit_code, 3);
+  expect_one_line_error(r, "lon_min_deg");
+}
+
+TEST(CliBadInput, OutputUnderARegularFileIsAnOutputErrorBeforeAnyPlanning) {
+  TempDir dir;
+  write_text(dir / "a-file", "not a directory\n");
+  const RunResult r = run_cli("plan --iterations 100000 --quiet --out " + quoted((dir / "a-file" / "out").string()), dir);
+  EXPECT_EQ(r.exit_code, 5);
+  expect_one_line_error(r, "a-file");
+}
+
+TEST(CliBadInput, OutputIsARegularFileIsAnOutputError) {
+  TempDir dir;
+  write_text(dir / "a-file", "not a directory\n");
+  const RunResult r = run_cli("plan --iterations 100000 --quiet --out " + quoted((dir / "a-file").string()), dir);
+  EXPECT_EQ(r.exit_code, 5);
+  expect_one_line_error(r, "a-file");
+  EXPECT_EQ(read_text(dir / "a-file"), "not a directory\n");
+}
+
+TEST(CliBadInput, EarlierResultSurvivesAFailedRun) {
+  TempDir dir;
+  fs::create_directories(dir / "out");
+  write_text(dir / "out" / "result.json", "{\"earlier\": true}\n");
+  const RunResult bad_scenario =
+      run_cli("plan " + quoted((dir / "missing.json").string()) + " --out " + quoted((dir / "out").string()), dir);
+  EXPECT_EQ(bad_scenario.exit_code, 3);
+  EXPECT_EQ(read_text(dir / "out" / "result.json"), "{\"earlier\": true}\n");
+  // A failure while writing (routes.geojson cannot replace a directory of that name) leaves the
+  // earlier result.json in place too: no output file is replaced unless all can be.
+  fs::create_directories(dir / "out" / "routes.geojson" / "blocker");
+  const RunResult bad_output =
+      run_cli(std::string("plan ") + kSmallBudget + " --quiet --out " + quoted((dir / "out").string()), dir);
+  EXPECT_EQ(bad_output.exit_code, 5);
+  expect_one_line_error(bad_output, "routes.geojson");
+  EXPECT_EQ(read_text(dir / "out" / "result.json"), "{\"earlier\": true}\n");
+  for (const fs::directory_entry& e : fs::directory_iterator(dir / "out")) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "temporary left: " << e.path();
+  }
+}
+
+TEST(CliBadInput, EvaluateMalformedRouteFileIsAnInputError) {
+  TempDir dir;
+  write_text(dir / "route.json", "{\"control_points\": [1, 2,");
+  const RunResult r = run_cli("evaluate " + quoted((dir / "route.json").string()), dir);
+  EXPECT_EQ(r.exit_code, 3);
+  expect_one_line_error(r, "route.json");
+  write_text(dir / "route2.json", R"({"free_points": [{"lon_deg": "x", "lat_deg": 0, "depth_m": 1}]})");
+  const RunResult typed = run_cli("evaluate " + quoted((dir / "route2.json").string()), dir);
+  EXPECT_EQ(typed.exit_code, 3);
+  expect_one_line_error(typed, "free_points[0]");
+}
+
+TEST(CliBadInput, EvaluateMissingRouteFileIsAnInputError) {
+  TempDir dir;
+  const RunResult r = run_cli("evaluate " + quoted((dir / "absent.json").string()), dir);
+  EXPECT_EQ(r.exit_code, 3);
+  expect_one_line_error(r, "absent.json");
+}
+
+TEST(CliBadInput, InspectOfANonNetcdfFileIsAnInputError) {
+  TempDir dir;
+  write_text(dir / "not-netcdf.nc", "this is plain text, not NetCDF\n");
+  const RunResult r = run_cli("inspect " + quoted((dir / "not-netcdf.nc").string()), dir);
+  EXPECT_EQ(r.exit_code, 3);
+  expect_one_line_error(r, "not-netcdf.nc");
+}
+
+TEST(CliBadInput, UnknownSubcommandArgumentIsAUsageError) {
+  TempDir dir;
+  const RunResult r = run_cli("inspect", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_line_error(r, "file");
+}
+
+TEST(CliEndToEnd, EvaluateOfAWrittenResultReproducesTheChosenRoute) {
+  TempDir dir;
+  const RunResult plan =
+      run_cli(std::string("plan ") + kSmallBudget + " --quiet --out " + quoted((dir / "out").string()), dir);
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  const Json result = Json::parse(read_text(dir / "out" / "result.json"));
+  bool chosen_feasible = false;
+  for (const Json& route : result["routes"]) {
+    if (route["chosen"].get<bool>()) chosen_feasible = route["feasible"].get<bool>();
+  }
+  const RunResult r = run_cli("evaluate " + quoted((dir / "out" / "result.json").string()), dir);
+  EXPECT_EQ(r.exit_code, chosen_feasible ? 0 : 4) << r.err;
+  EXPECT_NE(r.out.find("navigation time"), std::string::npos) << r.out;
+}
+
+TEST(CliEndToEnd, HelpAndVersionExitZero) {
+  TempDir dir;
+  const RunResult help = run_cli("--help", dir);
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* command : {"plan", "scenarios", "evaluate", "inspect", "selftest"}) {
+    EXPECT_NE(help.out.find(command), std::string::npos) << command;
+  }
+  const RunResult version = run_cli("--version", dir);
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_FALSE(version.out.empty());
+  const RunResult scenarios = run_cli("scenarios", dir);
+  EXPECT_EQ(scenarios.exit_code, 0);
+  EXPECT_NE(scenarios.out.find("paper-map1"), std::string::npos) << scenarios.out;
+}
+
+}  // namespace
+
+namespace {
+
+// Regression: `evaluate RESULT.json` without a scenario used to evaluate the route on the default
+// scenario (paper-map1) whatever the result was planned on.
+TEST(CliEndToEnd, EvaluateOfAResultDefaultsToTheResultsOwnScenario) {
+  TempDir dir;
+  const RunResult plan = run_cli(std::string("plan paper-map2 ") + kSmallBudget + " --quiet --out " +
+                                     quoted((dir / "out").string()),
+                                 dir);
+  ASSERT_TRUE(plan.exit_code == 0 || plan.exit_code == 4) << plan.err;
+  const RunResult r = run_cli("evaluate " + quoted((dir / "out" / "result.json").string()), dir);
+  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 4) << r.err;
+  EXPECT_NE(r.out.find(" on paper-map2"), std::string::npos) << r.out;
+}
+
+}  // namespace
