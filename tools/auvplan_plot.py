@@ -301,6 +301,9 @@ def plot_pareto(result, out_dir):
                                 markersize=7 if chosen else 5, zorder=3 if chosen else 2)
         drawn.setdefault(key, container)
         ax.annotate(route["id"], (tx, hy), textcoords="offset points", xytext=(5, 4), fontsize=7)
+    # Danger lies in [0, 1]: no negative axis, and a visible range even when every bound is 0.
+    top = max([r["danger"]["hi"] for r in result["routes"] if r["danger"].get("hi") is not None] + [0.1])
+    ax.set_ylim(-0.04 * top, 1.1 * top)
     ax.set_xlabel("navigation time (10^3 s): proven interval")
     ax.set_ylabel("danger level: proven interval")
     title = "interval Pareto front of the archive (bars: enclosures)"

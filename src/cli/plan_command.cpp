@@ -148,7 +148,12 @@ int run_plan(const PlanArguments& args) {
   request.optimiser.population_size = args.population;
   request.optimiser.budget.max_iterations = args.iterations;
   request.optimiser.threads = args.threads;
-  if (args.verbose) std::fprintf(stderr, "effective optimiser options:\n%s\n", request.optimiser.describe().c_str());
+  if (args.verbose) {
+    std::fprintf(stderr, "scenario: %s (%s)\nalgorithm: %s\noutput directory: %s\nfigures: %s\n",
+                 scenario->name.c_str(), scenario->source.c_str(), args.algorithm.c_str(), out.string().c_str(),
+                 args.plots ? "yes" : "no");
+    std::fprintf(stderr, "effective optimiser options:\n%s\n", request.optimiser.describe().c_str());
+  }
 
   ProgressBar bar(!args.quiet);
   auto plan = plan_routes(*scenario, request, [&bar](const optimise::ProgressReport& r) { return bar.update(r); });

@@ -543,3 +543,29 @@ TEST(CliEndToEnd, EvaluateOfAResultDefaultsToTheResultsOwnScenario) {
 }
 
 }  // namespace
+
+namespace {
+
+// The schema check above is only worth something if the schema rejects what it should.
+TEST(ResultSchema, RejectsAResultWithAMissingOrMistypedField) {
+  TempDir dir;
+  const RunResult plan =
+      run_cli(std::string("plan ") + kSmallBudget + " --quiet --out " + quoted((dir / "out").string()), dir);
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  const Json good = Json::parse(read_text(dir / "out" / "result.json"));
+  ASSERT_EQ(schema_errors(good), "");
+  Json no_timing = good;
+  no_timing.erase("timing");
+  EXPECT_NE(schema_errors(no_timing), "");
+  Json string_time = good;
+  string_time["routes"][0]["time_s"]["lo"] = "soon";
+  EXPECT_NE(schema_errors(string_time), "");
+  Json bad_hash = good;
+  bad_hash["provenance"]["scenario"]["sha256"] = "abc";
+  EXPECT_NE(schema_errors(bad_hash), "");
+  Json extra = good;
+  extra["surprise"] = 1;
+  EXPECT_NE(schema_errors(extra), "");
+}
+
+}  // namespace
