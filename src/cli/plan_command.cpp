@@ -26,7 +26,9 @@ void add_plan_options(CLI::App& command, PlanArguments& args) {
   command.add_option("scenario", args.scenario, "Scenario JSON file or built-in name (default: paper-map1)");
   command.add_option("--algorithm", args.algorithm, "sboa | woa | jaya | boa | sswo | mosboa")
       ->check(CLI::IsMember({"sboa", "woa", "jaya", "boa", "sswo", "mosboa"}));
-  command.add_option("--seed", args.seed, "Random seed (results are identical for equal seeds)");
+  // NonNegativeNumber: CLI11 2.1 would otherwise wrap "-1" round to 2^64 - 1 silently.
+  command.add_option("--seed", args.seed, "Random seed (results are identical for equal seeds)")
+      ->check(CLI::NonNegativeNumber);
   command.add_option("--population", args.population, "Population size N")->check(CLI::Range(4, 100000));
   command.add_option("--iterations", args.iterations, "Iterations T")->check(CLI::Range(1, 10000000));
   command.add_option("--threads", args.threads, "Evaluation threads (any number gives the same result)")
@@ -88,6 +90,7 @@ std::string shell_quote(const std::string& s) {
 
 // Creates the output directory and checks that files can be made in it.
 Expected<void> prepare_output_directory(const std::filesystem::path& out) {
+  if (out.empty()) return fail(ErrorCode::invalid_argument, "expected a directory path, got an empty one", "--out");
   if (auto made = ensure_directory(out); !made) return made;
   if (::access(out.c_str(), W_OK | X_OK) != 0) {
     return fail(ErrorCode::io_write_failed, "output directory is not writable", out.string());

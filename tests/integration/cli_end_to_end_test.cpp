@@ -569,3 +569,24 @@ TEST(ResultSchema, RejectsAResultWithAMissingOrMistypedField) {
 }
 
 }  // namespace
+
+namespace {
+
+// Regression: CLI11 2.1 wrapped "--seed -1" round to 2^64 - 1 and planned with it.
+TEST(CliBadInput, NegativeSeedIsAUsageError) {
+  TempDir dir;
+  const RunResult r = run_cli("plan --seed -1 --out " + quoted((dir / "out").string()), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_line_error(r, "--seed");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// Regression: an empty --out gave "cannot create the directory: Invalid argument" naming nothing.
+TEST(CliBadInput, EmptyOutputDirectoryIsAUsageErrorNamingTheOption) {
+  TempDir dir;
+  const RunResult r = run_cli("plan --out ''", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_line_error(r, "--out");
+}
+
+}  // namespace
