@@ -590,3 +590,20 @@ TEST(CliBadInput, EmptyOutputDirectoryIsAUsageErrorNamingTheOption) {
 }
 
 }  // namespace
+
+namespace {
+
+// When the figures cannot be made, the result files are still written and the exit code is 5.
+TEST(CliBadInput, FailingPlotToolIsAnOutputErrorAfterTheResultFiles) {
+  TempDir dir;
+  ::setenv("AUVPLAN_PLOT_TOOL", (dir / "no-such-plot-tool.py").c_str(), 1);
+  const RunResult r =
+      run_cli(std::string("plan ") + kSmallBudget + " --quiet --plots --out " + quoted((dir / "out").string()), dir);
+  ::unsetenv("AUVPLAN_PLOT_TOOL");
+  EXPECT_EQ(r.exit_code, 5);
+  EXPECT_NE(r.err.find("auvplan: the figures could not be made"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "out" / "result.json"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "map.png"));
+}
+
+}  // namespace
