@@ -26,7 +26,9 @@ void add_plan_options(CLI::App& command, PlanArguments& args) {
   command.add_option("scenario", args.scenario, "Scenario JSON file or built-in name (default: paper-map1)");
   command.add_option("--algorithm", args.algorithm, "sboa | woa | jaya | boa | sswo | mosboa")
       ->check(CLI::IsMember({"sboa", "woa", "jaya", "boa", "sswo", "mosboa"}));
-  command.add_option("--seed", args.seed, "Random seed (results are identical for equal seeds)");
+  // NonNegativeNumber: CLI11 2.1 would otherwise wrap "-1" round to 2^64 - 1 silently.
+  command.add_option("--seed", args.seed, "Random seed (results are identical for equal seeds)")
+      ->check(CLI::NonNegativeNumber);
   command.add_option("--population", args.population, "Population size N")->check(CLI::Range(4, 100000));
   command.add_option("--iterations", args.iterations, "Iterations T")->check(CLI::Range(1, 10000000));
   command.add_option("--threads", args.threads, "Evaluation threads (any number gives the same result)")
@@ -86,6 +88,52 @@ std::string shell_quote(const std::string& s) {
   return out + "'";
 }
 
+// Creates the output directory and checks that files can be made in it.
+Expected<void> prepare_output_directory(const std::filesystem::path& out) {
+  if (out.empty()) return fail(ErrorCode::invalid_argument, "expected a directory path, got an empty one", "--out");
+  if (auto made = ensure_directory(out); !made) return made;
+  if (::access(out.c_str(), W_OK | X_OK) != 0) {
+    return fail(ErrorCode::io_write_failed, "output directory is not writable", out.string());
+  }
+  return {};
+}
+
+// Writes every output file, or none: each is first written completely under a hidden staging
+// name (atomically), and only when all are staged are they renamed over the targets, so a
+// failure (disk full, a directory in the way) leaves the earlier result files untouched.
+Expected<void> replace_all_or_none(const std::vector<std::pair<std::filesystem::path, std::string>>& files) {
+  std::vector<std::filesystem::path> staged;
+  const auto remove_staged = [&staged] {
+    std::error_code ignored;
+    for (const std::filesystem::path& p : staged) std::filesystem::remove(p, ignored);
+  };
+  for (const auto& [path, content] : files) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+      remove_staged();
+      return fail(ErrorCode::io_write_failed, "a directory of that name is in the way", path.string());
+    }
+    std::string staging_name(".");
+    staging_name.append(path.filename().string()).append(".staged-").append(std::to_string(::getpid()));
+    const std::filesystem::path staging = path.parent_path() / staging_name;
+    if (auto written = write_file_atomically(staging, content); !written) {
+      remove_staged();
+      return fail(ErrorCode::io_write_failed, written.error().message, path.string());
+    }
+    staged.push_back(staging);
+  }
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    std::error_code ec;
+    std::filesystem::rename(staged[k], files[k].first, ec);
+    if (ec) {
+      remove_staged();
+      return fail(ErrorCode::io_write_failed, "renaming the staged file failed: " + ec.message(),
+                  files[k].first.string());
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
 int run_plan(const PlanArguments& args) {
@@ -93,6 +141,9 @@ int run_plan(const PlanArguments& args) {
   const std::string scenario_name = args.scenario.empty() ? std::string(kDefaultScenarioName) : args.scenario;
   auto scenario = load_scenario(scenario_name);
   if (!scenario) return report(scenario.error());
+  // An unusable --out is reported before the (possibly long) planning, not after it.
+  const std::filesystem::path out(args.out);
+  if (auto usable = prepare_output_directory(out); !usable) return report(usable.error());
 
   PlanRequest request;
   request.strategy = args.algorithm;
@@ -100,7 +151,12 @@ int run_plan(const PlanArguments& args) {
   request.optimiser.population_size = args.population;
   request.optimiser.budget.max_iterations = args.iterations;
   request.optimiser.threads = args.threads;
-  if (args.verbose) std::fprintf(stderr, "effective optimiser options:\n%s\n", request.optimiser.describe().c_str());
+  if (args.verbose) {
+    std::fprintf(stderr, "scenario: %s (%s)\nalgorithm: %s\noutput directory: %s\nfigures: %s\n",
+                 scenario->name.c_str(), scenario->source.c_str(), args.algorithm.c_str(), out.string().c_str(),
+                 args.plots ? "yes" : "no");
+    std::fprintf(stderr, "effective optimiser options:\n%s\n", request.optimiser.describe().c_str());
+  }
 
   ProgressBar bar(!args.quiet);
   auto plan = plan_routes(*scenario, request, [&bar](const optimise::ProgressReport& r) { return bar.update(r); });
@@ -128,8 +184,6 @@ int run_plan(const PlanArguments& args) {
   if (!json) return report(json.error());
   auto routes = exported_routes(*plan);
   if (!routes) return report(routes.error());
-  const std::filesystem::path out(args.out);
-  if (auto made = ensure_directory(out); !made) return report(made.error());
   const ExportedRoute* chosen = nullptr;
   for (const ExportedRoute& r : *routes) {
     if (r.chosen) chosen = &r;
@@ -140,9 +194,7 @@ int run_plan(const PlanArguments& args) {
     files.emplace_back(out / "route.gpx", to_gpx(*chosen, scenario->name + " " + chosen->id));
     files.emplace_back(out / "waypoints.csv", to_waypoints_csv(*chosen));
   }
-  for (const auto& [path, content] : files) {
-    if (auto written = write_file_atomically(path, content); !written) return report(written.error());
-  }
+  if (auto written = replace_all_or_none(files); !written) return report(written.error());
 
   if (!args.quiet) {
     std::printf("%s", summary_table(*plan).c_str());
