@@ -4,7 +4,7 @@
 // pagmo2's NSGA-II and MOEA/D. A plain program (not Google Benchmark) because it reports tables.
 //
 //   ./build/bench/bench_peer_comparison                 # 11 seeds, 32 x 600 SBOA iterations budget
-//   ./build/bench/bench_peer_comparison --quick         # 5 seeds, 32 x 150, ~15-30 s
+//   ./build/bench/bench_peer_comparison --quick         # 5 seeds, budget of 60 SBOA iterations (3872 evaluations)
 //   ./build/bench/bench_peer_comparison --scenario paria --seeds 11 --out peers.json
 //
 // Budget: population 32 for everyone (NSGA-II needs a multiple of 4); every run gets the same
@@ -22,13 +22,17 @@
 // hypervolume reference time so that MOEA/D's (unnormalised) Tchebycheff weights see both
 // objectives on the same scale; a positive scale does not change Pareto dominance for NSGA-II.
 //
-// Metrics per run: wall time of the optimisation (1 thread; pagmo: population + evolve), the
+// Metrics per run: wall time (and process CPU time) of the optimisation (1 thread; pagmo: population + evolve), the
+// share of the wall time spent outside PathProblem::evaluate ("outside": the optimiser's own work,
+// timed by the counting wrapper with steady_clock, ~40 ns per evaluation), the
 // hypervolume of the worst-case front (T+, H+) against the problem's reference point (3 x the
 // straight-line time, danger 1) over the feasible archive members (pagmo: the feasible
 // non-dominated members of the final population), the feasible share of all evaluations and of
 // the final set, and the Monte Carlo infeasible frequency of the chosen route (the smoothest
 // feasible member of the final set, algorithms.md 2.10) over --mc realisations drawn uniformly in
 // the boxes and balls (the same draws for every algorithm).
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -57,6 +61,12 @@ namespace {
 using namespace auvplan;
 
 constexpr std::size_t kPopulation = 32;
+
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 constexpr double kPenalty = 1000.0;
 
 struct Config {
@@ -72,6 +82,8 @@ struct RunResult {
   std::string algorithm;
   std::uint64_t seed = 0;
   double wall_s = 0.0;
+  double cpu_s = 0.0;  // process CPU time of the optimisation (less inflated by a shared machine)
+  double outside_share = 0.0;  // wall time outside PathProblem::evaluate / wall time (optimiser's own cost)
   double hypervolume = 0.0;
   std::size_t evaluations = 0;
   double feasible_share_evaluations = 0.0;
@@ -135,7 +147,7 @@ std::vector<const Candidate*> feasible_front(const std::vector<Candidate>& set) 
 class Bench {
  public:
   Bench(const Config& config, bench::BenchProblemSetup setup)
-      : config_(config), setup_(std::move(setup)), counting_(*setup_.problem, false) {
+      : config_(config), setup_(std::move(setup)), counting_(*setup_.problem, true) {
     reference_ = setup_.problem->hypervolume_reference();
     RandomStream stream = RandomStream::derive(20261213, 6);
     realisations_.resize(config_.mc);
@@ -157,13 +169,17 @@ class Bench {
     options.mutation.block_size = 3;  // as plan_routes_in does
     options.record_history = false;
     counting_.reset();
+    const double c0 = process_cpu_s();
     const auto t0 = std::chrono::steady_clock::now();
     auto run = optimise::optimise(counting_, **strategy, options);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = process_cpu_s() - c0;
     if (!run) return Unexpected(run.error());
     std::vector<Candidate> set;
     for (const auto& e : run->archive) set.push_back({e.decision, e.fitness, e.smoothness});
     RunResult r = summarise(name, seed, wall, set);
+    r.cpu_s = cpu;
+    r.outside_share = wall > 0.0 ? (wall - counting_.inside_s()) / wall : 0.0;
     // Our final set is the archive: its own chosen index (smallest smoothness) is the same rule.
     return r;
   }
@@ -178,6 +194,7 @@ class Bench {
     std::vector<Candidate> set;
     double wall = 0.0;
     try {
+      const double c0 = process_cpu_s();
       const auto t0 = std::chrono::steady_clock::now();
       pagmo::problem prob{udp};
       pagmo::population pop{prob, kPopulation, static_cast<unsigned>(seed)};
@@ -191,7 +208,9 @@ class Bench {
         pop = algo.evolve(pop);
       }
       wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double cpu = process_cpu_s() - c0;
       // Re-evaluate the final population to recover the intervals (outside the timing and the count).
+      const double inside = counting_.inside_s();
       const auto evals = counting_.evaluations();
       const auto feas = counting_.feasible();
       auto ws = setup_.problem->make_workspace();
@@ -201,6 +220,8 @@ class Bench {
         set.push_back({x, *f, setup_.problem->smoothness(x, *f)});
       }
       RunResult r = summarise(name, seed, wall, set);
+      r.cpu_s = cpu;
+      r.outside_share = wall > 0.0 ? (wall - inside) / wall : 0.0;
       r.evaluations = evals;
       r.feasible_share_evaluations = evals ? static_cast<double>(feas) / static_cast<double>(evals) : 0.0;
       return r;
@@ -303,7 +324,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::string(argv[i]) == "--quick") {
       config.seeds = 5;
-      config.iterations = 150;
+      config.iterations = 60;
     }
   }
   if (!parse(argc, argv, config)) return 2;
@@ -344,13 +365,15 @@ int main(int argc, char** argv) {
   std::vector<std::string> names = ours;
   names.insert(names.end(), peers.begin(), peers.end());
   std::map<std::string, std::map<std::string, double>> med;
-  std::printf("\n%-6s %9s %9s %12s %9s %9s %7s %9s %11s %8s\n", "algo", "evals", "wall_s", "hypervolume", "feas_eval",
+  std::printf("\n%-6s %9s %9s %9s %8s %12s %9s %9s %7s %9s %11s %8s\n", "algo", "evals", "wall_s", "cpu_s", "outside", "hypervolume", "feas_eval",
               "feas_final", "front", "mc_infeas", "chosen_T+_s", "chosen_H+");
   for (const auto& n : names) {
-    std::vector<double> wall, hv, fe, ff, fr, mc, ct, ch, ev;
+    std::vector<double> outside, cpu, wall, hv, fe, ff, fr, mc, ct, ch, ev;
     for (const RunResult& r : runs) {
       if (r.algorithm != n) continue;
       wall.push_back(r.wall_s);
+      cpu.push_back(r.cpu_s);
+      outside.push_back(r.outside_share);
       hv.push_back(r.hypervolume);
       fe.push_back(r.feasible_share_evaluations);
       ff.push_back(r.feasible_share_final);
@@ -363,6 +386,8 @@ int main(int argc, char** argv) {
     auto& m = med[n];
     m["evaluations"] = median(ev);
     m["wall_s"] = median(wall);
+    m["cpu_s"] = median(cpu);
+    m["outside_share"] = median(outside);
     m["hypervolume"] = median(hv);
     m["feasible_share_evaluations"] = median(fe);
     m["feasible_share_final"] = median(ff);
@@ -370,15 +395,16 @@ int main(int argc, char** argv) {
     m["mc_infeasible"] = median(mc);
     m["chosen_time_hi_s"] = median(ct);
     m["chosen_danger_hi"] = median(ch);
-    std::printf("%-6s %9.0f %9.4f %12.6g %9.3f %9.3f %7.1f %9.4f %11.6g %8.4f\n", n.c_str(), m["evaluations"], m["wall_s"],
+    std::printf("%-6s %9.0f %9.4f %9.4f %8.4f %12.6g %9.3f %9.3f %7.1f %9.4f %11.6g %8.4f\n", n.c_str(), m["evaluations"], m["wall_s"], m["cpu_s"], m["outside_share"],
                 m["hypervolume"], m["feasible_share_evaluations"], m["feasible_share_final"], m["front_size"],
                 m["mc_infeasible"], m["chosen_time_hi_s"], m["chosen_danger_hi"]);
   }
   std::printf("(medians over %zu seeds; hypervolume in s x danger units)\n", config.seeds);
   std::printf("\nratios to NSGA-II (medians): \n");
   for (const auto& n : names) {
-    std::printf("  %-6s time %.3f  hypervolume %.3f\n", n.c_str(), med[n]["wall_s"] / med["nsga2"]["wall_s"],
-                med[n]["hypervolume"] / med["nsga2"]["hypervolume"]);
+    std::printf("  %-6s wall %.3f  cpu %.3f  hypervolume %.3f  mc_infeasible %.4f vs %.4f\n", n.c_str(),
+                med[n]["wall_s"] / med["nsga2"]["wall_s"], med[n]["cpu_s"] / med["nsga2"]["cpu_s"],
+                med[n]["hypervolume"] / med["nsga2"]["hypervolume"], med[n]["mc_infeasible"], med["nsga2"]["mc_infeasible"]);
   }
 
   if (!config.out.empty()) {
@@ -396,6 +422,8 @@ int main(int argc, char** argv) {
       j["runs"].push_back({{"algorithm", r.algorithm},
                            {"seed", r.seed},
                            {"wall_s", r.wall_s},
+                           {"cpu_s", r.cpu_s},
+                           {"outside_share", r.outside_share},
                            {"hypervolume", r.hypervolume},
                            {"evaluations", r.evaluations},
                            {"feasible_share_evaluations", r.feasible_share_evaluations},
@@ -415,6 +443,8 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
+  std::printf("(time_ratio uses the median wall time, as the issue asks; cpu ratio %.4f)\n",
+              med["sboa"]["cpu_s"] / med["nsga2"]["cpu_s"]);
   std::printf("time_ratio=%.4f hv_ratio=%.4f\n", med["sboa"]["wall_s"] / med["nsga2"]["wall_s"],
               med["sboa"]["hypervolume"] / med["nsga2"]["hypervolume"]);
   return 0;
