@@ -74,6 +74,8 @@ struct Config {
   std::size_t seeds = 11;
   std::size_t iterations = 600;
   std::size_t mc = 200;
+  std::size_t archive = 7;         // archive capacity of our strategies (the paper's 7)
+  std::string algorithms;          // comma-separated subset; empty: all seven
   std::string out;
   bool quick = false;
 };
@@ -167,6 +169,7 @@ class Bench {
     options.budget.max_evaluations = budget_evaluations();
     options.threads = 1;
     options.mutation.block_size = 3;  // as plan_routes_in does
+    options.archive_capacity = config_.archive;
     options.record_history = false;
     counting_.reset();
     const double c0 = process_cpu_s();
@@ -304,12 +307,16 @@ bool parse(int argc, char** argv, Config& c) {
       c.iterations = std::stoul(value("--iterations"));
     } else if (a == "--mc") {
       c.mc = std::stoul(value("--mc"));
+    } else if (a == "--archive") {
+      c.archive = std::stoul(value("--archive"));
+    } else if (a == "--algorithms") {
+      c.algorithms = value("--algorithms");
     } else if (a == "--out") {
       c.out = value("--out");
     } else {
       std::fprintf(stderr,
                    "usage: bench_peer_comparison [--quick] [--scenario map1|paria] [--seeds N] [--iterations T] "
-                   "[--mc N] [--out file.json]\n");
+                   "[--mc N] [--archive N] [--algorithms sboa,nsga2,...] [--out file.json]\n");
       return false;
     }
   }
@@ -334,11 +341,25 @@ int main(int argc, char** argv) {
     return 1;
   }
   Bench bench(config, std::move(*setup));
-  const std::vector<std::string> ours{"sboa", "woa", "jaya", "boa", "sswo"};
-  const std::vector<std::string> peers{"nsga2", "moead"};
-  std::printf("scenario=%s seeds=%zu population=%zu budget_evaluations=%zu (SBOA iterations %zu) mc=%zu quick=%d\n",
-              config.scenario.c_str(), config.seeds, kPopulation, bench.budget_evaluations(), config.iterations, config.mc,
-              config.quick ? 1 : 0);
+  std::vector<std::string> ours{"sboa", "woa", "jaya", "boa", "sswo"};
+  std::vector<std::string> peers{"nsga2", "moead"};
+  if (!config.algorithms.empty()) {
+    const std::string list = "," + config.algorithms + ",";
+    auto keep = [&](std::vector<std::string>& v) {
+      std::erase_if(v, [&](const std::string& n) { return list.find("," + n + ",") == std::string::npos; });
+    };
+    keep(ours);
+    keep(peers);
+    if (std::find(ours.begin(), ours.end(), "sboa") == ours.end() ||
+        std::find(peers.begin(), peers.end(), "nsga2") == peers.end()) {
+      std::fprintf(stderr, "--algorithms must include sboa and nsga2 (the ratios compare them)\n");
+      return 2;
+    }
+  }
+  std::printf(
+      "scenario=%s seeds=%zu population=%zu budget_evaluations=%zu (SBOA iterations %zu) mc=%zu archive=%zu quick=%d\n",
+      config.scenario.c_str(), config.seeds, kPopulation, bench.budget_evaluations(), config.iterations, config.mc,
+      config.archive, config.quick ? 1 : 0);
   std::printf("hypervolume reference: T+ = %.6g s, H+ = %.6g\n", bench.reference().empty() ? 0.0 : bench.reference()[0],
               bench.reference().size() > 1 ? bench.reference()[1] : 0.0);
   std::vector<RunResult> runs;
@@ -414,6 +435,7 @@ int main(int argc, char** argv) {
     j["population"] = kPopulation;
     j["budget_evaluations"] = bench.budget_evaluations();
     j["iterations"] = config.iterations;
+    j["archive_capacity"] = config.archive;
     j["mc_realisations"] = config.mc;
     j["hypervolume_reference"] = bench.reference();
     j["constraint_handling_pagmo"] = "graded death penalty: feasible (T+/T_ref, H+), infeasible (1000 + CV, 1000 + CV)";
