@@ -13,9 +13,11 @@
 // the initial population of 32.
 //
 // Constraints for pagmo: nsga2 and moead of pagmo 2.18 reject problems with constraints, and
-// pagmo::unconstrain's methods either set infeasible fitness to +inf (death penalty: NSGA-II's
-// crowding and MOEA/D's Tchebycheff then compare infinities) or are single-objective only. So the
-// wrapper below applies a graded death penalty: a feasible route has f = (T+ / T_ref, H+); an
+// pagmo::unconstrain's methods do not fit: "death penalty" gives every infeasible point the same
+// value (no gradient towards feasibility), "kuri" grades by the share of satisfied constraints
+// (binary for our single CV), "weighted" does not put feasible points first unless its weights
+// are tuned to the objective scales, "ignore_c"/"ignore_o" drop one side. So the wrapper below
+// applies a graded death penalty: a feasible route has f = (T+ / T_ref, H+); an
 // infeasible one f = (P + CV, P + CV) with P = 1000 (> any feasible value). Every infeasible point
 // is then dominated by every feasible one, and infeasible points are ordered by CV alone - the
 // same order as Deb's constrained domination used by our framework. T+ is divided by the
