@@ -7,8 +7,10 @@
 
 #include "auvplan/auvplan.hpp"
 #include "cli/evaluate_command.hpp"
+#include "cli/experiment_command.hpp"
 #include "cli/info_commands.hpp"
 #include "cli/plan_command.hpp"
+#include "cli/robustness_command.hpp"
 #include "cli/selftest_command.hpp"
 
 namespace auvplan::cli {
@@ -61,6 +63,13 @@ int run(int argc, char** argv) {
   CLI::App* selftest = app.add_subcommand("selftest", "Run the kernel's floating-point self-test and show its bounds");
   selftest->add_flag("--quiet", selftest_quiet, "Only the verdict line");
 
+  RobustnessArguments robustness_args;
+  CLI::App* robustness = app.add_subcommand("robustness", "Monte Carlo robustness of the routes of a result.json");
+  add_robustness_options(*robustness, robustness_args);
+  ExperimentArguments experiment_args;
+  CLI::App* experiment = app.add_subcommand("experiment", "Regenerate the paper's experiments (Tables 1-7)");
+  add_experiment_options(*experiment, experiment_args);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -72,6 +81,8 @@ int run(int argc, char** argv) {
   if (app.got_subcommand("scenarios")) return run_scenarios();
   if (*inspect) return run_inspect(inspect_path);
   if (*evaluate) return run_evaluate(evaluate_args);
+  if (*robustness) return run_robustness(robustness_args);
+  if (*experiment) return run_experiment(experiment_args);
   // `plan`, or no subcommand: the default job on the embedded default scenario.
   return run_plan(plan_args);
 }

@@ -1,0 +1,111 @@
+// Monte Carlo robustness of planned routes (algorithms.md 8.5, paper Tables 5-7; docs/reproduction.md).
+//
+// A route is flown through M random realisations of the uncertainty and evaluated plainly in each
+// (the seed's "set the uncertainty as 0"): per cell, magnitude m = max(0, c_v + N(0, (phi/3)^2)) and
+// direction alpha = c_d + N(0, (theta/3)^2) about the cell's nominal current (3-sigma rule, Z18);
+// per hazard, D = O + N(0, (r/3)^2 I3). Defaults: per-cell independent, untruncated draws (Z19);
+// options: truncation to the box / ball (then every realisation lies inside the planned
+// uncertainty when phi, theta, r are the planned ones), one draw for the whole field.
+//
+// Determinism: realisation s of route q is drawn from RandomStream::derive(seed, q, s, purpose), so
+// the result does not depend on the number of threads nor on the order of evaluation.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "auvplan/config.hpp"
+#include "auvplan/evaluation/evaluator.hpp"
+#include "auvplan/expected.hpp"
+#include "auvplan/geometry/vec3.hpp"
+#include "auvplan/random/random_stream.hpp"
+
+namespace auvplan::robustness {
+
+enum class FieldDraw : std::uint8_t {
+  per_cell = 0,  // every cell its own perturbation (Z19: the only choice matching Table 5's variances)
+  global = 1,    // one perturbation of magnitude and direction shared by every cell of a realisation
+};
+
+struct MonteCarloOptions {
+  std::size_t samples = 1000;     // M (seed: 1000)
+  std::uint64_t seed = 1;
+  double phi_mps = 0.05;          // tested half-width of the current speed (sigma = phi / 3)
+  double theta_deg = 10.0;        // tested half-width of the current direction (sigma = theta / 3)
+  // Tested hazard radius (sigma = r / 3); absent: each hazard's own uncertainty_radius_m.
+  std::optional<double> hazard_radius_m;
+  bool truncate = false;          // draws conditioned on |perturbation| <= 3 sigma (box, ball)
+  FieldDraw field = FieldDraw::per_cell;
+  std::size_t threads = 1;        // worker threads over realisations; 0 = hardware concurrency
+  bool keep_samples = true;       // keep every realised time and danger (histograms)
+  // samples >= 1, finite non-negative half-widths and radius.
+  [[nodiscard]] Expected<void> validate() const;
+};
+
+// Draws realisations for one evaluator's current grid and hazards (snapshot 0 of the grid).
+class RealisationSampler {
+ public:
+  static Expected<RealisationSampler> create(const Evaluator& evaluator, const MonteCarloOptions& options);
+  // Fills `realisation` (resized on first use). Invalid cells get a zero current.
+  void draw(RandomStream& stream, Realisation& realisation) const;
+  [[nodiscard]] std::size_t cell_count() const noexcept { return speed_mps_.size(); }
+  [[nodiscard]] double nominal_speed_mps(std::size_t cell) const noexcept { return speed_mps_[cell]; }
+  [[nodiscard]] double nominal_direction_rad(std::size_t cell) const noexcept { return direction_rad_[cell]; }
+  [[nodiscard]] bool cell_valid(std::size_t cell) const noexcept { return valid_[cell] != 0; }
+  [[nodiscard]] double speed_sigma_mps() const noexcept { return speed_sigma_; }
+  [[nodiscard]] double direction_sigma_rad() const noexcept { return direction_sigma_; }
+  [[nodiscard]] const std::vector<Vec3>& hazard_centres() const noexcept { return centres_; }
+  [[nodiscard]] const std::vector<double>& hazard_sigmas_m() const noexcept { return hazard_sigma_; }
+
+ private:
+  RealisationSampler() = default;
+  double perturbation(RandomStream& stream, double sigma) const;
+  std::vector<double> speed_mps_, direction_rad_;
+  std::vector<unsigned char> valid_;
+  std::vector<Vec3> centres_;
+  std::vector<double> hazard_sigma_;
+  double speed_sigma_ = 0.0, direction_sigma_ = 0.0;
+  bool truncate_ = false;
+  FieldDraw field_ = FieldDraw::per_cell;
+};
+
+// Statistics of one route over the realisations (times in seconds; tables print 10^3 s).
+struct RouteRobustness {
+  std::size_t samples = 0;
+  std::size_t passable = 0;        // realisations with a finite time
+  std::size_t impassable = 0;      // some leg cannot be flown (T = inf)
+  std::size_t danger_one = 0;      // danger reaches 1 (a hazard within l_min), passable or not
+  std::size_t infeasible = 0;      // impassable or danger 1 (Z20), each realisation counted once
+  // Over the passable realisations (NaN when there are none); population variance (divide by count).
+  double time_min_s = 0.0, time_max_s = 0.0, time_mean_s = 0.0, time_variance_s2 = 0.0;
+  // Over all realisations (danger is defined even where the route is impassable).
+  double danger_min = 0.0, danger_max = 0.0, danger_mean = 0.0, danger_variance = 0.0;
+  // Share of realisations whose time and danger lie inside the planned intervals.
+  std::size_t inside_planned = 0;
+  [[nodiscard]] double infeasible_frequency() const noexcept {
+    return samples ? static_cast<double>(infeasible) / static_cast<double>(samples) : 0.0;
+  }
+  [[nodiscard]] double inside_share() const noexcept {
+    return samples ? static_cast<double>(inside_planned) / static_cast<double>(samples) : 0.0;
+  }
+  std::vector<double> time_samples_s;   // per realisation (inf where impassable), if kept
+  std::vector<double> danger_samples;
+};
+
+// Monte Carlo robustness of the route through `free_points` (local frame). `planned_time_s` and
+// `planned_danger` are the route's planned intervals (for inside_planned); `route_index` selects the
+// random streams (seed, route_index, realisation). Errors: invalid options, wrong point count.
+Expected<RouteRobustness> assess_route(const Evaluator& evaluator, std::span<const Vec3> free_points,
+                                       const Interval& planned_time_s, const Interval& planned_danger,
+                                       const MonteCarloOptions& options, std::uint64_t route_index);
+
+// The same with a sampler built once (sweeps over many routes with the same options).
+Expected<RouteRobustness> assess_route(const Evaluator& evaluator, const RealisationSampler& sampler,
+                                       std::span<const Vec3> free_points, const Interval& planned_time_s,
+                                       const Interval& planned_danger, const MonteCarloOptions& options,
+                                       std::uint64_t route_index);
+
+}  // namespace auvplan::robustness

@@ -1,0 +1,52 @@
+// `auvplan experiment paper [--quick] --out DIR`: writes paper_tables.md and paper_tables.json.
+// Full mode: the paper's sizes (N 30, T 600, 1000 realisations) over 5 seeds. Quick mode (CI):
+// 3 seeds, N 30, T 60, 200 realisations. Every size can be overridden.
+#include "cli/experiment_command.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "auvplan/geometry/fp_environment.hpp"
+#include "auvplan/output/atomic_file.hpp"
+#include "auvplan/robustness/paper_experiment.hpp"
+#include "cli/commands.hpp"
+
+namespace auvplan::cli {
+
+void add_experiment_options(CLI::App& command, ExperimentArguments& args) {
+  command.add_option("experiment", args.which, "Which experiment (paper)")->required()->check(CLI::IsMember({"paper"}));
+  command.add_flag("--quick", args.quick, "Reduced sizes: 3 seeds, T 60, 200 realisations");
+  command.add_option("--out", args.out, "Output directory")->required();
+  command.add_option("--seeds", args.seeds, "Seeds (default: 1..5, quick: 1..3)");
+  command.add_option("--population", args.population, "Population N (default 30)");
+  command.add_option("--iterations", args.iterations, "Iterations T (default 600, quick 60)");
+  command.add_option("--samples", args.samples, "Monte Carlo realisations per route (default 1000, quick 200)");
+  command.add_option("--threads", args.threads, "Threads (results do not depend on it)");
+}
+
+int run_experiment(const ExperimentArguments& args) {
+  if (auto ready = kernel_ready(); !ready) return report(ready.error());
+  robustness::PaperExperimentOptions o;
+  if (args.quick) {
+    o.seeds = {1, 2, 3};
+    o.iterations = 60;
+    o.samples = 200;
+    o.mode_label = "quick";
+  }
+  if (!args.seeds.empty()) o.seeds = args.seeds;
+  if (args.population) o.population = args.population;
+  if (args.iterations) o.iterations = args.iterations;
+  if (args.samples) o.samples = args.samples;
+  o.threads = args.threads;
+  auto result = robustness::run_paper_experiment(o, [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); });
+  if (!result) return report(result.error());
+  const std::filesystem::path dir(args.out);
+  if (auto made = ensure_directory(dir); !made) return report(made.error());
+  for (const auto& [name, content] : {std::pair{"paper_tables.md", &result->markdown}, std::pair{"paper_tables.json", &result->json}}) {
+    if (auto written = write_file_atomically(dir / name, *content); !written) return report(written.error());
+  }
+  std::fputs(result->markdown.c_str(), stdout);
+  return kExitOk;
+}
+
+}  // namespace auvplan::cli

@@ -1,0 +1,26 @@
+// `auvplan experiment paper [--quick] --out DIR`: the paper's Section 5 tables (docs/reproduction.md).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace auvplan::cli {
+
+struct ExperimentArguments {
+  std::string which;                 // "paper"
+  bool quick = false;
+  std::string out;
+  std::vector<std::uint64_t> seeds;  // empty: the mode's default
+  std::size_t population = 0;        // 0: the mode's default
+  std::size_t iterations = 0;
+  std::size_t samples = 0;
+  std::size_t threads = 1;
+};
+
+void add_experiment_options(CLI::App& command, ExperimentArguments& args);
+int run_experiment(const ExperimentArguments& args);
+
+}  // namespace auvplan::cli

@@ -1,0 +1,202 @@
+// `auvplan robustness RESULT.json [--samples N] [--seed S] [--truncate] [--out DIR]`.
+// Re-plans nothing: the routes' control points are read from the result, the scenario is rebuilt
+// from its source (as planned: MOSBOA without uncertainty), each route is re-evaluated for its
+// planned intervals and flown through N random realisations (docs/reproduction.md).
+#include "cli/robustness_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
+
+#include "auvplan/environment/environment_builder.hpp"
+#include "auvplan/environment/local_frame.hpp"
+#include "auvplan/environment/scenario.hpp"
+#include "auvplan/evaluation/evaluator.hpp"
+#include "auvplan/evaluation/scenario_options.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
+#include "auvplan/output/atomic_file.hpp"
+#include "auvplan/robustness/monte_carlo.hpp"
+#include "cli/commands.hpp"
+
+namespace auvplan::cli {
+
+void add_robustness_options(CLI::App& command, RobustnessArguments& args) {
+  command.add_option("result", args.result, "result.json written by auvplan plan")->required();
+  command.add_option("--samples", args.samples, "Realisations per route (default 1000)")->check(CLI::PositiveNumber);
+  command.add_option("--seed", args.seed, "Seed of the realisations (default 1)");
+  command.add_flag("--truncate", args.truncate, "Truncate the draws to the box / ball (|z| <= 3)");
+  command.add_flag("--global", args.global_field, "One current perturbation for the whole field");
+  command.add_option("--phi", args.phi_mps, "Tested speed half-width, m/s (default: the scenario's)");
+  command.add_option("--theta", args.theta_deg, "Tested direction half-width, degrees (default: the scenario's)");
+  command.add_option("--radius", args.hazard_radius_m, "Tested hazard radius, m (default: the scenario's)");
+  command.add_option("--threads", args.threads, "Worker threads (results do not depend on it; 0 = all cores)");
+  command.add_option("--out", args.out, "Output directory for robustness.json (default .)");
+}
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+struct ReadRoute {
+  std::string id;
+  bool chosen = false;
+  std::vector<GeoPoint> free_geo;
+};
+
+Expected<std::vector<GeoPoint>> read_points(const nlohmann::json& array, const std::string& source,
+                                            const std::string& field) {
+  if (!array.is_array() || array.size() < 7) {
+    return fail(ErrorCode::file_format, "expected a control polygon (S x3, free points, E x3)", source, field);
+  }
+  std::vector<GeoPoint> points;
+  for (std::size_t k = 0; k < array.size(); ++k) {
+    const auto& p = array[k];
+    for (const char* key : {"lon_deg", "lat_deg", "depth_m"}) {
+      if (!p.is_object() || !p.contains(key) || !p[key].is_number() || !std::isfinite(p[key].get<double>())) {
+        return fail(ErrorCode::file_format, std::string("expected a finite number \"") + key + "\"", source,
+                    field + "[" + std::to_string(k) + "]");
+      }
+    }
+    points.push_back({p["lon_deg"].get<double>(), p["lat_deg"].get<double>(), p["depth_m"].get<double>()});
+  }
+  return std::vector<GeoPoint>(points.begin() + 3, points.end() - 3);
+}
+
+Expected<void> run_robustness_job(const RobustnessArguments& args) {
+  std::ifstream in(args.result);
+  if (!in) return fail(ErrorCode::file_not_found, "cannot open the result file", args.result);
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
+  if (doc.is_discarded() || !doc.is_object() || doc.value("format", "") != "auvplan-result") {
+    return fail(ErrorCode::file_format, "expected a result.json written by auvplan plan", args.result, "format");
+  }
+  const auto& prov = doc.value("provenance", nlohmann::json::object());
+  const std::string strategy = prov.value("strategy", "sboa");
+  const std::string source =
+      prov.contains("scenario") && prov["scenario"].is_object() ? prov["scenario"].value("source", "") : "";
+  if (source.empty()) return fail(ErrorCode::file_format, "expected the scenario's source", args.result, "provenance.scenario.source");
+  if (!doc.contains("routes") || !doc["routes"].is_array() || doc["routes"].empty()) {
+    return fail(ErrorCode::file_format, "expected a non-empty array", args.result, "routes");
+  }
+  std::vector<ReadRoute> routes;
+  for (std::size_t k = 0; k < doc["routes"].size(); ++k) {
+    const auto& r = doc["routes"][k];
+    const std::string field = "routes[" + std::to_string(k) + "].control_points";
+    if (!r.is_object()) return fail(ErrorCode::file_format, "expected an object", args.result, "routes[" + std::to_string(k) + "]");
+    auto pts = read_points(r.value("control_points", nlohmann::json()), args.result, field);
+    if (!pts) return Unexpected(pts.error());
+    routes.push_back({r.value("id", "route-" + std::to_string(k + 1)), r.value("chosen", false), std::move(*pts)});
+  }
+
+  // The scenario as planned (the result's uncertainty; MOSBOA: without uncertainty).
+  auto loaded = load_scenario(source);
+  if (!loaded) return Unexpected(loaded.error());
+  Scenario tested = *loaded;
+  if (doc.contains("scenario") && doc["scenario"].contains("uncertainty")) {
+    const auto& u = doc["scenario"]["uncertainty"];
+    if (u.value("enabled", true)) {
+      tested.uncertainty.phi_mps = u.value("phi_mps", tested.uncertainty.phi_mps);
+      tested.uncertainty.theta_deg = u.value("theta_deg", tested.uncertainty.theta_deg);
+      tested.uncertainty.hazard_radius_m = u.value("hazard_radius_m", tested.uncertainty.hazard_radius_m);
+    }
+  }
+  Scenario planned = strategy == "mosboa" ? without_uncertainty(tested) : tested;
+  planned.route.free_control_points = routes.front().free_geo.size();
+  auto environment = build_environment(planned);
+  if (!environment) return Unexpected(environment.error());
+  auto shared = std::make_shared<const Environment>(std::move(*environment));
+  auto evaluator = Evaluator::create(shared, evaluator_options_for(planned));
+  if (!evaluator) return Unexpected(evaluator.error());
+  auto frame = LocalFrame::create(shared->frame.origin_lon_deg, shared->frame.origin_lat_deg);
+  if (!frame) return Unexpected(frame.error());
+
+  robustness::MonteCarloOptions mc;
+  mc.samples = args.samples;
+  mc.seed = args.seed;
+  mc.truncate = args.truncate;
+  mc.field = args.global_field ? robustness::FieldDraw::global : robustness::FieldDraw::per_cell;
+  mc.phi_mps = args.phi_mps.value_or(tested.uncertainty.phi_mps);
+  mc.theta_deg = args.theta_deg.value_or(tested.uncertainty.theta_deg);
+  mc.hazard_radius_m = args.hazard_radius_m.value_or(tested.uncertainty.hazard_radius_m);
+  mc.threads = args.threads;
+  auto sampler = robustness::RealisationSampler::create(*evaluator, mc);
+  if (!sampler) return Unexpected(sampler.error());
+
+  Json out;
+  out["format"] = "auvplan-robustness";
+  out["format_version"] = 1;
+  out["result"] = args.result;
+  out["strategy"] = strategy;
+  out["scenario"] = source;
+  out["options"] = {{"samples", mc.samples},
+                    {"seed", mc.seed},
+                    {"phi_mps", mc.phi_mps},
+                    {"theta_deg", mc.theta_deg},
+                    {"hazard_radius_m", *mc.hazard_radius_m},
+                    {"sigma", "half-width / 3"},
+                    {"truncate", mc.truncate},
+                    {"field", args.global_field ? "global" : "per_cell"}};
+  Json route_array = Json::array();
+  EvaluatorWorkspace ws = evaluator->make_workspace();
+  std::printf("%-9s %6s %10s %10s %10s %7s %7s %9s %11s %8s\n", "route", "chosen", "T min ks", "T max ks",
+              "T var", "H min", "H max", "H var", "infeasible", "inside");
+  for (std::size_t k = 0; k < routes.size(); ++k) {
+    std::vector<Vec3> free_local;
+    for (const GeoPoint& g : routes[k].free_geo) free_local.push_back(frame->to_local(g));
+    const EvaluationResult planned_eval = evaluator->evaluate_free_points(free_local, ws);
+    auto r = robustness::assess_route(*evaluator, *sampler, free_local, planned_eval.time_s, planned_eval.danger, mc, k);
+    if (!r) return Unexpected(r.error());
+    Json times = Json::array(), dangers = Json::array();
+    for (double t : r->time_samples_s) times.push_back(number_or_null(t));
+    for (double h : r->danger_samples) dangers.push_back(h);
+    route_array.push_back({{"id", routes[k].id},
+                           {"chosen", routes[k].chosen},
+                           {"planned_time_s", {number_or_null(planned_eval.time_s.lo()), number_or_null(planned_eval.time_s.hi())}},
+                           {"planned_danger", {planned_eval.danger.lo(), planned_eval.danger.hi()}},
+                           {"passable", r->passable},
+                           {"infeasible", r->infeasible},
+                           {"impassable", r->impassable},
+                           {"danger_one", r->danger_one},
+                           {"infeasible_frequency", r->infeasible_frequency()},
+                           {"time_min_s", number_or_null(r->time_min_s)},
+                           {"time_max_s", number_or_null(r->time_max_s)},
+                           {"time_mean_s", number_or_null(r->time_mean_s)},
+                           {"time_variance_s2", number_or_null(r->time_variance_s2)},
+                           {"danger_min", r->danger_min},
+                           {"danger_max", r->danger_max},
+                           {"danger_mean", r->danger_mean},
+                           {"danger_variance", r->danger_variance},
+                           {"inside_planned_share", r->inside_share()},
+                           {"time_samples_s", times},
+                           {"danger_samples", dangers}});
+    std::printf("%-9s %6s %10.4f %10.4f %10.4f %7.4f %7.4f %9.5f %5zu (%zu/%zu) %7.1f%%\n", routes[k].id.c_str(),
+                routes[k].chosen ? "yes" : "", r->time_min_s / 1e3, r->time_max_s / 1e3, r->time_variance_s2 / 1e6,
+                r->danger_min, r->danger_max, r->danger_variance, r->infeasible, r->impassable, r->danger_one,
+                100.0 * r->inside_share());
+  }
+  out["routes"] = route_array;
+  const std::filesystem::path dir(args.out);
+  if (auto made = ensure_directory(dir); !made) return made;
+  const std::filesystem::path path = dir / "robustness.json";
+  if (auto written = write_file_atomically(path, out.dump(2) + "\n"); !written) return written;
+  std::printf("wrote %s\n", path.string().c_str());
+  return {};
+}
+
+}  // namespace
+
+int run_robustness(const RobustnessArguments& args) {
+  if (auto ready = kernel_ready(); !ready) return report(ready.error());
+  if (auto done = run_robustness_job(args); !done) return report(done.error());
+  return kExitOk;
+}
+
+}  // namespace auvplan::cli

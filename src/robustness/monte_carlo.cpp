@@ -1,0 +1,243 @@
+// Monte Carlo robustness (algorithms.md 8.5; see include/auvplan/robustness/monte_carlo.hpp).
+#include "auvplan/robustness/monte_carlo.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <thread>
+
+namespace auvplan::robustness {
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+// Stream purposes (the last component of RandomStream::derive), so that future draws of other
+// kinds for the same (route, realisation) never reuse these numbers.
+constexpr std::uint64_t kPurposeRealisation = 0x524f42ULL;  // "ROB"
+
+bool finite_non_negative(double v) { return std::isfinite(v) && v >= 0.0; }
+
+}  // namespace
+
+Expected<void> MonteCarloOptions::validate() const {
+  if (samples == 0) return fail(ErrorCode::invalid_argument, "expected at least one sample", "MonteCarloOptions", "samples");
+  if (!finite_non_negative(phi_mps)) {
+    return fail(ErrorCode::invalid_argument, "expected a finite phi >= 0 (m/s)", "MonteCarloOptions", "phi_mps");
+  }
+  if (!finite_non_negative(theta_deg) || theta_deg > 180.0) {
+    return fail(ErrorCode::invalid_argument, "expected a finite theta in [0, 180] degrees", "MonteCarloOptions",
+                "theta_deg");
+  }
+  if (hazard_radius_m && !finite_non_negative(*hazard_radius_m)) {
+    return fail(ErrorCode::invalid_argument, "expected a finite hazard radius >= 0 (m)", "MonteCarloOptions",
+                "hazard_radius_m");
+  }
+  return {};
+}
+
+Expected<RealisationSampler> RealisationSampler::create(const Evaluator& evaluator, const MonteCarloOptions& options) {
+  if (auto ok = options.validate(); !ok) return Unexpected(ok.error());
+  const CurrentModel& model = evaluator.currents();
+  const CurrentGrid& grid = evaluator.environment().currents;
+  const std::size_t cells = model.cell_count();
+  if (grid.nt() == 0 || grid.cells.size() < cells || grid.nx() != model.nx() || grid.ny() != model.ny() ||
+      grid.nz() != model.nz()) {
+    return fail(ErrorCode::invalid_argument, "the evaluator's current grid does not match its model",
+                "RealisationSampler", "currents");
+  }
+  RealisationSampler s;
+  s.speed_mps_.resize(cells);
+  s.direction_rad_.resize(cells);
+  s.valid_.resize(cells);
+  // Snapshot 0: CurrentGrid index (0, k, j, i) equals CurrentModel::index(i, j, k) for t = 0.
+  for (std::size_t c = 0; c < cells; ++c) {
+    const CurrentCell& cell = grid.cells[c];
+    s.valid_[c] = (cell.valid && model.box(c).valid) ? 1 : 0;
+    s.speed_mps_[c] = std::hypot(cell.east_mps, cell.north_mps);
+    s.direction_rad_[c] = std::atan2(cell.north_mps, cell.east_mps);
+  }
+  for (const Hazard& h : evaluator.environment().hazards) {
+    s.centres_.push_back(h.centre);
+    const double r = options.hazard_radius_m.value_or(h.uncertainty_radius_m);
+    s.hazard_sigma_.push_back(r / 3.0);  // 3-sigma rule (Z18)
+  }
+  s.speed_sigma_ = options.phi_mps / 3.0;
+  s.direction_sigma_ = options.theta_deg * kDegToRad / 3.0;
+  s.truncate_ = options.truncate;
+  s.field_ = options.field;
+  return s;
+}
+
+double RealisationSampler::perturbation(RandomStream& stream, double sigma) const {
+  if (sigma == 0.0) return 0.0;
+  if (!truncate_) return sigma * stream.normal();
+  // Normal conditioned on |z| <= 3 (the box edge) by rejection: accepted with probability 0.9973.
+  while (true) {
+    const double z = stream.normal();
+    if (std::abs(z) <= 3.0) return sigma * z;
+  }
+}
+
+void RealisationSampler::draw(RandomStream& stream, Realisation& realisation) const {
+  const std::size_t cells = speed_mps_.size();
+  realisation.current_east_mps.resize(cells);
+  realisation.current_north_mps.resize(cells);
+  realisation.hazard_positions.resize(centres_.size());
+  double shared_speed = 0.0, shared_direction = 0.0;
+  if (field_ == FieldDraw::global) {
+    shared_speed = perturbation(stream, speed_sigma_);
+    shared_direction = perturbation(stream, direction_sigma_);
+  }
+  for (std::size_t c = 0; c < cells; ++c) {
+    if (!valid_[c]) {
+      realisation.current_east_mps[c] = 0.0;
+      realisation.current_north_mps[c] = 0.0;
+      continue;
+    }
+    double de = shared_speed, dd = shared_direction;
+    if (field_ == FieldDraw::per_cell) {
+      de = perturbation(stream, speed_sigma_);
+      dd = perturbation(stream, direction_sigma_);
+    }
+    // The seed's clamp m = max(0, .) (algorithms.md 8.5); with truncation c_v + de stays inside
+    // [c_v - phi, c_v + phi], and rounding to nearest is monotone, so it stays inside the box the
+    // builder rounded outwards from the same c_v.
+    const double m = std::max(0.0, speed_mps_[c] + de);
+    const double alpha = direction_rad_[c] + dd;
+    realisation.current_east_mps[c] = m * std::cos(alpha);
+    realisation.current_north_mps[c] = m * std::sin(alpha);
+  }
+  for (std::size_t h = 0; h < centres_.size(); ++h) {
+    const double sigma = hazard_sigma_[h];
+    Vec3 d{0.0, 0.0, 0.0};
+    if (sigma > 0.0) {
+      while (true) {
+        d = {stream.normal(), stream.normal(), stream.normal()};
+        // Truncated: the isotropic normal conditioned on the ball of radius 3 sigma = r.
+        if (!truncate_ || dot(d, d) <= 9.0) break;
+      }
+      d = {sigma * d.x, sigma * d.y, sigma * d.z};
+    }
+    const Vec3& o = centres_[h];
+    realisation.hazard_positions[h] = {o.x + d.x, o.y + d.y, o.z + d.z};
+  }
+}
+
+namespace {
+
+struct Worker {
+  const Evaluator* evaluator = nullptr;
+  const RealisationSampler* sampler = nullptr;
+  std::span<const Vec3> free_points;
+  std::uint64_t seed = 0, route = 0;
+  std::vector<double>* time_s = nullptr;
+  std::vector<double>* danger = nullptr;
+  void run(std::size_t first, std::size_t last) const {
+    EvaluatorWorkspace ws = evaluator->make_workspace();
+    Realisation realisation;
+    for (std::size_t s = first; s < last; ++s) {
+      RandomStream stream = RandomStream::derive(seed, route, s, kPurposeRealisation);
+      sampler->draw(stream, realisation);
+      const RealisedValues v = evaluator->evaluate_realisation_free_points(free_points, realisation, ws);
+      (*time_s)[s] = v.passable && std::isfinite(v.time_s) ? v.time_s : std::numeric_limits<double>::infinity();
+      (*danger)[s] = v.danger;
+    }
+  }
+};
+
+}  // namespace
+
+Expected<RouteRobustness> assess_route(const Evaluator& evaluator, const RealisationSampler& sampler,
+                                       std::span<const Vec3> free_points, const Interval& planned_time_s,
+                                       const Interval& planned_danger, const MonteCarloOptions& options,
+                                       std::uint64_t route_index) {
+  if (auto ok = options.validate(); !ok) return Unexpected(ok.error());
+  if (free_points.size() != evaluator.route().free_point_count()) {
+    return fail(ErrorCode::invalid_argument,
+                "expected " + std::to_string(evaluator.route().free_point_count()) + " free control points",
+                "assess_route", "free_points");
+  }
+  if (sampler.cell_count() != evaluator.currents().cell_count()) {
+    return fail(ErrorCode::invalid_argument, "the sampler was made for another current grid", "assess_route",
+                "sampler");
+  }
+  const std::size_t m = options.samples;
+  std::vector<double> times(m), dangers(m);
+  Worker worker{&evaluator, &sampler, free_points, options.seed, route_index, &times, &dangers};
+  std::size_t threads = options.threads == 0 ? std::max<std::size_t>(1, std::thread::hardware_concurrency())
+                                             : options.threads;
+  threads = std::min(threads, m);
+  if (threads <= 1) {
+    worker.run(0, m);
+  } else {
+    // Contiguous blocks; each realisation's stream depends only on its index, so the split does
+    // not change any number.
+    std::vector<std::thread> pool;
+    const std::size_t block = (m + threads - 1) / threads;
+    for (std::size_t t = 0; t < threads; ++t) {
+      const std::size_t first = t * block, last = std::min(m, first + block);
+      if (first >= last) break;
+      pool.emplace_back([&worker, first, last] { worker.run(first, last); });
+    }
+    for (auto& th : pool) th.join();
+  }
+
+  // Statistics in index order (deterministic summation).
+  RouteRobustness r;
+  r.samples = m;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  double t_sum = 0.0, h_sum = 0.0;
+  r.time_min_s = std::numeric_limits<double>::infinity();
+  r.time_max_s = -std::numeric_limits<double>::infinity();
+  r.danger_min = std::numeric_limits<double>::infinity();
+  r.danger_max = -std::numeric_limits<double>::infinity();
+  for (std::size_t s = 0; s < m; ++s) {
+    const bool passable = std::isfinite(times[s]);
+    const bool one = dangers[s] >= 1.0;
+    if (passable) {
+      ++r.passable;
+      t_sum += times[s];
+      r.time_min_s = std::min(r.time_min_s, times[s]);
+      r.time_max_s = std::max(r.time_max_s, times[s]);
+    } else {
+      ++r.impassable;
+    }
+    if (one) ++r.danger_one;
+    if (!passable || one) ++r.infeasible;
+    h_sum += dangers[s];
+    r.danger_min = std::min(r.danger_min, dangers[s]);
+    r.danger_max = std::max(r.danger_max, dangers[s]);
+    const bool time_inside = passable ? planned_time_s.contains(times[s]) : !std::isfinite(planned_time_s.hi());
+    if (time_inside && planned_danger.contains(dangers[s])) ++r.inside_planned;
+  }
+  r.danger_mean = h_sum / static_cast<double>(m);
+  double h_var = 0.0;
+  for (std::size_t s = 0; s < m; ++s) h_var += (dangers[s] - r.danger_mean) * (dangers[s] - r.danger_mean);
+  r.danger_variance = h_var / static_cast<double>(m);
+  if (r.passable == 0) {
+    r.time_min_s = r.time_max_s = r.time_mean_s = r.time_variance_s2 = nan;
+  } else {
+    r.time_mean_s = t_sum / static_cast<double>(r.passable);
+    double t_var = 0.0;
+    for (std::size_t s = 0; s < m; ++s) {
+      if (std::isfinite(times[s])) t_var += (times[s] - r.time_mean_s) * (times[s] - r.time_mean_s);
+    }
+    r.time_variance_s2 = t_var / static_cast<double>(r.passable);
+  }
+  if (options.keep_samples) {
+    r.time_samples_s = std::move(times);
+    r.danger_samples = std::move(dangers);
+  }
+  return r;
+}
+
+Expected<RouteRobustness> assess_route(const Evaluator& evaluator, std::span<const Vec3> free_points,
+                                       const Interval& planned_time_s, const Interval& planned_danger,
+                                       const MonteCarloOptions& options, std::uint64_t route_index) {
+  auto sampler = RealisationSampler::create(evaluator, options);
+  if (!sampler) return Unexpected(sampler.error());
+  return assess_route(evaluator, *sampler, free_points, planned_time_s, planned_danger, options, route_index);
+}
+
+}  // namespace auvplan::robustness

@@ -1,0 +1,76 @@
+// `auvplan experiment paper --quick` and `auvplan robustness` end to end at very reduced sizes
+// (the CI form of docs/reproduction.md's experiment; the sizes here test the plumbing, not the claims).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return nlohmann::json::parse(s.str(), nullptr, false);
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("auvplan_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+int run(const std::string& args) {
+  const std::string cmd = std::string(AUVPLAN_CLI_PATH) + " " + args + " > /dev/null 2>&1";
+  return std::system(cmd.c_str());
+}
+
+TEST(ExperimentCli, QuickPaperExperimentWritesEveryTable) {
+  if (!fs::exists(AUVPLAN_CLI_PATH)) GTEST_SKIP() << "auvplan executable not built: " << AUVPLAN_CLI_PATH;
+  const fs::path dir = fresh_dir("experiment");
+  ASSERT_EQ(run("experiment paper --quick --seeds 1 2 --population 8 --iterations 4 --samples 20 --out " + dir.string()), 0);
+  ASSERT_TRUE(fs::exists(dir / "paper_tables.md"));
+  const auto j = read_json(dir / "paper_tables.json");
+  ASSERT_FALSE(j.is_discarded());
+  EXPECT_EQ(j["mode"], "quick");
+  EXPECT_EQ(j["table2"].size(), 5u);
+  EXPECT_EQ(j["table3"].size(), 5u);
+  EXPECT_EQ(j["table7"].size(), 9u);
+  EXPECT_EQ(j["table7"][0]["per_seed"].size(), 2u);
+  EXPECT_EQ(j["table1"][0]["routes"].size(), j["table5"][0]["routes"].size());
+  EXPECT_EQ(j["table4"][0]["routes"].size(), j["table6"][0]["routes"].size());
+  EXPECT_EQ(j["claim"]["cases"], 18);
+  fs::remove_all(dir);
+}
+
+TEST(RobustnessCli, ReadsAResultAndWritesPerRouteSamples) {
+  if (!fs::exists(AUVPLAN_CLI_PATH)) GTEST_SKIP() << "auvplan executable not built: " << AUVPLAN_CLI_PATH;
+  const fs::path dir = fresh_dir("robustness");
+  ASSERT_EQ(run("plan paper-map1 --population 8 --iterations 5 --quiet --out " + dir.string()), 0);
+  ASSERT_TRUE(fs::exists(dir / "result.json"));
+  ASSERT_EQ(run("robustness " + (dir / "result.json").string() + " --samples 30 --truncate --out " + dir.string()), 0);
+  const auto j = read_json(dir / "robustness.json");
+  ASSERT_FALSE(j.is_discarded());
+  EXPECT_EQ(j["format"], "auvplan-robustness");
+  ASSERT_FALSE(j["routes"].empty());
+  for (const auto& r : j["routes"]) {
+    EXPECT_EQ(r["time_samples_s"].size(), 30u);
+    EXPECT_EQ(r["danger_samples"].size(), 30u);
+  }
+  // Same seed, other thread count: identical file content.
+  const fs::path dir2 = dir / "again";
+  ASSERT_EQ(run("robustness " + (dir / "result.json").string() +
+                " --samples 30 --truncate --threads 2 --out " + dir2.string()), 0);
+  EXPECT_EQ(read_json(dir2 / "robustness.json")["routes"], j["routes"]);
+  EXPECT_NE(run("robustness " + (dir / "missing.json").string()), 0);
+  fs::remove_all(dir);
+}
+
+}  // namespace
