@@ -6,6 +6,7 @@
 #include <string>
 
 #include "auvplan/auvplan.hpp"
+#include "cli/compare_command.hpp"
 #include "cli/evaluate_command.hpp"
 #include "cli/experiment_command.hpp"
 #include "cli/info_commands.hpp"
@@ -69,6 +70,9 @@ int run(int argc, char** argv) {
   ExperimentArguments experiment_args;
   CLI::App* experiment = app.add_subcommand("experiment", "Regenerate the paper's experiments (Tables 1-7)");
   add_experiment_options(*experiment, experiment_args);
+  CompareArguments compare_args;
+  CLI::App* compare = app.add_subcommand("compare", "All strategies on one scenario over several seeds");
+  add_compare_options(*compare, compare_args);
 
   try {
     app.parse(argc, argv);
@@ -83,6 +87,7 @@ int run(int argc, char** argv) {
   if (*evaluate) return run_evaluate(evaluate_args);
   if (*robustness) return run_robustness(robustness_args);
   if (*experiment) return run_experiment(experiment_args);
+  if (*compare) return run_compare(compare_args);
   // `plan`, or no subcommand: the default job on the embedded default scenario.
   return run_plan(plan_args);
 }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 #include <thread>
+#include <utility>
 
 namespace auvplan::robustness {
 
@@ -79,39 +80,29 @@ double RealisationSampler::perturbation(RandomStream& stream, double sigma) cons
   }
 }
 
-void RealisationSampler::draw(RandomStream& stream, Realisation& realisation) const {
+// Stream tags (third component of derive): cell c uses c itself (< 2^32), hazards and the global
+// perturbation use tags above every cell index.
+constexpr std::uint64_t kHazardTag = 1ULL << 40;
+constexpr std::uint64_t kGlobalTag = 1ULL << 41;
+
+void RealisationSampler::draw_common(std::uint64_t seed, std::uint64_t stream_id, std::uint64_t index,
+                                     double& shared_speed, double& shared_direction, Realisation& realisation) const {
   const std::size_t cells = speed_mps_.size();
-  realisation.current_east_mps.resize(cells);
-  realisation.current_north_mps.resize(cells);
+  if (realisation.current_east_mps.size() != cells) realisation.current_east_mps.assign(cells, 0.0);
+  if (realisation.current_north_mps.size() != cells) realisation.current_north_mps.assign(cells, 0.0);
   realisation.hazard_positions.resize(centres_.size());
-  double shared_speed = 0.0, shared_direction = 0.0;
+  shared_speed = 0.0;
+  shared_direction = 0.0;
   if (field_ == FieldDraw::global) {
+    RandomStream stream = RandomStream::derive(seed ^ kPurposeRealisation, stream_id, index, kGlobalTag);
     shared_speed = perturbation(stream, speed_sigma_);
     shared_direction = perturbation(stream, direction_sigma_);
-  }
-  for (std::size_t c = 0; c < cells; ++c) {
-    if (!valid_[c]) {
-      realisation.current_east_mps[c] = 0.0;
-      realisation.current_north_mps[c] = 0.0;
-      continue;
-    }
-    double de = shared_speed, dd = shared_direction;
-    if (field_ == FieldDraw::per_cell) {
-      de = perturbation(stream, speed_sigma_);
-      dd = perturbation(stream, direction_sigma_);
-    }
-    // The seed's clamp m = max(0, .) (algorithms.md 8.5); with truncation c_v + de stays inside
-    // [c_v - phi, c_v + phi], and rounding to nearest is monotone, so it stays inside the box the
-    // builder rounded outwards from the same c_v.
-    const double m = std::max(0.0, speed_mps_[c] + de);
-    const double alpha = direction_rad_[c] + dd;
-    realisation.current_east_mps[c] = m * std::cos(alpha);
-    realisation.current_north_mps[c] = m * std::sin(alpha);
   }
   for (std::size_t h = 0; h < centres_.size(); ++h) {
     const double sigma = hazard_sigma_[h];
     Vec3 d{0.0, 0.0, 0.0};
     if (sigma > 0.0) {
+      RandomStream stream = RandomStream::derive(seed ^ kPurposeRealisation, stream_id, index, kHazardTag + h);
       while (true) {
         d = {stream.normal(), stream.normal(), stream.normal()};
         // Truncated: the isotropic normal conditioned on the ball of radius 3 sigma = r.
@@ -124,21 +115,98 @@ void RealisationSampler::draw(RandomStream& stream, Realisation& realisation) co
   }
 }
 
+void RealisationSampler::draw_cell(std::uint64_t seed, std::uint64_t stream_id, std::uint64_t index,
+                                   std::uint32_t c, double shared_speed, double shared_direction,
+                                   Realisation& realisation) const {
+  if (!valid_[c]) {
+    realisation.current_east_mps[c] = 0.0;
+    realisation.current_north_mps[c] = 0.0;
+    return;
+  }
+  double de = shared_speed, dd = shared_direction;
+  if (field_ == FieldDraw::per_cell) {
+    RandomStream stream = RandomStream::derive(seed ^ kPurposeRealisation, stream_id, index, c);
+    de = perturbation(stream, speed_sigma_);
+    dd = perturbation(stream, direction_sigma_);
+  }
+  // The seed's clamp m = max(0, .) (algorithms.md 8.5); with truncation c_v + de stays inside
+  // [c_v - phi, c_v + phi], and rounding to nearest is monotone, so it stays inside the box the
+  // builder rounded outwards from the same c_v.
+  const double m = std::max(0.0, speed_mps_[c] + de);
+  const double alpha = direction_rad_[c] + dd;
+  realisation.current_east_mps[c] = m * std::cos(alpha);
+  realisation.current_north_mps[c] = m * std::sin(alpha);
+}
+
+void RealisationSampler::draw(std::uint64_t seed, std::uint64_t stream_id, std::uint64_t index,
+                              Realisation& realisation) const {
+  double ds = 0.0, dd = 0.0;
+  draw_common(seed, stream_id, index, ds, dd, realisation);
+  for (std::size_t c = 0; c < speed_mps_.size(); ++c) {
+    draw_cell(seed, stream_id, index, static_cast<std::uint32_t>(c), ds, dd, realisation);
+  }
+}
+
+void RealisationSampler::draw_cells(std::uint64_t seed, std::uint64_t stream_id, std::uint64_t index,
+                                    std::span<const std::uint32_t> cells, Realisation& realisation) const {
+  double ds = 0.0, dd = 0.0;
+  draw_common(seed, stream_id, index, ds, dd, realisation);
+  for (std::uint32_t c : cells) {
+    if (c < speed_mps_.size()) draw_cell(seed, stream_id, index, c, ds, dd, realisation);
+  }
+}
+
+namespace {
+
+// Cells i whose closed span [e_i, e_{i+1}] meets [a, b], clamped to the grid.
+std::pair<std::size_t, std::size_t> span_cells(const std::vector<double>& e, double a, double b) {
+  const std::size_t n = e.size() - 1;
+  auto first = static_cast<std::size_t>(std::lower_bound(e.begin() + 1, e.end(), a) - (e.begin() + 1));
+  auto past = static_cast<std::size_t>(std::upper_bound(e.begin(), e.end(), b) - e.begin());
+  std::size_t last = past == 0 ? 0 : past - 1;
+  first = std::min(first, n - 1);
+  last = std::min(last, n - 1);
+  if (last < first) last = first;
+  return {first, last};
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> cells_near_route(const CurrentModel& model, std::span<const Vec3> points) {
+  std::vector<std::uint32_t> cells;
+  if (model.nx() == 0 || model.ny() == 0 || model.nz() == 0) return cells;
+  for (std::size_t k = 0; k + 1 < points.size() || (points.size() == 1 && k == 0); ++k) {
+    const Vec3& p = points[k];
+    const Vec3& q = points.size() == 1 ? points[k] : points[k + 1];
+    const auto [i0, i1] = span_cells(model.x_edges_m(), std::min(p.x, q.x), std::max(p.x, q.x));
+    const auto [j0, j1] = span_cells(model.y_edges_m(), std::min(p.y, q.y), std::max(p.y, q.y));
+    const auto [k0, k1] = span_cells(model.z_edges_m(), std::min(p.z, q.z), std::max(p.z, q.z));
+    for (std::size_t kk = k0; kk <= k1; ++kk) {
+      for (std::size_t j = j0; j <= j1; ++j) {
+        for (std::size_t i = i0; i <= i1; ++i) cells.push_back(static_cast<std::uint32_t>(model.index(i, j, kk)));
+      }
+    }
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  return cells;
+}
+
 namespace {
 
 struct Worker {
   const Evaluator* evaluator = nullptr;
   const RealisationSampler* sampler = nullptr;
   std::span<const Vec3> free_points;
-  std::uint64_t seed = 0, route = 0;
+  std::span<const std::uint32_t> cells;
+  std::uint64_t seed = 0, stream_id = 0;
   std::vector<double>* time_s = nullptr;
   std::vector<double>* danger = nullptr;
   void run(std::size_t first, std::size_t last) const {
     EvaluatorWorkspace ws = evaluator->make_workspace();
     Realisation realisation;
     for (std::size_t s = first; s < last; ++s) {
-      RandomStream stream = RandomStream::derive(seed, route, s, kPurposeRealisation);
-      sampler->draw(stream, realisation);
+      sampler->draw_cells(seed, stream_id, s, cells, realisation);
       const RealisedValues v = evaluator->evaluate_realisation_free_points(free_points, realisation, ws);
       (*time_s)[s] = v.passable && std::isfinite(v.time_s) ? v.time_s : std::numeric_limits<double>::infinity();
       (*danger)[s] = v.danger;
@@ -151,7 +219,7 @@ struct Worker {
 Expected<RouteRobustness> assess_route(const Evaluator& evaluator, const RealisationSampler& sampler,
                                        std::span<const Vec3> free_points, const Interval& planned_time_s,
                                        const Interval& planned_danger, const MonteCarloOptions& options,
-                                       std::uint64_t route_index) {
+                                       std::uint64_t stream_id) {
   if (auto ok = options.validate(); !ok) return Unexpected(ok.error());
   if (free_points.size() != evaluator.route().free_point_count()) {
     return fail(ErrorCode::invalid_argument,
@@ -164,7 +232,11 @@ Expected<RouteRobustness> assess_route(const Evaluator& evaluator, const Realisa
   }
   const std::size_t m = options.samples;
   std::vector<double> times(m), dangers(m);
-  Worker worker{&evaluator, &sampler, free_points, options.seed, route_index, &times, &dangers};
+  // The cells the route can read: its sampled polyline is that of the plain evaluation.
+  EvaluatorWorkspace probe = evaluator.make_workspace();
+  (void)evaluator.evaluate_free_points(free_points, probe);
+  const std::vector<std::uint32_t> cells = cells_near_route(evaluator.currents(), probe.points());
+  Worker worker{&evaluator, &sampler, free_points, cells, options.seed, stream_id, &times, &dangers};
   std::size_t threads = options.threads == 0 ? std::max<std::size_t>(1, std::thread::hardware_concurrency())
                                              : options.threads;
   threads = std::min(threads, m);
@@ -212,16 +284,35 @@ Expected<RouteRobustness> assess_route(const Evaluator& evaluator, const Realisa
     if (time_inside && planned_danger.contains(dangers[s])) ++r.inside_planned;
   }
   r.danger_mean = h_sum / static_cast<double>(m);
-  double h_var = 0.0;
-  for (std::size_t s = 0; s < m; ++s) h_var += (dangers[s] - r.danger_mean) * (dangers[s] - r.danger_mean);
-  r.danger_variance = h_var / static_cast<double>(m);
+  // Two-pass population variance about the first sample (shifted data: equal samples give exactly 0).
+  {
+    const double x0 = dangers[0];
+    double d_sum = 0.0;
+    for (std::size_t s = 0; s < m; ++s) d_sum += dangers[s] - x0;
+    const double d_mean = d_sum / static_cast<double>(m);
+    double h_var = 0.0;
+    for (std::size_t s = 0; s < m; ++s) h_var += (dangers[s] - x0 - d_mean) * (dangers[s] - x0 - d_mean);
+    r.danger_variance = h_var / static_cast<double>(m);
+  }
   if (r.passable == 0) {
     r.time_min_s = r.time_max_s = r.time_mean_s = r.time_variance_s2 = nan;
   } else {
     r.time_mean_s = t_sum / static_cast<double>(r.passable);
+    double x0 = 0.0;
+    for (std::size_t s = 0; s < m; ++s) {
+      if (std::isfinite(times[s])) {
+        x0 = times[s];
+        break;
+      }
+    }
+    double d_sum = 0.0;
+    for (std::size_t s = 0; s < m; ++s) {
+      if (std::isfinite(times[s])) d_sum += times[s] - x0;
+    }
+    const double d_mean = d_sum / static_cast<double>(r.passable);
     double t_var = 0.0;
     for (std::size_t s = 0; s < m; ++s) {
-      if (std::isfinite(times[s])) t_var += (times[s] - r.time_mean_s) * (times[s] - r.time_mean_s);
+      if (std::isfinite(times[s])) t_var += (times[s] - x0 - d_mean) * (times[s] - x0 - d_mean);
     }
     r.time_variance_s2 = t_var / static_cast<double>(r.passable);
   }
@@ -234,10 +325,10 @@ Expected<RouteRobustness> assess_route(const Evaluator& evaluator, const Realisa
 
 Expected<RouteRobustness> assess_route(const Evaluator& evaluator, std::span<const Vec3> free_points,
                                        const Interval& planned_time_s, const Interval& planned_danger,
-                                       const MonteCarloOptions& options, std::uint64_t route_index) {
+                                       const MonteCarloOptions& options, std::uint64_t stream_id) {
   auto sampler = RealisationSampler::create(evaluator, options);
   if (!sampler) return Unexpected(sampler.error());
-  return assess_route(evaluator, *sampler, free_points, planned_time_s, planned_danger, options, route_index);
+  return assess_route(evaluator, *sampler, free_points, planned_time_s, planned_danger, options, stream_id);
 }
 
 }  // namespace auvplan::robustness

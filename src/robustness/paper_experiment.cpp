@@ -51,7 +51,9 @@ std::string fmt(double v, int digits = 4) {
 }
 
 std::string interval_text(const Interval& x, double scale, int digits = 4) {
-  return "[" + fmt(x.lo() / scale, digits) + ", " + fmt(x.hi() / scale, digits) + "]";
+  std::ostringstream o;  // (string operator+ chains trip g++ 12's -Wrestrict false positive)
+  o << '[' << fmt(x.lo() / scale, digits) << ", " << fmt(x.hi() / scale, digits) << ']';
+  return o.str();
 }
 
 // Median and range over seeds, "median (min–max)"; NaN entries are skipped.
@@ -76,7 +78,9 @@ std::string spread_text(const std::vector<double>& v, int digits = 4) {
   const Spread s = spread(v);
   if (s.count == 0) return "–";
   if (s.count == 1) return fmt(s.median, digits);
-  return fmt(s.median, digits) + " (" + fmt(s.min, digits) + "–" + fmt(s.max, digits) + ")";
+  std::ostringstream o;
+  o << fmt(s.median, digits) << " (" << fmt(s.min, digits) << "–" << fmt(s.max, digits) << ')';
+  return o.str();
 }
 Json spread_json(const std::vector<double>& v) {
   const Spread s = spread(v);
@@ -214,7 +218,9 @@ Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOption
     SeedRun run;
     run.seed = seed;
     for (const StrategyName& s : kInterval) {
-      say("seed " + std::to_string(seed) + ": " + s.label + " on " + o.map1 + " and " + o.map2);
+      std::ostringstream line;
+      line << "seed " << seed << ": " << s.label << " on " << o.map1 << " and " << o.map2;
+      say(line.str());
       auto p1 = plan(*map1, s.id, seed, o);
       if (!p1) return Unexpected(p1.error());
       run.map1.emplace(s.id, std::move(*p1));
@@ -222,14 +228,14 @@ Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOption
       if (!p2) return Unexpected(p2.error());
       run.map2.emplace(s.id, std::move(*p2));
     }
-    say("seed " + std::to_string(seed) + ": MOSBOA on " + o.map1);
+    say("seed " + std::to_string(seed) + ": MOSBOA");
     auto mos = plan(*map1, "mosboa", seed, o);
     if (!mos) return Unexpected(mos.error());
     run.map1.emplace("mosboa", std::move(*mos));
 
     // Tables 5 and 6: every archived route at the planned uncertainty; route k of both archives
     // uses the same streams (common random numbers).
-    say("seed " + std::to_string(seed) + ": Monte Carlo (Tables 5-7)");
+    say("seed " + std::to_string(seed) + ": Monte Carlo");
     const PlanResult& imo = run.map1.at("sboa");
     const PlanResult& det = run.map1.at("mosboa");
     for (std::size_t k = 0; k < imo.routes.size(); ++k) {
@@ -335,7 +341,7 @@ Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOption
       for (const PlannedRoute& r : run.map1.at(which).routes) routes.push_back(route_json(r));
       arr.push_back({{"seed", run.seed}, {"routes", routes}});
     }
-    root[std::string(which) == "sboa" ? "table1" : "table4"] = arr;
+    root[which[0] == 's' ? "table1" : "table4"] = arr;
   }
 
   // Tables 5 and 6.

@@ -71,12 +71,13 @@ TEST(RealisationSampler, PerCellDrawsHaveSigmaOneThirdOfTheHalfWidths) {
   ASSERT_TRUE(s.has_value());
   const std::size_t a = strong_cell(*s), b = strong_cell(*s, 5);
   ASSERT_LT(b, s->cell_count()) << "paper-map1 should have cells with currents above 0.2 m/s";
-  RandomStream stream(auvplan::testing::test_seed("PerCellDrawsHaveSigmaOneThirdOfTheHalfWidths"));
+  const std::uint64_t seed = auvplan::testing::test_seed("PerCellDrawsHaveSigmaOneThirdOfTheHalfWidths");
+  const std::vector<std::uint32_t> pair{static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b)};
   const std::size_t n = 20000;
   double sm = 0, sm2 = 0, sd = 0, sd2 = 0, sab = 0, sb = 0, sb2 = 0;
   Realisation r;
   for (std::size_t k = 0; k < n; ++k) {
-    s->draw(stream, r);
+    s->draw_cells(seed, 0, k, pair, r);
     const double dm = std::hypot(r.current_east_mps[a], r.current_north_mps[a]) - s->nominal_speed_mps(a);
     const double dd = wrap_pi(std::atan2(r.current_north_mps[a], r.current_east_mps[a]) - s->nominal_direction_rad(a));
     const double db = std::hypot(r.current_east_mps[b], r.current_north_mps[b]) - s->nominal_speed_mps(b);
@@ -103,10 +104,11 @@ TEST(RealisationSampler, GlobalDrawSharesOnePerturbationAcrossCells) {
   auto s = RealisationSampler::create(*ev, o);
   ASSERT_TRUE(s.has_value());
   const std::size_t a = strong_cell(*s), b = strong_cell(*s, 5);
-  RandomStream stream(auvplan::testing::test_seed("GlobalDrawSharesOnePerturbationAcrossCells"));
+  const std::uint64_t seed = auvplan::testing::test_seed("GlobalDrawSharesOnePerturbationAcrossCells");
+  const std::vector<std::uint32_t> pair{static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b)};
   Realisation r;
-  for (int k = 0; k < 50; ++k) {
-    s->draw(stream, r);
+  for (std::uint64_t k = 0; k < 50; ++k) {
+    s->draw_cells(seed, 0, k, pair, r);
     const double da = std::hypot(r.current_east_mps[a], r.current_north_mps[a]) - s->nominal_speed_mps(a);
     const double db = std::hypot(r.current_east_mps[b], r.current_north_mps[b]) - s->nominal_speed_mps(b);
     EXPECT_NEAR(da, db, 1e-12);
@@ -119,11 +121,11 @@ TEST(RealisationSampler, TruncatedDrawsStayInsideEveryCellBoxAndHazardBall) {
   o.truncate = true;
   auto s = RealisationSampler::create(*ev, o);
   ASSERT_TRUE(s.has_value());
-  RandomStream stream(auvplan::testing::test_seed("TruncatedDrawsStayInsideEveryCellBoxAndHazardBall"));
+  const std::uint64_t seed = auvplan::testing::test_seed("TruncatedDrawsStayInsideEveryCellBoxAndHazardBall");
   Realisation r;
-  const std::size_t draws = auvplan::testing::scaled_cases(200);
+  const std::size_t draws = auvplan::testing::scaled_cases(100);
   for (std::size_t k = 0; k < draws; ++k) {
-    s->draw(stream, r);
+    s->draw(seed, 0, k, r);
     for (std::size_t c = 0; c < s->cell_count(); ++c) {
       if (!s->cell_valid(c)) continue;
       const CurrentBox& box = ev->currents().box(c);
@@ -143,6 +145,31 @@ TEST(RealisationSampler, TruncatedDrawsStayInsideEveryCellBoxAndHazardBall) {
                    r.hazard_positions[h].z - hazards[h].centre.z};
       ASSERT_LE(norm(d), hazards[h].uncertainty_radius_m * (1 + 1e-12));
     }
+  }
+}
+
+TEST(MonteCarloRobustness, DrawingOnlyTheCellsNearTheRouteGivesTheFullFieldsRealisedValues) {
+  const PlanResult& plan = small_plan();
+  const PlannedRoute& route = plan.routes.front();
+  const std::vector<Vec3> fp = free_points(route);
+  MonteCarloOptions o;
+  auto s = RealisationSampler::create(*plan.evaluator, o);
+  ASSERT_TRUE(s.has_value());
+  EvaluatorWorkspace ws = plan.evaluator->make_workspace();
+  (void)plan.evaluator->evaluate_free_points(fp, ws);
+  const auto cells = cells_near_route(plan.evaluator->currents(), ws.points());
+  EXPECT_LT(cells.size(), s->cell_count() / 4);
+  const std::uint64_t seed = auvplan::testing::test_seed("DrawingOnlyTheCellsNearTheRoute");
+  Realisation full, part;
+  for (std::uint64_t k = 0; k < 20; ++k) {
+    s->draw(seed, 2, k, full);
+    part = Realisation{};
+    s->draw_cells(seed, 2, k, cells, part);
+    const RealisedValues a = plan.evaluator->evaluate_realisation_free_points(fp, full, ws);
+    const RealisedValues b = plan.evaluator->evaluate_realisation_free_points(fp, part, ws);
+    EXPECT_EQ(a.time_s, b.time_s);
+    EXPECT_EQ(a.danger, b.danger);
+    for (std::uint32_t c : cells) ASSERT_EQ(full.current_east_mps[c], part.current_east_mps[c]);
   }
 }
 

@@ -7,8 +7,13 @@
 // options: truncation to the box / ball (then every realisation lies inside the planned
 // uncertainty when phi, theta, r are the planned ones), one draw for the whole field.
 //
-// Determinism: realisation s of route q is drawn from RandomStream::derive(seed, q, s, purpose), so
-// the result does not depend on the number of threads nor on the order of evaluation.
+// Determinism: the value of cell c (hazard h) in realisation s is drawn from its own stream
+// RandomStream::derive(seed, stream_id, s, c), so a realisation is one random field, the same for
+// every route assessed with the same (seed, stream_id) (common random numbers: routes are compared
+// on the same scenarios, as the seed's "run 1000 scenarios and evaluate each path"), and results do
+// not depend on the number of threads, the order of evaluation, or which cells a route visits.
+// Only the cells a route can touch are drawn (cells_near_route), which makes a realisation cost
+// O(route) instead of O(grid).
 #pragma once
 
 #include <cstddef>
@@ -49,8 +54,12 @@ struct MonteCarloOptions {
 class RealisationSampler {
  public:
   static Expected<RealisationSampler> create(const Evaluator& evaluator, const MonteCarloOptions& options);
-  // Fills `realisation` (resized on first use). Invalid cells get a zero current.
-  void draw(RandomStream& stream, Realisation& realisation) const;
+  // Fills every cell and hazard of `realisation` (resized on first use) for realisation index
+  // `index`. Invalid cells get a zero current.
+  void draw(std::uint64_t seed, std::uint64_t stream_id, std::uint64_t index, Realisation& realisation) const;
+  // The same values, but only for `cells` (and every hazard); other cells are left as they are.
+  void draw_cells(std::uint64_t seed, std::uint64_t stream_id, std::uint64_t index, std::span<const std::uint32_t> cells,
+                  Realisation& realisation) const;
   [[nodiscard]] std::size_t cell_count() const noexcept { return speed_mps_.size(); }
   [[nodiscard]] double nominal_speed_mps(std::size_t cell) const noexcept { return speed_mps_[cell]; }
   [[nodiscard]] double nominal_direction_rad(std::size_t cell) const noexcept { return direction_rad_[cell]; }
@@ -63,6 +72,10 @@ class RealisationSampler {
  private:
   RealisationSampler() = default;
   double perturbation(RandomStream& stream, double sigma) const;
+  void draw_cell(std::uint64_t seed, std::uint64_t stream_id, std::uint64_t index, std::uint32_t cell,
+                 double shared_speed, double shared_direction, Realisation& realisation) const;
+  void draw_common(std::uint64_t seed, std::uint64_t stream_id, std::uint64_t index, double& shared_speed,
+                   double& shared_direction, Realisation& realisation) const;
   std::vector<double> speed_mps_, direction_rad_;
   std::vector<unsigned char> valid_;
   std::vector<Vec3> centres_;
@@ -95,17 +108,21 @@ struct RouteRobustness {
   std::vector<double> danger_samples;
 };
 
+// Every current cell whose closed box meets the axis-aligned bounding box of some leg of the
+// polyline `points` (a superset of the cells the evaluator reads for that route), sorted.
+std::vector<std::uint32_t> cells_near_route(const CurrentModel& model, std::span<const Vec3> points);
+
 // Monte Carlo robustness of the route through `free_points` (local frame). `planned_time_s` and
-// `planned_danger` are the route's planned intervals (for inside_planned); `route_index` selects the
-// random streams (seed, route_index, realisation). Errors: invalid options, wrong point count.
+// `planned_danger` are the route's planned intervals (for inside_planned); `stream_id` selects the
+// set of realisations (equal ids: the same scenarios). Errors: invalid options, wrong point count.
 Expected<RouteRobustness> assess_route(const Evaluator& evaluator, std::span<const Vec3> free_points,
                                        const Interval& planned_time_s, const Interval& planned_danger,
-                                       const MonteCarloOptions& options, std::uint64_t route_index);
+                                       const MonteCarloOptions& options, std::uint64_t stream_id);
 
 // The same with a sampler built once (sweeps over many routes with the same options).
 Expected<RouteRobustness> assess_route(const Evaluator& evaluator, const RealisationSampler& sampler,
                                        std::span<const Vec3> free_points, const Interval& planned_time_s,
                                        const Interval& planned_danger, const MonteCarloOptions& options,
-                                       std::uint64_t route_index);
+                                       std::uint64_t stream_id);
 
 }  // namespace auvplan::robustness
