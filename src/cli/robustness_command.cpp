@@ -1,7 +1,7 @@
 // `auvplan robustness RESULT.json [--samples N] [--seed S] [--truncate] [--out DIR]`.
 // Re-plans nothing: the routes' control points are read from the result, the scenario is rebuilt
 // from its source (as planned: MOSBOA without uncertainty), each route is re-evaluated for its
-// planned intervals and flown through N random realisations (docs/reproduction.md).
+// planned intervals and flown through the same N random realisations (stream 0; docs/reproduction.md).
 #include "cli/robustness_command.hpp"
 
 #include <cmath>
@@ -152,7 +152,7 @@ Expected<void> run_robustness_job(const RobustnessArguments& args) {
     std::vector<Vec3> free_local;
     for (const GeoPoint& g : routes[k].free_geo) free_local.push_back(frame->to_local(g));
     const EvaluationResult planned_eval = evaluator->evaluate_free_points(free_local, ws);
-    auto r = robustness::assess_route(*evaluator, *sampler, free_local, planned_eval.time_s, planned_eval.danger, mc, k);
+    auto r = robustness::assess_route(*evaluator, *sampler, free_local, planned_eval.time_s, planned_eval.danger, mc, 0);
     if (!r) return Unexpected(r.error());
     Json times = Json::array(), dangers = Json::array();
     for (double t : r->time_samples_s) times.push_back(number_or_null(t));
