@@ -73,4 +73,21 @@ TEST(RobustnessCli, ReadsAResultAndWritesPerRouteSamples) {
   fs::remove_all(dir);
 }
 
+TEST(CompareCli, PlansEveryStrategyAndWritesTheComparison) {
+  if (!fs::exists(AUVPLAN_CLI_PATH)) GTEST_SKIP() << "auvplan executable not built: " << AUVPLAN_CLI_PATH;
+  const fs::path dir = fresh_dir("compare");
+  ASSERT_EQ(run("compare paper-map1 --seeds 1 2 --population 8 --iterations 3 --samples 10 --out " + dir.string()), 0);
+  const auto j = read_json(dir / "comparison.json");
+  ASSERT_FALSE(j.is_discarded());
+  EXPECT_EQ(j["format"], "auvplan-comparison");
+  ASSERT_EQ(j["strategies"].size(), 6u);  // five interval strategies and MOSBOA
+  for (const auto& s : j["strategies"]) {
+    ASSERT_EQ(s["per_seed"].size(), 2u);
+    EXPECT_EQ(s["per_seed"][0]["monte_carlo"].contains("infeasible"), true);
+  }
+  EXPECT_TRUE(fs::exists(dir / "comparison.md"));
+  EXPECT_NE(run("compare no-such-scenario --out " + dir.string()), 0);
+  fs::remove_all(dir);
+}
+
 }  // namespace
