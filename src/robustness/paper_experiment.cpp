@@ -131,6 +131,7 @@ struct SeedRun {
   std::vector<RouteRobustness> table5, table6;
   // Table 7, row-major over (theta, phi): chosen IMOSBOA and MOSBOA routes.
   std::vector<RouteRobustness> table7_imosboa, table7_mosboa;
+  std::vector<RouteRobustness> stress_imosboa, stress_mosboa;  // options.stress_levels
 };
 
 Expected<PlanResult> plan(const Scenario& scenario, const std::string& strategy, std::uint64_t seed,
@@ -146,13 +147,13 @@ Expected<PlanResult> plan(const Scenario& scenario, const std::string& strategy,
 }
 
 Expected<RouteRobustness> assess(const PlanResult& p, std::size_t k, double phi, double theta, std::uint64_t seed,
-                                 std::uint64_t route_index, const PaperExperimentOptions& o) {
+                                 std::uint64_t route_index, const PaperExperimentOptions& o, double radius_m = -1.0) {
   MonteCarloOptions mc;
   mc.samples = o.samples;
   mc.seed = seed;
   mc.phi_mps = phi;
   mc.theta_deg = theta;
-  mc.hazard_radius_m = o.hazard_radius_m;  // MOSBOA's environment has radius 0: test both alike
+  mc.hazard_radius_m = radius_m >= 0.0 ? radius_m : o.hazard_radius_m;  // MOSBOA's environment has radius 0: test both alike
   mc.threads = o.threads;
   mc.keep_samples = false;
   const PlannedRoute& r = p.routes[k];
@@ -261,6 +262,15 @@ Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOption
         run.table7_mosboa.push_back(std::move(*b));
         ++row;
       }
+    }
+    for (const auto& level : o.stress_levels) {
+      auto a = assess(imo, chosen_index(imo), level.phi_mps, level.theta_deg, seed, row, o, level.hazard_radius_m);
+      if (!a) return Unexpected(a.error());
+      auto b = assess(det, chosen_index(det), level.phi_mps, level.theta_deg, seed, row, o, level.hazard_radius_m);
+      if (!b) return Unexpected(b.error());
+      run.stress_imosboa.push_back(std::move(*a));
+      run.stress_mosboa.push_back(std::move(*b));
+      ++row;
     }
     runs.push_back(std::move(run));
   }
@@ -418,6 +428,41 @@ Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOption
   md << "\nCentral claim (IMOSBOA's chosen route infeasible no more often than MOSBOA's): holds in " << claim_holds
      << " of " << claim_cases << " (uncertainty level, seed) cases.\n";
   root["table7"] = t7;
+  if (!o.stress_levels.empty()) {
+    md << "\n## Table 7 supplement (not in the paper) — levels far outside the planned box, plan_once\n\n"
+       << "| θ deg | φ m/s | r km | IMOSBOA | MOSBOA | IMOSBOA ≤ MOSBOA (seeds) | impassable / H=1 (IMOSBOA; MOSBOA), summed |\n"
+          "|---|---|---|---|---|---|---|\n";
+    Json stress = Json::array();
+    for (std::size_t l = 0; l < o.stress_levels.size(); ++l) {
+      const auto& level = o.stress_levels[l];
+      std::vector<double> a, b;
+      std::size_t holds = 0, ai = 0, ad = 0, bi = 0, bd = 0;
+      Json per_seed = Json::array();
+      for (const SeedRun& run : runs) {
+        const RouteRobustness& ra = run.stress_imosboa[l];
+        const RouteRobustness& rb = run.stress_mosboa[l];
+        a.push_back(static_cast<double>(ra.infeasible));
+        b.push_back(static_cast<double>(rb.infeasible));
+        if (ra.infeasible <= rb.infeasible) ++holds;
+        ai += ra.impassable;
+        ad += ra.danger_one;
+        bi += rb.impassable;
+        bd += rb.danger_one;
+        per_seed.push_back({{"seed", run.seed}, {"imosboa", robustness_json(ra)}, {"mosboa", robustness_json(rb)}});
+      }
+      md << "| " << fmt(level.theta_deg, 0) << " | " << fmt(level.phi_mps, 2) << " | " << fmt(level.hazard_radius_m / 1e3, 0)
+         << " | " << spread_text(a, 0) << " | " << spread_text(b, 0) << " | " << holds << "/" << runs.size() << " | " << ai
+         << " / " << ad << "; " << bi << " / " << bd << " |\n";
+      stress.push_back({{"theta_deg", level.theta_deg},
+                        {"phi_mps", level.phi_mps},
+                        {"hazard_radius_m", level.hazard_radius_m},
+                        {"imosboa_infeasible", spread_json(a)},
+                        {"mosboa_infeasible", spread_json(b)},
+                        {"claim_holds_seeds", holds},
+                        {"per_seed", per_seed}});
+    }
+    root["table7_stress"] = stress;
+  }
   root["claim"] = {{"holds", claim_holds}, {"cases", claim_cases}};
 
   PaperExperimentOutput out;

@@ -27,6 +27,13 @@ struct PaperExperimentOptions {
   std::vector<double> table7_theta_deg{5.0, 10.0, 20.0};
   std::vector<double> table7_phi_mps{0.05, 0.10, 0.15};
   double hazard_radius_m = 5000.0;  // tested hazard radius of every Monte Carlo run (r)
+  // Supplementary Table 7 levels far outside the planned box (not in the paper): each with its own
+  // tested hazard radius. Empty by default; the CLI's --stress adds (30 deg, 0.30, 15 km) and
+  // (45 deg, 0.60, 20 km).
+  struct StressLevel {
+    double theta_deg = 0.0, phi_mps = 0.0, hazard_radius_m = 0.0;
+  };
+  std::vector<StressLevel> stress_levels;
   std::string mode_label = "full";  // recorded in the outputs ("full" or "quick")
   [[nodiscard]] Expected<void> validate() const;
 };
