@@ -22,6 +22,7 @@ void add_experiment_options(CLI::App& command, ExperimentArguments& args) {
   command.add_option("--iterations", args.iterations, "Iterations T (default 600, quick 60)");
   command.add_option("--samples", args.samples, "Monte Carlo realisations per route (default 1000, quick 200)");
   command.add_option("--threads", args.threads, "Threads (results do not depend on it)");
+  command.add_flag("--replan", args.replan, "Table 7 also in mode replan (IMOSBOA re-planned at every level)");
   command.add_flag("--stress", args.stress,
                    "Also test the chosen routes at (30 deg, 0.30 m/s, 15 km) and (45 deg, 0.60 m/s, 20 km)");
 }
@@ -40,6 +41,7 @@ int run_experiment(const ExperimentArguments& args) {
   if (args.iterations) o.iterations = args.iterations;
   if (args.samples) o.samples = args.samples;
   o.threads = args.threads;
+  o.table7_replan = args.replan;
   if (args.stress) o.stress_levels = {{30.0, 0.30, 15000.0}, {45.0, 0.60, 20000.0}};
   auto result = robustness::run_paper_experiment(o, [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); });
   if (!result) return report(result.error());

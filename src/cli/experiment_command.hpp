@@ -18,7 +18,8 @@ struct ExperimentArguments {
   std::size_t iterations = 0;
   std::size_t samples = 0;
   std::size_t threads = 1;
-  bool stress = false;               // supplementary Table 7 levels outside the planned box
+  bool stress = false;
+  bool replan = false;               // Table 7 also in mode replan               // supplementary Table 7 levels outside the planned box
 };
 
 void add_experiment_options(CLI::App& command, ExperimentArguments& args);

@@ -132,6 +132,7 @@ struct SeedRun {
   // Table 7, row-major over (theta, phi): chosen IMOSBOA and MOSBOA routes.
   std::vector<RouteRobustness> table7_imosboa, table7_mosboa;
   std::vector<RouteRobustness> stress_imosboa, stress_mosboa;  // options.stress_levels
+  std::vector<RouteRobustness> replan_imosboa;                 // options.table7_replan
 };
 
 Expected<PlanResult> plan(const Scenario& scenario, const std::string& strategy, std::uint64_t seed,
@@ -263,6 +264,23 @@ Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOption
         ++row;
       }
     }
+    if (o.table7_replan) {
+      std::uint64_t replan_row = 2000;
+      for (double theta : o.table7_theta_deg) {
+        for (double phi : o.table7_phi_mps) {
+          Scenario at_level = *map1;
+          at_level.uncertainty.phi_mps = phi;
+          at_level.uncertainty.theta_deg = theta;
+          auto replanned = plan(at_level, "sboa", seed, o);
+          if (!replanned) return Unexpected(replanned.error());
+          // Same realisation streams as the plan_once row (stream 1000 + row).
+          auto a = assess(*replanned, chosen_index(*replanned), phi, theta, seed, replan_row - 1000, o);
+          if (!a) return Unexpected(a.error());
+          run.replan_imosboa.push_back(std::move(*a));
+          ++replan_row;
+        }
+      }
+    }
     for (const auto& level : o.stress_levels) {
       auto a = assess(imo, chosen_index(imo), level.phi_mps, level.theta_deg, seed, row, o, level.hazard_radius_m);
       if (!a) return Unexpected(a.error());
@@ -286,7 +304,7 @@ Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOption
                       {"phi_mps", phi0},            {"theta_deg", theta0},
                       {"hazard_radius_m", o.hazard_radius_m},
                       {"monte_carlo", "per-cell independent normal draws, sigma = half-width / 3, untruncated"},
-                      {"table7_mode", "plan_once"}};
+                      {"table7_mode", o.table7_replan ? "plan_once and replan" : "plan_once"}};
   std::ostringstream md;
   md << "# Paper experiments (" << o.mode_label << ")\n\n"
      << "Seeds: ";
@@ -428,6 +446,39 @@ Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOption
   md << "\nCentral claim (IMOSBOA's chosen route infeasible no more often than MOSBOA's): holds in " << claim_holds
      << " of " << claim_cases << " (uncertainty level, seed) cases.\n";
   root["table7"] = t7;
+  if (o.table7_replan) {
+    md << "\n## Table 7, mode replan — IMOSBOA re-planned at every (θ, φ), same realisations as above\n\n"
+       << "| θ deg | φ m/s | IMOSBOA replanned | MOSBOA | replanned ≤ MOSBOA (seeds) | inside planned (median %) |\n"
+          "|---|---|---|---|---|---|\n";
+    Json replan = Json::array();
+    std::size_t c = 0;
+    for (double theta : o.table7_theta_deg) {
+      for (double phi : o.table7_phi_mps) {
+        std::vector<double> a, b, inside;
+        std::size_t holds = 0;
+        Json per_seed = Json::array();
+        for (const SeedRun& run : runs) {
+          const RouteRobustness& ra = run.replan_imosboa[c];
+          const RouteRobustness& rb = run.table7_mosboa[c];
+          a.push_back(static_cast<double>(ra.infeasible));
+          b.push_back(static_cast<double>(rb.infeasible));
+          inside.push_back(100.0 * ra.inside_share());
+          if (ra.infeasible <= rb.infeasible) ++holds;
+          per_seed.push_back({{"seed", run.seed}, {"imosboa_replanned", robustness_json(ra)}});
+        }
+        md << "| " << fmt(theta, 0) << " | " << fmt(phi, 2) << " | " << spread_text(a, 0) << " | " << spread_text(b, 0)
+           << " | " << holds << "/" << runs.size() << " | " << spread_text(inside, 1) << " |\n";
+        replan.push_back({{"theta_deg", theta},
+                          {"phi_mps", phi},
+                          {"imosboa_infeasible", spread_json(a)},
+                          {"mosboa_infeasible", spread_json(b)},
+                          {"claim_holds_seeds", holds},
+                          {"per_seed", per_seed}});
+        ++c;
+      }
+    }
+    root["table7_replan"] = replan;
+  }
   if (!o.stress_levels.empty()) {
     md << "\n## Table 7 supplement (not in the paper) — levels far outside the planned box, plan_once\n\n"
        << "| θ deg | φ m/s | r km | IMOSBOA | MOSBOA | IMOSBOA ≤ MOSBOA (seeds) | impassable / H=1 (IMOSBOA; MOSBOA), summed |\n"

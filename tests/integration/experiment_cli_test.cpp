@@ -35,7 +35,7 @@ int run(const std::string& args) {
 TEST(ExperimentCli, QuickPaperExperimentWritesEveryTable) {
   if (!fs::exists(AUVPLAN_CLI_PATH)) GTEST_SKIP() << "auvplan executable not built: " << AUVPLAN_CLI_PATH;
   const fs::path dir = fresh_dir("experiment");
-  ASSERT_EQ(run("experiment paper --quick --seeds 1 2 --population 8 --iterations 4 --samples 20 --stress --out " + dir.string()), 0);
+  ASSERT_EQ(run("experiment paper --quick --seeds 1 2 --population 8 --iterations 4 --samples 20 --stress --replan --out " + dir.string()), 0);
   ASSERT_TRUE(fs::exists(dir / "paper_tables.md"));
   const auto j = read_json(dir / "paper_tables.json");
   ASSERT_FALSE(j.is_discarded());
@@ -48,6 +48,7 @@ TEST(ExperimentCli, QuickPaperExperimentWritesEveryTable) {
   EXPECT_EQ(j["table4"][0]["routes"].size(), j["table6"][0]["routes"].size());
   EXPECT_EQ(j["claim"]["cases"], 18);
   EXPECT_EQ(j["table7_stress"].size(), 2u);
+  EXPECT_EQ(j["table7_replan"].size(), 9u);
   fs::remove_all(dir);
 }
 

@@ -34,6 +34,9 @@ struct PaperExperimentOptions {
     double theta_deg = 0.0, phi_mps = 0.0, hazard_radius_m = 0.0;
   };
   std::vector<StressLevel> stress_levels;
+  // Table 7 mode replan (algorithms.md 8.6, Z22) in addition to plan_once: IMOSBOA re-planned at
+  // every (theta, phi) of the grid and tested there (MOSBOA's plan does not depend on them).
+  bool table7_replan = false;
   std::string mode_label = "full";  // recorded in the outputs ("full" or "quick")
   [[nodiscard]] Expected<void> validate() const;
 };
