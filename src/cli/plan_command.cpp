@@ -19,6 +19,8 @@
 #include "auvplan/planning/result_json.hpp"
 #include "cli/commands.hpp"
 #include "cli/summary_table.hpp"
+#include "auvplan/certification/certificate_json.hpp"
+#include "auvplan/certification/route_certificate.hpp"
 
 namespace auvplan::cli {
 
@@ -35,6 +37,8 @@ void add_plan_options(CLI::App& command, PlanArguments& args) {
       ->check(CLI::Range(1, 256));
   command.add_option("--out", args.out, "Output directory (created if needed)");
   command.add_flag("--plots", args.plots, "Also write PNG figures (needs python3 with matplotlib)");
+  command.add_flag("--no-certify", args.no_certify,
+                   "Do not certify the chosen route over its continuous curve (certificate.json)");
   command.add_flag("--quiet", args.quiet, "No progress bar and no table");
   command.add_flag("--verbose", args.verbose, "Also print the effective options");
 }
@@ -194,10 +198,34 @@ int run_plan(const PlanArguments& args) {
     files.emplace_back(out / "route.gpx", to_gpx(*chosen, scenario->name + " " + chosen->id));
     files.emplace_back(out / "waypoints.csv", to_waypoints_csv(*chosen));
   }
+  // The chosen route is certified over its whole continuous B-spline (docs/certification.md), not
+  // only at its sample points; the certificate is written beside result.json.
+  std::string certificate_line;
+  for (const PlannedRoute& route : plan->routes) {
+    if (!route.chosen || args.no_certify || route.control_points.size() < 7) continue;
+    const std::vector<Vec3> free_points(route.control_points.begin() + 3, route.control_points.end() - 3);
+    const CertifyOptions certify_options = certify_options_for(plan->evaluator->options(), 0.0);
+    auto certifier = Certifier::create(plan->environment, certify_options);
+    if (!certifier) return report(certifier.error());
+    auto certificate = certifier->certify_free_points(free_points);
+    if (!certificate) return report(certificate.error());
+    CertificateInputs inputs;
+    inputs.route_path = (out / "result.json").string();
+    inputs.route_sha256 = sha256_hex(*json);
+    inputs.scenario = scenario->source;
+    inputs.scenario_sha256 = provenance.scenario_sha256;
+    files.emplace_back(out / "certificate.json", certificate_json(*certificate, certify_options, inputs));
+    char line[256];
+    std::snprintf(line, sizeof line, "certificate of the chosen route over its continuous curve: %s (%zu boxes, depth %u)\n",
+                  std::string(verdict_name(certificate->overall)).c_str(), certificate->boxes,
+                  certificate->max_depth_reached);
+    certificate_line = line;
+  }
   if (auto written = replace_all_or_none(files); !written) return report(written.error());
 
   if (!args.quiet) {
     std::printf("%s", summary_table(*plan).c_str());
+    if (!certificate_line.empty()) std::printf("%s", certificate_line.c_str());
     std::printf("\nwrote:");
     for (const auto& [path, content] : files) std::printf(" %s", path.string().c_str());
     std::printf("\n");

@@ -15,6 +15,7 @@ struct PlanArguments {
   std::size_t threads = 1;
   std::string out = "auvplan-out";
   bool plots = false;
+  bool no_certify = false;       // skip the certificate of the chosen route
   bool quiet = false;
   bool verbose = false;
   std::string command_line;
