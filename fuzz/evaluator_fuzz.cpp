@@ -1,0 +1,86 @@
+// Fuzzes the rigorous evaluator on arbitrary decision vectors over the built-in paper-map1
+// environment (built once). Each coordinate comes from the bytes either as a raw double (NaN,
+// +-Inf, subnormals, huge values) or as a fraction of the decision box slightly widened beyond it
+// (most routes then reach the interesting, nearly feasible part of the space). Invariants
+// (docs/evaluator.md): no crash, no UB; every interval well-formed (lo <= hi, no NaN); danger in
+// [0, 1]; CV >= 0 and CV == 0 iff feasible; feasible => finite T+; a non-finite decision is
+// infeasible; and for one realisation sampled from the input (alternately uniform and extreme),
+// the realised time and danger lie inside the reported intervals (the rigour contract, design.md
+// section 3; tolerances as tests/support/evaluator_enclosure.hpp: the plain-double oracle's own
+// rounding).
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "auvplan/environment/builtin_scenarios.hpp"
+#include "auvplan/environment/environment_builder.hpp"
+#include "auvplan/evaluation/evaluator.hpp"
+#include "auvplan/evaluation/scenario_options.hpp"
+#include "fuzz_input.hpp"
+
+namespace {
+
+const auvplan::Evaluator& evaluator() {
+  static const auvplan::Evaluator instance = [] {
+    auto scenario = auvplan::builtin_scenario("paper-map1");
+    if (!scenario) std::abort();
+    auto environment = auvplan::build_environment(*scenario);
+    if (!environment) std::abort();
+    auto shared = std::make_shared<const auvplan::Environment>(std::move(*environment));
+    auto ev = auvplan::Evaluator::create(shared, auvplan::evaluator_options_for(*scenario));
+    if (!ev) std::abort();
+    return std::move(*ev);
+  }();
+  return instance;
+}
+
+bool well_formed(const auvplan::Interval& x) {
+  return !std::isnan(x.lo()) && !std::isnan(x.hi()) && x.lo() <= x.hi();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace auvplan;
+  const Evaluator& ev = evaluator();
+  static auto workspace = ev.make_workspace();
+  fuzzing::FuzzInput in(data, size);
+  const auto upper = ev.frame().upper_bounds();
+  std::vector<double> decision(ev.decision_size());
+  bool finite = true;
+  for (std::size_t i = 0; i < decision.size(); ++i) {
+    const auto mode = in.take<std::uint8_t>();
+    if (mode % 8 == 7) {
+      decision[i] = in.take<double>();
+    } else {
+      const double fraction = static_cast<double>(in.take<std::uint16_t>()) / 65535.0;
+      decision[i] = (-0.05 + 1.1 * fraction) * upper[i];
+    }
+    finite = finite && std::isfinite(decision[i]);
+  }
+  const EvaluationResult& r = ev.evaluate(decision, workspace);
+  AUVPLAN_FUZZ_CHECK(well_formed(r.time_s) && r.time_s.lo() >= 0.0);
+  AUVPLAN_FUZZ_CHECK(well_formed(r.danger) && r.danger.lo() >= 0.0 && r.danger.hi() <= 1.0);
+  AUVPLAN_FUZZ_CHECK(well_formed(r.length_m) && r.length_m.lo() >= 0.0);
+  AUVPLAN_FUZZ_CHECK(!std::isnan(r.min_clearance_m.lo()) && !std::isnan(r.min_clearance_m.hi()));
+  AUVPLAN_FUZZ_CHECK(r.constraint_violation >= 0.0);
+  AUVPLAN_FUZZ_CHECK(r.feasible() == (r.constraint_violation == 0.0));
+  if (r.feasible()) AUVPLAN_FUZZ_CHECK(std::isfinite(r.time_s.hi()) && std::isfinite(r.smoothness));
+  if (!finite) {
+    AUVPLAN_FUZZ_CHECK(!r.feasible());
+    return 0;
+  }
+  const Interval time = r.time_s;
+  const Interval danger = r.danger;
+  RandomStream stream(in.take<std::uint64_t>());
+  static Realisation realisation;
+  ev.sample_realisation(stream, in.take<std::uint8_t>() % 2 == 0 ? RealisationSampling::uniform
+                                                                  : RealisationSampling::extremes,
+                        realisation);
+  const RealisedValues v = ev.evaluate_realisation(decision, realisation, workspace);
+  const double tolerance = 1e-9 * (std::isfinite(v.time_s) ? v.time_s : 0.0);
+  AUVPLAN_FUZZ_CHECK(v.time_s >= time.lo() - tolerance && v.time_s <= time.hi() + tolerance);
+  AUVPLAN_FUZZ_CHECK(v.danger >= danger.lo() - 1e-12 && v.danger <= danger.hi() + 1e-12);
+  return 0;
+}
