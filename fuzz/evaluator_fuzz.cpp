@@ -2,7 +2,8 @@
 // environment (built once). Each coordinate comes from the bytes either as a raw double (NaN,
 // +-Inf, subnormals, huge values) or as a fraction of the decision box slightly widened beyond it
 // (most routes then reach the interesting, nearly feasible part of the space). Invariants
-// (docs/evaluator.md): no crash, no UB; every interval well-formed (lo <= hi, no NaN); danger in
+// (docs/evaluator.md), with the caller's floating-point environment chosen by the last byte
+// (FTZ/DAZ, any rounding mode): no crash, no UB; every interval well-formed (lo <= hi, no NaN); danger in
 // [0, 1]; CV >= 0 and CV == 0 iff feasible; feasible => finite T+; a non-finite decision is
 // infeasible; and for one realisation sampled from the input (alternately uniform and extreme),
 // the realised time and danger lie inside the reported intervals (the rigour contract, design.md
@@ -59,7 +60,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     finite = finite && std::isfinite(decision[i]);
   }
-  const EvaluationResult& r = ev.evaluate(decision, workspace);
+  const EvaluationResult& r = [&]() -> const EvaluationResult& {
+    const fuzzing::HostileFpScope hostile(fuzzing::last_byte(data, size));
+    return ev.evaluate(decision, workspace);
+  }();
   AUVPLAN_FUZZ_CHECK(well_formed(r.time_s) && r.time_s.lo() >= 0.0);
   AUVPLAN_FUZZ_CHECK(well_formed(r.danger) && r.danger.lo() >= 0.0 && r.danger.hi() <= 1.0);
   AUVPLAN_FUZZ_CHECK(well_formed(r.length_m) && r.length_m.lo() >= 0.0);

@@ -42,7 +42,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!small_grid(scenario->currents.nx, scenario->currents.ny)) return 0;
   if (!small_grid(scenario->bathymetry.nx, scenario->bathymetry.ny)) return 0;
   DataReaders no_files;  // empty readers: build_environment reports an error instead of reading
-  auto environment = build_environment(*scenario, no_files);
+  auto environment = [&] {
+    const fuzzing::HostileFpScope hostile(fuzzing::last_byte(data, size));
+    return build_environment(*scenario, no_files);
+  }();
   if (environment) {
     AUVPLAN_FUZZ_CHECK(environment->auv_speed_mps > 0.0);
     AUVPLAN_FUZZ_CHECK(environment->region.min_x_m <= environment->region.max_x_m);

@@ -477,7 +477,9 @@ std::vector<ScenarioIssue> issues_of(const json& doc, std::string_view base_dir)
 std::optional<json> parse_json(std::string_view text, std::vector<ScenarioIssue>& issues) {
   try {
     return json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and also out_of_range for a number literal beyond binary64 (e.g. 2e308: found
+    // by fuzz/scenario_fuzz.cpp, regression fuzz/regressions/scenario/number_out_of_range.json).
     issues.push_back({"", std::string("not valid JSON: ") + e.what()});
   }
   return std::nullopt;
