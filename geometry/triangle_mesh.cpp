@@ -9,6 +9,7 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <sstream>
 #include <limits>
 #include <string>
 #include <sys/stat.h>
@@ -228,6 +229,26 @@ bool file_exists(const std::string& path) {
   return ::stat(path.c_str(), &info) == 0;
 }
 
+// CGAL 5.5's PLY reader adds each "property" line to the last "element" read before it, without
+// checking that there is one: a header with a property before any element is undefined
+// behaviour inside CGAL (found by fuzz/triangle_mesh_fuzz.cpp, regression
+// fuzz/regressions/triangle_mesh/ply_property_before_element). Such a header is malformed by the
+// PLY format anyway, so it is rejected before CGAL sees it.
+bool ply_property_before_element(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  bool element_seen = false;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "end_header") return false;
+    if (keyword == "element") element_seen = true;
+    if (keyword == "property" && !element_seen) return true;
+  }
+  return false;
+}
+
 Error with_source(Error error, const std::string& path) {
   if (!error.source.empty() && error.source != path) error.message = error.message + " (" + error.source + ")";
   error.source = path;
@@ -307,6 +328,9 @@ Expected<TriangleMesh> TriangleMesh::read_file(const std::string& path) {
   {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) return fail(ErrorCode::file_unreadable, "mesh file exists but cannot be opened for reading", path);
+  }
+  if (extension == "ply" && ply_property_before_element(path)) {
+    return fail(ErrorCode::file_format, "PLY header has a property line before any element line", path, "header");
   }
   std::vector<Epick::Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;

@@ -23,16 +23,19 @@ for arg in "$@"; do
   esac
 done
 mkdir -p "$build"
-linker_flags="--coverage"
+# The hostile-FP object goes onto the link line of every C++ executable (not into the C compiler
+# checks, which link without libstdc++).
+extra_libraries=""
 if ((hostile)); then
   g++ -std=c++20 -O1 -c "$here/fuzz/hostile_fp_environment.cpp" -o "$build/hostile_fp_environment.o"
-  linker_flags="$linker_flags $build/hostile_fp_environment.o"
+  extra_libraries="$build/hostile_fp_environment.o"
 fi
 if ((rebuild)); then
   cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Coverage \
     -DCMAKE_C_COMPILER=gcc -DCMAKE_CXX_COMPILER=g++ \
     -DCMAKE_CXX_FLAGS_COVERAGE="-O1 --coverage -DNDEBUG" -DCMAKE_C_FLAGS_COVERAGE="-O1 --coverage -DNDEBUG" \
-    -DCMAKE_EXE_LINKER_FLAGS="$linker_flags" -DCMAKE_SHARED_LINKER_FLAGS="--coverage" \
+    -DCMAKE_EXE_LINKER_FLAGS="--coverage" -DCMAKE_SHARED_LINKER_FLAGS="--coverage" \
+    -DCMAKE_CXX_STANDARD_LIBRARIES="$extra_libraries" \
     -DAUVPLAN_BUILD_BENCHMARKS=OFF -DAUVPLAN_SHARED_DATA_DIR="${AUVPLAN_SHARED_DATA_DIR:-$here/../shared/data}"
   cmake --build "$build" -j "$jobs"
 fi

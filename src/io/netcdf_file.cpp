@@ -112,6 +112,12 @@ Expected<NetcdfFile> NetcdfFile::open(const std::string& path) {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) return fail(ErrorCode::file_unreadable, "exists but cannot be opened for reading", path);
   }
+  // netCDF-C reads past the end of a truncated netCDF-3 file without an error: check its size. The
+  // check runs before nc_open because netCDF-C also trusts the header's list counts: a 900-byte
+  // file declaring 10^9 variables kept nc_open busy for minutes (fuzz/netcdf_reader_fuzz.cpp,
+  // regression fuzz/regressions/netcdf_reader/huge_variable_count.nc), while the header parse
+  // stops at the end of the bytes.
+  if (auto complete = check_classic_file_complete(path); !complete) return Unexpected(complete.error());
   int ncid = -1;
   const int status = nc_open(path.c_str(), NC_NOWRITE, &ncid);
   if (status != NC_NOERR) {
@@ -122,8 +128,6 @@ Expected<NetcdfFile> NetcdfFile::open(const std::string& path) {
     return fail(code, std::move(message), path);
   }
   NetcdfFile file(ncid, path);
-  // netCDF-C reads past the end of a truncated netCDF-3 file without an error: check its size.
-  if (auto complete = check_classic_file_complete(path); !complete) return Unexpected(complete.error());
   auto loaded = file.load_metadata();
   if (!loaded) return Unexpected(loaded.error());
   return file;
