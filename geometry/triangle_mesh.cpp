@@ -229,24 +229,39 @@ bool file_exists(const std::string& path) {
   return ::stat(path.c_str(), &info) == 0;
 }
 
-// CGAL 5.5's PLY reader adds each "property" line to the last "element" read before it, without
-// checking that there is one: a header with a property before any element is undefined
-// behaviour inside CGAL (found by fuzz/triangle_mesh_fuzz.cpp, regression
-// fuzz/regressions/triangle_mesh/ply_property_before_element). Such a header is malformed by the
-// PLY format anyway, so it is rejected before CGAL sees it.
-bool ply_property_before_element(const std::string& path) {
+// Two PLY headers on which CGAL 5.5's PLY reader has undefined behaviour (found by
+// fuzz/triangle_mesh_fuzz.cpp; regressions in fuzz/regressions/triangle_mesh/): a "property" line
+// before any "element" line (added to the last element of an empty list), and a vertex coordinate
+// x, y or z of a type other than float/double (CGAL casts it to a float property without checking
+// and dereferences the null result). Both are malformed for a mesh anyway, so they are rejected
+// before CGAL sees them. Returns the problem, or an empty string.
+std::string ply_header_problem(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
+  std::string element;
   bool element_seen = false;
   while (std::getline(in, line)) {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
-    if (keyword == "end_header") return false;
-    if (keyword == "element") element_seen = true;
-    if (keyword == "property" && !element_seen) return true;
+    if (keyword == "end_header") return {};
+    if (keyword == "element") {
+      element_seen = true;
+      words >> element;
+    }
+    if (keyword != "property") continue;
+    if (!element_seen) return "PLY header has a property line before any element line";
+    if (element != "vertex" && element != "vertices") continue;
+    std::string type, name;
+    words >> type >> name;
+    if (type == "list") name.clear();  // "property list <count type> <item type> <name>"
+    if (name == "x" || name == "y" || name == "z") {
+      if (type != "float" && type != "float32" && type != "double" && type != "float64") {
+        return "PLY vertex coordinate " + name + " must be float or double, not '" + type + "'";
+      }
+    }
   }
-  return false;
+  return {};
 }
 
 Error with_source(Error error, const std::string& path) {
@@ -329,8 +344,10 @@ Expected<TriangleMesh> TriangleMesh::read_file(const std::string& path) {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) return fail(ErrorCode::file_unreadable, "mesh file exists but cannot be opened for reading", path);
   }
-  if (extension == "ply" && ply_property_before_element(path)) {
-    return fail(ErrorCode::file_format, "PLY header has a property line before any element line", path, "header");
+  if (extension == "ply") {
+    if (const std::string problem = ply_header_problem(path); !problem.empty()) {
+      return fail(ErrorCode::file_format, problem, path, "header");
+    }
   }
   std::vector<Epick::Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
