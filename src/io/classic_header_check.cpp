@@ -37,9 +37,22 @@ class Cursor {
     }
     pos_ += static_cast<std::size_t>(padded);
   }
-  void skip_name() { skip(count()); }
-  std::string name() {
+  // Names longer than NC_MAX_NAME (256) are invalid, and netCDF-C 4.9's nc_inq_dim/nc_inq_var
+  // copy them unchecked into the caller's NC_MAX_NAME + 1 buffer (a stack overflow found by
+  // fuzz/netcdf_reader_fuzz.cpp; regression fuzz/regressions/netcdf_reader/dimension_name_too_long.nc):
+  // the header check, which runs before nc_open, refuses them.
+  [[nodiscard]] bool name_too_long() const noexcept { return name_too_long_; }
+  std::uint64_t name_length() {
     const std::uint64_t n = count();
+    if (n > kMaxName) {
+      name_too_long_ = true;
+      ok_ = false;
+    }
+    return n;
+  }
+  void skip_name() { skip(name_length()); }
+  std::string name() {
+    const std::uint64_t n = name_length();
     if (!ok_ || n > bytes_.size() - pos_) {
       ok_ = false;
       return {};
@@ -65,6 +78,8 @@ class Cursor {
   int version_;
   std::size_t pos_ = 4;
   bool ok_ = true;
+  bool name_too_long_ = false;
+  static constexpr std::uint64_t kMaxName = 256;  // NC_MAX_NAME
 };
 
 std::uint64_t type_size(std::uint64_t nc_type) {
@@ -83,11 +98,15 @@ namespace {
 
 Expected<void> check_header(const std::vector<unsigned char>& bytes, int version, std::uintmax_t file_size,
                             const std::string& path) {
+  Cursor c(bytes, version);
   auto truncated_header = [&] {
+    if (c.name_too_long()) {
+      return fail(ErrorCode::file_format, "a name in the netCDF-3 header is longer than 256 bytes (NC_MAX_NAME)",
+                  path, "name");
+    }
     return fail(ErrorCode::file_format,
                 "the netCDF-3 header ends before its end (the file is truncated or corrupt)", path, "header");
   };
-  Cursor c(bytes, version);
   const std::uint64_t numrecs = c.count();
   // Dimensions: lengths; the record dimension has length 0.
   std::vector<std::uint64_t> dim_length;
