@@ -47,7 +47,7 @@ mkdir -p "$build/coverage"
 for part in geometry src; do
   gcovr --root "$here" --object-directory "$build" --filter "$here/$part/" \
     --exclude-unreachable-branches --exclude-throw-branches \
-    --txt "$build/coverage/$part.txt" --txt-summary --print-summary \
+    --txt "$build/coverage/$part.txt" --print-summary \
     > "$build/coverage/$part-summary.txt"
   gcovr --root "$here" --object-directory "$build" --filter "$here/$part/" \
     --exclude-unreachable-branches --exclude-throw-branches --branches \
