@@ -17,6 +17,7 @@
 #include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/planning/planner.hpp"
 #include "cli/commands.hpp"
+#include "cli/route_file.hpp"
 
 namespace auvplan::cli {
 
@@ -28,66 +29,6 @@ void add_evaluate_options(CLI::App& command, EvaluateArguments& args) {
 }
 
 namespace {
-
-Expected<std::vector<GeoPoint>> read_points(const nlohmann::json& array, const std::string& source,
-                                            const std::string& field) {
-  if (!array.is_array() || array.empty()) {
-    return fail(ErrorCode::invalid_scenario, "expected a non-empty array of points", source, field);
-  }
-  std::vector<GeoPoint> points;
-  for (std::size_t k = 0; k < array.size(); ++k) {
-    const auto& p = array[k];
-    const std::string where = field + "[" + std::to_string(k) + "]";
-    for (const char* key : {"lon_deg", "lat_deg", "depth_m"}) {
-      if (!p.is_object() || !p.contains(key) || !p[key].is_number()) {
-        return fail(ErrorCode::invalid_scenario, std::string("expected a number field \"") + key + "\"", source, where);
-      }
-      if (!std::isfinite(p[key].get<double>())) {
-        return fail(ErrorCode::non_finite_input, std::string("\"") + key + "\" must be finite", source, where);
-      }
-    }
-    points.push_back({p["lon_deg"].get<double>(), p["lat_deg"].get<double>(), p["depth_m"].get<double>()});
-  }
-  return points;
-}
-
-// The free control points F1..Fn of the route file.
-Expected<std::vector<GeoPoint>> read_free_points(const std::string& path, const std::string& route_id) {
-  std::ifstream in(path);
-  if (!in) return fail(ErrorCode::file_not_found, "cannot open the route file", path);
-  std::stringstream text;
-  text << in.rdbuf();
-  const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
-  if (doc.is_discarded() || !doc.is_object()) return fail(ErrorCode::file_format, "not a JSON object", path);
-  nlohmann::json control;
-  std::string field = "control_points";
-  if (doc.value("format", "") == "auvplan-result") {
-    if (!doc.contains("routes") || !doc["routes"].is_array()) {
-      return fail(ErrorCode::file_format, "expected an array", path, "routes");
-    }
-    const std::string wanted = route_id.empty() ? doc.value("chosen_route", "") : route_id;
-    for (std::size_t k = 0; k < doc["routes"].size(); ++k) {
-      const auto& r = doc["routes"][k];
-      if (r.is_object() && r.value("id", "") == wanted) {
-        control = r.value("control_points", nlohmann::json());
-        field = "routes[" + std::to_string(k) + "].control_points";
-      }
-    }
-    if (control.is_null()) return fail(ErrorCode::invalid_argument, "no route with id \"" + wanted + "\"", path, "routes");
-  } else if (doc.contains("free_points")) {
-    return read_points(doc["free_points"], path, "free_points");
-  } else if (doc.contains("control_points")) {
-    control = doc["control_points"];
-  } else {
-    return fail(ErrorCode::file_format, "expected \"control_points\", \"free_points\" or an auvplan result", path);
-  }
-  auto points = read_points(control, path, field);
-  if (!points) return points;
-  if (points->size() < 7) {
-    return fail(ErrorCode::invalid_scenario, "a control polygon needs S x3, at least one free point and E x3", path, field);
-  }
-  return std::vector<GeoPoint>(points->begin() + 3, points->end() - 3);
-}
 
 // The scenario a result.json was planned on ("builtin:<name>" -> "<name>"), or "" if `path` is
 // not a result.json or does not say. Evaluating a result's route on another scenario than its own
@@ -121,7 +62,7 @@ std::string interval_text(const Interval& x, double scale) {
 
 int run_evaluate(const EvaluateArguments& args) {
   if (auto ready = kernel_ready(); !ready) return report(ready.error());
-  auto free_geo = read_free_points(args.route, args.route_id);
+  auto free_geo = read_route_free_points(args.route, args.route_id);
   if (!free_geo) return report(free_geo.error());
   std::string scenario_name = args.scenario.empty() ? scenario_of_result(args.route) : args.scenario;
   if (scenario_name.empty()) scenario_name = kDefaultScenarioName;

@@ -1,4 +1,4 @@
-// Reading a route for `auvplan certify` (and, as a follow-up, `auvplan evaluate`): a result.json of
+// Reading a route for `auvplan certify` and `auvplan evaluate`: a result.json of
 // `auvplan plan` (its chosen route, or a given id) or {"control_points": [...]} with the full
 // polygon S,S,S,F1..Fn,E,E,E, or {"free_points": [...]} with F1..Fn only.
 #pragma once
