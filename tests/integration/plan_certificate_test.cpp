@@ -1,0 +1,61 @@
+// `auvplan plan` certifies the chosen route over its continuous curve by default (issue 9) and
+// writes certificate.json beside result.json; --no-certify skips it.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+std::filesystem::path scratch(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("auvplan_plan_cert_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+int run(const std::string& arguments, const std::filesystem::path& stdout_file) {
+  const std::string command = std::string(AUVPLAN_CLI_PATH) + " " + arguments + " > " + stdout_file.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string read_all(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(PlanCertificate, PlanWritesACertificateOfTheChosenRouteByDefault) {
+  const auto out = scratch("default");
+  const auto log = std::filesystem::temp_directory_path() / ("auvplan_plan_cert_log_" + std::to_string(::getpid()));
+  ASSERT_EQ(run("plan --iterations 20 --seed 3 --out " + out.string(), log), 0) << read_all(log);
+  ASSERT_TRUE(std::filesystem::exists(out / "certificate.json")) << read_all(log);
+  const auto doc = nlohmann::json::parse(read_all(out / "certificate.json"));
+  EXPECT_EQ(doc["format"], "auvplan-certificate");
+  const std::string overall = doc["overall"].get<std::string>();
+  EXPECT_TRUE(overall == "proven" || overall == "refuted" || overall == "unknown") << overall;
+  EXPECT_NE(read_all(log).find("certificate of the chosen route over its continuous curve: " + overall),
+            std::string::npos)
+      << read_all(log);
+  std::filesystem::remove_all(out);
+  std::filesystem::remove(log);
+}
+
+TEST(PlanCertificate, NoCertifySkipsTheCertificate) {
+  const auto out = scratch("skip");
+  const auto log = std::filesystem::temp_directory_path() / ("auvplan_plan_cert_log2_" + std::to_string(::getpid()));
+  ASSERT_EQ(run("plan --iterations 5 --no-certify --out " + out.string(), log), 0) << read_all(log);
+  EXPECT_TRUE(std::filesystem::exists(out / "result.json"));
+  EXPECT_FALSE(std::filesystem::exists(out / "certificate.json"));
+  std::filesystem::remove_all(out);
+  std::filesystem::remove(log);
+}
+
+}  // namespace
