@@ -311,8 +311,10 @@ Expected<Interval> surface_distance(const FpEnvironmentGuard& guard, const Heigh
   std::vector<Candidate> candidates;
   {
     const CGAL::Protect_FPU_rounding<true> rounding;  // Interval_nt<false> needs upward rounding
+    // Clamped to [0, last]: q in (-1, 0) must give 0, not floor(q) = -1 (found by UBSan: a read
+    // before the first node).
     auto to_index = [](double q, std::int64_t last) {
-      if (!(q > -1.0)) return std::int64_t{0};
+      if (!(q > 0.0)) return std::int64_t{0};
       if (q > static_cast<double>(last)) return last;
       return static_cast<std::int64_t>(std::floor(q));
     };

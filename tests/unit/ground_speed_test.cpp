@@ -96,12 +96,14 @@ TEST(GroundSpeed, BoundsEqualDenseBruteForceOnRandomBoxes) {
       EXPECT_NEAR(g.max_upper_mps, b.max, 2e-3 * (1 + b.max)) << "case " << c;
     }
   }
-  // The generator covers every regime the oracle names.
-  EXPECT_GT(strong, 100);
-  EXPECT_GT(wrapped, 100);
-  EXPECT_GT(vertical, 50);
-  EXPECT_GT(wide, 100);
-  EXPECT_GT(infeasible, 100);
+  // The generator covers every regime the oracle names (thresholds scale with the case count, so
+  // that AUVPLAN_TEST_CASES_SCALE=0.1 in the sanitizer run keeps the same proportions).
+  const auto share = [cases](std::uint64_t divisor) { return static_cast<int>(cases / divisor); };
+  EXPECT_GT(strong, share(30));
+  EXPECT_GT(wrapped, share(30));
+  EXPECT_GT(vertical, share(60));
+  EXPECT_GT(wide, share(30));
+  EXPECT_GT(infeasible, share(30));
 }
 
 TEST(GroundSpeed, PointBoxGivesTheNominalGroundSpeed) {
