@@ -10,6 +10,7 @@
 #include <cstddef>
 
 #include "auvplan/optimise/interval_order.hpp"
+#include "dominance_tally.hpp"
 
 namespace auvplan::optimise::detail {
 
@@ -50,22 +51,7 @@ inline DominanceRelation keyed_relation(const DominanceKey& x, const DominanceKe
   }
   const std::size_t k_count = fx.objective_count < fy.objective_count ? fx.objective_count : fy.objective_count;
   if (k_count == 0) return DominanceRelation::neither;
-  std::size_t first = 0;
-  std::size_t second = 0;
-  for (std::size_t k = 0; k < k_count; ++k) {
-    const PossibilityPreference p = keyed_preference(x, y, k);
-    if (p == PossibilityPreference::first) ++first;
-    if (p == PossibilityPreference::second) ++second;
-    if (first > 0 && second > 0) return DominanceRelation::neither;
-  }
-  if (rule == DominanceRule::pareto_possibility) {
-    if (first > 0 && second == 0) return DominanceRelation::first_dominates;
-    if (second > 0 && first == 0) return DominanceRelation::second_dominates;
-    return DominanceRelation::neither;
-  }
-  if (first == k_count) return DominanceRelation::first_dominates;
-  if (second == k_count) return DominanceRelation::second_dominates;
-  return DominanceRelation::neither;
+  return tally_dominance(k_count, rule, [&](std::size_t k) { return keyed_preference(x, y, k); });
 }
 
 }  // namespace auvplan::optimise::detail

@@ -1,6 +1,8 @@
 // Possibility degree, exact midpoint order and interval dominance (algorithms.md 2.1-2.2).
 #include "auvplan/optimise/interval_order.hpp"
 
+#include "dominance_tally.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -92,23 +94,8 @@ DominanceRelation constrained_dominance_relation(const IntervalFitness& x, const
     if (dominates(y, x, rule)) return DominanceRelation::second_dominates;
     return DominanceRelation::neither;
   }
-  std::size_t first = 0;
-  std::size_t second = 0;
-  for (std::size_t k = 0; k < k_count; ++k) {
-    const PossibilityPreference p = possibility_preference(x.objectives[k], y.objectives[k]);
-    if (p == PossibilityPreference::first) ++first;
-    if (p == PossibilityPreference::second) ++second;
-    if (first > 0 && second > 0) return DominanceRelation::neither;
-  }
-  if (rule == DominanceRule::pareto_possibility) {
-    if (first > 0 && second == 0) return DominanceRelation::first_dominates;
-    if (second > 0 && first == 0) return DominanceRelation::second_dominates;
-    return DominanceRelation::neither;
-  }
-  // strict_both: strictly preferred in every objective.
-  if (first == k_count) return DominanceRelation::first_dominates;
-  if (second == k_count) return DominanceRelation::second_dominates;
-  return DominanceRelation::neither;
+  return detail::tally_dominance(
+      k_count, rule, [&](std::size_t k) { return possibility_preference(x.objectives[k], y.objectives[k]); });
 }
 
 bool dominates(const IntervalFitness& x, const IntervalFitness& y, DominanceRule rule) noexcept {
