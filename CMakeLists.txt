@@ -90,9 +90,34 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/version.cpp PROPERTI
 auvplan_strict_warnings(auvplan_core)
 
 file(GLOB AUVPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+# MPI is optional (issue 12): with it, `mpirun -np N auvplan sweep ...` spreads a sweep's jobs over
+# the ranks; without it the tool is the same except that it refuses to run as one of several ranks.
+# Only the CLI links MPI: the library never depends on it.
+set(AUVPLAN_WITH_MPI AUTO CACHE STRING "Build the CLI's MPI sweep transport: AUTO (if found), ON, OFF")
+set_property(CACHE AUVPLAN_WITH_MPI PROPERTY STRINGS AUTO ON OFF)
+set(AUVPLAN_MPI_ENABLED OFF)
+if(NOT AUVPLAN_WITH_MPI STREQUAL "OFF")
+  if(AUVPLAN_WITH_MPI STREQUAL "ON")
+    find_package(MPI REQUIRED COMPONENTS C)
+  else()
+    find_package(MPI QUIET COMPONENTS C)
+  endif()
+  if(MPI_C_FOUND)
+    set(AUVPLAN_MPI_ENABLED ON)
+  endif()
+endif()
+if(NOT AUVPLAN_MPI_ENABLED)
+  list(FILTER AUVPLAN_CLI_SOURCES EXCLUDE REGEX "/src/cli/sweep_mpi\\.cpp$")
+endif()
+message(STATUS "auvplan: MPI sweep transport ${AUVPLAN_MPI_ENABLED}")
 add_executable(auvplan ${AUVPLAN_CLI_SOURCES})
 target_include_directories(auvplan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(auvplan PRIVATE auvplan::auvplan CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(AUVPLAN_MPI_ENABLED)
+  target_link_libraries(auvplan PRIVATE MPI::MPI_C)
+  # The C API only: the deprecated C++ bindings would need libmpi_cxx.
+  target_compile_definitions(auvplan PRIVATE AUVPLAN_WITH_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+endif()
 # Where `auvplan plan --plots` finds the figure tool: the source tree for a build tree, the
 # installed share directory otherwise (AUVPLAN_PLOT_TOOL overrides both at run time).
 target_compile_definitions(auvplan PRIVATE

@@ -6,6 +6,11 @@ find_package(PkgConfig REQUIRED)
 find_package(pugixml REQUIRED)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 include(GoogleTest)
+# The MPI launcher for the sweep test (issue 12); empty when the CLI was built without MPI.
+set(AUVPLAN_TEST_MPIRUN "")
+if(AUVPLAN_MPI_ENABLED AND MPIEXEC_EXECUTABLE)
+  set(AUVPLAN_TEST_MPIRUN "${MPIEXEC_EXECUTABLE}")
+endif()
 
 
 function(auvplan_add_test_folder folder)
@@ -21,7 +26,8 @@ function(auvplan_add_test_folder folder)
     target_compile_definitions(${target} PRIVATE
       AUVPLAN_SHARED_DATA_DIR="${AUVPLAN_SHARED_DATA_DIR}"
       AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      AUVPLAN_CLI_PATH="$<TARGET_FILE:auvplan>")
+      AUVPLAN_CLI_PATH="$<TARGET_FILE:auvplan>"
+      AUVPLAN_MPIRUN="${AUVPLAN_TEST_MPIRUN}")
     auvplan_strict_warnings(${target})
     # Tests of parallel code (file names with "parallel", "thread", "determinism" or "golden") also carry the
     # label "threads", which the ThreadSanitizer run in tools/test-hardening.sh selects.

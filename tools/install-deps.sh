@@ -14,6 +14,7 @@ packages=(
   libproj-dev proj-data libgeographiclib-dev
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev libpugixml-dev
   libpagmo-dev
+  libopenmpi-dev openmpi-bin
   python3 python3-matplotlib python3-numpy
   gcovr
 )

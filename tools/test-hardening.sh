@@ -15,7 +15,8 @@ bash "$here/tools/install-deps.sh"
 if [[ "$what" == all || "$what" == asan ]]; then
   build="$here/build-clang-asan"
   cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DAUVPLAN_SANITIZE=ON -DAUVPLAN_BUILD_BENCHMARKS=OFF
+    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DAUVPLAN_SANITIZE=ON -DAUVPLAN_BUILD_BENCHMARKS=OFF \
+    -DAUVPLAN_WITH_MPI=OFF  # Open MPI's own allocations at exit would be LeakSanitizer reports; g++ runs the MPI test
   cmake --build "$build" -j "$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     AUVPLAN_TEST_CASES_SCALE="${AUVPLAN_TEST_CASES_SCALE:-0.1}" \

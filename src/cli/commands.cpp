@@ -14,6 +14,7 @@
 #include "cli/plan_command.hpp"
 #include "cli/robustness_command.hpp"
 #include "cli/selftest_command.hpp"
+#include "cli/sweep_command.hpp"
 
 namespace auvplan::cli {
 
@@ -78,6 +79,9 @@ int run(int argc, char** argv) {
   CompareArguments compare_args;
   CLI::App* compare = app.add_subcommand("compare", "All strategies on one scenario over several seeds");
   add_compare_options(*compare, compare_args);
+  SweepArguments sweep_args;
+  CLI::App* sweep = app.add_subcommand("sweep", "Run a sweep of plans and Monte Carlo tests (one process or MPI ranks)");
+  add_sweep_options(*sweep, sweep_args);
 
   try {
     app.parse(argc, argv);
@@ -97,6 +101,7 @@ int run(int argc, char** argv) {
   if (*robustness) return run_robustness(robustness_args);
   if (*experiment) return run_experiment(experiment_args);
   if (*compare) return run_compare(compare_args);
+  if (*sweep) return run_sweep(sweep_args);
   // `plan`, or no subcommand: the default job on the embedded default scenario.
   return run_plan(plan_args);
 }

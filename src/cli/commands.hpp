@@ -13,6 +13,7 @@ inline constexpr int kExitInput = 3;        // bad input file or scenario
 inline constexpr int kExitInfeasible = 4;   // no feasible route found / a verdict refuted
 inline constexpr int kExitOutput = 5;       // could not write the output files
 inline constexpr int kExitEnvironment = 6;  // floating-point self-test failed
+inline constexpr int kExitIncomplete = 7;   // a sweep ended with jobs failed or not run (resume to finish)
 inline constexpr int kExitInternal = 70;    // a bug in auvplan
 
 int run(int argc, char** argv);
