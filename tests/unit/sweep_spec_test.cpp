@@ -4,7 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "auvplan/sweep/sweep_spec.hpp"
@@ -159,6 +161,55 @@ TEST(SweepSpec, ScenarioPathsAreResolvedAgainstTheSweepFilesFolder) {
   EXPECT_EQ(fs::path(spec->scenarios[0].resolved), (dir / "scenarios" / "map1_small.json").lexically_normal());
   EXPECT_EQ(spec->scenarios[0].content_sha256.size(), 64u);
   fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+std::string read_source_file(const std::string& relative) {
+  std::ifstream in(std::string(AUVPLAN_SOURCE_DIR) + "/" + relative, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// docs/sweep.schema.json and the parser describe one contract: every field the schema allows, the
+// parser accepts (no "unknown field"), and the shipped examples are valid.
+TEST(SweepSpec, TheSchemaAndTheParserAcceptTheSameFields) {
+  const auto schema = nlohmann::json::parse(read_source_file("docs/sweep.schema.json"), nullptr, false);
+  ASSERT_TRUE(schema.is_object()) << "docs/sweep.schema.json is not valid JSON";
+  const auto& top = schema["properties"];
+  const auto& grid = schema["definitions"]["grid"]["properties"];
+  // A document that names every schema field (with values of the wrong type where that is
+  // simplest): the parser may reject values, but never a field name the schema has.
+  nlohmann::json doc = nlohmann::json::object();
+  for (const auto& [key, value] : top.items()) doc[key] = nullptr;
+  doc["optimiser"] = nlohmann::json::object();
+  for (const auto& [key, value] : top["optimiser"]["properties"].items()) doc["optimiser"][key] = nullptr;
+  doc["monte_carlo"] = nlohmann::json::object();
+  for (const auto& [key, value] : top["monte_carlo"]["properties"].items()) doc["monte_carlo"][key] = nullptr;
+  doc["planning"] = nlohmann::json::object();
+  doc["monte_carlo"]["levels"] = nlohmann::json::object();
+  for (const auto& [key, value] : grid.items()) {
+    doc["planning"][key] = nullptr;
+    doc["monte_carlo"]["levels"][key] = nullptr;
+  }
+  auto parsed = parse_sweep_spec(doc.dump(), "all-fields.json", "");
+  ASSERT_FALSE(parsed);
+  EXPECT_EQ(parsed.error().message.find("unknown field"), std::string::npos) << parsed.error().message;
+  // And the parser rejects a field the schema does not have, at every level.
+  for (const char* path : {"/colour", "/optimiser/colour", "/monte_carlo/colour", "/planning/colour"}) {
+    nlohmann::json extra = doc;
+    extra[nlohmann::json::json_pointer(path)] = 1;
+    auto e = parse_sweep_spec(extra.dump(), "extra.json", "");
+    ASSERT_FALSE(e);
+    EXPECT_NE(e.error().message.find("colour: unknown field"), std::string::npos) << path << ": " << e.error().message;
+  }
+  for (const char* example : {"data/sweeps/table7-map1.json", "data/sweeps/table7-replan-small.json"}) {
+    auto spec = auvplan::sweep::load_sweep_spec(std::string(AUVPLAN_SOURCE_DIR) + "/" + example);
+    EXPECT_TRUE(spec) << example << ": " << spec.error().describe();
+  }
 }
 
 }  // namespace
