@@ -195,4 +195,18 @@ TEST_F(SweepCli, TwoMpiRanksGiveTheSameResultSetAsOneProcess) {
   fs::remove_all(dir);
 }
 
+// A build without MPI started by a launcher would have every rank run the whole sweep into the
+// same folder: it refuses, naming the reason (the sanitizer build in CI is built without MPI).
+TEST_F(SweepCli, WithoutMpiItRefusesToRunAsOneOfSeveralRanks) {
+  if (!std::string(AUVPLAN_MPIRUN).empty()) GTEST_SKIP() << "built with MPI: the refusal only exists without it";
+  const fs::path dir = fresh_dir("nompi");
+  const fs::path spec = write_sweep(dir, false);
+  EXPECT_EQ(run("OMPI_COMM_WORLD_SIZE=2 " + cli() + " sweep " + spec.string() + " --out " + (dir / "out").string(),
+                dir / "err.txt"),
+            2);
+  EXPECT_NE(read_text(dir / "err.txt").find("built without MPI"), std::string::npos) << read_text(dir / "err.txt");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
