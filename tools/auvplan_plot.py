@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Figures for an auvplan result: the map, a 3-D view and the interval Pareto front.
 
-Usage: auvplan_plot.py RESULT.json --out DIR [--monte-carlo ROBUSTNESS.json]
+Usage: auvplan_plot.py RESULT.json --out DIR [--monte-carlo ROBUSTNESS.json [--histograms-only]]
 
 Reads the result.json that `auvplan plan` writes (docs/result.md describes every field) and writes
 PNG files into DIR: map.png (seabed shading, current arrows at the preview depth, hazard balls,
@@ -318,18 +318,58 @@ def plot_pareto(result, out_dir):
 
 
 def plot_histograms(robustness, out_dir):
+    """monte_carlo.png: per route, histograms of the realised time and danger over the Monte Carlo
+    realisations (as the paper's robustness figures), with the planned interval shaded, the share of
+    realisations inside it and the infeasible count (impassable / danger 1) in the title."""
     routes = robustness.get("routes", [])
     if not routes:
         return
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
-    for route in routes:
+    test = robustness.get("test", robustness.get("options", {}))
+    n = len(routes)
+    fig, axes = plt.subplots(n, 2, figsize=(10, 1.9 * n + 1.0), squeeze=False)
+    for row, route in enumerate(routes):
+        ax_t, ax_h = axes[row]
         times = [t / 1e3 for t in route.get("time_samples_s", []) if t is not None]
         dangers = route.get("danger_samples", [])
-        axes[0].hist(times, bins=30, alpha=0.5, label=route["id"])
-        axes[1].hist(dangers, bins=30, alpha=0.5, label=route["id"])
-    axes[0].set_xlabel("realised time (10^3 s)")
-    axes[1].set_xlabel("realised danger")
-    axes[0].legend(fontsize=7)
+        colour = "#c0392b" if route.get("chosen") else "#2e6da4"
+        label = route["id"] + (" (chosen)" if route.get("chosen") else "")
+        planned_t = route.get("planned_time_s", [None, None])
+        planned_h = route.get("planned_danger", [None, None])
+        if times:
+            ax_t.hist(times, bins=40, color=colour, alpha=0.8)
+        if None not in planned_t:
+            ax_t.axvspan(planned_t[0] / 1e3, planned_t[1] / 1e3, color="#999999", alpha=0.25, label="planned [T-, T+]")
+        if dangers:
+            ax_h.hist(dangers, bins=40, range=(0.0, 1.0), color=colour, alpha=0.8)
+        if None not in planned_h:
+            lo, hi = planned_h
+            if hi - lo < 1e-3:  # a point interval: draw it as a line
+                ax_h.axvline(lo, color="#555555", linestyle="--", label="planned H")
+            else:
+                ax_h.axvspan(lo, hi, color="#999999", alpha=0.25, label="planned [H-, H+]")
+        inside = 100.0 * route.get("inside_planned_share", 0.0)
+        ax_t.set_title(f"{label}: {route.get('infeasible', 0)} infeasible "
+                       f"({route.get('impassable', 0)} impassable, {route.get('danger_one', 0)} danger 1), "
+                       f"{inside:.1f} % inside planned", fontsize=8, loc="left")
+        ax_t.tick_params(labelsize=7)
+        ax_h.tick_params(labelsize=7)
+        if row == 0:
+            ax_t.legend(fontsize=7, loc="upper right")
+            ax_h.legend(fontsize=7, loc="upper right")
+    axes[-1][0].set_xlabel("realised navigation time (10^3 s)")
+    axes[-1][1].set_xlabel("realised danger level")
+    parts = []
+    for key, unit in (("phi_mps", "m/s"), ("theta_deg", "deg"), ("hazard_radius_m", "m")):
+        if key in test:
+            parts.append(f"{key.split('_')[0]} {test[key]} {unit}")
+    samples = test.get("samples")
+    heading = "Monte Carlo robustness"
+    if samples:
+        heading += f", {samples} realisations"
+    if parts:
+        heading += " at " + ", ".join(parts)
+    fig.suptitle(heading, fontsize=10)
+    fig.tight_layout(rect=(0, 0, 1, 0.97))
     save_atomically(fig, os.path.join(out_dir, "monte_carlo.png"))
 
 
@@ -338,16 +378,21 @@ def main(argv):
     parser.add_argument("result", help="result.json written by auvplan plan")
     parser.add_argument("--out", required=True, help="directory for the PNG files")
     parser.add_argument("--monte-carlo", help="robustness.json for the histograms")
+    parser.add_argument("--histograms-only", action="store_true",
+                        help="only monte_carlo.png (needs --monte-carlo)")
     try:
         args = parser.parse_args(argv)
     except SystemExit as exc:
         return 2 if exc.code else 0
     if not os.path.isdir(args.out):
         fail(5, f"{args.out}: not a directory")
+    if args.histograms_only and not args.monte_carlo:
+        fail(2, "--histograms-only needs --monte-carlo ROBUSTNESS.json")
     result = load_result(args.result)
-    plot_map(result, args.out)
-    plot_3d(result, args.out)
-    plot_pareto(result, args.out)
+    if not args.histograms_only:
+        plot_map(result, args.out)
+        plot_3d(result, args.out)
+        plot_pareto(result, args.out)
     if args.monte_carlo:
         with open(args.monte_carlo, "r", encoding="utf-8") as handle:
             plot_histograms(json.load(handle), args.out)

@@ -18,6 +18,7 @@
 #include "auvplan/planning/planner.hpp"
 #include "auvplan/planning/result_json.hpp"
 #include "cli/commands.hpp"
+#include "cli/figures.hpp"
 #include "cli/summary_table.hpp"
 #include "auvplan/certification/certificate_json.hpp"
 #include "auvplan/certification/route_certificate.hpp"
@@ -72,25 +73,6 @@ class ProgressBar {
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_{};
 };
-
-std::string plotting_tool_path() {
-  if (const char* env = std::getenv("AUVPLAN_PLOT_TOOL"); env != nullptr && *env != '\0') return env;
-#ifdef AUVPLAN_SOURCE_TOOLS_DIR
-  const std::filesystem::path in_source = std::filesystem::path(AUVPLAN_SOURCE_TOOLS_DIR) / "auvplan_plot.py";
-  if (std::filesystem::exists(in_source)) return in_source.string();
-#endif
-#ifdef AUVPLAN_INSTALLED_TOOLS_DIR
-  return (std::filesystem::path(AUVPLAN_INSTALLED_TOOLS_DIR) / "auvplan_plot.py").string();
-#else
-  return "auvplan_plot.py";
-#endif
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 // Creates the output directory and checks that files can be made in it.
 Expected<void> prepare_output_directory(const std::filesystem::path& out) {
@@ -231,16 +213,8 @@ int run_plan(const PlanArguments& args) {
     std::printf("\n");
   }
   if (args.plots) {
-    // Debian's matplotlib belongs to the system interpreter; a python3 earlier on PATH (pyenv,
-    // a virtualenv) may not have it.
-    const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-    std::fflush(stdout);
-    const std::string command = python + " " + shell_quote(plotting_tool_path()) + " " +
-                                shell_quote((out / "result.json").string()) + " --out " + shell_quote(out.string());
-    const int status = std::system(command.c_str());
-    if (status != 0) {
-      std::fprintf(stderr, "auvplan: the figures could not be made (%s exited with %d)\n", command.c_str(), status);
-      return kExitOutput;
+    if (const int status = run_plotting_tool({(out / "result.json").string(), "--out", out.string()}); status != kExitOk) {
+      return status;
     }
     if (!args.quiet) std::printf("figures: %s/map.png %s/route_3d.png %s/pareto.png\n", args.out.c_str(),
                                  args.out.c_str(), args.out.c_str());

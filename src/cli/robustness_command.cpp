@@ -22,6 +22,7 @@
 #include "auvplan/output/atomic_file.hpp"
 #include "auvplan/robustness/monte_carlo.hpp"
 #include "cli/commands.hpp"
+#include "cli/figures.hpp"
 
 namespace auvplan::cli {
 
@@ -36,6 +37,7 @@ void add_robustness_options(CLI::App& command, RobustnessArguments& args) {
   command.add_option("--radius", args.hazard_radius_m, "Tested hazard radius, m (default: the scenario's)");
   command.add_option("--threads", args.threads, "Worker threads (results do not depend on it; 0 = all cores)");
   command.add_option("--out", args.out, "Output directory for robustness.json (default .)");
+  command.add_flag("--plots", args.plots, "Also write monte_carlo.png: histograms per route (needs python3 with matplotlib)");
 }
 
 namespace {
@@ -196,6 +198,16 @@ Expected<void> run_robustness_job(const RobustnessArguments& args) {
 int run_robustness(const RobustnessArguments& args) {
   if (auto ready = kernel_ready(); !ready) return report(ready.error());
   if (auto done = run_robustness_job(args); !done) return report(done.error());
+  if (args.plots) {
+    // The histograms of realised time and danger per route, with the planned intervals marked.
+    const std::filesystem::path dir(args.out);
+    if (const int status = run_plotting_tool({args.result, "--out", dir.string(), "--monte-carlo",
+                                              (dir / "robustness.json").string(), "--histograms-only"});
+        status != kExitOk) {
+      return status;
+    }
+    std::printf("figure: %s\n", (dir / "monte_carlo.png").string().c_str());
+  }
   return kExitOk;
 }
 

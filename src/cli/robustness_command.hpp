@@ -20,6 +20,7 @@ struct RobustnessArguments {
   std::optional<double> hazard_radius_m;
   std::size_t threads = 1;
   std::string out = ".";
+  bool plots = false;              // also monte_carlo.png (tools/auvplan_plot.py)
 };
 
 void add_robustness_options(CLI::App& command, RobustnessArguments& args);

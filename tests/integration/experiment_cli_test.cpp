@@ -75,6 +75,25 @@ TEST(RobustnessCli, ReadsAResultAndWritesPerRouteSamples) {
   fs::remove_all(dir);
 }
 
+// `robustness --plots` draws the per-route histograms (monte_carlo.png) and nothing else: the
+// plan's own figures in the folder are left as they were.
+TEST(RobustnessCli, PlotsWritesTheHistogramFigure) {
+  if (!fs::exists(AUVPLAN_CLI_PATH)) GTEST_SKIP() << "auvplan executable not built: " << AUVPLAN_CLI_PATH;
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "/usr/bin/python3 has no matplotlib (apt install python3-matplotlib)";
+  }
+  const fs::path dir = fresh_dir("robustness_plots");
+  ASSERT_EQ(run("plan paper-map1 --population 8 --iterations 5 --quiet --out " + dir.string()), 0);
+  ASSERT_EQ(run("robustness " + (dir / "result.json").string() + " --samples 40 --plots --out " + dir.string()), 0);
+  ASSERT_TRUE(fs::exists(dir / "monte_carlo.png"));
+  std::ifstream png(dir / "monte_carlo.png", std::ios::binary);
+  char magic[8] = {};
+  png.read(magic, 8);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+  EXPECT_FALSE(fs::exists(dir / "map.png"));  // --histograms-only
+  fs::remove_all(dir);
+}
+
 TEST(CompareCli, PlansEveryStrategyAndWritesTheComparison) {
   if (!fs::exists(AUVPLAN_CLI_PATH)) GTEST_SKIP() << "auvplan executable not built: " << AUVPLAN_CLI_PATH;
   const fs::path dir = fresh_dir("compare");
