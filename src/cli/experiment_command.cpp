@@ -23,6 +23,12 @@ void add_experiment_options(CLI::App& command, ExperimentArguments& args) {
   command.add_option("--samples", args.samples, "Monte Carlo realisations per route (default 1000, quick 200)");
   command.add_option("--threads", args.threads, "Threads (results do not depend on it)");
   command.add_flag("--replan", args.replan, "Table 7 also in mode replan (IMOSBOA re-planned at every level)");
+  command.add_option("--map1", args.map1,
+                     "Scenario of Tables 1, 2 and 4-7: a built-in name or a scenario file (default paper-map1)");
+  command.add_option("--map2", args.map2, "Scenario of Table 3 (default paper-map2; none: no Table 3)");
+  command.add_option("--hazard-radius", args.hazard_radius_m,
+                     "Tested hazard radius r of the Monte Carlo runs, m (default: map1's own, 5 km on paper-map1)")
+      ->check(CLI::Range(0.0, 1e6));
   command.add_flag("--stress", args.stress,
                    "Also test the chosen routes at (30 deg, 0.30 m/s, 15 km) and (45 deg, 0.60 m/s, 20 km)");
 }
@@ -42,6 +48,9 @@ int run_experiment(const ExperimentArguments& args) {
   if (args.samples) o.samples = args.samples;
   o.threads = args.threads;
   o.table7_replan = args.replan;
+  o.map1 = args.map1;
+  o.map2 = args.map2 == "none" ? std::string() : args.map2;
+  o.hazard_radius_m = args.hazard_radius_m;
   if (args.stress) o.stress_levels = {{30.0, 0.30, 15000.0}, {45.0, 0.60, 20000.0}};
   auto result = robustness::run_paper_experiment(o, [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); });
   if (!result) return report(result.error());

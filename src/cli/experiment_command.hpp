@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,10 @@ struct ExperimentArguments {
   std::size_t samples = 0;
   std::size_t threads = 1;
   bool stress = false;
-  bool replan = false;               // Table 7 also in mode replan               // supplementary Table 7 levels outside the planned box
+  bool replan = false;               // Table 7 also in mode replan
+  std::string map1 = "paper-map1";   // scenario of Tables 1, 2, 4-7 (built-in name or file)
+  std::string map2 = "paper-map2";   // scenario of Table 3; "none" leaves Table 3 out
+  std::optional<double> hazard_radius_m;  // tested r; absent: map1's own
 };
 
 void add_experiment_options(CLI::App& command, ExperimentArguments& args);

@@ -154,7 +154,7 @@ Expected<RouteRobustness> assess(const PlanResult& p, std::size_t k, double phi,
   mc.seed = seed;
   mc.phi_mps = phi;
   mc.theta_deg = theta;
-  mc.hazard_radius_m = radius_m >= 0.0 ? radius_m : o.hazard_radius_m;  // MOSBOA's environment has radius 0: test both alike
+  mc.hazard_radius_m = radius_m >= 0.0 ? radius_m : o.hazard_radius_m.value_or(5000.0);  // MOSBOA's environment has radius 0: test both alike
   mc.threads = o.threads;
   mc.keep_samples = false;
   const PlannedRoute& r = p.routes[k];
@@ -202,17 +202,22 @@ Expected<void> PaperExperimentOptions::validate() const {
   return {};
 }
 
-Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOptions& o,
+Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOptions& options,
                                                      const ExperimentProgress& progress) {
-  if (auto ok = o.validate(); !ok) return Unexpected(ok.error());
+  if (auto ok = options.validate(); !ok) return Unexpected(ok.error());
+  PaperExperimentOptions o = options;
   const auto started = std::chrono::steady_clock::now();
   auto say = [&](const std::string& s) {
     if (progress) progress(s);
   };
   auto map1 = load_scenario(o.map1);
   if (!map1) return Unexpected(map1.error());
-  auto map2 = load_scenario(o.map2);
+  // Without a second map (a single real scenario), Table 3 is left out.
+  const bool have_map2 = !o.map2.empty();
+  auto map2 = have_map2 ? load_scenario(o.map2) : Expected<Scenario>(Scenario{});
   if (!map2) return Unexpected(map2.error());
+  if (!o.hazard_radius_m) o.hazard_radius_m = map1->uncertainty.hazard_radius_m;
+  const bool synthetic_maps = !map1->source.empty() && map1->source.rfind("builtin", 0) == 0;
   const double phi0 = map1->uncertainty.phi_mps, theta0 = map1->uncertainty.theta_deg;
 
   std::vector<SeedRun> runs;
@@ -221,11 +226,13 @@ Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOption
     run.seed = seed;
     for (const StrategyName& s : kInterval) {
       std::ostringstream line;
-      line << "seed " << seed << ": " << s.label << " on " << o.map1 << " and " << o.map2;
+      line << "seed " << seed << ": " << s.label << " on " << o.map1;
+      if (have_map2) line << " and " << o.map2;
       say(line.str());
       auto p1 = plan(*map1, s.id, seed, o);
       if (!p1) return Unexpected(p1.error());
       run.map1.emplace(s.id, std::move(*p1));
+      if (!have_map2) continue;
       auto p2 = plan(*map2, s.id, seed, o);
       if (!p2) return Unexpected(p2.error());
       run.map2.emplace(s.id, std::move(*p2));
@@ -302,7 +309,7 @@ Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOption
                       {"iterations", o.iterations}, {"samples", o.samples},
                       {"map1", o.map1},             {"map2", o.map2},
                       {"phi_mps", phi0},            {"theta_deg", theta0},
-                      {"hazard_radius_m", o.hazard_radius_m},
+                      {"hazard_radius_m", *o.hazard_radius_m},
                       {"monte_carlo", "per-cell independent normal draws, sigma = half-width / 3, untruncated"},
                       {"table7_mode", o.table7_replan ? "plan_once and replan" : "plan_once"}};
   std::ostringstream md;
@@ -310,16 +317,17 @@ Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOption
      << "Seeds: ";
   for (std::size_t i = 0; i < o.seeds.size(); ++i) md << (i ? ", " : "") << o.seeds[i];
   md << "; population " << o.population << ", iterations " << o.iterations << ", Monte Carlo samples " << o.samples
-     << " per route; maps " << o.map1 << ", " << o.map2 << " (synthetic: not the paper's data).\n"
+     << " per route; maps " << o.map1 << (have_map2 ? ", " + o.map2 : std::string(" (no second map: no Table 3)"))
+     << (synthetic_maps ? " (synthetic: not the paper's data).\n" : ".\n")
      << "Entries over seeds are `median (min–max)`. Times in 10³ s, lengths in km.\n\n";
 
   const SeedRun& first = runs.front();
-  md << "## Table 1 — IMOSBOA archive, Map 1 (seed " << first.seed << ")\n\n" << archive_table(first.map1.at("sboa"), true);
-  md << "\n## Table 4 — MOSBOA archive, Map 1 (seed " << first.seed << ")\n\n"
+  md << "## Table 1 — IMOSBOA archive, " << o.map1 << " (seed " << first.seed << ")\n\n" << archive_table(first.map1.at("sboa"), true);
+  md << "\n## Table 4 — MOSBOA archive, " << o.map1 << " (seed " << first.seed << ")\n\n"
      << archive_table(first.map1.at("mosboa"), false);
 
   // Tables 2 and 3: chosen route of each strategy, over seeds.
-  for (int m = 0; m < 2; ++m) {
+  for (int m = 0; m < (have_map2 ? 2 : 1); ++m) {
     md << "\n## Table " << (m == 0 ? 2 : 3) << " — chosen (smoothest) route of five interval strategies, "
        << (m == 0 ? o.map1 : o.map2) << ", over seeds\n\n"
        << "| Algorithm | T⁻ | T⁺ | H⁻ | H⁺ | Length km | feasible | run time s |\n|---|---|---|---|---|---|---|---|\n";
@@ -376,8 +384,8 @@ Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOption
   for (int t = 0; t < 2; ++t) {
     const char* name = t == 0 ? "IMOSBOA" : "MOSBOA";
     md << "\n## Table " << (t == 0 ? 5 : 6) << " — Monte Carlo robustness of the " << name
-       << " archive, Map 1 (seed " << first.seed << ", " << o.samples << " realisations, phi " << phi0
-       << " m/s, theta " << theta0 << "°, r " << o.hazard_radius_m / 1e3 << " km)\n\n"
+       << " archive, " << o.map1 << " (seed " << first.seed << ", " << o.samples << " realisations, phi " << phi0
+       << " m/s, theta " << theta0 << "°, r " << *o.hazard_radius_m / 1e3 << " km)\n\n"
        << robustness_table(t == 0 ? first.table5 : first.table6);
     std::vector<double> total, worst_var, routes_infeasible;
     Json arr = Json::array();

@@ -52,6 +52,33 @@ TEST(ExperimentCli, QuickPaperExperimentWritesEveryTable) {
   fs::remove_all(dir);
 }
 
+// A real scenario in place of the synthetic maps (the Paria run of docs/reproduction.md §5.1
+// uses this with data/scenarios/paria.json): Tables 1, 2, 4-7 on it, no Table 3 without a second map.
+TEST(ExperimentCli, RunsOnAScenarioFileWithoutASecondMap) {
+  if (!fs::exists(AUVPLAN_CLI_PATH)) GTEST_SKIP() << "auvplan executable not built: " << AUVPLAN_CLI_PATH;
+  const fs::path dir = fresh_dir("experiment_file");
+  const std::string scenario = std::string(AUVPLAN_SOURCE_DIR) + "/tests/data/sweep/map1_small.json";
+  ASSERT_EQ(run("experiment paper --quick --seeds 1 --population 8 --iterations 3 --samples 10 --map1 " + scenario +
+                " --map2 none --hazard-radius 4000 --out " + dir.string()),
+            0);
+  const auto j = read_json(dir / "paper_tables.json");
+  ASSERT_FALSE(j.is_discarded());
+  EXPECT_EQ(j["settings"]["map1"], scenario);
+  EXPECT_EQ(j["settings"]["map2"], "");
+  EXPECT_EQ(j["settings"]["hazard_radius_m"], 4000.0);
+  EXPECT_TRUE(j.contains("table2"));
+  EXPECT_FALSE(j.contains("table3"));
+  std::ifstream md(dir / "paper_tables.md");
+  std::stringstream text;
+  text << md.rdbuf();
+  EXPECT_EQ(text.str().find("## Table 3"), std::string::npos);
+  EXPECT_NE(text.str().find("## Table 1 — IMOSBOA archive, " + scenario), std::string::npos);
+  EXPECT_EQ(text.str().find("synthetic: not the paper's data"), std::string::npos);
+  // A missing scenario is an input error naming it.
+  EXPECT_EQ(run("experiment paper --quick --map1 /nonexistent.json --out " + dir.string()) >> 8, 3);
+  fs::remove_all(dir);
+}
+
 TEST(RobustnessCli, ReadsAResultAndWritesPerRouteSamples) {
   if (!fs::exists(AUVPLAN_CLI_PATH)) GTEST_SKIP() << "auvplan executable not built: " << AUVPLAN_CLI_PATH;
   const fs::path dir = fresh_dir("robustness");

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,11 +23,13 @@ struct PaperExperimentOptions {
   std::size_t iterations = 600;    // T (seed: 600)
   std::size_t samples = 1000;      // Monte Carlo realisations per route (seed: 1000)
   std::size_t threads = 1;         // optimiser and Monte Carlo threads (results do not depend on it)
-  std::string map1 = "paper-map1";
-  std::string map2 = "paper-map2";
+  std::string map1 = "paper-map1";   // a built-in name or a scenario file (e.g. data/scenarios/paria.json)
+  std::string map2 = "paper-map2";   // empty: no second map (Table 3 is left out)
   std::vector<double> table7_theta_deg{5.0, 10.0, 20.0};
   std::vector<double> table7_phi_mps{0.05, 0.10, 0.15};
-  double hazard_radius_m = 5000.0;  // tested hazard radius of every Monte Carlo run (r)
+  // Tested hazard radius of every Monte Carlo run (r); absent: map1's own default radius
+  // (paper-map1: 5 km, the paper's r).
+  std::optional<double> hazard_radius_m;
   // Supplementary Table 7 levels far outside the planned box (not in the paper): each with its own
   // tested hazard radius. Empty by default; the CLI's --stress adds (30 deg, 0.30, 15 km) and
   // (45 deg, 0.60, 20 km).
