@@ -167,9 +167,13 @@ std::string archive_table(const PlanResult& p, bool intervals) {
   md << "| Path | Length km | Time ×10³ s | Danger | Smoothness S (rad) | chosen |\n|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < p.routes.size(); ++k) {
     const EvaluationResult& e = p.routes[k].evaluation;
+    // A deterministic plan's intervals are points up to rounding; but MOSBOA on an envelope
+    // scenario keeps the hull over the snapshots (docs/reproduction.md 5.1): show it as an interval.
+    const bool wide_time = e.time_s.hi() - e.time_s.lo() > 1e-6 * std::fabs(e.time_s.hi());
+    const bool wide_danger = e.danger.hi() - e.danger.lo() > 1e-9;
     md << "| " << k + 1 << " | " << fmt(e.length_m.lo() / 1e3) << " | "
-       << (intervals ? interval_text(e.time_s, 1e3) : fmt(e.time_s.lo() / 1e3)) << " | "
-       << (intervals ? interval_text(e.danger, 1.0) : fmt(e.danger.lo())) << " | " << fmt(e.smoothness) << " | "
+       << (intervals || wide_time ? interval_text(e.time_s, 1e3) : fmt(e.time_s.lo() / 1e3)) << " | "
+       << (intervals || wide_danger ? interval_text(e.danger, 1.0) : fmt(e.danger.lo())) << " | " << fmt(e.smoothness) << " | "
        << (p.routes[k].chosen ? "yes" : "") << (e.feasible() ? "" : " infeasible") << " |\n";
   }
   return md.str();
