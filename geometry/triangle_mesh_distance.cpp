@@ -436,7 +436,7 @@ Expected<void> validate_segment(const Segment3& segment) {
 }
 
 Expected<MeshDistance> certified_distance(const FpEnvironmentGuard& guard, const TriangleMeshData& data,
-                                          const Segment3& segment) {
+                                          const Segment3& segment, MeshSeed seed_source) {
   const bool point_query = segment.a == segment.b;
   const Vec3 smin = segment_min(segment);
   const Vec3 smax = segment_max(segment);
@@ -466,7 +466,7 @@ Expected<MeshDistance> certified_distance(const FpEnvironmentGuard& guard, const
   };
 
   std::optional<std::uint32_t> seed;
-  if (data.fcl_seed) seed = fcl_seed_triangle(*data.fcl_seed, segment);
+  if (data.fcl_seed && seed_source == MeshSeed::fcl) seed = fcl_seed_triangle(*data.fcl_seed, segment);
   if (seed) certify(*seed, 0.0);
 
   struct Entry {
@@ -530,10 +530,10 @@ Expected<MeshDistance> certified_distance(const FpEnvironmentGuard& guard, const
 }  // namespace
 
 Expected<MeshDistance> segment_mesh_distance(const FpEnvironmentGuard& guard, const TriangleMesh& mesh,
-                                             const Segment3& segment) {
+                                             const Segment3& segment, MeshSeed seed) {
   if (auto ok = validate_segment(segment); !ok) return Unexpected(ok.error());
   try {
-    return certified_distance(guard, *mesh.data_, segment);
+    return certified_distance(guard, *mesh.data_, segment, seed);
   } catch (const std::bad_alloc&) {
     return fail(ErrorCode::internal, "out of memory in the mesh distance certification", "segment_mesh_distance");
   } catch (const std::exception& e) {
@@ -542,6 +542,11 @@ Expected<MeshDistance> segment_mesh_distance(const FpEnvironmentGuard& guard, co
   } catch (...) {
     return fail(ErrorCode::internal, "unknown exception in the mesh distance certification", "segment_mesh_distance");
   }
+}
+
+Expected<MeshDistance> segment_mesh_distance(const FpEnvironmentGuard& guard, const TriangleMesh& mesh,
+                                             const Segment3& segment) {
+  return segment_mesh_distance(guard, mesh, segment, MeshSeed::fcl);
 }
 
 Expected<MeshDistance> segment_mesh_distance(const TriangleMesh& mesh, const Segment3& segment) {

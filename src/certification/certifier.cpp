@@ -16,6 +16,7 @@
 #include "auvplan/evaluation/current_model.hpp"
 #include "auvplan/evaluation/ground_speed.hpp"
 #include "auvplan/geometry/interval_math.hpp"
+#include "auvplan/geometry/triangle_mesh.hpp"
 
 namespace auvplan {
 
@@ -346,7 +347,9 @@ Expected<RouteCertificate> Certifier::certify(const FpEnvironmentGuard& guard, c
   const Impl& im = *impl_;
   const Environment& env = *im.environment;
   const CertifyOptions& opt = im.options;
-  const bool has_seabed = env.seabed.has_value();
+  const bool has_grid = env.seabed.has_value();
+  const bool has_mesh = env.seabed_mesh.has_value();
+  const bool has_seabed = has_grid || has_mesh;
   const double R = opt.hull_radius_m;
 
   std::array<Tally, kCertifiedPropertyCount> t{};
@@ -398,7 +401,7 @@ Expected<RouteCertificate> Certifier::certify(const FpEnvironmentGuard& guard, c
       if (!pm) return Unexpected(pm.error());
 
       // (a) seabed: vertical lower bound z- minus the highest node under the footprint.
-      if (has_seabed) {
+      if (has_grid) {
         double smax = 0.0;
         if (im.seabed_max(guard, box.x, box.y, smax)) {
           const double vlo = round_down(box.z.lo() - smax);
@@ -431,6 +434,45 @@ Expected<RouteCertificate> Certifier::certify(const FpEnvironmentGuard& guard, c
           t[idx(CertifiedProperty::seabed_clearance)].witness(round_up(c->hi() - opt.clearance_margin_m), um);
           // The vertical gap bounds the Euclidean distance from above.
           t[idx(CertifiedProperty::hull_clearance)].witness(round_up(c->hi() - R), um);
+        }
+      }
+
+      // (a') mesh seabed / structures: the Euclidean distance (docs/certification.md, "Mesh").
+      // Every curve point of the piece lies in its box, within the half-diagonal r of the box's
+      // centre c, so its distance to the mesh is >= dist(c, mesh) - r; the witness is the
+      // midpoint's enclosure, whose points are within its own half-diagonal of its centre.
+      double box_mesh_lo = kInf;
+      if (has_mesh) {
+        auto centre_and_radius = [](const IntervalVec3& b, Vec3& c) {
+          c = {b.x.midpoint(), b.y.midpoint(), b.z.midpoint()};
+          const Interval dx = Interval(std::max(c.x - b.x.lo(), b.x.hi() - c.x));
+          const Interval dy = Interval(std::max(c.y - b.y.lo(), b.y.hi() - c.y));
+          const Interval dz = Interval(std::max(c.z - b.z.lo(), b.z.hi() - c.z));
+          // The differences above are rounded to nearest: widen each by one ulp-scale term.
+          const double slack = 4.0 * std::numeric_limits<double>::epsilon() *
+                               std::max({std::fabs(c.x), std::fabs(c.y), std::fabs(c.z), 1.0});
+          const Interval rr = square(dx + Interval(slack)) + square(dy + Interval(slack)) + square(dz + Interval(slack));
+          return sqrt_of_nonnegative_part(rr).value.hi();
+        };
+        Vec3 c;
+        const double r = centre_and_radius(box, c);
+        const auto d = segment_mesh_distance(guard, *env.seabed_mesh, Segment3{c, c});
+        const double mesh_lo = d ? round_down(d->distance_m.lo() - r) : -kInf;
+        box_mesh_lo = mesh_lo;  // counts in the reported clearance only if the box is a leaf
+        lo[idx(CertifiedProperty::seabed_clearance)] =
+            std::min(lo[idx(CertifiedProperty::seabed_clearance)], round_down(mesh_lo - opt.clearance_margin_m));
+        if (R > 0.0) {
+          lo[idx(CertifiedProperty::hull_clearance)] =
+              std::min(lo[idx(CertifiedProperty::hull_clearance)], round_down(mesh_lo - R));
+        }
+        Vec3 mid;
+        const double rw = centre_and_radius(*pm, mid);
+        const auto dw = segment_mesh_distance(guard, *env.seabed_mesh, Segment3{mid, mid});
+        if (dw) {
+          const double mesh_hi = round_up(dw->distance_m.hi() + rw);
+          vclear_hi = std::min(vclear_hi, mesh_hi);
+          t[idx(CertifiedProperty::seabed_clearance)].witness(round_up(mesh_hi - opt.clearance_margin_m), um);
+          t[idx(CertifiedProperty::hull_clearance)].witness(round_up(mesh_hi - R), um);
         }
       }
 
@@ -569,6 +611,8 @@ Expected<RouteCertificate> Certifier::certify(const FpEnvironmentGuard& guard, c
         cert.budget_exhausted = true;
       }
       // A leaf: its bounds count.
+      vclear_lo = std::min(vclear_lo, box_mesh_lo);
+      if (R > 0.0) eclear_lo = std::min(eclear_lo, box_mesh_lo);
       for (std::size_t p = 0; p < kCertifiedPropertyCount; ++p) {
         Tally& tp = t[p];
         if (!tp.active) continue;

@@ -160,6 +160,8 @@ int run_plan(const PlanArguments& args) {
   }
   std::vector<std::string> data_files = scenario->currents.files;
   if (!scenario->bathymetry.file.empty()) data_files.push_back(scenario->bathymetry.file);
+  data_files.insert(data_files.end(), scenario->bathymetry.structure_files.begin(),
+                    scenario->bathymetry.structure_files.end());
   for (const std::string& path : data_files) {
     auto hash = sha256_file_hex(path);
     if (!hash) return report(hash.error());

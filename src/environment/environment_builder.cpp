@@ -13,6 +13,7 @@
 #include "auvplan/environment/current_envelope.hpp"
 #include "direction_hull.hpp"
 #include "environment_readers.hpp"
+#include "seabed_mesh.hpp"
 #include "source_grid_locator.hpp"
 
 namespace auvplan {
@@ -153,20 +154,35 @@ Expected<std::vector<double>> resample_bathymetry(const GeoBathymetry& bathymetr
   }
   auto locator = detail::SourceGridLocator::create(bathymetry.grid, source);
   if (!locator) return Unexpected(locator.error());
-  auto lattice = locate_lattice(*locator, frame, region.min_x_m, region.max_x_m, region.min_y_m, region.max_y_m, nx,
-                                ny, source);
-  if (!lattice) return Unexpected(lattice.error());
   const std::size_t snx = bathymetry.grid.nx;
   const std::size_t sny = bathymetry.grid.ny;
   std::vector<double> out(nx * ny);
-  std::size_t finite = 0;
-  for (double e : bathymetry.elevation_m) finite += std::isfinite(e) ? 1 : 0;
-  if (finite == 0) return fail(ErrorCode::invalid_data, "bathymetry holds no valid value", source, bathymetry.provenance.variable);
+  // Source indices of the local nodes, three rows at a time (rows j-1, j, j+1 of the node being
+  // resampled): the whole lattice would be two doubles per node, twice the output
+  // (docs/performance-data.md). Rows are located in order, so the first node outside the data is
+  // the one a whole-lattice pass would report.
+  constexpr std::size_t kRows = 3;
+  std::vector<double> row_fi(kRows * nx), row_fj(kRows * nx);
+  std::size_t rows_located = 0;  // rows 0 .. rows_located - 1 have been located
+  auto locate_row = [&](std::size_t b) -> Expected<void> {
+    auto row = locate_lattice(*locator, frame, region.min_x_m, region.max_x_m,
+                              node_coordinate(region.min_y_m, region.max_y_m, b, ny),
+                              node_coordinate(region.min_y_m, region.max_y_m, b, ny), nx, 1, source);
+    if (!row) return Unexpected(row.error());
+    std::copy(row->fi.begin(), row->fi.end(), row_fi.begin() + static_cast<std::ptrdiff_t>((b % kRows) * nx));
+    std::copy(row->fj.begin(), row->fj.end(), row_fj.begin() + static_cast<std::ptrdiff_t>((b % kRows) * nx));
+    return {};
+  };
+  auto fi_at = [&](std::size_t b, std::size_t a) { return row_fi[(b % kRows) * nx + a]; };
+  auto fj_at = [&](std::size_t b, std::size_t a) { return row_fj[(b % kRows) * nx + a]; };
   for (std::size_t j = 0; j < ny; ++j) {
+    while (rows_located < std::min(j + 2, ny)) {
+      if (auto ok = locate_row(rows_located); !ok) return Unexpected(ok.error());
+      ++rows_located;
+    }
     for (std::size_t i = 0; i < nx; ++i) {
       if (mode == ResampleMode::bilinear) {
-        out[j * nx + i] = bilinear(bathymetry.elevation_m, snx, sny, lattice->fi[j * nx + i], lattice->fj[j * nx + i],
-                                   land_elevation_m);
+        out[j * nx + i] = bilinear(bathymetry.elevation_m, snx, sny, fi_at(j, i), fj_at(j, i), land_elevation_m);
         continue;
       }
       // conservative_max: the local cells touching node (i, j) are covered by the lattice nodes
@@ -176,10 +192,10 @@ Expected<std::vector<double>> resample_bathymetry(const GeoBathymetry& bathymetr
       double fj_lo = fi_lo, fj_hi = -fi_lo;
       for (std::size_t b = (j == 0 ? 0 : j - 1); b <= std::min(j + 1, ny - 1); ++b) {
         for (std::size_t a = (i == 0 ? 0 : i - 1); a <= std::min(i + 1, nx - 1); ++a) {
-          fi_lo = std::min(fi_lo, lattice->fi[b * nx + a]);
-          fi_hi = std::max(fi_hi, lattice->fi[b * nx + a]);
-          fj_lo = std::min(fj_lo, lattice->fj[b * nx + a]);
-          fj_hi = std::max(fj_hi, lattice->fj[b * nx + a]);
+          fi_lo = std::min(fi_lo, fi_at(b, a));
+          fi_hi = std::max(fi_hi, fi_at(b, a));
+          fj_lo = std::min(fj_lo, fj_at(b, a));
+          fj_hi = std::max(fj_hi, fj_at(b, a));
         }
       }
       const auto clampi = [](double v, std::size_t n) {
@@ -199,6 +215,9 @@ Expected<std::vector<double>> resample_bathymetry(const GeoBathymetry& bathymetr
       out[j * nx + i] = m;
     }
   }
+  std::size_t finite = 0;
+  for (double e : bathymetry.elevation_m) finite += std::isfinite(e) ? 1 : 0;
+  if (finite == 0) return fail(ErrorCode::invalid_data, "bathymetry holds no valid value", source, bathymetry.provenance.variable);
   return out;
 }
 
@@ -409,24 +428,43 @@ Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, con
   }
   // Per source node: the paper's box at one snapshot, or the envelope over every snapshot, both
   // from current_envelope.hpp (rigorous speed and direction of each data vector, calm rule), then
-  // rotated by the node's meridian convergence into the local frame.
+  // rotated by the node's meridian convergence into the local frame. Computed one depth level at a
+  // time (the boxes of every node at once are 56 B per node, 3.5x the source's doubles; each box
+  // depends on its own node only, so the result is the same; docs/performance-data.md).
   const double theta_rad = unc.theta_deg * kDegToRad;
-  Expected<GeoCurrentEnvelope> source_boxes =
-      unc.mode == CurrentTimeMode::index
-          ? current_box_at_time(currents, unc.time_index,
-                                CurrentBoxOptions{unc.phi_mps, theta_rad, unc.calm_speed_mps})
-          : current_envelope_over_times(currents, CurrentEnvelopeOptions{0, std::nullopt, unc.phi_mps, theta_rad,
-                                                                         unc.calm_speed_mps});
-  if (!source_boxes) return Unexpected(source_boxes.error());
+  const std::size_t level_size = snx * sny;
+  GeoCurrentData level;  // one depth level of the source, every snapshot
+  level.grid = currents.grid;
+  level.time_s = currents.time_s;
+  level.provenance = currents.provenance;
+  level.depth_m.resize(1);
+  level.east_mps.resize(snt * level_size);
+  level.north_mps.resize(snt * level_size);
+  auto level_boxes = [&](std::size_t k) -> Expected<GeoCurrentEnvelope> {
+    level.depth_m[0] = currents.depth_m[k];
+    for (std::size_t t = 0; t < snt; ++t) {
+      const std::size_t from = (t * snz + k) * level_size;
+      std::copy_n(currents.east_mps.begin() + static_cast<std::ptrdiff_t>(from), level_size,
+                  level.east_mps.begin() + static_cast<std::ptrdiff_t>(t * level_size));
+      std::copy_n(currents.north_mps.begin() + static_cast<std::ptrdiff_t>(from), level_size,
+                  level.north_mps.begin() + static_cast<std::ptrdiff_t>(t * level_size));
+    }
+    return unc.mode == CurrentTimeMode::index
+               ? current_box_at_time(level, unc.time_index,
+                                     CurrentBoxOptions{unc.phi_mps, theta_rad, unc.calm_speed_mps})
+               : current_envelope_over_times(level, CurrentEnvelopeOptions{0, std::nullopt, unc.phi_mps, theta_rad,
+                                                                            unc.calm_speed_mps});
+  };
   // Rotation of each source column, applied when a node is used (no per-node copy of the boxes).
   std::vector<double> cos_gamma(snx * sny), sin_gamma(snx * sny);
   for (std::size_t c = 0; c < snx * sny; ++c) {
     cos_gamma[c] = std::cos(gamma_rad[c]);
     sin_gamma[c] = std::sin(gamma_rad[c]);
   }
-  auto node_box = [&](std::size_t k, std::size_t j, std::size_t i) {
+  const GeoCurrentEnvelope* source_boxes = nullptr;  // the current level's boxes
+  auto node_box = [&](std::size_t j, std::size_t i) {
     NodeBox b;
-    const CurrentCell& c = source_boxes->cell(k, j, i);
+    const CurrentCell& c = source_boxes->cell(0, j, i);
     if (!c.valid) return b;
     const std::size_t col = j * snx + i;
     b.valid = true;
@@ -444,20 +482,14 @@ Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, con
     return b;
   };
 
-  CurrentGrid grid;
-  grid.x_edges_m.resize(nx + 1);
-  grid.y_edges_m.resize(ny + 1);
-  for (std::size_t i = 0; i <= nx; ++i) grid.x_edges_m[i] = node_coordinate(region.min_x_m, region.max_x_m, i, nx + 1);
-  for (std::size_t j = 0; j <= ny; ++j) grid.y_edges_m[j] = node_coordinate(region.min_y_m, region.max_y_m, j, ny + 1);
-  grid.z_edges_m = z_edges_from_levels(currents.depth_m);
-  grid.times_s = {0.0};
-  grid.cells.resize(snz * ny * nx);
-  std::size_t valid_cells = 0;
-  detail::DirectionHull dirs;
+  // Footprint of each local column: source nodes whose (Voronoi) cells [n - 1/2, n + 1/2] meet the
+  // padded bounding box of the local cell's corner images, and the source node nearest its centre.
+  struct Footprint {
+    std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0, ni = 0, nj = 0;
+  };
+  std::vector<Footprint> footprints(nx * ny);
   for (std::size_t j = 0; j < ny; ++j) {
     for (std::size_t i = 0; i < nx; ++i) {
-      // Footprint: source nodes whose (Voronoi) cells [n - 1/2, n + 1/2] meet the padded bounding
-      // box of the local cell's corner images.
       double fi_lo = std::numeric_limits<double>::infinity(), fi_hi = -fi_lo, fj_lo = fi_lo, fj_hi = -fi_lo;
       for (std::size_t b = j; b <= j + 1; ++b) {
         for (std::size_t a = i; a <= i + 1; ++a) {
@@ -470,22 +502,42 @@ Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, con
       const auto clampi = [](double v, std::size_t n) {
         return static_cast<std::size_t>(std::clamp(v, 0.0, static_cast<double>(n - 1)));
       };
-      const std::size_t i0 = clampi(std::ceil(fi_lo - 0.5 - kFootprintPad), snx);
-      const std::size_t i1 = clampi(std::floor(fi_hi + 0.5 + kFootprintPad), snx);
-      const std::size_t j0 = clampi(std::ceil(fj_lo - 0.5 - kFootprintPad), sny);
-      const std::size_t j1 = clampi(std::floor(fj_hi + 0.5 + kFootprintPad), sny);
-      const std::size_t ni = clampi(std::round(centres->fi[j * nx + i]), snx);
-      const std::size_t nj = clampi(std::round(centres->fj[j * nx + i]), sny);
-      for (std::size_t k = 0; k < snz; ++k) {
+      Footprint& f = footprints[j * nx + i];
+      f.i0 = clampi(std::ceil(fi_lo - 0.5 - kFootprintPad), snx);
+      f.i1 = clampi(std::floor(fi_hi + 0.5 + kFootprintPad), snx);
+      f.j0 = clampi(std::ceil(fj_lo - 0.5 - kFootprintPad), sny);
+      f.j1 = clampi(std::floor(fj_hi + 0.5 + kFootprintPad), sny);
+      f.ni = clampi(std::round(centres->fi[j * nx + i]), snx);
+      f.nj = clampi(std::round(centres->fj[j * nx + i]), sny);
+    }
+  }
+
+  CurrentGrid grid;
+  grid.x_edges_m.resize(nx + 1);
+  grid.y_edges_m.resize(ny + 1);
+  for (std::size_t i = 0; i <= nx; ++i) grid.x_edges_m[i] = node_coordinate(region.min_x_m, region.max_x_m, i, nx + 1);
+  for (std::size_t j = 0; j <= ny; ++j) grid.y_edges_m[j] = node_coordinate(region.min_y_m, region.max_y_m, j, ny + 1);
+  grid.z_edges_m = z_edges_from_levels(currents.depth_m);
+  grid.times_s = {0.0};
+  grid.cells.resize(snz * ny * nx);
+  std::size_t valid_cells = 0;
+  detail::DirectionHull dirs;
+  for (std::size_t k = 0; k < snz; ++k) {
+    Expected<GeoCurrentEnvelope> boxes = level_boxes(k);
+    if (!boxes) return Unexpected(boxes.error());
+    source_boxes = &*boxes;
+    for (std::size_t j = 0; j < ny; ++j) {
+      for (std::size_t i = 0; i < nx; ++i) {
+        const Footprint& f = footprints[j * nx + i];
         CurrentCell cell;
-        const bool nearest_valid = source_boxes->cell(k, nj, ni).valid;
+        const bool nearest_valid = source_boxes->cell(0, f.nj, f.ni).valid;
         if (nearest_valid) {
           dirs.clear();
           double lo = std::numeric_limits<double>::infinity(), hi = 0.0, mx = 0.0, my = 0.0;
           std::size_t count = 0;
-          for (std::size_t b = j0; b <= j1; ++b) {
-            for (std::size_t a = i0; a <= i1; ++a) {
-              const NodeBox nb = node_box(k, b, a);
+          for (std::size_t b = f.j0; b <= f.j1; ++b) {
+            for (std::size_t a = f.i0; a <= f.i1; ++a) {
+              const NodeBox nb = node_box(b, a);
               if (!nb.valid) continue;
               lo = std::min(lo, nb.speed_lo);
               hi = std::max(hi, nb.speed_hi);
@@ -614,6 +666,9 @@ std::optional<Error> check_endpoint(const Environment& env, const Vec3& p, const
                         field);
     }
   }
+  if (env.seabed_mesh) {
+    if (auto problem = detail::mesh_endpoint_problem(*env.seabed_mesh, p, where, field)) return problem;
+  }
   if (!cell->valid) {
     const CurrentCell* top = cell_at(env.currents, {p.x, p.y, 0.0});
     const bool land = top == nullptr || !top->valid;
@@ -710,16 +765,32 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
       break;
     }
     case BathymetrySourceKind::mesh:
-      return fail(ErrorCode::invalid_scenario,
-                  "triangle-mesh seabeds are not yet assembled into an Environment (the mesh reader lands separately); "
-                  "use a gridded bathymetry",
-                  sc.source, "bathymetry.source");
+      break;  // the mesh alone is the seabed (below)
+  }
+  // Triangle meshes: the mesh seabed and the structures over any seabed, merged into one mesh
+  // (seabed_mesh.hpp; docs/scenarios.md "Mesh seabeds and structures").
+  {
+    std::vector<std::string> mesh_files;
+    if (sc.bathymetry.kind == BathymetrySourceKind::mesh) mesh_files.push_back(sc.bathymetry.file);
+    mesh_files.insert(mesh_files.end(), sc.bathymetry.structure_files.begin(), sc.bathymetry.structure_files.end());
+    if (!mesh_files.empty()) {
+      const std::string field = sc.bathymetry.kind == BathymetrySourceKind::mesh
+                                    ? (sc.bathymetry.structure_files.empty() ? "bathymetry.file" : "bathymetry.file/structures")
+                                    : "bathymetry.structures";
+      auto mesh = detail::assemble_seabed_mesh(mesh_files, sc.bathymetry.mesh_coordinates, *frame, env.region,
+                                               env.seabed, field);
+      if (!mesh) return Unexpected(mesh.error());
+      env.seabed_mesh = std::move(*mesh);
+    }
   }
 
   if (sc.currents.kind == CurrentSourceKind::builtin) {
     std::function<double(double, double)> seabed_at;
     if (sc.bathymetry.kind == BathymetrySourceKind::builtin && sc.bathymetry.builtin == sc.currents.builtin) {
       seabed_at = [&](double xi, double eta) { return synthetic_seabed_elevation_m(sc.currents.builtin, xi, eta); };
+    } else if (!env.seabed) {
+      // A mesh seabed only: the flow is not masked by a seabed (the mesh is the obstacle).
+      seabed_at = [](double, double) { return -std::numeric_limits<double>::infinity(); };
     } else {
       seabed_at = [&](double xi, double eta) {
         return height_field_elevation(*env.seabed, env.region.min_x_m + xi * (env.region.max_x_m - env.region.min_x_m),

@@ -361,6 +361,16 @@ void semantic_issues(const json& doc, std::string_view base_dir, std::vector<Sce
     } else if (source && member(*b, "builtin") != nullptr) {
       issues.push_back({"bathymetry.builtin", "only allowed with source 'builtin'"});
     }
+    if (const json* st = member(*b, "structures"); st != nullptr && st->is_array()) {
+      for (std::size_t i = 0; i < st->size(); ++i) {
+        if ((*st)[i].is_string() && !(*st)[i].get<std::string>().empty()) {
+          check_file("bathymetry.structures[" + std::to_string(i) + "]", (*st)[i].get<std::string>());
+        }
+      }
+    }
+    if (source && *source != "mesh" && member(*b, "structures") == nullptr && member(*b, "mesh_coordinates") != nullptr) {
+      issues.push_back({"bathymetry.mesh_coordinates", "only allowed with source 'mesh' or with structures"});
+    }
     if (source && *source != "file" && member(*b, "variable") != nullptr) {
       issues.push_back({"bathymetry.variable", "only allowed with source 'file'"});
     }
@@ -450,6 +460,11 @@ Scenario to_scenario(const json& doc, std::string_view source_name, std::string_
     sc.bathymetry.ny = size_at(*g, "ny", 0);
   }
   sc.bathymetry.land_elevation_m = number_at(b, "land_elevation_m").value_or(10.0);
+  if (const json* st = member(b, "structures")) {
+    for (const json& f : *st) sc.bathymetry.structure_files.push_back(resolve_path(base_dir, f.get<std::string>()));
+  }
+  sc.bathymetry.mesh_coordinates =
+      string_at(b, "mesh_coordinates") == "geographic" ? MeshCoordinates::geographic : MeshCoordinates::local;
   sc.seabed_clearance_m = number_at(doc, "seabed_clearance_m").value_or(0.0);
   if (const json* v = member(doc, "vehicle")) {
     sc.vehicle.max_pitch_deg = number_at(*v, "max_pitch_deg").value_or(sc.vehicle.max_pitch_deg);

@@ -117,7 +117,9 @@ constexpr const char* kSchemaText = R"auvplanschema(
         "builtin": {"type": "string", "minLength": 1, "description": "Name of a built-in synthetic seabed (source builtin): paper-map1, paper-map2."},
         "resample": {"type": "string", "enum": ["conservative_max", "bilinear"], "description": "Resampling onto the local grid (default conservative_max, never below the source surface)."},
         "grid": {"$ref": "#/definitions/grid", "description": "Local height-field nodes (nx, ny); absent: the source resolution."},
-        "land_elevation_m": {"type": "number", "exclusiveMinimum": 0, "maximum": 10000, "description": "Elevation given to missing (land) nodes, metres positive up (default 10)."}
+        "land_elevation_m": {"type": "number", "exclusiveMinimum": 0, "maximum": 10000, "description": "Elevation given to missing (land) nodes, metres positive up (default 10)."},
+        "structures": {"type": "array", "items": {"type": "string", "minLength": 1}, "description": "Triangle meshes (OBJ, OFF, PLY, STL) of structures or wrecks over the seabed of any source; paths relative to the scenario file's folder. Each must be closed, reach beyond the region, or have its border buried below the gridded seabed."},
+        "mesh_coordinates": {"type": "string", "enum": ["local", "geographic"], "description": "Vertex coordinates of the mesh file (source mesh) and of the structures: local (default) = metres in the local frame, x east, y north, z up, about the frame origin; geographic = x longitude deg, y latitude deg, z elevation m positive up."}
       }
     },
     "seabed_clearance_m": {"type": "number", "minimum": 0, "maximum": 10000, "description": "Required vertical clearance above the seabed along every leg, metres (default 0, the paper's)."},

@@ -12,6 +12,7 @@
 #include "auvplan/geometry/height_field.hpp"
 #include "auvplan/geometry/interval_math.hpp"
 #include "evaluation/evaluator_detail.hpp"
+#include "evaluation/mesh_clearance.hpp"
 #include "evaluation/shape_checks.hpp"
 
 namespace auvplan {
@@ -510,6 +511,13 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
         record(r, ConstraintKind::seabed_clearance, leg, options_.clearance_margin_m - rec.clearance_m.lo());
       }
     }
+  }
+  // ---- mesh seabed / structures: the kernel's certified distance (mesh_clearance.hpp) ----
+  if (env.seabed_mesh) {
+    evaluation_detail::mesh_clearance_pass(
+        guard, *env.seabed_mesh, env.start, std::span<const Vec3>(pts.data(), ns),
+        std::span<LegRecord>(ws.legs_.data(), ns - 1), options_.clearance_margin_m, clear_lo, clear_hi,
+        [&](ConstraintKind kind, std::size_t leg, double amount) { record(r, kind, leg, amount); });
   }
   if (time_lo == kInf) time_lo = DBL_MAX;  // keep lo <= hi and a closed enclosure of +inf
   r.time_s = Interval(time_lo, time_hi);

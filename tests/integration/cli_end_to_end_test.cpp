@@ -316,6 +316,30 @@ fs::path paria_scenario(const TempDir& dir) {
   return copy;
 }
 
+// data/scenarios/mesh-ridge.json uses only committed meshes (tests/data/meshes/): a TIN seabed with
+// a ridge the route must climb over and a box wreck. Plan exits 0 (a feasible route was found; each
+// leg's clearance is the certified mesh distance) and the certificate proves the seabed clearance
+// of the chosen route's continuous curve against the mesh.
+TEST(CliEndToEnd, MeshSeabedScenarioPlansAndCertifiesTheClearance) {
+  TempDir dir;
+  const fs::path scenario = fs::path(AUVPLAN_SOURCE_DIR) / "data" / "scenarios" / "mesh-ridge.json";
+  const RunResult r = run_cli("plan " + quoted(scenario.string()) + " --seed 1 --population 20 --iterations 60 --out " +
+                                  quoted((dir / "out").string()),
+                              dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_valid_outputs(dir / "out");
+  const Json result = Json::parse(read_text(dir / "out" / "result.json"));
+  EXPECT_EQ(result["scenario"]["name"], "mesh-ridge");
+  // Both meshes are listed with their hashes.
+  ASSERT_EQ(result["provenance"]["data_files"].size(), 2U);
+  EXPECT_NE(result["provenance"]["data_files"][0]["path"].get<std::string>().find("ridge_tin.obj"), std::string::npos);
+  EXPECT_NE(result["provenance"]["data_files"][1]["path"].get<std::string>().find("wreck_box.stl"), std::string::npos);
+  const Json certificate = Json::parse(read_text(dir / "out" / "certificate.json"));
+  EXPECT_EQ(certificate["properties"]["seabed_clearance"]["verdict"], "proven") << certificate.dump();
+  // The margin is 10 m, so a proven clearance has a lower bound above it.
+  EXPECT_GT(certificate["min_vertical_clearance_m"][0].get<double>(), 10.0);
+}
+
 TEST(CliEndToEnd, RealPariaScenarioPlansWithProvenanceOfEveryDataFile) {
   if (!fs::is_directory(AUVPLAN_SHARED_DATA_DIR)) {
     GTEST_SKIP() << "shared data folder " << AUVPLAN_SHARED_DATA_DIR << " absent";

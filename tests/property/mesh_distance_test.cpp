@@ -228,6 +228,23 @@ std::string check_case(const TriangleMesh& mesh, const Segment3& s, const Q& exa
     problem = "contact claimed for a positive distance";
   }
   if (problem.empty() && d.nearest_triangle >= mesh.triangle_count()) problem = "nearest_triangle out of range";
+  // The unseeded traversal (MeshSeed::bvh_only, the evaluator's allocation-free query) must be as
+  // rigorous: same checks against the oracle (its statistics are not tallied).
+  if (problem.empty()) {
+    const auto unseeded = auvplan::segment_mesh_distance(auvplan::FpEnvironmentGuard(), mesh, s, auvplan::MeshSeed::bvh_only);
+    if (!unseeded) {
+      problem = "bvh_only: error " + unseeded.error().describe();
+    } else {
+      const double ulo = unseeded->distance_m.lo(), uhi = unseeded->distance_m.hi();
+      if (!(ulo >= 0.0) || !(ulo <= uhi) || !std::isfinite(uhi)) problem = "bvh_only: malformed interval";
+      if (problem.empty() && !(Q(ulo) * Q(ulo) <= exact_sq && exact_sq <= Q(uhi) * Q(uhi))) {
+        problem = "bvh_only: enclosure misses exact value";
+      }
+      if (problem.empty() && (exact_sq == 0) != (unseeded->in_contact == Verdict::Proven)) {
+        problem = "bvh_only: contact verdict wrong";
+      }
+    }
+  }
   if (!problem.empty()) {
     ++tally.violations;
     char buffer[512];

@@ -7,6 +7,7 @@
 
 #include "auvplan/environment/builtin_scenarios.hpp"
 #include "auvplan/environment/environment_builder.hpp"
+#include "auvplan/environment/scenario.hpp"
 #include "auvplan/evaluation/evaluator.hpp"
 #include "auvplan/evaluation/scenario_options.hpp"
 #include "support/synthetic_environment.hpp"
@@ -69,6 +70,17 @@ TEST(EvaluatorAllocation, EvaluateWithHeightFieldClearanceAllocatesNothing) {
   auto env = build_environment(*sc);
   ASSERT_TRUE(env);
   ASSERT_TRUE(env->seabed.has_value());
+  expect_no_allocation(std::make_shared<Environment>(std::move(*env)), evaluator_options_for(*sc));
+}
+
+// The mesh seabed path (a ridge TIN and a box wreck, data/scenarios/mesh-ridge.json): random
+// routes touch the ridge or pass it; the kernel's unseeded traversal allocates nothing.
+TEST(EvaluatorAllocation, EvaluateWithMeshClearanceAllocatesNothing) {
+  auto sc = load_scenario(std::string(AUVPLAN_SOURCE_DIR) + "/data/scenarios/mesh-ridge.json");
+  ASSERT_TRUE(sc) << sc.error().describe();
+  auto env = build_environment(*sc);
+  ASSERT_TRUE(env) << env.error().describe();
+  ASSERT_TRUE(env->seabed_mesh.has_value());
   expect_no_allocation(std::make_shared<Environment>(std::move(*env)), evaluator_options_for(*sc));
 }
 

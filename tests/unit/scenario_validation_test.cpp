@@ -245,7 +245,9 @@ TEST(ScenarioValidation, EverySchemaPropertyDocumentsItself) {
 // The examples point at ../../../shared/data from data/scenarios/, i.e. the shared folder beside
 // the project's checkout. From a checkout elsewhere (a worktree) the same text is validated with
 // its folder placed where those paths reach AUVPLAN_SHARED_DATA_DIR.
-std::string example_base_dir(const std::filesystem::path& file) {
+// Examples that use only committed files (no "shared/data" in their text) stay in their folder.
+std::string example_base_dir(const std::filesystem::path& file, const std::string& text) {
+  if (text.find("shared/data") == std::string::npos) return file.parent_path().string();
   const std::filesystem::path shared = std::filesystem::weakly_canonical(AUVPLAN_SHARED_DATA_DIR);
   const std::filesystem::path natural = std::filesystem::weakly_canonical(file.parent_path() / "../../../shared/data");
   if (natural == shared) return file.parent_path().string();
@@ -264,7 +266,7 @@ TEST(ScenarioValidation, ShippedExampleFilesAreValid) {
     std::ifstream in(entry.path());
     std::stringstream text;
     text << in.rdbuf();
-    auto sc = parse_scenario(text.str(), entry.path().string(), example_base_dir(entry.path()));
+    auto sc = parse_scenario(text.str(), entry.path().string(), example_base_dir(entry.path(), text.str()));
     EXPECT_TRUE(sc) << entry.path() << ": " << sc.error().describe();
   }
   EXPECT_GE(files, 4u);

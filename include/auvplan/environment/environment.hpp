@@ -10,6 +10,7 @@
 #include "auvplan/config.hpp"
 #include "auvplan/environment/current_grid.hpp"
 #include "auvplan/geometry/height_field.hpp"
+#include "auvplan/geometry/triangle_mesh.hpp"
 #include "auvplan/geometry/vec3.hpp"
 
 namespace auvplan {
@@ -48,6 +49,12 @@ struct Environment {
   Vec3 end;                            // local frame
   double auv_speed_mps = 0.9;          // water-relative speed V
   std::optional<HeightField> seabed;   // gridded bathymetry (the optimiser's fast path)
+  // Triangle-mesh seabed or structures (survey TIN, wreck), local frame, z up; docs/scenarios.md
+  // "Mesh seabeds and structures". Solid is every point whose upward vertical ray crosses the mesh
+  // an odd number of times; the builder proves the mesh is a mod-2 cycle wherever a route can go
+  // and that start and end are not in the solid, so a route that never touches the mesh never
+  // enters it. The evaluator's clearance to it is the certified Euclidean distance.
+  std::optional<TriangleMesh> seabed_mesh;
   CurrentGrid currents;
   std::vector<Hazard> hazards;
 };

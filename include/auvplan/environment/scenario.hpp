@@ -54,6 +54,10 @@ enum class BathymetrySourceKind { file, from_current_fill_mask, mesh, builtin };
 // How a geographic seabed is resampled on the regular local grid (docs/scenarios.md):
 // conservative_max never puts the seabed below the source surface; bilinear follows the source.
 enum class ResampleMode { conservative_max, bilinear };
+// How a mesh file's vertex coordinates are read (docs/scenarios.md "Mesh seabeds and structures"):
+// local: metres in the scenario's local frame (x east, y north, z up, origin at the frame origin);
+// geographic: x = longitude deg, y = latitude deg (WGS84), z = elevation m (positive up).
+enum class MeshCoordinates { local, geographic };
 
 struct ScenarioBathymetry {
   BathymetrySourceKind kind = BathymetrySourceKind::builtin;
@@ -64,6 +68,8 @@ struct ScenarioBathymetry {
   std::size_t nx = 0;              // local grid nodes; 0: from the source resolution
   std::size_t ny = 0;
   double land_elevation_m = 10.0;  // elevation given to missing (land) nodes, > 0
+  std::vector<std::string> structure_files;  // meshes over the seabed (wrecks, structures), resolved
+  MeshCoordinates mesh_coordinates = MeshCoordinates::local;  // of the mesh kind's file and structures
 };
 
 struct VehicleLimits {

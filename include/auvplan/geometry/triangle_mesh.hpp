@@ -32,6 +32,13 @@ struct TriangleMeshData;  // vertices, triangles, bounding-volume tree, FCL seed
 
 using TriangleIndices = std::array<std::uint32_t, 3>;
 
+// Where the certified search takes its first candidate triangle from. fcl: FCL's nearest
+// triangle (fast on big meshes, but FCL builds a query model per call, which allocates);
+// bvh_only: our own bounding-volume traversal alone (nearer child first), which allocates nothing
+// unless a triangle needs the exact (Epeck) fallback. Both give a certified enclosure; the bounds
+// can differ only by which triangles are certified before pruning (both contain the distance).
+enum class MeshSeed : std::uint8_t { fcl = 0, bvh_only = 1 };
+
 // Certified Euclidean distance from a segment to a mesh.
 struct MeshDistance {
   Interval distance_m;                // encloses min over the surface of the distance to the segment
@@ -81,7 +88,7 @@ class TriangleMesh {
 
   // The distance computation reads the implementation's data (geometry/triangle_mesh_distance.cpp).
   friend Expected<MeshDistance> segment_mesh_distance(const FpEnvironmentGuard& guard, const TriangleMesh& mesh,
-                                                      const Segment3& segment);
+                                                      const Segment3& segment, MeshSeed seed);
 
  private:
   explicit TriangleMesh(std::shared_ptr<const mesh_detail::TriangleMeshData> data) noexcept;
@@ -92,7 +99,9 @@ class TriangleMesh {
 // Both endpoints must be in the input domain (finite, |x| <= 1e7 m): non_finite_input or
 // out_of_domain otherwise. Any failure of CGAL or FCL is an internal error, never an abort.
 Expected<MeshDistance> segment_mesh_distance(const FpEnvironmentGuard& guard, const TriangleMesh& mesh,
-                                             const Segment3& segment);
+                                             const Segment3& segment, MeshSeed seed);
+Expected<MeshDistance> segment_mesh_distance(const FpEnvironmentGuard& guard, const TriangleMesh& mesh,
+                                             const Segment3& segment);  // MeshSeed::fcl
 Expected<MeshDistance> segment_mesh_distance(const TriangleMesh& mesh, const Segment3& segment);
 
 // "A vehicle of this hull radius following the segment certainly keeps clear of the mesh":
