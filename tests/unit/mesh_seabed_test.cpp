@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <span>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +20,8 @@
 #include "auvplan/environment/scenario.hpp"
 #include "auvplan/evaluation/evaluator.hpp"
 #include "auvplan/evaluation/scenario_options.hpp"
+#include "auvplan/random/random_stream.hpp"
+#include "support/test_seed.hpp"
 
 namespace auvplan {
 namespace {
@@ -307,6 +311,59 @@ TEST(MeshSeabed, GeographicVerticesArePutIntoTheLocalFrame) {
   EXPECT_EQ(env2->seabed_mesh->vertices()[1].x, expected.x);
   EXPECT_EQ(env2->seabed_mesh->vertices()[1].y, expected.y);
   EXPECT_EQ(env2->seabed_mesh->vertices()[1].z, -400.0);
+}
+
+// The evaluator skips the mesh query of legs that can neither violate nor be the closest. Over random
+// routes of the example scenario (TIN, wreck, 10 m margin), the route's enclosure must equal the
+// minimum over every leg queried directly, and the violations must be exactly the legs that touch
+// the mesh or whose lower bound is below the margin.
+TEST(MeshSeabed, SkippingFarLegsGivesTheSameEnclosureAndViolationsAsQueryingEveryLeg) {
+  auto sc = load_scenario(std::string(AUVPLAN_SOURCE_DIR) + "/data/scenarios/mesh-ridge.json");
+  ASSERT_TRUE(sc) << sc.error().describe();
+  auto built = build_environment(*sc);
+  ASSERT_TRUE(built) << built.error().describe();
+  auto env = std::make_shared<const Environment>(std::move(*built));
+  EvaluatorOptions options = evaluator_options_for(*sc);
+  options.max_recorded_violations = 200;  // record every leg's violation
+  auto ev = Evaluator::create(env, options);
+  ASSERT_TRUE(ev);
+  auto ws = ev->make_workspace();
+  RandomStream rs(testing::test_seed("MeshSeabed.SkippingFarLegs"));
+  const std::uint64_t cases = testing::scaled_cases(60);
+  std::size_t with_contact = 0, without = 0;
+  const RegionBox& box = env->region;
+  std::vector<Vec3> free(ev->route().free_point_count());
+  for (std::uint64_t n = 0; n < cases; ++n) {
+    // Free points anywhere in the box; every other route keeps them 5-40 m deep, which lets it
+    // pass over the ridge's crest (50 m) or not, depending on how the curve meets it.
+    for (Vec3& f : free) {
+      f = {rs.uniform(box.min_x_m, box.max_x_m), rs.uniform(box.min_y_m, box.max_y_m),
+           n % 2 == 0 ? rs.uniform(-40.0, -5.0) : rs.uniform(box.min_z_m, box.max_z_m)};
+    }
+    const EvaluationResult& r = ev->evaluate_free_points(free, ws);
+    const std::span<const Vec3> pts = ws.points();
+    double lo = std::numeric_limits<double>::infinity(), hi = lo;
+    std::vector<std::size_t> expected_legs;
+    ASSERT_EQ(pts.front(), env->start);
+    for (std::size_t leg = 0; leg + 1 < pts.size(); ++leg) {
+      auto m = segment_mesh_distance(FpEnvironmentGuard(), *env->seabed_mesh, Segment3{pts[leg], pts[leg + 1]},
+                                     MeshSeed::bvh_only);
+      ASSERT_TRUE(m);
+      lo = std::min(lo, m->distance_m.lo());
+      hi = std::min(hi, m->distance_m.hi());
+      if (m->in_contact == Verdict::Proven || m->distance_m.lo() < options.clearance_margin_m) expected_legs.push_back(leg);
+    }
+    EXPECT_EQ(r.min_clearance_m.lo(), lo) << "case " << n;
+    EXPECT_EQ(r.min_clearance_m.hi(), hi) << "case " << n;
+    std::vector<std::size_t> reported;
+    for (const ConstraintViolation& v : r.violations) {
+      if (v.kind == ConstraintKind::seabed_clearance) reported.push_back(v.leg);
+    }
+    EXPECT_EQ(reported, expected_legs) << "case " << n;
+    (hi == 0.0 ? with_contact : without) += 1;
+  }
+  EXPECT_GT(with_contact, 0u) << "some random routes must hit the ridge or the wreck";
+  EXPECT_GT(without, 0u) << "some random routes must clear the meshes";
 }
 
 }  // namespace
