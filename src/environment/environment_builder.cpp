@@ -720,6 +720,9 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
     auto grid = current_grid_from_geo(*geo_currents, *frame, env.region, nx, ny, unc);
     if (!grid) return Unexpected(grid.error());
     env.currents = std::move(*grid);
+    // The source is consumed: release it before the bathymetry is read, unless the seabed comes from
+    // its fill mask (docs/performance-data.md).
+    if (sc.bathymetry.kind != BathymetrySourceKind::from_current_fill_mask) geo_currents.reset();
   }
   if (sc.currents.kind == CurrentSourceKind::files && env.region.min_z_m < env.currents.z_edges_m.front()) {
     return fail(ErrorCode::position_outside_data,
@@ -753,6 +756,7 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
         auto data = bathymetry_from_fill_mask(*geo_currents);
         if (!data) return Unexpected(data.error());
         bathymetry = std::move(*data);
+        geo_currents.reset();
       }
       auto locator = detail::SourceGridLocator::create(bathymetry.grid, source_of(bathymetry.provenance));
       if (!locator) return Unexpected(locator.error());
