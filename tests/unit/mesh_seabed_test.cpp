@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "auvplan/certification/certificate_json.hpp"
+#include "auvplan/certification/route_certificate.hpp"
 #include "auvplan/environment/environment_builder.hpp"
 #include "auvplan/environment/scenario.hpp"
 #include "auvplan/evaluation/evaluator.hpp"
@@ -311,6 +313,40 @@ TEST(MeshSeabed, GeographicVerticesArePutIntoTheLocalFrame) {
   EXPECT_EQ(env2->seabed_mesh->vertices()[1].x, expected.x);
   EXPECT_EQ(env2->seabed_mesh->vertices()[1].y, expected.y);
   EXPECT_EQ(env2->seabed_mesh->vertices()[1].z, -400.0);
+}
+
+// The certifier checks the continuous curve against the mesh: the straight route at 100 m through
+// the ridge is never proven clear; the one at 30 m (20 m over the crest, margin 10 m) is proven,
+// with a clearance enclosure around the 20 m distance.
+TEST(MeshSeabed, CertifierNeverProvesACurveThroughTheRidgeAndProvesOneAboveIt) {
+  for (const double depth : {100.0, 30.0}) {
+    MeshScenarioSpec spec;
+    spec.depth_m = depth;
+    spec.clearance_m = 10.0;
+    auto sc = mesh_scenario(spec);
+    ASSERT_TRUE(sc) << sc.error().describe();
+    auto built = build_environment(*sc);
+    ASSERT_TRUE(built) << built.error().describe();
+    auto env = std::make_shared<const Environment>(std::move(*built));
+    auto certifier = Certifier::create(env, certify_options_for(evaluator_options_for(*sc), 0.0));
+    ASSERT_TRUE(certifier) << certifier.error().describe();
+    std::vector<Vec3> free(4);
+    for (std::size_t k = 0; k < free.size(); ++k) {
+      free[k] = env->start + (static_cast<double>(k + 1) / 5.0) * (env->end - env->start);
+    }
+    auto cert = certifier->certify_free_points(free);
+    ASSERT_TRUE(cert) << cert.error().describe();
+    const PropertyCertificate& clearance = cert->at(CertifiedProperty::seabed_clearance);
+    if (depth == 100.0) {
+      EXPECT_NE(clearance.verdict, Verdict::Proven) << "a curve through the ridge must not be certified";
+      EXPECT_LE(cert->min_vertical_clearance_m.lo(), 0.0);
+    } else {
+      EXPECT_EQ(clearance.verdict, Verdict::Proven);
+      EXPECT_GT(cert->min_vertical_clearance_m.lo(), 10.0);
+      EXPECT_LE(cert->min_vertical_clearance_m.lo(), 20.0);
+      EXPECT_GE(cert->min_vertical_clearance_m.hi(), 20.0 - 1e-6);
+    }
+  }
 }
 
 // The evaluator skips the mesh query of legs that can neither violate nor be the closest. Over random
