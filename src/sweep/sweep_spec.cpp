@@ -113,6 +113,16 @@ std::vector<double> number_list(const Json& value, const std::string& path, doub
   return out;
 }
 
+Json levels_json(const std::vector<UncertaintyLevel>& levels) {
+  Json out = Json::array();
+  for (const UncertaintyLevel& l : levels) {
+    out.push_back({{"theta_deg", l.theta_deg},
+                   {"phi_mps", l.phi_mps},
+                   {"hazard_radius_m", l.hazard_radius_m ? Json(*l.hazard_radius_m) : Json(nullptr)}});
+  }
+  return out;
+}
+
 std::string resolve_reference(const std::string& reference, std::string_view base_dir) {
   const std::string prefix = "builtin:";
   if (reference.rfind(prefix, 0) == 0) return reference;
@@ -188,12 +198,7 @@ std::string job_key(const SweepSpec& spec, const SweepJob& job) {
   // are left out, so that a sweep extended with more seeds reuses the jobs it already has.
   Json settings;
   settings["optimiser"] = {{"population", spec.population}, {"iterations", spec.iterations}};
-  Json levels = Json::array();
-  for (const TestLevel& l : test_levels(spec, job)) {
-    levels.push_back({{"theta_deg", l.theta_deg},
-                      {"phi_mps", l.phi_mps},
-                      {"hazard_radius_m", l.hazard_radius_m ? Json(*l.hazard_radius_m) : Json(nullptr)}});
-  }
+  const Json levels = levels_json(test_levels(spec, job));
   settings["monte_carlo"] = {{"samples", spec.samples},
                              {"truncate", spec.truncate},
                              {"field", spec.global_field ? "global" : "per_cell"},
@@ -318,13 +323,14 @@ Expected<SweepSpec> parse_sweep_spec(std::string_view json_text, std::string_vie
   }
 
   // A grid of (theta, phi): the product, theta-major, as the paper's Table 7.
-  auto read_grid = [&](const Json& g, const std::string& path, std::vector<double>& thetas, std::vector<double>& phis,
-                       std::optional<double>& radius) {
+  auto read_grid = [&](const Json& g, const std::string& path) {
+    std::vector<UncertaintyLevel> levels;
     if (!g.is_object()) {
       problems.add(path, "expected an object with theta_deg and phi_mps arrays");
-      return;
+      return levels;
     }
     reject_unknown(g, path, {"theta_deg", "phi_mps", "hazard_radius_m"}, problems);
+    std::vector<double> thetas, phis;
     if (!g.contains("theta_deg")) {
       problems.add(join_path(path, "theta_deg"), "required: an array of direction half-widths (degrees)");
     } else {
@@ -335,17 +341,17 @@ Expected<SweepSpec> parse_sweep_spec(std::string_view json_text, std::string_vie
     } else {
       phis = number_list(g["phi_mps"], join_path(path, "phi_mps"), 0.0, 5.0, problems, "m/s");
     }
-    if (g.contains("hazard_radius_m")) radius = number_in(g["hazard_radius_m"], join_path(path, "hazard_radius_m"), 0.0, 1e6, problems, "metres");
+    std::optional<double> radius;
+    if (g.contains("hazard_radius_m")) {
+      radius = number_in(g["hazard_radius_m"], join_path(path, "hazard_radius_m"), 0.0, 1e6, problems, "metres");
+    }
+    for (double t : thetas) {
+      for (double p : phis) levels.push_back({t, p, radius});
+    }
+    return levels;
   };
 
-  if (doc.contains("planning")) {
-    std::vector<double> thetas, phis;
-    std::optional<double> radius;
-    read_grid(doc["planning"], "planning", thetas, phis, radius);
-    for (double t : thetas) {
-      for (double p : phis) spec.planning.push_back({t, p, radius});
-    }
-  }
+  if (doc.contains("planning")) spec.planning = read_grid(doc["planning"], "planning");
 
   if (doc.contains("monte_carlo")) {
     const Json& mc = doc["monte_carlo"];
@@ -372,14 +378,7 @@ Expected<SweepSpec> parse_sweep_spec(std::string_view json_text, std::string_vie
           problems.add("monte_carlo.field", "expected \"per_cell\" or \"global\", got " + mc["field"].dump());
         }
       }
-      if (mc.contains("levels")) {
-        std::vector<double> thetas, phis;
-        std::optional<double> radius;
-        read_grid(mc["levels"], "monte_carlo.levels", thetas, phis, radius);
-        for (double t : thetas) {
-          for (double p : phis) spec.levels.push_back({t, p, radius});
-        }
-      }
+      if (mc.contains("levels")) spec.levels = read_grid(mc["levels"], "monte_carlo.levels");
     }
   }
 
@@ -398,17 +397,8 @@ Expected<SweepSpec> parse_sweep_spec(std::string_view json_text, std::string_vie
   canonical["strategies"] = spec.strategies;
   canonical["seeds"] = spec.seeds;
   canonical["optimiser"] = {{"population", spec.population}, {"iterations", spec.iterations}};
-  Json planning = Json::array();
-  for (const PlanningUncertainty& p : spec.planning) {
-    planning.push_back({{"theta_deg", p.theta_deg}, {"phi_mps", p.phi_mps},
-                        {"hazard_radius_m", p.hazard_radius_m ? Json(*p.hazard_radius_m) : Json(nullptr)}});
-  }
-  canonical["planning"] = planning;
-  Json levels = Json::array();
-  for (const TestLevel& l : spec.levels) {
-    levels.push_back({{"theta_deg", l.theta_deg}, {"phi_mps", l.phi_mps},
-                      {"hazard_radius_m", l.hazard_radius_m ? Json(*l.hazard_radius_m) : Json(nullptr)}});
-  }
+  canonical["planning"] = levels_json(spec.planning);
+  const Json levels = levels_json(spec.levels);
   canonical["monte_carlo"] = {{"samples", spec.samples}, {"truncate", spec.truncate},
                               {"field", spec.global_field ? "global" : "per_cell"}, {"levels", levels}};
   spec.canonical_json = canonical.dump();

@@ -20,19 +20,17 @@
 
 namespace auvplan::sweep {
 
-// The uncertainty a route is planned under, overriding the scenario's (phi, theta, hazard radius).
-struct PlanningUncertainty {
+// One uncertainty level: the half-widths of the current's direction and speed intervals and the
+// hazard position radius (absent: each hazard's own radius in its scenario). A sweep uses it twice:
+// the uncertainty a route is planned under (overriding the scenario's), and a level at which the
+// chosen route is flown through Monte Carlo realisations.
+struct UncertaintyLevel {
   double theta_deg = 0.0;
   double phi_mps = 0.0;
-  std::optional<double> hazard_radius_m;  // absent: the scenario's own
+  std::optional<double> hazard_radius_m;
 };
-
-// One level at which the chosen route is flown through Monte Carlo realisations.
-struct TestLevel {
-  double theta_deg = 0.0;
-  double phi_mps = 0.0;
-  std::optional<double> hazard_radius_m;  // absent: each hazard's own radius in the scenario
-};
+using PlanningUncertainty = UncertaintyLevel;
+using TestLevel = UncertaintyLevel;
 
 struct SweepScenario {
   std::string reference;      // as written in the sweep file (a built-in name or a path)
