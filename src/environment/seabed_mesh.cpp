@@ -142,7 +142,7 @@ Expected<TriangleMesh> assemble_seabed_mesh(const std::vector<std::string>& path
   std::vector<Edge> edges;
   edges.reserve(3 * triangles.size());
   for (std::uint32_t t = 0; t < triangles.size(); ++t) {
-    for (int k = 0; k < 3; ++k) {
+    for (std::size_t k = 0; k < 3; ++k) {
       std::uint32_t a = id[triangles[t][k]], b = id[triangles[t][(k + 1) % 3]];
       if (a == b) continue;  // a zero-length edge is a point, it bounds nothing
       if (a > b) std::swap(a, b);
