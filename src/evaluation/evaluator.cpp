@@ -26,9 +26,10 @@ bool finite_all(std::span<const double> v) noexcept {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
 }
 
-evaluation_detail::SeabedGridView seabed_view(const HeightField& field) noexcept {
-  return {field.origin_x_m(), field.origin_y_m(), field.spacing_x_m(), field.spacing_y_m(),
-          field.nx(),         field.ny(),         field.elevations_m().data()};
+evaluation_detail::SeabedGridView seabed_view(const HeightField& field, const std::vector<double>& node_x_m,
+                                             const std::vector<double>& node_y_m) noexcept {
+  return {field.origin_x_m(), field.origin_y_m(), field.spacing_x_m(),   field.spacing_y_m(), field.nx(),
+          field.ny(),         field.elevations_m().data(), node_x_m.data(), node_y_m.data()};
 }
 }  // namespace
 
@@ -79,6 +80,11 @@ Evaluator::Evaluator(std::shared_ptr<const Environment> environment, const Evalu
       frame_(frame),
       currents_(std::move(currents)) {
   const FpEnvironmentGuard guard;
+  if (environment_->seabed) {
+    const HeightField& f = *environment_->seabed;
+    seabed_node_x_m_ = evaluation_detail::node_coordinate_table(f.origin_x_m(), f.spacing_x_m(), f.nx());
+    seabed_node_y_m_ = evaluation_detail::node_coordinate_table(f.origin_y_m(), f.spacing_y_m(), f.ny());
+  }
   if (options_.max_pitch_deg >= 90.0) {
     tan_max_pitch_ = Interval::entire();
   } else {
@@ -199,7 +205,8 @@ void Evaluator::sample_route(std::span<const Vec3> free_points, EvaluatorWorkspa
   }
 }
 
-const EvaluationResult& Evaluator::evaluate(std::span<const double> decision, EvaluatorWorkspace& ws) const noexcept {
+const EvaluationResult& Evaluator::evaluate(std::span<const double> decision, EvaluatorWorkspace& ws,
+                                            SmoothnessMode smoothness) const noexcept {
   if (decision.size() != decision_size() || !finite_all(decision)) {
     EvaluationResult& r = ws.result_;
     r.violations.clear();
@@ -218,11 +225,11 @@ const EvaluationResult& Evaluator::evaluate(std::span<const double> decision, Ev
   // rounding mode (test ResultsDoNotDependOnTheCallersRoundingModeOrFlushToZero).
   const FpEnvironmentGuard guard;
   frame_.to_local(decision, ws.free_points_);
-  return evaluate_free_points(ws.free_points_, ws);
+  return evaluate_free_points(ws.free_points_, ws, smoothness);
 }
 
-const EvaluationResult& Evaluator::evaluate_free_points(std::span<const Vec3> free_points,
-                                                        EvaluatorWorkspace& ws) const noexcept {
+const EvaluationResult& Evaluator::evaluate_free_points(std::span<const Vec3> free_points, EvaluatorWorkspace& ws,
+                                                        SmoothnessMode smoothness) const noexcept {
   bool ok = free_points.size() == route_.free_point_count();
   for (std::size_t i = 0; ok && i < free_points.size(); ++i) ok = in_input_domain(free_points[i]);
   if (!ok) {
@@ -234,7 +241,7 @@ const EvaluationResult& Evaluator::evaluate_free_points(std::span<const Vec3> fr
   // do not depend on the caller's rounding mode or FTZ/DAZ.
   const FpEnvironmentGuard guard;
   sample_route(free_points, ws);
-  evaluate_sampled(guard, ws);
+  evaluate_sampled(guard, ws, smoothness);
   return ws.result_;
 }
 
@@ -256,7 +263,8 @@ void sort_crossings(Crossing* c, std::size_t n) noexcept {
 
 }  // namespace
 
-void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorkspace& ws) const noexcept {
+void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorkspace& ws,
+                                 SmoothnessMode smoothness) const noexcept {
   const Environment& env = *environment_;
   EvaluationResult& r = ws.result_;
   r.violations.clear();
@@ -287,7 +295,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
   const std::vector<double>& ze = currents_.z_edges_m();
   const std::vector<double>* edges[3] = {&xe, &ye, &ze};
   const bool have_seabed = env.seabed.has_value();
-  const evaluation_detail::SeabedGridView seabed = have_seabed ? seabed_view(*env.seabed) : evaluation_detail::SeabedGridView{};
+  const evaluation_detail::SeabedGridView seabed = have_seabed ? seabed_view(*env.seabed, seabed_node_x_m_, seabed_node_y_m_) : evaluation_detail::SeabedGridView{};
   double time_lo = 0.0;
   double time_hi = 0.0;
   Interval length(0.0);
@@ -458,10 +466,10 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
     if (have_seabed) {
       std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
       const bool over_grid =
-          evaluation_detail::cell_range(seabed.origin_x_m, seabed.spacing_x_m, seabed.nx, std::min(p.x, q.x),
-                                        std::max(p.x, q.x), i0, i1) &&
-          evaluation_detail::cell_range(seabed.origin_y_m, seabed.spacing_y_m, seabed.ny, std::min(p.y, q.y),
-                                        std::max(p.y, q.y), j0, j1);
+          evaluation_detail::cell_range(seabed.origin_x_m, seabed.spacing_x_m, seabed.nx, seabed.node_x_m,
+                                        std::min(p.x, q.x), std::max(p.x, q.x), i0, i1) &&
+          evaluation_detail::cell_range(seabed.origin_y_m, seabed.spacing_y_m, seabed.ny, seabed.node_y_m,
+                                        std::min(p.y, q.y), std::max(p.y, q.y), j0, j1);
       if (!over_grid) {
         record(r, ConstraintKind::outside_bathymetry, leg, 1.0);
         rec.clearance_m = Interval(-kInf, kInf);
@@ -588,12 +596,16 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
   // ---- vehicle turning limit and smoothness (plain doubles; docs/evaluator.md) ----
   route_.sample_first_derivative(ws.control_, ws.first_derivative_);
   route_.sample_second_derivative(ws.control_, ws.second_derivative_);
-  const evaluation_detail::ShapeSummary shape = evaluation_detail::check_shape(
-      pts, ws.first_derivative_, ws.second_derivative_, options_,
-      [&](std::size_t s, double amount) { record(r, ConstraintKind::turning_radius, s, amount); });
-  r.p1_rad = shape.p1_rad;
-  r.p2_rad = shape.p2_rad;
-  r.smoothness = options_.w1 * shape.p1_rad + options_.w2 * shape.p2_rad;
+  evaluation_detail::check_turning(pts, ws.first_derivative_, ws.second_derivative_, options_,
+                                   [&](std::size_t s, double amount) { record(r, ConstraintKind::turning_radius, s, amount); });
+  if (smoothness == SmoothnessMode::compute) {
+    const evaluation_detail::ShapeSummary shape = evaluation_detail::route_smoothness(pts, options_);
+    r.p1_rad = shape.p1_rad;
+    r.p2_rad = shape.p2_rad;
+    r.smoothness = options_.w1 * shape.p1_rad + options_.w2 * shape.p2_rad;
+  } else {
+    r.p1_rad = r.p2_rad = r.smoothness = std::numeric_limits<double>::quiet_NaN();
+  }
 }
 
 }  // namespace auvplan

@@ -71,12 +71,16 @@ inline AxisCells locate_axis(const std::vector<double>& edges, double pa, double
 }
 
 // A view of a gridded seabed (node elevations, z up): used to decide rigorously whether a leg
-// lies over the grid before asking the kernel for its clearance.
+// lies over the grid before asking the kernel for its clearance. node_x_m / node_y_m hold the
+// enclosures [lo, hi] of the node coordinates origin + i * spacing (interleaved lo, hi), tabulated
+// once by the Evaluator (node_coordinate below) instead of two interval products per leg.
 struct SeabedGridView {
   double origin_x_m = 0.0, origin_y_m = 0.0;
   double spacing_x_m = 1.0, spacing_y_m = 1.0;
   std::size_t nx = 0, ny = 0;  // nodes
   const double* elevation_m = nullptr;
+  const double* node_x_m = nullptr;  // 2 nx values
+  const double* node_y_m = nullptr;  // 2 ny values
   [[nodiscard]] double node(std::size_t i, std::size_t j) const noexcept { return elevation_m[j * nx + i]; }
 };
 
@@ -85,11 +89,28 @@ inline Interval node_coordinate(double origin, double spacing, std::size_t i) no
   return Interval(origin) + Interval(static_cast<double>(i)) * Interval(spacing);
 }
 
+// The table SeabedGridView::node_*_m of one axis: lo, hi of node_coordinate for every node.
+inline std::vector<double> node_coordinate_table(double origin, double spacing, std::size_t nodes) {
+  std::vector<double> table(2 * nodes);
+  for (std::size_t i = 0; i < nodes; ++i) {
+    const Interval c = node_coordinate(origin, spacing, i);
+    table[2 * i] = c.lo();
+    table[2 * i + 1] = c.hi();
+  }
+  return table;
+}
+
 // Cells [first, last] of one axis whose closed extent can meet [lo, hi] (rigorous: node
-// coordinates are enclosed); false when [lo, hi] is not provably within the grid.
-inline bool cell_range(double origin, double spacing, std::size_t nodes, double lo, double hi, std::size_t& first,
-                       std::size_t& last) noexcept {
-  if (!(lo >= origin) || !(node_coordinate(origin, spacing, nodes - 1).lo() >= hi)) return false;
+// coordinates are enclosed, `node` is that axis's table); false when [lo, hi] is not provably
+// within the grid. The result is first = the largest cell whose upper node enclosure lies below
+// lo (else 0) and last = the largest cell from first whose lower node enclosure is <= hi: the
+// walks below find it from any start, so the start is only a guess (a plain floor of the scaled
+// coordinate).
+inline bool cell_range(double origin, double spacing, std::size_t nodes, const double* node, double lo, double hi,
+                       std::size_t& first, std::size_t& last) noexcept {
+  auto node_lo = [&](std::size_t i) { return node[2 * i]; };
+  auto node_hi = [&](std::size_t i) { return node[2 * i + 1]; };
+  if (!(lo >= origin) || !(node_lo(nodes - 1) >= hi)) return false;
   const std::size_t cells = nodes - 1;
   auto clamp_cell = [&](double v) {
     const double f = std::floor((v - origin) / spacing);
@@ -97,11 +118,11 @@ inline bool cell_range(double origin, double spacing, std::size_t nodes, double 
     return std::min(cells - 1, static_cast<std::size_t>(f));
   };
   first = clamp_cell(lo);
-  while (first > 0 && node_coordinate(origin, spacing, first).hi() >= lo) --first;
-  while (first + 1 < cells && node_coordinate(origin, spacing, first + 1).hi() < lo) ++first;
+  while (first > 0 && node_hi(first) >= lo) --first;
+  while (first + 1 < cells && node_hi(first + 1) < lo) ++first;
   last = std::max(first, clamp_cell(hi));
-  while (last + 1 < cells && node_coordinate(origin, spacing, last + 1).lo() <= hi) ++last;
-  while (last > first && node_coordinate(origin, spacing, last).lo() > hi) --last;
+  while (last + 1 < cells && node_lo(last + 1) <= hi) ++last;
+  while (last > first && node_lo(last) > hi) --last;
   return true;
 }
 

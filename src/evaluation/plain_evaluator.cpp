@@ -59,7 +59,8 @@ double plain_vertical_clearance(const HeightField& f, const Vec3& p, const Vec3&
 
 }  // namespace
 
-PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision, EvaluatorWorkspace& ws) const noexcept {
+PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision, EvaluatorWorkspace& ws,
+                                               SmoothnessMode smoothness) const noexcept {
   const Evaluator& ev = *rigorous_;
   PlainEvaluationResult out;
   if (decision.size() != ev.decision_size()) {
@@ -213,12 +214,16 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
   out.danger_hi = danger_hi;
   ev.route_.sample_first_derivative(ws.control_, ws.first_derivative_);
   ev.route_.sample_second_derivative(ws.control_, ws.second_derivative_);
-  const evaluation_detail::ShapeSummary shape = evaluation_detail::check_shape(
-      pts, ws.first_derivative_, ws.second_derivative_, opt,
-      [&](std::size_t, double amount) { violate(amount * opt.min_turning_radius_m); });
-  out.p1_rad = shape.p1_rad;
-  out.p2_rad = shape.p2_rad;
-  out.smoothness = opt.w1 * shape.p1_rad + opt.w2 * shape.p2_rad;
+  evaluation_detail::check_turning(pts, ws.first_derivative_, ws.second_derivative_, opt,
+                                   [&](std::size_t, double amount) { violate(amount * opt.min_turning_radius_m); });
+  if (smoothness == SmoothnessMode::compute) {
+    const evaluation_detail::ShapeSummary shape = evaluation_detail::route_smoothness(pts, opt);
+    out.p1_rad = shape.p1_rad;
+    out.p2_rad = shape.p2_rad;
+    out.smoothness = opt.w1 * shape.p1_rad + opt.w2 * shape.p2_rad;
+  } else {
+    out.p1_rad = out.p2_rad = out.smoothness = std::numeric_limits<double>::quiet_NaN();
+  }
   out.feasible = violations == 0;
   return out;
 }

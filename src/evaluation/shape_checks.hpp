@@ -29,10 +29,10 @@ inline double wrap_angle(double a) noexcept {
   return a;
 }
 
+// The vehicle's turning limit (a constraint: reported through on_violation(sample, amount)).
 template <class OnTurningViolation>
-ShapeSummary check_shape(std::span<const Vec3> pts, std::span<const Vec3> d1, std::span<const Vec3> d2,
-                         const EvaluatorOptions& options, OnTurningViolation&& on_violation) {
-  ShapeSummary out;
+void check_turning(std::span<const Vec3> pts, std::span<const Vec3> d1, std::span<const Vec3> d2,
+                   const EvaluatorOptions& options, OnTurningViolation&& on_violation) {
   const std::size_t ns = pts.size();
   const double radius = options.min_turning_radius_m;
   // Turning radius, polyline: an arc of radius R tangent to two consecutive legs meeting at angle
@@ -63,7 +63,12 @@ ShapeSummary check_shape(std::span<const Vec3> pts, std::span<const Vec3> d1, st
       }
     }
   }
-  // P1: horizontal heading changes; P2: pitch changes (default) or the seed's y-z angle.
+}
+
+// Smoothness P1: horizontal heading changes; P2: pitch changes (default) or the seed's y-z angle.
+inline ShapeSummary route_smoothness(std::span<const Vec3> pts, const EvaluatorOptions& options) noexcept {
+  ShapeSummary out;
+  const std::size_t ns = pts.size();
   bool have_heading = false;
   bool have_vertical = false;
   double heading = 0.0;

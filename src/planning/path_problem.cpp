@@ -81,7 +81,10 @@ std::unique_ptr<optimise::EvaluationWorkspace> PathProblem::make_workspace() con
 Expected<optimise::IntervalFitness> PathProblem::evaluate(std::span<const double> decision,
                                                           optimise::EvaluationWorkspace& workspace) const {
   auto& ws = static_cast<PathWorkspace&>(workspace);
-  const EvaluationResult& r = evaluator_->evaluate(decision, ws.evaluator);
+  // The search needs no smoothness (algorithms.md 2.10: it only picks among the final archive), so
+  // it is skipped here and computed by smoothness() for the archive members; the rest of the
+  // result is bit-identical to a full evaluation (docs/evaluator.md, "Smoothness").
+  const EvaluationResult& r = evaluator_->evaluate(decision, ws.evaluator, SmoothnessMode::skip);
   optimise::IntervalFitness fitness;
   const bool infinite_time = !(r.time_s.hi() <= kTimeCap_s);
   const double time_lo = std::min(r.time_s.lo(), kTimeCap_s);
@@ -102,6 +105,14 @@ Expected<optimise::IntervalFitness> PathProblem::evaluate(std::span<const double
   for (std::size_t v = 0; v < recorded; ++v) reasons |= 1u << static_cast<unsigned>(r.violations[v].kind);
   fitness.reason_flags = reasons;
   return fitness;
+}
+
+double PathProblem::smoothness(std::span<const double> decision, const optimise::IntervalFitness& fitness) const {
+  static_cast<void>(fitness);
+  // Called for the few archive members at the end of a run: a fresh workspace keeps this const
+  // and thread-safe; the value is the one a full evaluate() reports.
+  EvaluatorWorkspace ws = evaluator_->make_workspace();
+  return evaluator_->evaluate(decision, ws).smoothness;
 }
 
 std::vector<double> PathProblem::hypervolume_reference() const {

@@ -5,9 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "auvplan/environment/builtin_scenarios.hpp"
+#include "auvplan/environment/environment_builder.hpp"
+#include "auvplan/evaluation/scenario_options.hpp"
+#include "auvplan/optimise/optimiser.hpp"
+#include "auvplan/optimise/sboa_strategy.hpp"
+#include "auvplan/planning/path_problem.hpp"
 #include "auvplan/planning/planner.hpp"
 #include "support/test_seed.hpp"
 
@@ -61,6 +67,44 @@ TEST(PlanMap1, PaperSettingsGiveASpreadArchiveOfFeasibleRoutesTradingTimeAgainst
   for (std::size_t k = 1; k < front.size(); ++k) EXPECT_LE(front[k].second, front[k - 1].second + 1e-12);
   EXPECT_GT(front.back().first - front.front().first, 100.0) << "times do not spread (s)";
   EXPECT_GT(front.front().second - front.back().second, 0.05) << "dangers do not spread";
+}
+
+// Determinism on the real problem (the golden tests use ZDT): a short Map 1 plan gives the same
+// archive at 1 and 2 threads, and the smoothness the search skips (PathProblem evaluates with
+// SmoothnessMode::skip) is the one a full evaluation reports for every archive member.
+TEST(PlanMap1, ShortPlanIsThreadIndependentAndArchiveSmoothnessIsTheFullEvaluations) {
+  auto scenario = builtin_scenario("paper-map1");
+  ASSERT_TRUE(scenario.has_value()) << scenario.error().describe();
+  auto built = build_environment(*scenario);
+  ASSERT_TRUE(built.has_value()) << built.error().describe();
+  auto env = std::make_shared<const Environment>(std::move(*built));
+  auto ev = Evaluator::create(env, evaluator_options_for(*scenario));
+  ASSERT_TRUE(ev.has_value()) << ev.error().describe();
+  auto evaluator = std::make_shared<const Evaluator>(std::move(*ev));
+  const PathProblem problem(evaluator);
+  optimise::OptimiserOptions options;
+  options.seed = testing::test_seed("PlanMap1.Threads", 11);
+  options.population_size = 30;
+  options.budget.max_iterations = 40;
+  options.mutation.block_size = 3;
+  std::uint64_t hash[2] = {0, 0};
+  for (std::size_t threads : {1u, 2u}) {
+    options.threads = threads;
+    optimise::SboaStrategy sboa;
+    auto run = optimise::optimise(problem, sboa, options);
+    ASSERT_TRUE(run.has_value()) << run.error().describe();
+    hash[threads - 1] = optimise::archive_hash(*run);
+    auto ws = evaluator->make_workspace();
+    for (const optimise::ArchiveEntry& e : run->archive) {
+      EXPECT_TRUE(std::isnan(e.fitness.smoothness)) << "the search is expected to skip the smoothness";
+      const EvaluationResult& full = evaluator->evaluate(e.decision, ws);
+      EXPECT_EQ(e.smoothness, full.smoothness);
+      EXPECT_EQ(e.fitness.objectives[0].lo(), full.time_s.lo());
+      EXPECT_EQ(e.fitness.constraint_violation, full.constraint_violation);
+    }
+  }
+  std::printf("[ archive  ] %016llx\n", static_cast<unsigned long long>(hash[0]));
+  EXPECT_EQ(hash[0], hash[1]);
 }
 
 }  // namespace

@@ -130,6 +130,48 @@ TEST(Evaluator, ResultsDoNotDependOnTheCallersRoundingModeOrFlushToZero) {
   }
 }
 
+// SmoothnessMode::skip (what the optimiser's PathProblem uses) leaves out P1, P2, S and nothing
+// else: every other field, the per-leg records and the violations are bit-identical.
+TEST(Evaluator, SkippingTheSmoothnessChangesNothingElse) {
+  auto env = testing::make_synthetic_environment();
+  auto ev = Evaluator::create(env, {});
+  ASSERT_TRUE(ev);
+  auto full_ws = ev->make_workspace();
+  auto skip_ws = ev->make_workspace();
+  RandomStream rs(auvplan::testing::test_seed("Evaluator.SkipSmoothness"));
+  const auto ub = ev->frame().upper_bounds();
+  const auto cases = auvplan::testing::scaled_cases(300);
+  std::size_t infeasible = 0;
+  for (std::uint64_t n = 0; n < cases; ++n) {
+    std::vector<double> d(ub.size());
+    for (std::size_t i = 0; i < d.size(); ++i) d[i] = rs.uniform(0.0, ub[i]);
+    const EvaluationResult& full = ev->evaluate(d, full_ws);
+    const EvaluationResult& skip = ev->evaluate(d, skip_ws, SmoothnessMode::skip);
+    infeasible += full.feasible() ? 0 : 1;
+    EXPECT_TRUE(std::isfinite(full.smoothness)) << n;
+    EXPECT_TRUE(std::isnan(skip.smoothness) && std::isnan(skip.p1_rad) && std::isnan(skip.p2_rad)) << n;
+    EXPECT_EQ(skip.time_s, full.time_s) << n;
+    EXPECT_EQ(skip.danger, full.danger) << n;
+    EXPECT_EQ(skip.min_clearance_m, full.min_clearance_m) << n;
+    EXPECT_EQ(skip.length_m, full.length_m) << n;
+    EXPECT_EQ(skip.constraint_violation, full.constraint_violation) << n;
+    EXPECT_EQ(skip.feasibility, full.feasibility) << n;
+    EXPECT_EQ(skip.violation_count, full.violation_count) << n;
+    ASSERT_EQ(skip.violations.size(), full.violations.size()) << n;
+    for (std::size_t v = 0; v < skip.violations.size(); ++v) {
+      EXPECT_EQ(skip.violations[v].kind, full.violations[v].kind) << n;
+      EXPECT_EQ(skip.violations[v].leg, full.violations[v].leg) << n;
+      EXPECT_EQ(skip.violations[v].amount, full.violations[v].amount) << n;
+    }
+    for (std::size_t leg = 0; leg < skip_ws.legs().size(); ++leg) {
+      EXPECT_EQ(skip_ws.legs()[leg].time_s, full_ws.legs()[leg].time_s) << n;
+      EXPECT_EQ(skip_ws.legs()[leg].clearance_m, full_ws.legs()[leg].clearance_m) << n;
+    }
+  }
+  // Uniform decisions over the whole box: most routes are infeasible, some are not.
+  EXPECT_GT(infeasible, 0u);
+}
+
 TEST(Evaluator, StraightLegTimeIsLengthOverGroundSpeedWithoutCurrent) {
   auto env = small_environment(4, 1, 1, 0.0, 0.0, 0.0, 0.0);
   env->start = {100, 500, -50};
@@ -437,36 +479,34 @@ TEST(CurrentWindow, HullCoversTheSnapshotsInForceAndUnwrapsDirections) {
 TEST(Smoothness, HandCasesForP1AndPitchP2) {
   EvaluatorOptions o;
   o.min_turning_radius_m = 0.0;
-  const std::vector<Vec3> zero(4);
   const std::vector<Vec3> square = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}};
-  auto s = evaluation_detail::check_shape(square, zero, zero, o, [](std::size_t, double) {});
+  auto s = evaluation_detail::route_smoothness(square, o);
   EXPECT_NEAR(s.p1_rad, kPi, 1e-12);
   EXPECT_NEAR(s.p2_rad, 0.0, 1e-12);
   const std::vector<Vec3> ramp = {{0, 0, 0}, {10, 0, 0}, {20, 0, 10}, {30, 0, 10}};
-  s = evaluation_detail::check_shape(ramp, zero, zero, o, [](std::size_t, double) {});
+  s = evaluation_detail::route_smoothness(ramp, o);
   EXPECT_NEAR(s.p1_rad, 0.0, 1e-12);
   EXPECT_NEAR(s.p2_rad, kPi / 2, 1e-12);  // up 45 deg, down 45 deg
   // Heading wrap: from 170 deg to -170 deg is a 20 deg turn, not 340.
   const double a = 170 * kPi / 180;
   const std::vector<Vec3> wrap = {{0, 0, 0}, {std::cos(a), std::sin(a), 0}, {std::cos(a) + std::cos(-a), std::sin(a) + std::sin(-a), 0}};
-  s = evaluation_detail::check_shape(wrap, zero, zero, o, [](std::size_t, double) {});
+  s = evaluation_detail::route_smoothness(wrap, o);
   EXPECT_NEAR(s.p1_rad, 20 * kPi / 180, 1e-12);
   // A zero-length leg carries the previous heading.
   const std::vector<Vec3> repeated = {{0, 0, 0}, {10, 0, 0}, {10, 0, 0}, {10, 10, 0}};
-  s = evaluation_detail::check_shape(repeated, zero, zero, o, [](std::size_t, double) {});
+  s = evaluation_detail::route_smoothness(repeated, o);
   EXPECT_NEAR(s.p1_rad, kPi / 2, 1e-12);
 }
 
 TEST(Smoothness, LiteralP2FlipsWhereThePitchVersionDoesNot) {
   EvaluatorOptions o;
   o.min_turning_radius_m = 0.0;
-  const std::vector<Vec3> zero(3);
   // Level legs heading north-east then south-east: no pitch change; the seed's atan2(dy, dz) jumps by pi.
   const std::vector<Vec3> pts = {{0, 0, 0}, {10, 10, 0}, {20, 0, 0}};
-  auto pitch = evaluation_detail::check_shape(pts, zero, zero, o, [](std::size_t, double) {});
+  auto pitch = evaluation_detail::route_smoothness(pts, o);
   EXPECT_NEAR(pitch.p2_rad, 0.0, 1e-12);
   o.vertical_smoothness = VerticalSmoothness::literal;
-  auto literal = evaluation_detail::check_shape(pts, zero, zero, o, [](std::size_t, double) {});
+  auto literal = evaluation_detail::route_smoothness(pts, o);
   EXPECT_NEAR(literal.p2_rad, kPi, 1e-12);
 }
 
@@ -476,10 +516,10 @@ TEST(TurningRadius, HairpinBetweenShortLegsIsReported) {
   const std::vector<Vec3> zero(3);
   std::vector<std::pair<std::size_t, double>> found;
   const std::vector<Vec3> gentle = {{0, 0, 0}, {1000, 0, 0}, {2000, 100, 0}};
-  evaluation_detail::check_shape(gentle, zero, zero, o, [&](std::size_t s, double v) { found.emplace_back(s, v); });
+  evaluation_detail::check_turning(gentle, zero, zero, o, [&](std::size_t s, double v) { found.emplace_back(s, v); });
   EXPECT_TRUE(found.empty());
   const std::vector<Vec3> hairpin = {{0, 0, 0}, {100, 0, 0}, {0, 10, 0}};
-  evaluation_detail::check_shape(hairpin, zero, zero, o, [&](std::size_t s, double v) { found.emplace_back(s, v); });
+  evaluation_detail::check_turning(hairpin, zero, zero, o, [&](std::size_t s, double v) { found.emplace_back(s, v); });
   ASSERT_EQ(found.size(), 1u);
   EXPECT_EQ(found[0].first, 1u);
   EXPECT_GT(found[0].second, 0.0);

@@ -28,6 +28,14 @@ enum class VerticalSmoothness : std::uint8_t {
   literal = 1,  // P2 = sum |wrap(atan2(dy, dz)+ - atan2(dy, dz)-)| as printed in the seed
 };
 
+// Whether evaluate() computes the smoothness P1, P2, S (algorithms.md section 7). S is not an
+// objective or a constraint: the optimiser needs it only for the final choice among the archive
+// members (algorithms.md 2.10), so the search skips it (PathProblem) and asks for it on demand.
+enum class SmoothnessMode : std::uint8_t {
+  compute = 0,  // default
+  skip = 1,     // p1_rad, p2_rad and smoothness are NaN; everything else is identical
+};
+
 struct EvaluatorOptions {
   BSplineRouteOptions route;
   double clearance_margin_m = 0.0;        // required seabed clearance (algorithms.md 8.1: default 0)
@@ -110,10 +118,12 @@ class Evaluator {
 
   // Evaluates the route of a decision vector in the D-frame (decision_size() entries). A wrong
   // size or a non-finite entry gives an Infeasible result with reason invalid_decision.
-  const EvaluationResult& evaluate(std::span<const double> decision, EvaluatorWorkspace& workspace) const noexcept;
+  // With SmoothnessMode::skip the smoothness is left out (NaN); every other field is bit-identical.
+  const EvaluationResult& evaluate(std::span<const double> decision, EvaluatorWorkspace& workspace,
+                                   SmoothnessMode smoothness = SmoothnessMode::compute) const noexcept;
   // Evaluates the route through the given free control points (local frame).
-  const EvaluationResult& evaluate_free_points(std::span<const Vec3> free_points,
-                                               EvaluatorWorkspace& workspace) const noexcept;
+  const EvaluationResult& evaluate_free_points(std::span<const Vec3> free_points, EvaluatorWorkspace& workspace,
+                                               SmoothnessMode smoothness = SmoothnessMode::compute) const noexcept;
 
   // The plain time and danger of one realisation for the route of `decision` (Monte Carlo, tests).
   RealisedValues evaluate_realisation(std::span<const double> decision, const Realisation& realisation,
@@ -136,7 +146,7 @@ class Evaluator {
             DecisionFrame frame, CurrentModel currents);
   void record(EvaluationResult& result, ConstraintKind kind, std::size_t leg, double amount) const noexcept;
   void sample_route(std::span<const Vec3> free_points, EvaluatorWorkspace& ws) const noexcept;
-  void evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorkspace& ws) const noexcept;
+  void evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorkspace& ws, SmoothnessMode smoothness) const noexcept;
 
   std::shared_ptr<const Environment> environment_;
   EvaluatorOptions options_;
@@ -144,6 +154,9 @@ class Evaluator {
   DecisionFrame frame_;
   CurrentModel currents_;
   Interval tan_max_pitch_;
+  // Enclosures of the seabed's node coordinates, lo and hi interleaved (empty without a height
+  // field): the seabed pass's rigorous "over the grid" test reads them instead of recomputing.
+  std::vector<double> seabed_node_x_m_, seabed_node_y_m_;
 };
 
 // Plain-double twin of Evaluator: the same model and the same constraint checks with ordinary
@@ -161,7 +174,8 @@ struct PlainEvaluationResult {
 class PlainEvaluator {
  public:
   explicit PlainEvaluator(const Evaluator& rigorous) noexcept : rigorous_(&rigorous) {}
-  PlainEvaluationResult evaluate(std::span<const double> decision, EvaluatorWorkspace& workspace) const noexcept;
+  PlainEvaluationResult evaluate(std::span<const double> decision, EvaluatorWorkspace& workspace,
+                                 SmoothnessMode smoothness = SmoothnessMode::compute) const noexcept;
 
  private:
   const Evaluator* rigorous_;

@@ -25,17 +25,21 @@ enum class DirectionArc : std::uint8_t {
 };
 
 // The box of one cell with the cosines and sines of its direction bounds enclosed once at set-up.
-struct CurrentBoxTrig {
+// Layout: everything the fast path of ground_speed_bounds reads (speeds, midpoints, flags) lies in
+// the first 64-byte cache line, the enclosures of the general path in the second; a route touches
+// ~170 cells scattered over a grid larger than L2, so one line per cell instead of two matters
+// (docs/evaluator.md section 10).
+struct alignas(64) CurrentBoxTrig {
   double speed_lo_mps = 0.0;
   double speed_hi_mps = 0.0;
-  Interval cos_lo, sin_lo;  // cos, sin of direction lower bound
-  Interval cos_hi, sin_hi;  // cos, sin of direction upper bound
-  DirectionArc arc = DirectionArc::narrow;
-  bool valid = false;
-  // Midpoints of the four enclosures above, and whether all four are narrower than 1e-15 (then the
+  // Midpoints of the four enclosures below, and whether all four are narrower than 1e-15 (then the
   // fast path of ground_speed_bounds may use them with a fixed error margin; docs/evaluator.md).
   double cos_lo_mid = 1.0, sin_lo_mid = 0.0, cos_hi_mid = 1.0, sin_hi_mid = 0.0;
+  DirectionArc arc = DirectionArc::narrow;
+  bool valid = false;
   bool narrow_trig = false;
+  Interval cos_lo, sin_lo;  // cos, sin of direction lower bound
+  Interval cos_hi, sin_hi;  // cos, sin of direction upper bound
 };
 // speed must be finite with lo >= 0 (a negative lower bound is raised to 0: magnitudes are >= 0);
 // direction finite.

@@ -18,8 +18,8 @@ namespace auvplan {
 enum class PathReport : std::size_t {
   length_lo_m = 0,
   length_hi_m = 1,
-  p1_rad = 2,
-  p2_rad = 3,
+  p1_rad = 2,  // NaN: the search skips the smoothness (PathProblem::smoothness computes it on demand)
+  p2_rad = 3,  // NaN, likewise
   clearance_lo_m = 4,
   clearance_hi_m = 5,
   time_hi_is_infinite = 6,  // 1 when some realisation cannot pass (the objective is capped, see below)
@@ -60,6 +60,9 @@ class PathProblem final : public optimise::Problem {
   // report slot time_hi_is_infinite set; infeasible routes never enter a feasible archive.
   [[nodiscard]] Expected<optimise::IntervalFitness> evaluate(std::span<const double> decision,
                                                              optimise::EvaluationWorkspace& workspace) const override;
+  // S = w1 P1 + w2 P2 of the route, by a full evaluation: evaluate() skips it (fitness.smoothness
+  // is NaN there) because only the final choice among the archive members needs it (2.10).
+  [[nodiscard]] double smoothness(std::span<const double> decision, const optimise::IntervalFitness& fitness) const override;
   [[nodiscard]] const optimise::DecisionEncoding* encoding() const noexcept override { return &encoding_; }
   // Worst-case hypervolume reference: (3 x straight-line distance / V, danger 1).
   [[nodiscard]] std::vector<double> hypervolume_reference() const override;
