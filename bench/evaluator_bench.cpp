@@ -1,5 +1,6 @@
 // Evaluator cost: the rigorous evaluator beside its plain-double twin on the same routes, in the
-// same run, CPU time per evaluation (issue 8 targets: <= 15 us per rigorous evaluation on a 40 x 40 map with 100 legs and
+// same run, CPU time per evaluation, both as a full evaluation and as the optimiser's search
+// evaluates (without the smoothness, which only the final choice needs) (issue 8 targets: <= 15 us per rigorous evaluation on a 40 x 40 map with 100 legs and
 // >= 5 hazards, and <= 2x the plain one). Ratios are printed after the table.
 //
 //   cmake --build build -j2 --target bench_evaluator_bench && ./build/bench/bench_evaluator_bench
@@ -69,13 +70,20 @@ Fixture& fixture(std::size_t hazards) {
   return *f;
 }
 
+// Second argument: 0 = full evaluation (with the smoothness P1, P2), 1 = as the optimiser's
+// PathProblem evaluates during the search (SmoothnessMode::skip).
+SmoothnessMode smoothness_mode(const benchmark::State& state) {
+  return state.range(1) == 0 ? SmoothnessMode::compute : SmoothnessMode::skip;
+}
+
 void BM_RigorousEvaluation(benchmark::State& state) {
   Fixture& f = fixture(static_cast<std::size_t>(state.range(0)));
   auto ws = f.evaluator.make_workspace();
+  const SmoothnessMode mode = smoothness_mode(state);
   std::size_t n = 0;
   std::size_t feasible = 0;
   for (auto _ : state) {
-    const EvaluationResult& r = f.evaluator.evaluate(f.decisions[n++ % f.decisions.size()], ws);
+    const EvaluationResult& r = f.evaluator.evaluate(f.decisions[n++ % f.decisions.size()], ws, mode);
     feasible += r.feasible();
     benchmark::DoNotOptimize(r.time_s);
   }
@@ -90,9 +98,10 @@ void BM_PlainEvaluation(benchmark::State& state) {
   Fixture& f = fixture(static_cast<std::size_t>(state.range(0)));
   auto ws = f.evaluator.make_workspace();
   const PlainEvaluator plain(f.evaluator);
+  const SmoothnessMode mode = smoothness_mode(state);
   std::size_t n = 0;
   for (auto _ : state) {
-    const PlainEvaluationResult r = plain.evaluate(f.decisions[n++ % f.decisions.size()], ws);
+    const PlainEvaluationResult r = plain.evaluate(f.decisions[n++ % f.decisions.size()], ws, mode);
     benchmark::DoNotOptimize(r.time_hi_s);
   }
   state.counters["evals_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -112,8 +121,8 @@ void BM_RealisationEvaluation(benchmark::State& state) {
 }
 
 // Arg: hazards on the synthetic 40 x 40 map (fill-mask seabed); 0 = the built-in Map 1 (height field).
-BENCHMARK(BM_RigorousEvaluation)->Arg(5)->Arg(10)->Arg(0)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PlainEvaluation)->Arg(5)->Arg(10)->Arg(0)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RigorousEvaluation)->ArgsProduct({{5, 10, 0}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlainEvaluation)->ArgsProduct({{5, 10, 0}, {0, 1}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RealisationEvaluation)->Arg(10)->Unit(benchmark::kMicrosecond);
 
 // Collects per-run times so that the ratios can be printed from the same run.
@@ -126,14 +135,16 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
   }
   void print_ratios() const {
-    for (const char* arg : {"5", "10", "0"}) {
-      const auto r = times_.find(std::string("BM_RigorousEvaluation/") + arg);
-      const auto p = times_.find(std::string("BM_PlainEvaluation/") + arg);
-      if (r != times_.end() && p != times_.end()) {
-        std::printf("%s rigorous_cpu_us=%.3f plain_cpu_us=%.3f ratio=%.3f\n",
-                    std::string(arg) == "0" ? "builtin-map1" : (std::string("synthetic-hazards=") + arg).c_str(), r->second, p->second,
-                    r->second / p->second);
-        (void)0;
+    for (const char* mode : {"0", "1"}) {
+      for (const char* arg : {"5", "10", "0"}) {
+        const std::string key = std::string(arg) + "/" + mode;
+        const auto r = times_.find("BM_RigorousEvaluation/" + key);
+        const auto p = times_.find("BM_PlainEvaluation/" + key);
+        if (r != times_.end() && p != times_.end()) {
+          const std::string name = std::string(arg) == "0" ? "builtin-map1" : std::string("synthetic-hazards=") + arg;
+          std::printf("%s %s rigorous_cpu_us=%.3f plain_cpu_us=%.3f ratio=%.3f\n", name.c_str(),
+                      std::string(mode) == "0" ? "full  " : "search", r->second, p->second, r->second / p->second);
+        }
       }
     }
   }

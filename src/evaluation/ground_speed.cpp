@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "auvplan/geometry/interval_math.hpp"
+#include "evaluation/ground_speed_fast.hpp"
 
 namespace auvplan {
 
@@ -56,11 +57,58 @@ CurrentBoxTrig make_current_box_trig(const Interval& speed_mps, const Interval& 
   return box;
 }
 
+namespace {
+
+// The fast path of make_leg_frame: plain doubles with a-priori relative error bounds
+// (docs/evaluator.md, "Leg frame"). With u = 2^-53: each difference d = fl(q - p) is within u|d_e|
+// of the exact one (a correctly rounded subtraction; exact when it is 0 or subnormal). If every
+// non-zero |d| >= 2^-500, no square underflows and all sums are of non-negative terms, so
+//   h2 = fl(dx^2 + dy^2) has relative error <= 4.01u and L2 = fl(h2 + dz^2) <= 5.01u;
+//   h = fl(sqrt(h2)) <= 3.01u, L = fl(sqrt(L2)) <= 3.51u; 1/L <= 4.52u;
+//   ex = fl(dx / L) and ey: <= 6.53u relative, so (|ex| <= 1) within 6.6u absolute;
+//   k = fl(h (1/L)) <= 8.54u.
+// Enclosures: L (1 -+ 2^-50) rounded (8u > 3.51u + the rounding u of the shift), h likewise,
+// ex +- 2^-50 (8u > 6.6u + u), k (1 -+ 2^-49) (16u > 8.54u + u).
+bool fast_leg_frame(const Vec3& p, const Vec3& q, LegFrame& leg) noexcept {
+  const double dx = q.x - p.x;
+  const double dy = q.y - p.y;
+  const double dz = q.z - p.z;
+  constexpr double kTiny = 0x1p-500;
+  const auto representable = [](double d) { return d == 0.0 || std::fabs(d) >= kTiny; };
+  if (!representable(dx) || !representable(dy) || !representable(dz)) return false;
+  const double h2 = dx * dx + dy * dy;
+  const double l2 = h2 + dz * dz;
+  if (!(l2 > 0.0)) return false;
+  const double h = std::sqrt(h2);
+  const double l = std::sqrt(l2);
+  const double inverse = 1.0 / l;
+  const double ex = dx * inverse;
+  const double ey = dy * inverse;
+  const double k = h * inverse;
+  leg.length_m = Interval(l - l * 0x1p-50, l + l * 0x1p-50);
+  leg.horizontal_m = Interval(h - h * 0x1p-50, h + h * 0x1p-50);
+  leg.ex = Interval(ex - 0x1p-50, ex + 0x1p-50);
+  leg.ey = Interval(ey - 0x1p-50, ey + 0x1p-50);
+  leg.horizontal_fraction = Interval(std::max(0.0, k - k * 0x1p-49), std::min(1.0, k + k * 0x1p-49));
+  leg.ex_mid = ex;
+  leg.ey_mid = ey;
+  return true;
+}
+
+}  // namespace
+
 LegFrame make_leg_frame(const Vec3& p, const Vec3& q) noexcept {
   LegFrame leg;
   leg.dx = Interval(q.x) - Interval(p.x);
   leg.dy = Interval(q.y) - Interval(p.y);
   leg.dz = Interval(q.z) - Interval(p.z);
+  if (fast_leg_frame(p, q, leg)) {
+    // ex, ey have half-width 2^-50 around ex_mid, ey_mid; the fast ground-speed margin below.
+    constexpr double kHalfWidth = 0x1p-50;
+    leg.narrow_direction = true;
+    leg.fast_margin = round_up(2.0 * (2.0 * kHalfWidth) + 3e-15);
+    return leg;
+  }
   const Interval horizontal_sq = (square(leg.dx) + square(leg.dy)).nonnegative_by_construction();
   const Interval length_sq = (horizontal_sq + square(leg.dz)).nonnegative_by_construction();
   double l_lo = 0.0, l_hi = 0.0, h_lo = 0.0, h_hi = 0.0;
@@ -122,6 +170,124 @@ inline GValue g_at(double m, double c, const Interval& s2, const Interval& v_sq)
   return out;
 }
 
+// ---- upper bound on the maximum: at c_up (Lemma 1), over m by concavity (Lemma 2) ----
+// Outward-rounded interval evaluation; always applicable.
+double general_upper(double c_up, double m_lo, double m_hi, double auv_speed_mps, const Interval& v_sq) noexcept {
+  const Interval s2 = one_minus_square(c_up);
+  double up = 0.0;
+  if (c_up <= 0.0) {
+    // g is non-increasing in m when cos(psi) <= 0: the maximum sits at m-.
+    const GValue g = g_at(m_lo, c_up, s2, v_sq);
+    up = g.discriminant_nonnegative == Verdict::Refuted ? 0.0 : g.value.hi();
+  } else {
+    // Always valid: g <= m c + V.
+    const double crude = round_up(round_up(m_hi * c_up) + auv_speed_mps);
+    if (s2.lo() <= 0.0) {
+      up = crude;
+    } else {
+      double sin_lo = 0.0, sin_hi = 0.0;
+      sqrt_pair(s2.lo(), s2.hi(), sin_lo, sin_hi);
+      // m* = V cot(psi) = V c / sin(psi) compared with m- and m+ without dividing:
+      // m* < m- certainly if (V c)+ < (m- sin(psi)-), m* > m+ certainly if (V c)- > (m+ sin(psi)+).
+      const double vc = auv_speed_mps * c_up;
+      const bool below = round_up(vc) < round_down(m_lo * sin_lo);
+      const bool above = round_down(vc) > round_up(m_hi * sin_hi);
+      if (below) {
+        const GValue g = g_at(m_lo, c_up, s2, v_sq);
+        up = g.discriminant_nonnegative == Verdict::Refuted ? 0.0 : g.value.hi();
+      } else if (above) {
+        const GValue g = g_at(m_hi, c_up, s2, v_sq);
+        up = g.discriminant_nonnegative == Verdict::Refuted ? 0.0 : g.value.hi();
+      } else {
+        // The global maximum V / sin(psi).
+        up = sin_lo > 0.0 ? round_up(auv_speed_mps / sin_lo) : std::numeric_limits<double>::infinity();
+      }
+      up = std::min(up, crude);
+    }
+  }
+  return up > 0.0 ? up : 0.0;  // g <= 0 everywhere: nothing passes
+}
+
+// ---- lower bound on the minimum: at c_dn, at the ends of the m-range (concavity) ----
+void general_lower(double c_dn, double m_lo, double m_hi, const Interval& v_sq, GroundSpeedBounds& out) noexcept {
+  const Interval s2 = one_minus_square(c_dn);
+  const GValue g_hi = g_at(m_hi, c_dn, s2, v_sq);
+  bool proven = g_hi.discriminant_nonnegative == Verdict::Proven;
+  double low = g_hi.value.lo();
+  // For cos(psi) <= 0, g is non-increasing in m (Lemma 2): m+ alone gives the minimum, and the
+  // discriminant, decreasing in m, is non-negative at m- too. Otherwise both ends count.
+  if (c_dn > 0.0 && m_lo < m_hi) {
+    const GValue g_lo = g_at(m_lo, c_dn, s2, v_sq);
+    proven = proven && g_lo.discriminant_nonnegative == Verdict::Proven;
+    low = std::min(low, g_lo.value.lo());
+  }
+  out.all_passable = proven && low > kMinimumGroundSpeed_mps;
+  out.min_lower_mps = out.all_passable ? low : 0.0;
+}
+
+// The same two bounds in plain doubles with a-priori error bounds (ground_speed_fast.hpp and
+// docs/evaluator.md "Fast path"); false when a discriminant is too close to zero for the bound,
+// and the caller then uses the interval versions above. Every comparison that selects a case is
+// made with a relative margin of 2^-50 (8u) on each side, which exceeds the rounding of its
+// operands (at most 3u), so a case is only taken when it is certain; the undecided case takes the
+// global maximum V / sin(psi), valid for every m.
+bool fast_upper(double c_up, double m_lo, double m_hi, double auv_speed_mps, double v_sq, double& upper) noexcept {
+  using evaluation_detail::fast_ground_speed;
+  double up = 0.0;
+  if (c_up <= 0.0) {
+    const auto g = fast_ground_speed(m_lo, c_up, auv_speed_mps, v_sq);
+    if (!g.ok) return false;
+    up = g.hi;
+  } else {
+    // m c + V >= g; computed within 2u (relative, all terms positive), raised by 4u.
+    const double sum = m_hi * c_up + auv_speed_mps;
+    const double crude = sum + sum * 0x1p-51;
+    // 1 - c^2 is within 1.01u of s2; +-4u (rounding of the shift included) encloses it.
+    const double s2 = 1.0 - c_up * c_up;
+    const double sin2_lo = s2 - 0x1p-51;
+    if (sin2_lo <= 0.0) {
+      up = crude;
+    } else {
+      const double sin2_hi = s2 + 0x1p-51;
+      const double sin_lo = std::sqrt(sin2_lo);  // <= sin(psi) (1 + 0.01u)
+      const double sin_hi = std::sqrt(sin2_hi);  // >= sin(psi) (1 - u)
+      const double vc = auv_speed_mps * c_up;
+      const double lo_side = m_lo * sin_lo;
+      const double hi_side = m_hi * sin_hi;
+      const bool below = vc + vc * 0x1p-50 < lo_side - lo_side * 0x1p-50;  // m* < m- certainly
+      const bool above = vc - vc * 0x1p-50 > hi_side + hi_side * 0x1p-50;  // m* > m+ certainly
+      if (below || above) {
+        const auto g = fast_ground_speed(below ? m_lo : m_hi, c_up, auv_speed_mps, v_sq);
+        if (!g.ok) return false;
+        up = g.hi;
+      } else {
+        const double global = auv_speed_mps / sin_lo;  // within 2.01u of V / sin_lo
+        up = global + global * 0x1p-50;
+      }
+      up = std::min(up, crude);
+    }
+  }
+  upper = up > 0.0 ? up : 0.0;
+  return true;
+}
+
+bool fast_lower(double c_dn, double m_lo, double m_hi, double auv_speed_mps, double v_sq,
+                GroundSpeedBounds& out) noexcept {
+  using evaluation_detail::fast_ground_speed;
+  const auto g_hi = fast_ground_speed(m_hi, c_dn, auv_speed_mps, v_sq);
+  if (!g_hi.ok) return false;
+  double low = g_hi.lo;
+  if (c_dn > 0.0 && m_lo < m_hi) {  // as general_lower: both ends of the m-range count
+    const auto g_lo = fast_ground_speed(m_lo, c_dn, auv_speed_mps, v_sq);
+    if (!g_lo.ok) return false;
+    low = std::min(low, g_lo.lo);
+  }
+  // ok: every discriminant over the box is proven > 0 (at m+, and at m- where it matters).
+  out.all_passable = low > kMinimumGroundSpeed_mps;
+  out.min_lower_mps = out.all_passable ? low : 0.0;
+  return true;
+}
+
 }  // namespace
 
 GroundSpeedBounds ground_speed_bounds(const LegFrame& leg, const CurrentBoxTrig& box, double auv_speed_mps) noexcept {
@@ -180,62 +346,22 @@ GroundSpeedBounds ground_speed_bounds(const LegFrame& leg, const CurrentBoxTrig&
   c_dn = std::max(c_dn, -1.0);
   if (c_dn > c_up) c_dn = c_up;  // only possible through rounding of unrelated enclosures
 
-  const Interval v_sq = square(Interval(auv_speed_mps));
   const double m_lo = box.speed_lo_mps;
   const double m_hi = box.speed_hi_mps;
-
-  // ---- upper bound on the maximum: at c_up (Lemma 1), over m by concavity (Lemma 2) ----
-  {
-    const Interval s2 = one_minus_square(c_up);
-    double up = 0.0;
-    if (c_up <= 0.0) {
-      // g is non-increasing in m when cos(psi) <= 0: the maximum sits at m-.
-      const GValue g = g_at(m_lo, c_up, s2, v_sq);
-      up = g.discriminant_nonnegative == Verdict::Refuted ? 0.0 : g.value.hi();
-    } else {
-      // Always valid: g <= m c + V.
-      const double crude = round_up(round_up(m_hi * c_up) + auv_speed_mps);
-      if (s2.lo() <= 0.0) {
-        up = crude;
-      } else {
-        double sin_lo = 0.0, sin_hi = 0.0;
-        sqrt_pair(s2.lo(), s2.hi(), sin_lo, sin_hi);
-        // m* = V cot(psi) = V c / sin(psi) compared with m- and m+ without dividing:
-        // m* < m- certainly if (V c)+ < (m- sin(psi)-), m* > m+ certainly if (V c)- > (m+ sin(psi)+).
-        const double vc = auv_speed_mps * c_up;
-        const bool below = round_up(vc) < round_down(m_lo * sin_lo);
-        const bool above = round_down(vc) > round_up(m_hi * sin_hi);
-        if (below) {
-          const GValue g = g_at(m_lo, c_up, s2, v_sq);
-          up = g.discriminant_nonnegative == Verdict::Refuted ? 0.0 : g.value.hi();
-        } else if (above) {
-          const GValue g = g_at(m_hi, c_up, s2, v_sq);
-          up = g.discriminant_nonnegative == Verdict::Refuted ? 0.0 : g.value.hi();
-        } else {
-          // The global maximum V / sin(psi).
-          up = sin_lo > 0.0 ? round_up(auv_speed_mps / sin_lo) : std::numeric_limits<double>::infinity();
-        }
-        up = std::min(up, crude);
-      }
-    }
-    out.max_upper_mps = up > 0.0 ? up : 0.0;  // g <= 0 everywhere: nothing passes
+  const bool fast_domain = auv_speed_mps >= evaluation_detail::kFastSpeedMin_mps &&
+                           auv_speed_mps <= evaluation_detail::kFastSpeedMax_mps &&
+                           m_hi <= evaluation_detail::kFastSpeedMax_mps;
+  const double v_sq = auv_speed_mps * auv_speed_mps;
+  bool upper_done = false;
+  bool lower_done = false;
+  if (fast_domain) {
+    upper_done = fast_upper(c_up, m_lo, m_hi, auv_speed_mps, v_sq, out.max_upper_mps);
+    lower_done = fast_lower(c_dn, m_lo, m_hi, auv_speed_mps, v_sq, out);
   }
-
-  // ---- lower bound on the minimum: at c_dn, at the ends of the m-range (concavity) ----
-  {
-    const Interval s2 = one_minus_square(c_dn);
-    const GValue g_hi = g_at(m_hi, c_dn, s2, v_sq);
-    bool proven = g_hi.discriminant_nonnegative == Verdict::Proven;
-    double low = g_hi.value.lo();
-    // For cos(psi) <= 0, g is non-increasing in m (Lemma 2): m+ alone gives the minimum, and the
-    // discriminant, decreasing in m, is non-negative at m- too. Otherwise both ends count.
-    if (c_dn > 0.0 && m_lo < m_hi) {
-      const GValue g_lo = g_at(m_lo, c_dn, s2, v_sq);
-      proven = proven && g_lo.discriminant_nonnegative == Verdict::Proven;
-      low = std::min(low, g_lo.value.lo());
-    }
-    out.all_passable = proven && low > kMinimumGroundSpeed_mps;
-    out.min_lower_mps = out.all_passable ? low : 0.0;
+  if (!upper_done || !lower_done) {
+    const Interval v_sq_enclosed = square(Interval(auv_speed_mps));
+    if (!upper_done) out.max_upper_mps = general_upper(c_up, m_lo, m_hi, auv_speed_mps, v_sq_enclosed);
+    if (!lower_done) general_lower(c_dn, m_lo, m_hi, v_sq_enclosed, out);
   }
   return out;
 }

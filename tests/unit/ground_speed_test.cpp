@@ -114,8 +114,10 @@ TEST(GroundSpeed, PointBoxGivesTheNominalGroundSpeed) {
   const double g = realised_ground_speed(m * std::cos(a), m * std::sin(a), 0.6, 0.8, V);
   const GroundSpeedBounds b = ground_speed_bounds(dir, Interval(m), Interval(a), V);
   ASSERT_TRUE(b.all_passable);
-  EXPECT_NEAR(b.max_upper_mps, g, 1e-14);
-  EXPECT_NEAR(b.min_lower_mps, g, 1e-14);
+  // Within the fast path's a-priori margins: 2^-47 (V + m) ~ 9e-15 for g, plus the direction
+  // margin (~5e-15) times m (docs/evaluator.md "Fast path").
+  EXPECT_NEAR(b.max_upper_mps, g, 2e-14);
+  EXPECT_NEAR(b.min_lower_mps, g, 2e-14);
   EXPECT_GE(b.max_upper_mps, b.min_lower_mps);
 }
 
