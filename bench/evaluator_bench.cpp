@@ -71,15 +71,15 @@ Fixture& fixture(std::size_t hazards) {
 }
 
 // Second argument: 0 = full evaluation (with the smoothness P1, P2), 1 = as the optimiser's
-// PathProblem evaluates during the search (SmoothnessMode::skip).
-SmoothnessMode smoothness_mode(const benchmark::State& state) {
-  return state.range(1) == 0 ? SmoothnessMode::compute : SmoothnessMode::skip;
+// PathProblem evaluates during the search (EvaluationPurpose::search).
+EvaluationPurpose evaluation_purpose(const benchmark::State& state) {
+  return state.range(1) == 0 ? EvaluationPurpose::report : EvaluationPurpose::search;
 }
 
 void BM_RigorousEvaluation(benchmark::State& state) {
   Fixture& f = fixture(static_cast<std::size_t>(state.range(0)));
   auto ws = f.evaluator.make_workspace();
-  const SmoothnessMode mode = smoothness_mode(state);
+  const EvaluationPurpose mode = evaluation_purpose(state);
   std::size_t n = 0;
   std::size_t feasible = 0;
   for (auto _ : state) {
@@ -90,6 +90,14 @@ void BM_RigorousEvaluation(benchmark::State& state) {
   std::size_t pieces = 0;
   for (const LegRecord& leg : ws.legs()) pieces += leg.pieces;
   state.counters["cell_pieces"] = static_cast<double>(pieces);
+  // Mean number of legs per evaluation that took the kernel's exact clearance walk (outside the
+  // timed loop: one pass over the route set).
+  std::size_t walks = 0;
+  for (const auto& d : f.decisions) {
+    static_cast<void>(f.evaluator.evaluate(d, ws, mode));
+    for (const LegRecord& leg : ws.legs()) walks += leg.clearance_exact ? 1 : 0;
+  }
+  state.counters["exact_walks"] = static_cast<double>(walks) / static_cast<double>(f.decisions.size());
   state.counters["evals_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["feasible_share"] = static_cast<double>(feasible) / static_cast<double>(state.iterations());
 }
@@ -98,7 +106,7 @@ void BM_PlainEvaluation(benchmark::State& state) {
   Fixture& f = fixture(static_cast<std::size_t>(state.range(0)));
   auto ws = f.evaluator.make_workspace();
   const PlainEvaluator plain(f.evaluator);
-  const SmoothnessMode mode = smoothness_mode(state);
+  const EvaluationPurpose mode = evaluation_purpose(state);
   std::size_t n = 0;
   for (auto _ : state) {
     const PlainEvaluationResult r = plain.evaluate(f.decisions[n++ % f.decisions.size()], ws, mode);

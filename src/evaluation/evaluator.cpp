@@ -206,7 +206,7 @@ void Evaluator::sample_route(std::span<const Vec3> free_points, EvaluatorWorkspa
 }
 
 const EvaluationResult& Evaluator::evaluate(std::span<const double> decision, EvaluatorWorkspace& ws,
-                                            SmoothnessMode smoothness) const noexcept {
+                                            EvaluationPurpose purpose) const noexcept {
   if (decision.size() != decision_size() || !finite_all(decision)) {
     EvaluationResult& r = ws.result_;
     r.violations.clear();
@@ -225,11 +225,11 @@ const EvaluationResult& Evaluator::evaluate(std::span<const double> decision, Ev
   // rounding mode (test ResultsDoNotDependOnTheCallersRoundingModeOrFlushToZero).
   const FpEnvironmentGuard guard;
   frame_.to_local(decision, ws.free_points_);
-  return evaluate_free_points(ws.free_points_, ws, smoothness);
+  return evaluate_free_points(ws.free_points_, ws, purpose);
 }
 
 const EvaluationResult& Evaluator::evaluate_free_points(std::span<const Vec3> free_points, EvaluatorWorkspace& ws,
-                                                        SmoothnessMode smoothness) const noexcept {
+                                                        EvaluationPurpose purpose) const noexcept {
   bool ok = free_points.size() == route_.free_point_count();
   for (std::size_t i = 0; ok && i < free_points.size(); ++i) ok = in_input_domain(free_points[i]);
   if (!ok) {
@@ -241,7 +241,7 @@ const EvaluationResult& Evaluator::evaluate_free_points(std::span<const Vec3> fr
   // do not depend on the caller's rounding mode or FTZ/DAZ.
   const FpEnvironmentGuard guard;
   sample_route(free_points, ws);
-  evaluate_sampled(guard, ws, smoothness);
+  evaluate_sampled(guard, ws, purpose);
   return ws.result_;
 }
 
@@ -264,7 +264,7 @@ void sort_crossings(Crossing* c, std::size_t n) noexcept {
 }  // namespace
 
 void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorkspace& ws,
-                                 SmoothnessMode smoothness) const noexcept {
+                                 EvaluationPurpose purpose) const noexcept {
   const Environment& env = *environment_;
   EvaluationResult& r = ws.result_;
   r.violations.clear();
@@ -495,9 +495,12 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
   // ---- seabed clearance, pass 2: the kernel's exact walk where it can matter ----
   // A leg whose cheap lower bound is at least the margin and at least the smallest cheap upper
   // bound over all legs can neither violate the margin nor be the leg of minimum clearance: its
-  // cheap enclosure is kept. Every other leg gets the kernel's exact vertical_clearance.
+  // cheap enclosure is kept. Every other leg gets the kernel's exact vertical_clearance. For the
+  // search, only the margin counts: a leg that cannot violate it changes neither feasibility nor
+  // the CV, and min(lo), min(hi) over the legs' enclosures still enclose the minimum clearance.
   if (have_seabed) {
-    const double skip_above = std::max(options_.clearance_margin_m, cheap_upper);
+    const double skip_above =
+        purpose == EvaluationPurpose::search ? options_.clearance_margin_m : std::max(options_.clearance_margin_m, cheap_upper);
     for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
       LegRecord& rec = ws.legs_[leg];
       if (ws.needs_exact_clearance_[leg] == 0) continue;
@@ -598,7 +601,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
   route_.sample_second_derivative(ws.control_, ws.second_derivative_);
   evaluation_detail::check_turning(pts, ws.first_derivative_, ws.second_derivative_, options_,
                                    [&](std::size_t s, double amount) { record(r, ConstraintKind::turning_radius, s, amount); });
-  if (smoothness == SmoothnessMode::compute) {
+  if (purpose == EvaluationPurpose::report) {
     const evaluation_detail::ShapeSummary shape = evaluation_detail::route_smoothness(pts, options_);
     r.p1_rad = shape.p1_rad;
     r.p2_rad = shape.p2_rad;

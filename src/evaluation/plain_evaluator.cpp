@@ -60,7 +60,7 @@ double plain_vertical_clearance(const HeightField& f, const Vec3& p, const Vec3&
 }  // namespace
 
 PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision, EvaluatorWorkspace& ws,
-                                               SmoothnessMode smoothness) const noexcept {
+                                               EvaluationPurpose purpose) const noexcept {
   const Evaluator& ev = *rigorous_;
   PlainEvaluationResult out;
   if (decision.size() != ev.decision_size()) {
@@ -216,7 +216,7 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
   ev.route_.sample_second_derivative(ws.control_, ws.second_derivative_);
   evaluation_detail::check_turning(pts, ws.first_derivative_, ws.second_derivative_, opt,
                                    [&](std::size_t, double amount) { violate(amount * opt.min_turning_radius_m); });
-  if (smoothness == SmoothnessMode::compute) {
+  if (purpose == EvaluationPurpose::report) {
     const evaluation_detail::ShapeSummary shape = evaluation_detail::route_smoothness(pts, opt);
     out.p1_rad = shape.p1_rad;
     out.p2_rad = shape.p2_rad;

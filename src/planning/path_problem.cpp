@@ -84,7 +84,7 @@ Expected<optimise::IntervalFitness> PathProblem::evaluate(std::span<const double
   // The search needs no smoothness (algorithms.md 2.10: it only picks among the final archive), so
   // it is skipped here and computed by smoothness() for the archive members; the rest of the
   // result is bit-identical to a full evaluation (docs/evaluator.md, "Smoothness").
-  const EvaluationResult& r = evaluator_->evaluate(decision, ws.evaluator, SmoothnessMode::skip);
+  const EvaluationResult& r = evaluator_->evaluate(decision, ws.evaluator, EvaluationPurpose::search);
   optimise::IntervalFitness fitness;
   const bool infinite_time = !(r.time_s.hi() <= kTimeCap_s);
   const double time_lo = std::min(r.time_s.lo(), kTimeCap_s);

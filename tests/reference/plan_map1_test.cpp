@@ -71,7 +71,7 @@ TEST(PlanMap1, PaperSettingsGiveASpreadArchiveOfFeasibleRoutesTradingTimeAgainst
 
 // Determinism on the real problem (the golden tests use ZDT): a short Map 1 plan gives the same
 // archive at 1 and 2 threads, and the smoothness the search skips (PathProblem evaluates with
-// SmoothnessMode::skip) is the one a full evaluation reports for every archive member.
+// EvaluationPurpose::search) is the one a full evaluation reports for every archive member.
 TEST(PlanMap1, ShortPlanIsThreadIndependentAndArchiveSmoothnessIsTheFullEvaluations) {
   auto scenario = builtin_scenario("paper-map1");
   ASSERT_TRUE(scenario.has_value()) << scenario.error().describe();

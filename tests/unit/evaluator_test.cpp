@@ -10,6 +10,7 @@
 #endif
 
 #include "auvplan/evaluation/evaluator.hpp"
+#include "auvplan/geometry/height_field.hpp"
 #include "evaluation/shape_checks.hpp"
 #include "support/synthetic_environment.hpp"
 #include "support/test_seed.hpp"
@@ -130,46 +131,80 @@ TEST(Evaluator, ResultsDoNotDependOnTheCallersRoundingModeOrFlushToZero) {
   }
 }
 
-// SmoothnessMode::skip (what the optimiser's PathProblem uses) leaves out P1, P2, S and nothing
-// else: every other field, the per-leg records and the violations are bit-identical.
-TEST(Evaluator, SkippingTheSmoothnessChangesNothingElse) {
-  auto env = testing::make_synthetic_environment();
-  auto ev = Evaluator::create(env, {});
-  ASSERT_TRUE(ev);
-  auto full_ws = ev->make_workspace();
-  auto skip_ws = ev->make_workspace();
-  RandomStream rs(auvplan::testing::test_seed("Evaluator.SkipSmoothness"));
-  const auto ub = ev->frame().upper_bounds();
-  const auto cases = auvplan::testing::scaled_cases(300);
-  std::size_t infeasible = 0;
-  for (std::uint64_t n = 0; n < cases; ++n) {
-    std::vector<double> d(ub.size());
-    for (std::size_t i = 0; i < d.size(); ++i) d[i] = rs.uniform(0.0, ub[i]);
-    const EvaluationResult& full = ev->evaluate(d, full_ws);
-    const EvaluationResult& skip = ev->evaluate(d, skip_ws, SmoothnessMode::skip);
-    infeasible += full.feasible() ? 0 : 1;
-    EXPECT_TRUE(std::isfinite(full.smoothness)) << n;
-    EXPECT_TRUE(std::isnan(skip.smoothness) && std::isnan(skip.p1_rad) && std::isnan(skip.p2_rad)) << n;
-    EXPECT_EQ(skip.time_s, full.time_s) << n;
-    EXPECT_EQ(skip.danger, full.danger) << n;
-    EXPECT_EQ(skip.min_clearance_m, full.min_clearance_m) << n;
-    EXPECT_EQ(skip.length_m, full.length_m) << n;
-    EXPECT_EQ(skip.constraint_violation, full.constraint_violation) << n;
-    EXPECT_EQ(skip.feasibility, full.feasibility) << n;
-    EXPECT_EQ(skip.violation_count, full.violation_count) << n;
-    ASSERT_EQ(skip.violations.size(), full.violations.size()) << n;
-    for (std::size_t v = 0; v < skip.violations.size(); ++v) {
-      EXPECT_EQ(skip.violations[v].kind, full.violations[v].kind) << n;
-      EXPECT_EQ(skip.violations[v].leg, full.violations[v].leg) << n;
-      EXPECT_EQ(skip.violations[v].amount, full.violations[v].amount) << n;
-    }
-    for (std::size_t leg = 0; leg < skip_ws.legs().size(); ++leg) {
-      EXPECT_EQ(skip_ws.legs()[leg].time_s, full_ws.legs()[leg].time_s) << n;
-      EXPECT_EQ(skip_ws.legs()[leg].clearance_m, full_ws.legs()[leg].clearance_m) << n;
+// EvaluationPurpose::search (what the optimiser's PathProblem uses) leaves out P1, P2, S; the
+// objectives, feasibility, violations, CV and leg times are bit-identical, and the minimum
+// clearance is a (possibly wider) enclosure of the exact one.
+TEST(Evaluator, SearchPurposeChangesOnlyTheSmoothnessAndTheClearanceWidth) {
+  // The synthetic map with its fill-mask seabed, and the same map with a rippled height field
+  // (where the clearance pass 2 differs between the purposes).
+  testing::SyntheticOptions so;
+  auto env = testing::make_synthetic_environment(so);
+  const std::size_t nodes = 81;
+  const double sx = env->region.max_x_m / static_cast<double>(nodes - 1);
+  const double sy = env->region.max_y_m / static_cast<double>(nodes - 1);
+  std::vector<double> z(nodes * nodes);
+  for (std::size_t j = 0; j < nodes; ++j) {
+    for (std::size_t i = 0; i < nodes; ++i) {
+      const double x = static_cast<double>(i) * sx, y = static_cast<double>(j) * sy;
+      z[j * nodes + i] = testing::synthetic_seabed_m(x, y, so) + 40.0 * std::sin(x / 3000.0) * std::cos(y / 3000.0);
     }
   }
-  // Uniform decisions over the whole box: most routes are infeasible, some are not.
+  auto field = HeightField::create(0.0, 0.0, sx, sy, nodes, nodes, std::move(z));
+  ASSERT_TRUE(field.has_value());
+  auto with_field = std::make_shared<Environment>(*env);
+  with_field->seabed = std::move(*field);
+  RandomStream rs(auvplan::testing::test_seed("Evaluator.SearchPurpose"));
+  std::size_t infeasible = 0, walks_saved = 0;
+  for (const auto& environment : {env, with_field}) {
+    auto ev = Evaluator::create(environment, {});
+    ASSERT_TRUE(ev);
+    auto full_ws = ev->make_workspace();
+    auto skip_ws = ev->make_workspace();
+    const auto ub = ev->frame().upper_bounds();
+    const auto cases = auvplan::testing::scaled_cases(300);
+    for (std::uint64_t n = 0; n < cases; ++n) {
+      std::vector<double> d(ub.size());
+      for (std::size_t i = 0; i < d.size(); ++i) d[i] = rs.uniform(0.0, ub[i]);
+      // Half of the routes near the surface, so that many are feasible and clear the seabed.
+      if (n % 2 == 0) {
+        for (std::size_t i = 2; i < d.size(); i += 3) d[i] = ub[i] * rs.uniform(0.9, 1.0);
+      }
+      const EvaluationResult& full = ev->evaluate(d, full_ws);
+      const EvaluationResult& skip = ev->evaluate(d, skip_ws, EvaluationPurpose::search);
+      infeasible += full.feasible() ? 0 : 1;
+      EXPECT_TRUE(std::isfinite(full.smoothness)) << n;
+      EXPECT_TRUE(std::isnan(skip.smoothness) && std::isnan(skip.p1_rad) && std::isnan(skip.p2_rad)) << n;
+      EXPECT_EQ(skip.time_s, full.time_s) << n;
+      EXPECT_EQ(skip.danger, full.danger) << n;
+      EXPECT_LE(skip.min_clearance_m.lo(), full.min_clearance_m.lo()) << n;
+      EXPECT_GE(skip.min_clearance_m.hi(), full.min_clearance_m.hi()) << n;
+      EXPECT_EQ(skip.length_m, full.length_m) << n;
+      EXPECT_EQ(skip.constraint_violation, full.constraint_violation) << n;
+      EXPECT_EQ(skip.feasibility, full.feasibility) << n;
+      EXPECT_EQ(skip.violation_count, full.violation_count) << n;
+      ASSERT_EQ(skip.violations.size(), full.violations.size()) << n;
+      for (std::size_t v = 0; v < skip.violations.size(); ++v) {
+        EXPECT_EQ(skip.violations[v].kind, full.violations[v].kind) << n;
+        EXPECT_EQ(skip.violations[v].leg, full.violations[v].leg) << n;
+        EXPECT_EQ(skip.violations[v].amount, full.violations[v].amount) << n;
+      }
+      for (std::size_t leg = 0; leg < skip_ws.legs().size(); ++leg) {
+        EXPECT_EQ(skip_ws.legs()[leg].time_s, full_ws.legs()[leg].time_s) << n;
+        const LegRecord& a = skip_ws.legs()[leg];
+        const LegRecord& b = full_ws.legs()[leg];
+        if (a.clearance_exact) {
+          EXPECT_EQ(a.clearance_m, b.clearance_m) << n;
+        }
+        EXPECT_LE(a.clearance_m.lo(), b.clearance_m.lo()) << n;
+        EXPECT_GE(a.clearance_m.hi(), b.clearance_m.hi()) << n;
+        walks_saved += (b.clearance_exact && !a.clearance_exact) ? 1 : 0;
+      }
+    }
+  }
+  // Uniform decisions over the whole box: many routes are infeasible, some are not; and the
+  // height field makes the search skip some exact walks.
   EXPECT_GT(infeasible, 0u);
+  EXPECT_GT(walks_saved, 0u);
 }
 
 TEST(Evaluator, StraightLegTimeIsLengthOverGroundSpeedWithoutCurrent) {

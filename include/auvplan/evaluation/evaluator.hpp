@@ -28,12 +28,16 @@ enum class VerticalSmoothness : std::uint8_t {
   literal = 1,  // P2 = sum |wrap(atan2(dy, dz)+ - atan2(dy, dz)-)| as printed in the seed
 };
 
-// Whether evaluate() computes the smoothness P1, P2, S (algorithms.md section 7). S is not an
-// objective or a constraint: the optimiser needs it only for the final choice among the archive
-// members (algorithms.md 2.10), so the search skips it (PathProblem) and asks for it on demand.
-enum class SmoothnessMode : std::uint8_t {
-  compute = 0,  // default
-  skip = 1,     // p1_rad, p2_rad and smoothness are NaN; everything else is identical
+// What an evaluation is for. `search` gives what an optimiser needs to rank a candidate, and only
+// that: the objectives (time, danger), feasibility, the violations with their amounts and the CV
+// are bit-identical to `report`; the smoothness P1, P2, S is NaN (only the final choice among the
+// archive members needs it, algorithms.md 2.10: PathProblem::smoothness computes it on demand);
+// and min_clearance_m is a proven but possibly wider enclosure, because a leg whose cheap node
+// bound already clears the margin keeps that bound instead of the kernel's exact walk (such a leg
+// can change neither feasibility nor the CV; docs/evaluator.md "Seabed clearance").
+enum class EvaluationPurpose : std::uint8_t {
+  report = 0,  // default: everything, exact minimum clearance
+  search = 1,
 };
 
 struct EvaluatorOptions {
@@ -118,12 +122,12 @@ class Evaluator {
 
   // Evaluates the route of a decision vector in the D-frame (decision_size() entries). A wrong
   // size or a non-finite entry gives an Infeasible result with reason invalid_decision.
-  // With SmoothnessMode::skip the smoothness is left out (NaN); every other field is bit-identical.
+  // EvaluationPurpose::search: see above (what the optimiser's PathProblem uses).
   const EvaluationResult& evaluate(std::span<const double> decision, EvaluatorWorkspace& workspace,
-                                   SmoothnessMode smoothness = SmoothnessMode::compute) const noexcept;
+                                   EvaluationPurpose purpose = EvaluationPurpose::report) const noexcept;
   // Evaluates the route through the given free control points (local frame).
   const EvaluationResult& evaluate_free_points(std::span<const Vec3> free_points, EvaluatorWorkspace& workspace,
-                                               SmoothnessMode smoothness = SmoothnessMode::compute) const noexcept;
+                                               EvaluationPurpose purpose = EvaluationPurpose::report) const noexcept;
 
   // The plain time and danger of one realisation for the route of `decision` (Monte Carlo, tests).
   RealisedValues evaluate_realisation(std::span<const double> decision, const Realisation& realisation,
@@ -146,7 +150,7 @@ class Evaluator {
             DecisionFrame frame, CurrentModel currents);
   void record(EvaluationResult& result, ConstraintKind kind, std::size_t leg, double amount) const noexcept;
   void sample_route(std::span<const Vec3> free_points, EvaluatorWorkspace& ws) const noexcept;
-  void evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorkspace& ws, SmoothnessMode smoothness) const noexcept;
+  void evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorkspace& ws, EvaluationPurpose purpose) const noexcept;
 
   std::shared_ptr<const Environment> environment_;
   EvaluatorOptions options_;
@@ -175,7 +179,7 @@ class PlainEvaluator {
  public:
   explicit PlainEvaluator(const Evaluator& rigorous) noexcept : rigorous_(&rigorous) {}
   PlainEvaluationResult evaluate(std::span<const double> decision, EvaluatorWorkspace& workspace,
-                                 SmoothnessMode smoothness = SmoothnessMode::compute) const noexcept;
+                                 EvaluationPurpose purpose = EvaluationPurpose::report) const noexcept;
 
  private:
   const Evaluator* rigorous_;

@@ -20,7 +20,7 @@ enum class PathReport : std::size_t {
   length_hi_m = 1,
   p1_rad = 2,  // NaN: the search skips the smoothness (PathProblem::smoothness computes it on demand)
   p2_rad = 3,  // NaN, likewise
-  clearance_lo_m = 4,
+  clearance_lo_m = 4,  // the search's enclosure (EvaluationPurpose::search: proven, possibly wider)
   clearance_hi_m = 5,
   time_hi_is_infinite = 6,  // 1 when some realisation cannot pass (the objective is capped, see below)
 };
