@@ -19,6 +19,8 @@ namespace auvplan {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Legs per block of the danger pass's coarse pruning (a block box is ~8 legs long on Map 1).
+constexpr std::size_t kDangerBlockLegs = 8;
 using evaluation_detail::AxisCells;
 using evaluation_detail::locate_axis;
 
@@ -28,8 +30,9 @@ bool finite_all(std::span<const double> v) noexcept {
 
 evaluation_detail::SeabedGridView seabed_view(const HeightField& field, const std::vector<double>& node_x_m,
                                              const std::vector<double>& node_y_m) noexcept {
-  return {field.origin_x_m(), field.origin_y_m(), field.spacing_x_m(),   field.spacing_y_m(), field.nx(),
-          field.ny(),         field.elevations_m().data(), node_x_m.data(), node_y_m.data()};
+  return {field.origin_x_m(), field.origin_y_m(),          1.0 / field.spacing_x_m(), 1.0 / field.spacing_y_m(),
+          field.nx(),         field.ny(),                  field.elevations_m().data(), node_x_m.data(),
+          node_y_m.data()};
 }
 }  // namespace
 
@@ -143,6 +146,7 @@ EvaluatorWorkspace Evaluator::make_workspace() const {
   ws.leg_vector_.resize(ns - 1);
   ws.needs_exact_clearance_.resize(ns - 1);
   ws.leg_inverse_squared_length_.resize(ns - 1);
+  ws.danger_block_box_.resize(6 * ((ns - 1 + kDangerBlockLegs - 1) / kDangerBlockLegs));
   ws.result_.violations.reserve(options_.max_recorded_violations);
   return ws;
 }
@@ -466,9 +470,9 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
     if (have_seabed) {
       std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
       const bool over_grid =
-          evaluation_detail::cell_range(seabed.origin_x_m, seabed.spacing_x_m, seabed.nx, seabed.node_x_m,
+          evaluation_detail::cell_range(seabed.origin_x_m, seabed.inverse_spacing_x, seabed.nx, seabed.node_x_m,
                                         std::min(p.x, q.x), std::max(p.x, q.x), i0, i1) &&
-          evaluation_detail::cell_range(seabed.origin_y_m, seabed.spacing_y_m, seabed.ny, seabed.node_y_m,
+          evaluation_detail::cell_range(seabed.origin_y_m, seabed.inverse_spacing_y, seabed.ny, seabed.node_y_m,
                                         std::min(p.y, q.y), std::max(p.y, q.y), j0, j1);
       if (!over_grid) {
         record(r, ConstraintKind::outside_bathymetry, leg, 1.0);
@@ -569,14 +573,45 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
         ws.leg_vector_[leg] = v;
         ws.leg_inverse_squared_length_[leg] = vv > 0.0 ? 1.0 / vv : 0.0;
       }
+      // Bounding boxes of blocks of kDangerBlockLegs consecutive legs (their sample points).
+      for (std::size_t b = 0; b * kDangerBlockLegs + 1 < ns; ++b) {
+        double* bb = &ws.danger_block_box_[6 * b];
+        bb[0] = bb[1] = bb[2] = kInf;
+        bb[3] = bb[4] = bb[5] = -kInf;
+        for (std::size_t k = b * kDangerBlockLegs; k <= std::min(ns - 1, (b + 1) * kDangerBlockLegs); ++k) {
+          const double c[3] = {pts[k].x, pts[k].y, pts[k].z};
+          for (int a = 0; a < 3; ++a) {
+            bb[a] = std::min(bb[a], c[a]);
+            bb[3 + a] = std::max(bb[3 + a], c[a]);
+          }
+        }
+      }
       legs_prepared = true;
     }
+    // The plain distance to every leg of a block whose box is farther than the hazard's reach is
+    // not computed: such legs have H = 0 for every source position (the same test and tolerance
+    // as the route's box above), so they can be neither the leg that sets H+ nor lower H-; they are
+    // left out of the candidates (distance +inf), which leaves [H-, H+] unchanged.
     double best_sq = kInf;
-    for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
-      const double d2 = evaluation_detail::plain_squared_distance(o, pts[leg], ws.leg_vector_[leg],
-                                                                   ws.leg_inverse_squared_length_[leg]);
-      ws.leg_distance_[leg] = d2;
-      best_sq = std::min(best_sq, d2);
+    for (std::size_t b = 0; b * kDangerBlockLegs + 1 < ns; ++b) {
+      const double* bb = &ws.danger_block_box_[6 * b];
+      double block_sq = 0.0;
+      for (int a = 0; a < 3; ++a) {
+        const double d = std::max({bb[a] - oc[a], 0.0, oc[a] - bb[3 + a]});
+        block_sq += d * d;
+      }
+      const std::size_t first = b * kDangerBlockLegs;
+      const std::size_t end = std::min(ns - 1, first + kDangerBlockLegs);
+      if (std::sqrt(block_sq) > reach + tol) {
+        for (std::size_t leg = first; leg < end; ++leg) ws.leg_distance_[leg] = kInf;
+        continue;
+      }
+      for (std::size_t leg = first; leg < end; ++leg) {
+        const double d2 = evaluation_detail::plain_squared_distance(o, pts[leg], ws.leg_vector_[leg],
+                                                                     ws.leg_inverse_squared_length_[leg]);
+        ws.leg_distance_[leg] = d2;
+        best_sq = std::min(best_sq, d2);
+      }
     }
     const double best = std::sqrt(best_sq);
     if (best - tol > reach) continue;

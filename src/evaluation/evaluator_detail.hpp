@@ -76,7 +76,7 @@ inline AxisCells locate_axis(const std::vector<double>& edges, double pa, double
 // once by the Evaluator (node_coordinate below) instead of two interval products per leg.
 struct SeabedGridView {
   double origin_x_m = 0.0, origin_y_m = 0.0;
-  double spacing_x_m = 1.0, spacing_y_m = 1.0;
+  double inverse_spacing_x = 1.0, inverse_spacing_y = 1.0;  // 1 / spacing (rounded; a search hint only)
   std::size_t nx = 0, ny = 0;  // nodes
   const double* elevation_m = nullptr;
   const double* node_x_m = nullptr;  // 2 nx values
@@ -104,18 +104,18 @@ inline std::vector<double> node_coordinate_table(double origin, double spacing, 
 // coordinates are enclosed, `node` is that axis's table); false when [lo, hi] is not provably
 // within the grid. The result is first = the largest cell whose upper node enclosure lies below
 // lo (else 0) and last = the largest cell from first whose lower node enclosure is <= hi: the
-// walks below find it from any start, so the start is only a guess (a plain floor of the scaled
-// coordinate).
-inline bool cell_range(double origin, double spacing, std::size_t nodes, const double* node, double lo, double hi,
-                       std::size_t& first, std::size_t& last) noexcept {
+// walks below find it from any start, so the start is only a guess (the scaled coordinate,
+// truncated; no division or floor needed).
+inline bool cell_range(double origin, double inverse_spacing, std::size_t nodes, const double* node, double lo,
+                       double hi, std::size_t& first, std::size_t& last) noexcept {
   auto node_lo = [&](std::size_t i) { return node[2 * i]; };
   auto node_hi = [&](std::size_t i) { return node[2 * i + 1]; };
   if (!(lo >= origin) || !(node_lo(nodes - 1) >= hi)) return false;
   const std::size_t cells = nodes - 1;
+  const double last_cell = static_cast<double>(cells - 1);
   auto clamp_cell = [&](double v) {
-    const double f = std::floor((v - origin) / spacing);
-    if (!(f >= 0.0)) return std::size_t{0};
-    return std::min(cells - 1, static_cast<std::size_t>(f));
+    const double f = (v - origin) * inverse_spacing;  // >= 0 here up to rounding
+    return f >= last_cell ? cells - 1 : (f > 0.0 ? static_cast<std::size_t>(f) : std::size_t{0});
   };
   first = clamp_cell(lo);
   while (first > 0 && node_hi(first) >= lo) --first;

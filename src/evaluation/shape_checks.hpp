@@ -38,15 +38,26 @@ void check_turning(std::span<const Vec3> pts, std::span<const Vec3> d1, std::spa
   // Turning radius, polyline: an arc of radius R tangent to two consecutive legs meeting at angle
   // phi needs R tan(phi/2) <= min(L1, L2)/2, with tan(phi/2) = |a x b| / (|a||b| + a.b).
   if (radius > 0.0) {
+    // Each leg's vector and length serve two vertices. Most vertices turn far less than the limit:
+    // the squared test (no square root, no division) rules those out when it clears the limit by
+    // a relative 1e-11, far beyond the few ulps by which the rounded expressions can differ, so
+    // the decision and the amount are those of the direct formula below.
+    Vec3 b = ns > 1 ? pts[1] - pts[0] : Vec3{};
+    double lb = norm(b);
     for (std::size_t s = 1; s + 1 < ns; ++s) {
-      const Vec3 a = pts[s] - pts[s - 1];
-      const Vec3 b = pts[s + 1] - pts[s];
-      const double la = norm(a);
-      const double lb = norm(b);
+      const Vec3 a = b;
+      const double la = lb;
+      b = pts[s + 1] - pts[s];
+      lb = norm(b);
       if (la < kShortLeg_m || lb < kShortLeg_m) continue;
       const double denom = la * lb + dot(a, b);
-      const double tan_half = denom > 0.0 ? norm(cross(a, b)) / denom : std::numeric_limits<double>::infinity();
       const double half_leg = 0.5 * std::min(la, lb);
+      const Vec3 axb = cross(a, b);
+      if (denom > 0.0) {
+        const double limit = half_leg * denom;
+        if (radius * radius * dot(axb, axb) <= limit * limit * (1.0 - 1e-11)) continue;
+      }
+      const double tan_half = denom > 0.0 ? norm(axb) / denom : std::numeric_limits<double>::infinity();
       if (radius * tan_half > half_leg) on_violation(s, tan_half / half_leg - 1.0 / radius);
     }
     // Curvature of the B-spline at the samples: kappa = |C' x C''| / |C'|^3 <= 1 / R.

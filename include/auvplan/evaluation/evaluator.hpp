@@ -91,6 +91,7 @@ class EvaluatorWorkspace {
   std::vector<Vec3> leg_vector_;
   std::vector<unsigned char> needs_exact_clearance_;
   std::vector<double> leg_inverse_squared_length_;
+  std::vector<double> danger_block_box_;  // min xyz, max xyz of blocks of legs (danger pruning)
   EvaluationResult result_;
 };
 
