@@ -146,7 +146,10 @@ EvaluatorWorkspace Evaluator::make_workspace() const {
   ws.leg_vector_.resize(ns - 1);
   ws.needs_exact_clearance_.resize(ns - 1);
   ws.leg_inverse_squared_length_.resize(ns - 1);
-  ws.danger_block_box_.resize(6 * ((ns - 1 + kDangerBlockLegs - 1) / kDangerBlockLegs));
+  const std::size_t danger_blocks = (ns - 1 + kDangerBlockLegs - 1) / kDangerBlockLegs;
+  ws.danger_block_box_.resize(6 * danger_blocks);
+  ws.danger_block_distance_.resize(danger_blocks);
+  ws.danger_block_order_.resize(danger_blocks);
   ws.result_.violations.reserve(options_.max_recorded_violations);
   return ws;
 }
@@ -588,24 +591,38 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
       }
       legs_prepared = true;
     }
-    // The plain distance to every leg of a block whose box is farther than the hazard's reach is
-    // not computed: such legs have H = 0 for every source position (the same test and tolerance
-    // as the route's box above), so they can be neither the leg that sets H+ nor lower H-; they are
-    // left out of the candidates (distance +inf), which leaves [H-, H+] unchanged.
-    double best_sq = kInf;
-    for (std::size_t b = 0; b * kDangerBlockLegs + 1 < ns; ++b) {
+    // Blocks are visited nearest box first. The plain distances of the legs of a block are not
+    // computed when its box is farther than the hazard's reach (such legs have H = 0 for every
+    // source position: the same test and tolerance as the route's box above) or farther than the
+    // best leg so far plus 3 tol (its legs then lie beyond best + 2 tol, the candidate limit
+    // below, with the margin tol >> rounding). Those legs are left out of the candidates
+    // (distance +inf); the best distance, the candidates and so [H-, H+] are unchanged.
+    const std::size_t blocks = (ns - 1 + kDangerBlockLegs - 1) / kDangerBlockLegs;
+    std::size_t* order = ws.danger_block_order_.data();
+    double* block_distance = ws.danger_block_distance_.data();
+    for (std::size_t b = 0; b < blocks; ++b) {
       const double* bb = &ws.danger_block_box_[6 * b];
       double block_sq = 0.0;
       for (int a = 0; a < 3; ++a) {
         const double d = std::max({bb[a] - oc[a], 0.0, oc[a] - bb[3 + a]});
         block_sq += d * d;
       }
+      block_distance[b] = std::sqrt(block_sq);
+      std::size_t at = b;  // insertion sort by distance (a dozen blocks)
+      while (at > 0 && block_distance[order[at - 1]] > block_distance[b]) {
+        order[at] = order[at - 1];
+        --at;
+      }
+      order[at] = b;
+    }
+    std::fill(ws.leg_distance_.begin(), ws.leg_distance_.end(), kInf);
+    double best_sq = kInf;
+    for (std::size_t n = 0; n < blocks; ++n) {
+      const std::size_t b = order[n];
+      if (block_distance[b] > reach + tol) break;
+      if (best_sq < kInf && block_distance[b] > std::sqrt(best_sq) + 3.0 * tol) break;
       const std::size_t first = b * kDangerBlockLegs;
       const std::size_t end = std::min(ns - 1, first + kDangerBlockLegs);
-      if (std::sqrt(block_sq) > reach + tol) {
-        for (std::size_t leg = first; leg < end; ++leg) ws.leg_distance_[leg] = kInf;
-        continue;
-      }
       for (std::size_t leg = first; leg < end; ++leg) {
         const double d2 = evaluation_detail::plain_squared_distance(o, pts[leg], ws.leg_vector_[leg],
                                                                      ws.leg_inverse_squared_length_[leg]);

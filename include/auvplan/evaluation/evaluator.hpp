@@ -92,6 +92,8 @@ class EvaluatorWorkspace {
   std::vector<unsigned char> needs_exact_clearance_;
   std::vector<double> leg_inverse_squared_length_;
   std::vector<double> danger_block_box_;  // min xyz, max xyz of blocks of legs (danger pruning)
+  std::vector<double> danger_block_distance_;
+  std::vector<std::size_t> danger_block_order_;
   EvaluationResult result_;
 };
 
