@@ -248,20 +248,24 @@ bool fast_upper(double c_up, double m_lo, double m_hi, double auv_speed_mps, dou
     if (sin2_lo <= 0.0) {
       up = crude;
     } else {
+      // m* = V c / sin(psi) against [m-, m+], compared squared (all sides >= 0 as c > 0), so no
+      // square root: (V c)^2 is computed within 3u, m^2 sin^2 within 2.01u of m^2 times the
+      // enclosing sin^2 bound.
       const double sin2_hi = s2 + 0x1p-51;
-      const double sin_lo = std::sqrt(sin2_lo);  // <= sin(psi) (1 + 0.01u)
-      const double sin_hi = std::sqrt(sin2_hi);  // >= sin(psi) (1 - u)
       const double vc = auv_speed_mps * c_up;
-      const double lo_side = m_lo * sin_lo;
-      const double hi_side = m_hi * sin_hi;
-      const bool below = vc + vc * 0x1p-50 < lo_side - lo_side * 0x1p-50;  // m* < m- certainly
-      const bool above = vc - vc * 0x1p-50 > hi_side + hi_side * 0x1p-50;  // m* > m+ certainly
+      const double vc_sq = vc * vc;
+      const double lo_side = m_lo * m_lo * sin2_lo;
+      const double hi_side = m_hi * m_hi * sin2_hi;
+      const bool below = vc_sq + vc_sq * 0x1p-50 < lo_side - lo_side * 0x1p-50;  // m* < m- certainly
+      const bool above = vc_sq - vc_sq * 0x1p-50 > hi_side + hi_side * 0x1p-50;  // m* > m+ certainly
       if (below || above) {
         const auto g = fast_ground_speed(below ? m_lo : m_hi, c_up, auv_speed_mps, v_sq);
         if (!g.ok) return false;
         up = g.hi;
       } else {
-        const double global = auv_speed_mps / sin_lo;  // within 2.01u of V / sin_lo
+        // The global maximum V / sin(psi): sin_lo <= sin(psi)(1 + 0.01u), the quotient within
+        // 2.01u of V / sin_lo.
+        const double global = auv_speed_mps / std::sqrt(sin2_lo);
         up = global + global * 0x1p-50;
       }
       up = std::min(up, crude);
