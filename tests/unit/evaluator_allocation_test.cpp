@@ -51,7 +51,9 @@ void expect_no_allocation(const std::shared_ptr<const Environment>& env, const E
   for (const auto& d : decisions) {
     const EvaluationResult& r = ev->evaluate(d, ws);
     violations_seen += r.violation_count;
+    (void)ev->evaluate(d, ws, EvaluationPurpose::search);  // what PathProblem evaluates
     (void)plain.evaluate(d, ws);
+    (void)plain.evaluate(d, ws, EvaluationPurpose::search);
     (void)ev->evaluate_realisation(d, real, ws);
   }
   ev->sample_realisation(rs, RealisationSampling::extremes, real);  // already sized: no allocation
