@@ -19,6 +19,8 @@ namespace auvplan {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Legs per block of the danger pass's coarse pruning (a block box is ~8 legs long on Map 1).
+constexpr std::size_t kDangerBlockLegs = 8;
 using evaluation_detail::AxisCells;
 using evaluation_detail::locate_axis;
 
@@ -26,9 +28,11 @@ bool finite_all(std::span<const double> v) noexcept {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
 }
 
-evaluation_detail::SeabedGridView seabed_view(const HeightField& field) noexcept {
-  return {field.origin_x_m(), field.origin_y_m(), field.spacing_x_m(), field.spacing_y_m(),
-          field.nx(),         field.ny(),         field.elevations_m().data()};
+evaluation_detail::SeabedGridView seabed_view(const HeightField& field, const std::vector<double>& node_x_m,
+                                             const std::vector<double>& node_y_m) noexcept {
+  return {field.origin_x_m(), field.origin_y_m(),          1.0 / field.spacing_x_m(), 1.0 / field.spacing_y_m(),
+          field.nx(),         field.ny(),                  field.elevations_m().data(), node_x_m.data(),
+          node_y_m.data()};
 }
 }  // namespace
 
@@ -79,6 +83,11 @@ Evaluator::Evaluator(std::shared_ptr<const Environment> environment, const Evalu
       frame_(frame),
       currents_(std::move(currents)) {
   const FpEnvironmentGuard guard;
+  if (environment_->seabed) {
+    const HeightField& f = *environment_->seabed;
+    seabed_node_x_m_ = evaluation_detail::node_coordinate_table(f.origin_x_m(), f.spacing_x_m(), f.nx());
+    seabed_node_y_m_ = evaluation_detail::node_coordinate_table(f.origin_y_m(), f.spacing_y_m(), f.ny());
+  }
   if (options_.max_pitch_deg >= 90.0) {
     tan_max_pitch_ = Interval::entire();
   } else {
@@ -137,6 +146,10 @@ EvaluatorWorkspace Evaluator::make_workspace() const {
   ws.leg_vector_.resize(ns - 1);
   ws.needs_exact_clearance_.resize(ns - 1);
   ws.leg_inverse_squared_length_.resize(ns - 1);
+  const std::size_t danger_blocks = (ns - 1 + kDangerBlockLegs - 1) / kDangerBlockLegs;
+  ws.danger_block_box_.resize(6 * danger_blocks);
+  ws.danger_block_distance_.resize(danger_blocks);
+  ws.danger_block_order_.resize(danger_blocks);
   ws.result_.violations.reserve(options_.max_recorded_violations);
   return ws;
 }
@@ -199,7 +212,8 @@ void Evaluator::sample_route(std::span<const Vec3> free_points, EvaluatorWorkspa
   }
 }
 
-const EvaluationResult& Evaluator::evaluate(std::span<const double> decision, EvaluatorWorkspace& ws) const noexcept {
+const EvaluationResult& Evaluator::evaluate(std::span<const double> decision, EvaluatorWorkspace& ws,
+                                            EvaluationPurpose purpose) const noexcept {
   if (decision.size() != decision_size() || !finite_all(decision)) {
     EvaluationResult& r = ws.result_;
     r.violations.clear();
@@ -218,11 +232,11 @@ const EvaluationResult& Evaluator::evaluate(std::span<const double> decision, Ev
   // rounding mode (test ResultsDoNotDependOnTheCallersRoundingModeOrFlushToZero).
   const FpEnvironmentGuard guard;
   frame_.to_local(decision, ws.free_points_);
-  return evaluate_free_points(ws.free_points_, ws);
+  return evaluate_free_points(ws.free_points_, ws, purpose);
 }
 
-const EvaluationResult& Evaluator::evaluate_free_points(std::span<const Vec3> free_points,
-                                                        EvaluatorWorkspace& ws) const noexcept {
+const EvaluationResult& Evaluator::evaluate_free_points(std::span<const Vec3> free_points, EvaluatorWorkspace& ws,
+                                                        EvaluationPurpose purpose) const noexcept {
   bool ok = free_points.size() == route_.free_point_count();
   for (std::size_t i = 0; ok && i < free_points.size(); ++i) ok = in_input_domain(free_points[i]);
   if (!ok) {
@@ -234,7 +248,7 @@ const EvaluationResult& Evaluator::evaluate_free_points(std::span<const Vec3> fr
   // do not depend on the caller's rounding mode or FTZ/DAZ.
   const FpEnvironmentGuard guard;
   sample_route(free_points, ws);
-  evaluate_sampled(guard, ws);
+  evaluate_sampled(guard, ws, purpose);
   return ws.result_;
 }
 
@@ -256,7 +270,8 @@ void sort_crossings(Crossing* c, std::size_t n) noexcept {
 
 }  // namespace
 
-void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorkspace& ws) const noexcept {
+void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorkspace& ws,
+                                 EvaluationPurpose purpose) const noexcept {
   const Environment& env = *environment_;
   EvaluationResult& r = ws.result_;
   r.violations.clear();
@@ -287,7 +302,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
   const std::vector<double>& ze = currents_.z_edges_m();
   const std::vector<double>* edges[3] = {&xe, &ye, &ze};
   const bool have_seabed = env.seabed.has_value();
-  const evaluation_detail::SeabedGridView seabed = have_seabed ? seabed_view(*env.seabed) : evaluation_detail::SeabedGridView{};
+  const evaluation_detail::SeabedGridView seabed = have_seabed ? seabed_view(*env.seabed, seabed_node_x_m_, seabed_node_y_m_) : evaluation_detail::SeabedGridView{};
   double time_lo = 0.0;
   double time_hi = 0.0;
   Interval length(0.0);
@@ -458,10 +473,10 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
     if (have_seabed) {
       std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
       const bool over_grid =
-          evaluation_detail::cell_range(seabed.origin_x_m, seabed.spacing_x_m, seabed.nx, std::min(p.x, q.x),
-                                        std::max(p.x, q.x), i0, i1) &&
-          evaluation_detail::cell_range(seabed.origin_y_m, seabed.spacing_y_m, seabed.ny, std::min(p.y, q.y),
-                                        std::max(p.y, q.y), j0, j1);
+          evaluation_detail::cell_range(seabed.origin_x_m, seabed.inverse_spacing_x, seabed.nx, seabed.node_x_m,
+                                        std::min(p.x, q.x), std::max(p.x, q.x), i0, i1) &&
+          evaluation_detail::cell_range(seabed.origin_y_m, seabed.inverse_spacing_y, seabed.ny, seabed.node_y_m,
+                                        std::min(p.y, q.y), std::max(p.y, q.y), j0, j1);
       if (!over_grid) {
         record(r, ConstraintKind::outside_bathymetry, leg, 1.0);
         rec.clearance_m = Interval(-kInf, kInf);
@@ -487,9 +502,12 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
   // ---- seabed clearance, pass 2: the kernel's exact walk where it can matter ----
   // A leg whose cheap lower bound is at least the margin and at least the smallest cheap upper
   // bound over all legs can neither violate the margin nor be the leg of minimum clearance: its
-  // cheap enclosure is kept. Every other leg gets the kernel's exact vertical_clearance.
+  // cheap enclosure is kept. Every other leg gets the kernel's exact vertical_clearance. For the
+  // search, only the margin counts: a leg that cannot violate it changes neither feasibility nor
+  // the CV, and min(lo), min(hi) over the legs' enclosures still enclose the minimum clearance.
   if (have_seabed) {
-    const double skip_above = std::max(options_.clearance_margin_m, cheap_upper);
+    const double skip_above =
+        purpose == EvaluationPurpose::search ? options_.clearance_margin_m : std::max(options_.clearance_margin_m, cheap_upper);
     for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
       LegRecord& rec = ws.legs_[leg];
       if (ws.needs_exact_clearance_[leg] == 0) continue;
@@ -558,14 +576,59 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
         ws.leg_vector_[leg] = v;
         ws.leg_inverse_squared_length_[leg] = vv > 0.0 ? 1.0 / vv : 0.0;
       }
+      // Bounding boxes of blocks of kDangerBlockLegs consecutive legs (their sample points).
+      for (std::size_t b = 0; b * kDangerBlockLegs + 1 < ns; ++b) {
+        double* bb = &ws.danger_block_box_[6 * b];
+        bb[0] = bb[1] = bb[2] = kInf;
+        bb[3] = bb[4] = bb[5] = -kInf;
+        for (std::size_t k = b * kDangerBlockLegs; k <= std::min(ns - 1, (b + 1) * kDangerBlockLegs); ++k) {
+          const double c[3] = {pts[k].x, pts[k].y, pts[k].z};
+          for (int a = 0; a < 3; ++a) {
+            bb[a] = std::min(bb[a], c[a]);
+            bb[3 + a] = std::max(bb[3 + a], c[a]);
+          }
+        }
+      }
       legs_prepared = true;
     }
+    // Blocks are visited nearest box first. The plain distances of the legs of a block are not
+    // computed when its box is farther than the hazard's reach (such legs have H = 0 for every
+    // source position: the same test and tolerance as the route's box above) or farther than the
+    // best leg so far plus 3 tol (its legs then lie beyond best + 2 tol, the candidate limit
+    // below, with the margin tol >> rounding). Those legs are left out of the candidates
+    // (distance +inf); the best distance, the candidates and so [H-, H+] are unchanged.
+    const std::size_t blocks = (ns - 1 + kDangerBlockLegs - 1) / kDangerBlockLegs;
+    std::size_t* order = ws.danger_block_order_.data();
+    double* block_distance = ws.danger_block_distance_.data();
+    for (std::size_t b = 0; b < blocks; ++b) {
+      const double* bb = &ws.danger_block_box_[6 * b];
+      double block_sq = 0.0;
+      for (int a = 0; a < 3; ++a) {
+        const double d = std::max({bb[a] - oc[a], 0.0, oc[a] - bb[3 + a]});
+        block_sq += d * d;
+      }
+      block_distance[b] = std::sqrt(block_sq);
+      std::size_t at = b;  // insertion sort by distance (a dozen blocks)
+      while (at > 0 && block_distance[order[at - 1]] > block_distance[b]) {
+        order[at] = order[at - 1];
+        --at;
+      }
+      order[at] = b;
+    }
+    std::fill(ws.leg_distance_.begin(), ws.leg_distance_.end(), kInf);
     double best_sq = kInf;
-    for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
-      const double d2 = evaluation_detail::plain_squared_distance(o, pts[leg], ws.leg_vector_[leg],
-                                                                   ws.leg_inverse_squared_length_[leg]);
-      ws.leg_distance_[leg] = d2;
-      best_sq = std::min(best_sq, d2);
+    for (std::size_t n = 0; n < blocks; ++n) {
+      const std::size_t b = order[n];
+      if (block_distance[b] > reach + tol) break;
+      if (best_sq < kInf && block_distance[b] > std::sqrt(best_sq) + 3.0 * tol) break;
+      const std::size_t first = b * kDangerBlockLegs;
+      const std::size_t end = std::min(ns - 1, first + kDangerBlockLegs);
+      for (std::size_t leg = first; leg < end; ++leg) {
+        const double d2 = evaluation_detail::plain_squared_distance(o, pts[leg], ws.leg_vector_[leg],
+                                                                     ws.leg_inverse_squared_length_[leg]);
+        ws.leg_distance_[leg] = d2;
+        best_sq = std::min(best_sq, d2);
+      }
     }
     const double best = std::sqrt(best_sq);
     if (best - tol > reach) continue;
@@ -588,12 +651,16 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
   // ---- vehicle turning limit and smoothness (plain doubles; docs/evaluator.md) ----
   route_.sample_first_derivative(ws.control_, ws.first_derivative_);
   route_.sample_second_derivative(ws.control_, ws.second_derivative_);
-  const evaluation_detail::ShapeSummary shape = evaluation_detail::check_shape(
-      pts, ws.first_derivative_, ws.second_derivative_, options_,
-      [&](std::size_t s, double amount) { record(r, ConstraintKind::turning_radius, s, amount); });
-  r.p1_rad = shape.p1_rad;
-  r.p2_rad = shape.p2_rad;
-  r.smoothness = options_.w1 * shape.p1_rad + options_.w2 * shape.p2_rad;
+  evaluation_detail::check_turning(pts, ws.first_derivative_, ws.second_derivative_, options_,
+                                   [&](std::size_t s, double amount) { record(r, ConstraintKind::turning_radius, s, amount); });
+  if (purpose == EvaluationPurpose::report) {
+    const evaluation_detail::ShapeSummary shape = evaluation_detail::route_smoothness(pts, options_);
+    r.p1_rad = shape.p1_rad;
+    r.p2_rad = shape.p2_rad;
+    r.smoothness = options_.w1 * shape.p1_rad + options_.w2 * shape.p2_rad;
+  } else {
+    r.p1_rad = r.p2_rad = r.smoothness = std::numeric_limits<double>::quiet_NaN();
+  }
 }
 
 }  // namespace auvplan

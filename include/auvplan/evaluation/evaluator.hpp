@@ -28,6 +28,18 @@ enum class VerticalSmoothness : std::uint8_t {
   literal = 1,  // P2 = sum |wrap(atan2(dy, dz)+ - atan2(dy, dz)-)| as printed in the seed
 };
 
+// What an evaluation is for. `search` gives what an optimiser needs to rank a candidate, and only
+// that: the objectives (time, danger), feasibility, the violations with their amounts and the CV
+// are bit-identical to `report`; the smoothness P1, P2, S is NaN (only the final choice among the
+// archive members needs it, algorithms.md 2.10: PathProblem::smoothness computes it on demand);
+// and min_clearance_m is a proven but possibly wider enclosure, because a leg whose cheap node
+// bound already clears the margin keeps that bound instead of the kernel's exact walk (such a leg
+// can change neither feasibility nor the CV; docs/evaluator.md "Seabed clearance").
+enum class EvaluationPurpose : std::uint8_t {
+  report = 0,  // default: everything, exact minimum clearance
+  search = 1,
+};
+
 struct EvaluatorOptions {
   BSplineRouteOptions route;
   double clearance_margin_m = 0.0;        // required seabed clearance (algorithms.md 8.1: default 0)
@@ -79,6 +91,9 @@ class EvaluatorWorkspace {
   std::vector<Vec3> leg_vector_;
   std::vector<unsigned char> needs_exact_clearance_;
   std::vector<double> leg_inverse_squared_length_;
+  std::vector<double> danger_block_box_;  // min xyz, max xyz of blocks of legs (danger pruning)
+  std::vector<double> danger_block_distance_;
+  std::vector<std::size_t> danger_block_order_;
   EvaluationResult result_;
 };
 
@@ -110,10 +125,12 @@ class Evaluator {
 
   // Evaluates the route of a decision vector in the D-frame (decision_size() entries). A wrong
   // size or a non-finite entry gives an Infeasible result with reason invalid_decision.
-  const EvaluationResult& evaluate(std::span<const double> decision, EvaluatorWorkspace& workspace) const noexcept;
+  // EvaluationPurpose::search: see above (what the optimiser's PathProblem uses).
+  const EvaluationResult& evaluate(std::span<const double> decision, EvaluatorWorkspace& workspace,
+                                   EvaluationPurpose purpose = EvaluationPurpose::report) const noexcept;
   // Evaluates the route through the given free control points (local frame).
-  const EvaluationResult& evaluate_free_points(std::span<const Vec3> free_points,
-                                               EvaluatorWorkspace& workspace) const noexcept;
+  const EvaluationResult& evaluate_free_points(std::span<const Vec3> free_points, EvaluatorWorkspace& workspace,
+                                               EvaluationPurpose purpose = EvaluationPurpose::report) const noexcept;
 
   // The plain time and danger of one realisation for the route of `decision` (Monte Carlo, tests).
   RealisedValues evaluate_realisation(std::span<const double> decision, const Realisation& realisation,
@@ -136,7 +153,7 @@ class Evaluator {
             DecisionFrame frame, CurrentModel currents);
   void record(EvaluationResult& result, ConstraintKind kind, std::size_t leg, double amount) const noexcept;
   void sample_route(std::span<const Vec3> free_points, EvaluatorWorkspace& ws) const noexcept;
-  void evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorkspace& ws) const noexcept;
+  void evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorkspace& ws, EvaluationPurpose purpose) const noexcept;
 
   std::shared_ptr<const Environment> environment_;
   EvaluatorOptions options_;
@@ -144,6 +161,9 @@ class Evaluator {
   DecisionFrame frame_;
   CurrentModel currents_;
   Interval tan_max_pitch_;
+  // Enclosures of the seabed's node coordinates, lo and hi interleaved (empty without a height
+  // field): the seabed pass's rigorous "over the grid" test reads them instead of recomputing.
+  std::vector<double> seabed_node_x_m_, seabed_node_y_m_;
 };
 
 // Plain-double twin of Evaluator: the same model and the same constraint checks with ordinary
@@ -161,7 +181,8 @@ struct PlainEvaluationResult {
 class PlainEvaluator {
  public:
   explicit PlainEvaluator(const Evaluator& rigorous) noexcept : rigorous_(&rigorous) {}
-  PlainEvaluationResult evaluate(std::span<const double> decision, EvaluatorWorkspace& workspace) const noexcept;
+  PlainEvaluationResult evaluate(std::span<const double> decision, EvaluatorWorkspace& workspace,
+                                 EvaluationPurpose purpose = EvaluationPurpose::report) const noexcept;
 
  private:
   const Evaluator* rigorous_;
