@@ -9,11 +9,13 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "auvplan/environment/builtin_scenarios.hpp"
 #include "auvplan/environment/environment_builder.hpp"
 #include "auvplan/environment/local_frame.hpp"
+#include "auvplan/environment/utc_time.hpp"
 #include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/planning/planner.hpp"
 #include "cli/commands.hpp"
@@ -26,6 +28,7 @@ void add_evaluate_options(CLI::App& command, EvaluateArguments& args) {
   command.add_option("scenario", args.scenario,
                      "Scenario file or built-in name (default: a result.json's own scenario, else paper-map1)");
   command.add_option("--route", args.route_id, "With a result.json: the route id (default: the chosen one)");
+  add_time_options(command, args.time, false);
 }
 
 namespace {
@@ -51,6 +54,27 @@ std::string scenario_of_result(const std::string& path) {
   return source;
 }
 
+// The departure (s since 1970 UTC) recorded with a route of a result.json (route `id`, or the
+// chosen one), if any.
+std::optional<double> departure_of_result(const std::string& path, const std::string& id) {
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
+  if (doc.is_discarded() || !doc.is_object() || !doc.contains("routes") || !doc["routes"].is_array())
+    return std::nullopt;
+  for (const nlohmann::json& r : doc["routes"]) {
+    if (!r.is_object()) continue;
+    const bool match = id.empty() ? r.value("chosen", false) : r.value("id", "") == id;
+    if (match && r.contains("departure") && r["departure"].is_object() && r["departure"].contains("time_s") &&
+        r["departure"]["time_s"].is_number()) {
+      return r["departure"]["time_s"].get<double>();
+    }
+  }
+  return std::nullopt;
+}
+
 std::string interval_text(const Interval& x, double scale) {
   char buffer[96];
   std::snprintf(buffer, sizeof buffer, "[%.6f, %s]", x.lo() / scale,
@@ -69,6 +93,11 @@ int run_evaluate(const EvaluateArguments& args) {
   auto scenario = load_scenario(scenario_name);
   if (!scenario) return report(scenario.error());
   scenario->route.free_control_points = free_geo->size();
+  if (auto applied = apply_time_options(args.time, *scenario); !applied) return report(applied.error());
+  // A result.json's route departs when it was planned to, unless --depart says otherwise.
+  const std::optional<double> planned_departure =
+      args.time.depart.empty() ? departure_of_result(args.route, args.route_id) : std::nullopt;
+  if (planned_departure) scenario->departure = {*planned_departure, std::nullopt};
   auto environment = build_environment(*scenario);
   if (!environment) return report(environment.error());
   auto shared = std::make_shared<const Environment>(std::move(*environment));
@@ -79,9 +108,22 @@ int run_evaluate(const EvaluateArguments& args) {
   std::vector<Vec3> free_local;
   for (const GeoPoint& g : *free_geo) free_local.push_back(frame->to_local(g));
   EvaluatorWorkspace ws = evaluator->make_workspace();
-  const EvaluationResult& r = evaluator->evaluate_free_points(free_local, ws);
+  const double departure = evaluator->departure_earliest_s();
+  const EvaluationResult& r = evaluator->evaluate_free_points(free_local, departure, ws);
   std::printf("route %s on %s\n", args.route.c_str(), scenario->name.c_str());
+  const char* mode =
+      scenario->currents.kind == CurrentSourceKind::builtin       ? "built-in (steady)"
+      : scenario->currents.time_mode == CurrentTimeMode::varying  ? "varying (follows the arrival time)"
+      : scenario->currents.time_mode == CurrentTimeMode::envelope ? "envelope over all snapshots"
+                                                                  : "one snapshot (index)";
+  std::printf("  currents over time        %s, %zu snapshot(s)\n", mode,
+              evaluator->currents().snapshot_count());
+  std::printf("  departure                 %s\n", format_utc_time(departure).c_str());
   std::printf("  navigation time (10^3 s)  %s\n", interval_text(r.time_s, 1e3).c_str());
+  if (std::isfinite(r.time_s.hi())) {
+    std::printf("  arrival                   [%s, %s]\n", format_utc_time(departure + r.time_s.lo()).c_str(),
+                format_utc_time(departure + r.time_s.hi()).c_str());
+  }
   std::printf("  danger                    %s\n", interval_text(r.danger, 1.0).c_str());
   std::printf("  length (km)               %s\n", interval_text(r.length_m, 1e3).c_str());
   std::printf("  seabed clearance (m)      %s\n", interval_text(r.min_clearance_m, 1.0).c_str());

@@ -3,12 +3,15 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "cli/time_options.hpp"
+
 namespace auvplan::cli {
 
 struct EvaluateArguments {
   std::string route;     // route JSON or a result.json
   std::string scenario;  // empty: the embedded default
   std::string route_id;  // with a result.json: which route (default: the chosen one)
+  TimeArguments time;    // --current-time-mode, --depart
 };
 
 void add_evaluate_options(CLI::App& command, EvaluateArguments& args);

@@ -42,6 +42,7 @@ void add_plan_options(CLI::App& command, PlanArguments& args) {
                    "Do not certify the chosen route over its continuous curve (certificate.json)");
   command.add_flag("--quiet", args.quiet, "No progress bar and no table");
   command.add_flag("--verbose", args.verbose, "Also print the effective options");
+  add_time_options(command, args.time, true);
 }
 
 namespace {
@@ -127,6 +128,7 @@ int run_plan(const PlanArguments& args) {
   const std::string scenario_name = args.scenario.empty() ? std::string(kDefaultScenarioName) : args.scenario;
   auto scenario = load_scenario(scenario_name);
   if (!scenario) return report(scenario.error());
+  if (auto applied = apply_time_options(args.time, *scenario); !applied) return report(applied.error());
   // An unusable --out is reported before the (possibly long) planning, not after it.
   const std::filesystem::path out(args.out);
   if (auto usable = prepare_output_directory(out); !usable) return report(usable.error());

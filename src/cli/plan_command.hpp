@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "cli/time_options.hpp"
+
 namespace auvplan::cli {
 
 struct PlanArguments {
@@ -18,6 +20,7 @@ struct PlanArguments {
   bool no_certify = false;       // skip the certificate of the chosen route
   bool quiet = false;
   bool verbose = false;
+  TimeArguments time;
   std::string command_line;
 };
 

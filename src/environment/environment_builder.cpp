@@ -440,7 +440,24 @@ Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, con
   level.depth_m.resize(1);
   level.east_mps.resize(snt * level_size);
   level.north_mps.resize(snt * level_size);
-  auto level_boxes = [&](std::size_t k) -> Expected<GeoCurrentEnvelope> {
+  // Time axis of the output (docs/scenarios.md "Currents"): index and envelope give one snapshot
+  // (at the chosen time, or the first time of the envelope); varying keeps every snapshot of the
+  // data, each with the paper's box at its own time.
+  const bool varying = unc.mode == CurrentTimeMode::varying;
+  if (varying) {
+    for (std::size_t t = 1; t < snt; ++t) {
+      if (!(currents.time_s[t] > currents.time_s[t - 1])) {
+        return fail(ErrorCode::invalid_data,
+                    "time-varying currents need strictly increasing times (time " + std::to_string(t) +
+                        " repeats or goes back; ensemble members cannot be a time axis: use mode envelope)",
+                    source, "currents.time.mode");
+      }
+    }
+  }
+  const std::size_t out_nt = varying ? snt : 1;
+  // The boxes of depth level k; in mode varying those of output snapshot `snapshot` (the paper's box
+  // at that time).
+  auto level_boxes = [&](std::size_t k, std::size_t snapshot) -> Expected<GeoCurrentEnvelope> {
     level.depth_m[0] = currents.depth_m[k];
     for (std::size_t t = 0; t < snt; ++t) {
       const std::size_t from = (t * snz + k) * level_size;
@@ -448,6 +465,9 @@ Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, con
                   level.east_mps.begin() + static_cast<std::ptrdiff_t>(t * level_size));
       std::copy_n(currents.north_mps.begin() + static_cast<std::ptrdiff_t>(from), level_size,
                   level.north_mps.begin() + static_cast<std::ptrdiff_t>(t * level_size));
+    }
+    if (varying) {
+      return current_box_at_time(level, snapshot, CurrentBoxOptions{unc.phi_mps, theta_rad, unc.calm_speed_mps});
     }
     return unc.mode == CurrentTimeMode::index
                ? current_box_at_time(level, unc.time_index,
@@ -518,12 +538,17 @@ Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, con
   for (std::size_t i = 0; i <= nx; ++i) grid.x_edges_m[i] = node_coordinate(region.min_x_m, region.max_x_m, i, nx + 1);
   for (std::size_t j = 0; j <= ny; ++j) grid.y_edges_m[j] = node_coordinate(region.min_y_m, region.max_y_m, j, ny + 1);
   grid.z_edges_m = z_edges_from_levels(currents.depth_m);
-  grid.times_s = {0.0};
-  grid.cells.resize(snz * ny * nx);
+  if (varying) {
+    grid.times_s = currents.time_s;
+  } else {
+    grid.times_s = {currents.time_s[unc.mode == CurrentTimeMode::index ? unc.time_index : 0]};
+  }
+  grid.cells.resize(out_nt * snz * ny * nx);
   std::size_t valid_cells = 0;
   detail::DirectionHull dirs;
+  for (std::size_t t = 0; t < out_nt; ++t) {
   for (std::size_t k = 0; k < snz; ++k) {
-    Expected<GeoCurrentEnvelope> boxes = level_boxes(k);
+    Expected<GeoCurrentEnvelope> boxes = level_boxes(k, t);
     if (!boxes) return Unexpected(boxes.error());
     source_boxes = &*boxes;
     for (std::size_t j = 0; j < ny; ++j) {
@@ -557,9 +582,10 @@ Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, con
           }
         }
         // Local layer index runs from the deepest (0) to the surface.
-        grid.cells[grid.index(0, snz - 1 - k, j, i)] = cell;
+        grid.cells[grid.index(t, snz - 1 - k, j, i)] = cell;
       }
     }
+  }
   }
   if (valid_cells == 0) {
     return fail(ErrorCode::invalid_data, "the current data has no valid (water) value in the region", source, "region");
@@ -716,7 +742,7 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
     // Uncertainty off (MOSBOA) means a point current: one snapshot, no widening, no calm rule
     // beyond an exactly zero vector.
     CurrentUncertainty unc{phi, theta_deg, sc.currents.time_mode, sc.currents.time_index, uncertain ? 1e-3 : 0.0};
-    if (!uncertain) unc.mode = CurrentTimeMode::index;
+    if (!uncertain && unc.mode == CurrentTimeMode::envelope) unc.mode = CurrentTimeMode::index;
     auto grid = current_grid_from_geo(*geo_currents, *frame, env.region, nx, ny, unc);
     if (!grid) return Unexpected(grid.error());
     env.currents = std::move(*grid);

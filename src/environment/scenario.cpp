@@ -1,6 +1,7 @@
 // Scenario parsing and validation (scenario.hpp, docs/scenarios.md): JSON syntax, then the JSON
 // Schema (valijson), then the semantic rules, every problem collected before anything fails.
 #include "auvplan/environment/scenario.hpp"
+#include "auvplan/environment/utc_time.hpp"
 
 // g++ 12 reports a false -Wrestrict inside valijson's json_pointer string handling (inlined
 // std::string::replace, GCC bug 105329); only that diagnostic is silenced, for this file only.
@@ -335,9 +336,40 @@ void semantic_issues(const json& doc, std::string_view base_dir, std::vector<Sce
       }
     }
     if (const json* t = member(*c, "time"); t != nullptr && t->is_object()) {
-      if (string_at(*t, "mode") == "envelope" && member(*t, "index") != nullptr) {
+      const auto mode = string_at(*t, "mode");
+      if ((mode == "envelope" || mode == "varying") && member(*t, "index") != nullptr) {
         issues.push_back({"currents.time.index", "only allowed with mode 'index'"});
       }
+    }
+  }
+  // Departure: ISO 8601 UTC times, 'time' (fixed) or 'earliest' [+ 'latest'] (a window).
+  if (const json* d = member(doc, "departure"); d != nullptr && d->is_object()) {
+    std::optional<double> parsed[3];
+    const char* keys[3] = {"time", "earliest", "latest"};
+    for (int n = 0; n < 3; ++n) {
+      if (auto text = string_at(*d, keys[n])) {
+        const std::string field = std::string("departure.") + keys[n];
+        auto t = parse_utc_time(*text, field);
+        if (t) {
+          parsed[n] = *t;
+        } else {
+          issues.push_back({field, t.error().message});
+        }
+      }
+    }
+    const bool has_time = member(*d, "time") != nullptr;
+    const bool has_earliest = member(*d, "earliest") != nullptr;
+    const bool has_latest = member(*d, "latest") != nullptr;
+    if (has_time && (has_earliest || has_latest)) {
+      issues.push_back(
+          {"departure.time", "give either 'time' (a fixed departure) or 'earliest'/'latest' (a window)"});
+    }
+    if (has_latest && !has_earliest) issues.push_back({"departure.latest", "needs 'earliest'"});
+    if (!has_time && !has_earliest && !has_latest) {
+      issues.push_back({"departure", "expected 'time' or 'earliest' (and 'latest'), ISO 8601 UTC"});
+    }
+    if (parsed[1] && parsed[2] && !(*parsed[2] >= *parsed[1])) {
+      issues.push_back({"departure.latest", "must not be before departure.earliest"});
     }
   }
   if (const json* b = member(doc, "bathymetry"); b != nullptr && b->is_object()) {
@@ -434,7 +466,10 @@ Scenario to_scenario(const json& doc, std::string_view source_name, std::string_
       sc.currents.north_variable = string_at(*v, "north").value_or("");
     }
     if (const json* t = member(c, "time")) {
-      sc.currents.time_mode = string_at(*t, "mode") == "envelope" ? CurrentTimeMode::envelope : CurrentTimeMode::index;
+      const auto mode = string_at(*t, "mode");
+      sc.currents.time_mode = mode == "envelope"  ? CurrentTimeMode::envelope
+                              : mode == "varying" ? CurrentTimeMode::varying
+                                                  : CurrentTimeMode::index;
       sc.currents.time_index = size_at(*t, "index", 0);
     }
   } else {
@@ -473,6 +508,12 @@ Scenario to_scenario(const json& doc, std::string_view source_name, std::string_
   if (const json* r = member(doc, "route")) {
     sc.route.free_control_points = size_at(*r, "free_control_points", sc.route.free_control_points);
     sc.route.samples = size_at(*r, "samples", sc.route.samples);
+  }
+  if (const json* d = member(doc, "departure")) {
+    // Validated above: parse errors cannot reach here.
+    if (auto t = string_at(*d, "time")) sc.departure.earliest_s = parse_utc_time(*t).value_or(0.0);
+    if (auto t = string_at(*d, "earliest")) sc.departure.earliest_s = parse_utc_time(*t).value_or(0.0);
+    if (auto t = string_at(*d, "latest")) sc.departure.latest_s = parse_utc_time(*t).value_or(0.0);
   }
   if (const json* o = member(doc, "optimiser")) sc.optimiser_json = o->dump();
   return sc;

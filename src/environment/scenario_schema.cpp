@@ -97,7 +97,7 @@ constexpr const char* kSchemaText = R"auvplanschema(
           "description": "Which times make the interval current.",
           "required": ["mode"],
           "properties": {
-            "mode": {"type": "string", "enum": ["index", "envelope"], "description": "index: one snapshot widened by phi/theta; envelope: the hull over every snapshot of all files."},
+            "mode": {"type": "string", "enum": ["index", "envelope", "varying"], "description": "index: one snapshot widened by phi/theta; envelope: the hull over every snapshot of all files (steady); varying: every snapshot kept (times strictly increasing), each widened by phi/theta, the evaluator following the vehicle's arrival time (nearest-snapshot rule)."},
             "index": {"type": "integer", "minimum": 0, "description": "Snapshot index (0-based) across the concatenated times of all files (mode index; default 0)."}
           }
         },
@@ -120,6 +120,16 @@ constexpr const char* kSchemaText = R"auvplanschema(
         "land_elevation_m": {"type": "number", "exclusiveMinimum": 0, "maximum": 10000, "description": "Elevation given to missing (land) nodes, metres positive up (default 10)."},
         "structures": {"type": "array", "items": {"type": "string", "minLength": 1}, "description": "Triangle meshes (OBJ, OFF, PLY, STL) of structures or wrecks over the seabed of any source; paths relative to the scenario file's folder. Each must be closed, reach beyond the region, or have its border buried below the gridded seabed."},
         "mesh_coordinates": {"type": "string", "enum": ["local", "geographic"], "description": "Vertex coordinates of the mesh file (source mesh) and of the structures: local (default) = metres in the local frame, x east, y north, z up, about the frame origin; geographic = x longitude deg, y latitude deg, z elevation m positive up."}
+      }
+    },
+    "departure": {
+      "type": "object",
+      "additionalProperties": false,
+      "description": "When the vehicle leaves, ISO 8601 UTC (YYYY-MM-DDThh:mm[:ss]Z). Absent: the first time of the current data. 'time': a fixed departure; 'earliest' and 'latest': a window in which the planner also chooses the departure.",
+      "properties": {
+        "time": {"type": "string", "minLength": 10, "description": "Fixed departure time, ISO 8601 UTC."},
+        "earliest": {"type": "string", "minLength": 10, "description": "Start of the departure window, ISO 8601 UTC (alone: a fixed departure)."},
+        "latest": {"type": "string", "minLength": 10, "description": "End of the departure window, ISO 8601 UTC, not before earliest."}
       }
     },
     "seabed_clearance_m": {"type": "number", "minimum": 0, "maximum": 10000, "description": "Required vertical clearance above the seabed along every leg, metres (default 0, the paper's)."},

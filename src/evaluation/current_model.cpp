@@ -1,13 +1,39 @@
 // Current boxes per cell and over time windows (docs/evaluator.md "Currents and time").
 #include "auvplan/evaluation/current_model.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
 #include "auvplan/geometry/interval_math.hpp"
 
 namespace auvplan {
+
+namespace {
+// Direction arc of `c` shifted by 2 pi n to the turn nearest `reference_rad` (rigorous shift).
+Interval unwrap_arc(const Interval& direction_rad, double reference_rad) noexcept {
+  const double turns = std::nearbyint((reference_rad - direction_rad.midpoint()) / (2.0 * std::numbers::pi));
+  if (turns == 0.0) return direction_rad;
+  const Interval shift = Interval(turns) * (Interval(2.0) * interval_pi());
+  const Interval lo = Interval(direction_rad.lo()) + shift;
+  const Interval hi = Interval(direction_rad.hi()) + shift;
+  return {lo.lo(), hi.hi()};
+}
+}  // namespace
+
+CurrentBox hull_of_boxes(const CurrentBox* boxes, std::size_t count, std::size_t stride) noexcept {
+  CurrentBox hull = boxes[0];
+  const double reference_rad = boxes[0].direction_rad.midpoint();
+  for (std::size_t n = 1; n < count; ++n) {
+    const CurrentBox& c = boxes[n * stride];
+    hull.valid = hull.valid && c.valid;
+    hull.speed_mps = auvplan::hull(hull.speed_mps, c.speed_mps);
+    hull.direction_rad = auvplan::hull(hull.direction_rad, unwrap_arc(c.direction_rad, reference_rad));
+  }
+  return hull;
+}
 
 CurrentBox current_box_over_window(const CurrentGrid& grid, std::size_t k, std::size_t j, std::size_t i,
                                    const Interval& window_s) noexcept {
@@ -16,7 +42,6 @@ CurrentBox current_box_over_window(const CurrentGrid& grid, std::size_t k, std::
     const CurrentCell& c = grid.cell(0, k, j, i);
     return {c.speed_mps, c.direction_rad, c.valid};
   }
-  const Interval two_pi = Interval(2.0) * interval_pi();
   CurrentBox hull;
   bool first = true;
   double reference_rad = 0.0;
@@ -37,14 +62,42 @@ CurrentBox current_box_over_window(const CurrentGrid& grid, std::size_t k, std::
     }
     hull.valid = hull.valid && c.valid;
     hull.speed_mps = auvplan::hull(hull.speed_mps, c.speed_mps);
-    // Unwrap the arc to the turn nearest the reference before taking the hull (rigorous shift).
-    const double turns = std::nearbyint((reference_rad - c.direction_rad.midpoint()) / (2.0 * std::numbers::pi));
-    const Interval shift = Interval(turns) * two_pi;
-    const Interval lo = Interval(c.direction_rad.lo()) + shift;
-    const Interval hi = Interval(c.direction_rad.hi()) + shift;
-    hull.direction_rad = auvplan::hull(hull.direction_rad, Interval(lo.lo(), hi.hi()));
+    hull.direction_rad = auvplan::hull(hull.direction_rad, unwrap_arc(c.direction_rad, reference_rad));
   }
   return hull;
+}
+
+SnapshotSpan CurrentModel::snapshots_over(const Interval& window_s) const noexcept {
+  const std::size_t nt = times_.size();
+  SnapshotSpan span{0, nt - 1};
+  // first: the smallest s whose support can end after the window starts (b_{s+1}.hi >= lo).
+  while (span.first + 1 < nt && boundary_hi_[span.first] < window_s.lo()) ++span.first;
+  // last: the largest s whose support can start before the window ends (b_s.lo <= hi).
+  while (span.last > span.first && boundary_lo_[span.last - 1] > window_s.hi()) --span.last;
+  return span;
+}
+
+std::size_t CurrentModel::snapshot_at(double t_s) const noexcept {
+  std::size_t s = 0;
+  while (s + 1 < times_.size() && boundary_mid_[s] <= t_s) ++s;
+  return s;
+}
+
+double CurrentModel::support_end_s(std::size_t s) const noexcept {
+  return s + 1 < times_.size() ? boundary_mid_[s] : std::numeric_limits<double>::infinity();
+}
+
+const CurrentBoxTrig& CurrentModel::trig_over(std::size_t cell, SnapshotSpan span,
+                                              CurrentBoxTrig& scratch) const noexcept {
+  if (snapshot_trig_.empty()) return trig_[cell];
+  const std::size_t cells = trig_.size();
+  if (span.first == span.last) return snapshot_trig_[span.first * cells + cell];
+  if (span.last == span.first + 1) return pair_trig_[span.first * cells + cell];
+  if (span.first == 0 && span.last + 1 == times_.size()) return trig_[cell];
+  const CurrentBox box =
+      hull_of_boxes(&snapshot_box_[span.first * cells + cell], span.last - span.first + 1, cells);
+  scratch = make_current_box_trig(box.speed_mps, box.direction_rad, box.valid);
+  return scratch;
 }
 
 namespace {
@@ -95,6 +148,14 @@ Expected<CurrentModel> CurrentModel::create(const CurrentGrid& grid) {
   model.y_edges_ = grid.y_edges_m;
   model.z_edges_ = grid.z_edges_m;
   model.time_varying_ = grid.nt() > 1;
+  model.times_ = grid.times_s;
+  for (std::size_t s = 1; s < grid.nt(); ++s) {
+    const Interval b = Interval(0.5) * (Interval(grid.times_s[s - 1]) + Interval(grid.times_s[s]));
+    model.boundary_lo_.push_back(b.lo());
+    model.boundary_hi_.push_back(b.hi());
+    // The plain boundary of realisations: any double inside the enclosure (clamped into it).
+    model.boundary_mid_.push_back(std::clamp(0.5 * (grid.times_s[s - 1] + grid.times_s[s]), b.lo(), b.hi()));
+  }
   model.trig_.resize(spatial);
   model.plain_.resize(spatial);
   model.box_.resize(spatial);
@@ -114,6 +175,29 @@ Expected<CurrentModel> CurrentModel::create(const CurrentGrid& grid) {
         plain.cos_hi = std::cos(box.direction_rad.hi());
         plain.sin_hi = std::sin(box.direction_rad.hi());
         plain.width_rad = box.direction_rad.hi() - box.direction_rad.lo();
+      }
+    }
+  }
+  if (model.time_varying_) {
+    // Per snapshot and per pair of consecutive snapshots (docs/evaluator.md "Time-varying currents").
+    const std::size_t nt = grid.nt();
+    model.snapshot_box_.resize(nt * spatial);
+    model.snapshot_trig_.resize(nt * spatial);
+    model.pair_trig_.resize((nt - 1) * spatial);
+    for (std::size_t s = 0; s < nt; ++s) {
+      for (std::size_t cell = 0; cell < spatial; ++cell) {
+        const CurrentCell& c = grid.cells[s * spatial + cell];
+        CurrentBox& box = model.snapshot_box_[s * spatial + cell];
+        box = {c.speed_mps, c.direction_rad, c.valid};
+        model.snapshot_trig_[s * spatial + cell] =
+            make_current_box_trig(box.speed_mps, box.direction_rad, box.valid);
+      }
+    }
+    for (std::size_t s = 0; s + 1 < nt; ++s) {
+      for (std::size_t cell = 0; cell < spatial; ++cell) {
+        const CurrentBox box = hull_of_boxes(&model.snapshot_box_[s * spatial + cell], 2, spatial);
+        model.pair_trig_[s * spatial + cell] =
+            make_current_box_trig(box.speed_mps, box.direction_rad, box.valid);
       }
     }
   }

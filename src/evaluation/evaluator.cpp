@@ -68,6 +68,13 @@ Expected<void> EvaluatorOptions::validate() const {
     return bad("min_turning_radius_m", "must be finite and >= 0");
   }
   if (!std::isfinite(w1) || !std::isfinite(w2) || w1 < 0.0 || w2 < 0.0) return bad("w1", "weights must be finite and >= 0");
+  if (departure_earliest_s && !std::isfinite(*departure_earliest_s)) {
+    return bad("departure_earliest_s", "must be finite (seconds since 1970-01-01T00:00:00Z)");
+  }
+  if (departure_latest_s && (!std::isfinite(*departure_latest_s) || !departure_earliest_s ||
+                             *departure_latest_s < *departure_earliest_s)) {
+    return bad("departure_latest_s", "needs departure_earliest_s and must be finite and >= it");
+  }
   return {};
 }
 
@@ -118,7 +125,30 @@ Expected<Evaluator> Evaluator::create(std::shared_ptr<const Environment> environ
   auto currents = CurrentModel::create(env.currents);
   if (!currents) return Unexpected(currents.error());
   DecisionFrame frame(r.min_x_m, r.min_y_m, r.min_z_m, r.max_x_m, r.max_y_m, r.max_z_m, options.route.free_points);
-  return Evaluator(std::move(environment), options, std::move(*route), frame, std::move(*currents));
+  Evaluator ev(std::move(environment), options, std::move(*route), frame, std::move(*currents));
+  ev.departure_earliest_s_ = options.departure_earliest_s.value_or(ev.currents_.times_s().front());
+  ev.departure_window_s_ =
+      options.departure_latest_s ? *options.departure_latest_s - ev.departure_earliest_s_ : 0.0;
+  return ev;
+}
+
+std::vector<double> Evaluator::decision_lower_bounds() const {
+  std::vector<double> lb = frame_.lower_bounds();
+  if (departure_is_decision()) lb.push_back(0.0);
+  return lb;
+}
+
+std::vector<double> Evaluator::decision_upper_bounds() const {
+  std::vector<double> ub = frame_.upper_bounds();
+  if (departure_is_decision()) ub.push_back(departure_window_s_);
+  return ub;
+}
+
+double Evaluator::departure_s(std::span<const double> decision) const noexcept {
+  if (!departure_is_decision() || decision.size() != decision_size()) return departure_earliest_s_;
+  const double offset = decision[decision.size() - 1];
+  const double clamped = offset > departure_window_s_ ? departure_window_s_ : (offset > 0.0 ? offset : 0.0);
+  return departure_earliest_s_ + clamped;
 }
 
 EvaluatorWorkspace Evaluator::make_workspace() const {
@@ -218,13 +248,19 @@ const EvaluationResult& Evaluator::evaluate(std::span<const double> decision, Ev
   // rounding mode (test ResultsDoNotDependOnTheCallersRoundingModeOrFlushToZero).
   const FpEnvironmentGuard guard;
   frame_.to_local(decision, ws.free_points_);
-  return evaluate_free_points(ws.free_points_, ws);
+  return evaluate_free_points(ws.free_points_, departure_s(decision), ws);
 }
 
 const EvaluationResult& Evaluator::evaluate_free_points(std::span<const Vec3> free_points,
                                                         EvaluatorWorkspace& ws) const noexcept {
+  return evaluate_free_points(free_points, departure_earliest_s_, ws);
+}
+
+const EvaluationResult& Evaluator::evaluate_free_points(std::span<const Vec3> free_points, double depart_at_s,
+                                                        EvaluatorWorkspace& ws) const noexcept {
   bool ok = free_points.size() == route_.free_point_count();
   for (std::size_t i = 0; ok && i < free_points.size(); ++i) ok = in_input_domain(free_points[i]);
+  ok = ok && std::isfinite(depart_at_s);
   if (!ok) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double bad[1] = {nan};
@@ -234,7 +270,7 @@ const EvaluationResult& Evaluator::evaluate_free_points(std::span<const Vec3> fr
   // do not depend on the caller's rounding mode or FTZ/DAZ.
   const FpEnvironmentGuard guard;
   sample_route(free_points, ws);
-  evaluate_sampled(guard, ws);
+  evaluate_sampled(guard, depart_at_s, ws);
   return ws.result_;
 }
 
@@ -256,7 +292,8 @@ void sort_crossings(Crossing* c, std::size_t n) noexcept {
 
 }  // namespace
 
-void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorkspace& ws) const noexcept {
+void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_at_s,
+                                 EvaluatorWorkspace& ws) const noexcept {
   const Environment& env = *environment_;
   EvaluationResult& r = ws.result_;
   r.violations.clear();
@@ -297,6 +334,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
   double cheap_upper = kInf;
   const double max_pitch_rad = options_.max_pitch_deg * std::numbers::pi / 180.0;
 
+  const bool time_varying = currents_.time_varying();
   std::ptrdiff_t hint[3] = {0, 0, 0};
   for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
     const Vec3& p = pts[leg];
@@ -356,6 +394,8 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
 
       bool impassable = false;
       bool invalid = false;
+      SnapshotSpan span{0, 0};
+      CurrentBoxTrig scratch;
       // Bounds over the box of cells [lo3, hi3], added for the parameter ranges: the shrunk range
       // for T- (the piece certainly lies in the box) and the extended one for T+ (covers the
       // slivers of uncertain crossing parameters on both sides).
@@ -368,8 +408,10 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
         for (std::ptrdiff_t k = lo3[2]; k <= hi3[2]; ++k) {
           for (std::ptrdiff_t j = lo3[1]; j <= hi3[1]; ++j) {
             for (std::ptrdiff_t i = lo3[0]; i <= hi3[0]; ++i) {
-              const CurrentBoxTrig& cell = currents_.trig(
-                  currents_.index(static_cast<std::size_t>(i), static_cast<std::size_t>(j), static_cast<std::size_t>(k)));
+              const std::size_t at = currents_.index(static_cast<std::size_t>(i), static_cast<std::size_t>(j),
+                                                     static_cast<std::size_t>(k));
+              const CurrentBoxTrig& cell =
+                  time_varying ? currents_.trig_over(at, span, scratch) : currents_.trig(at);
               if (!cell.valid) {
                 invalid = true;
                 continue;
@@ -404,44 +446,77 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorks
         }
       };
 
-      std::ptrdiff_t cell[3] = {axes[0].start, axes[1].start, axes[2].start};
       const std::ptrdiff_t side[3] = {axes[0].both_sides ? 1 : 0, axes[1].both_sides ? 1 : 0,
                                       axes[2].both_sides ? 1 : 0};
-      double prev_lo = 0.0;
-      double prev_hi = 0.0;
-      std::size_t idx = 0;
-      while (idx < nc) {
-        double group_lo = crossing[idx].lo;
-        double group_hi = crossing[idx].hi;
-        std::size_t end = idx + 1;
-        while (end < nc && crossing[end].lo <= group_hi) {
-          group_hi = std::max(group_hi, crossing[end].hi);
-          ++end;
+      // The walk over the leg's pieces with the boxes of `span` (docs/evaluator.md "Cell coverage").
+      auto walk = [&]() {
+        leg_lo = 0.0;
+        leg_hi = 0.0;
+        impassable = false;
+        invalid = false;
+        rec.pieces = 0;
+        std::ptrdiff_t cell[3] = {axes[0].start, axes[1].start, axes[2].start};
+        double prev_lo = 0.0;
+        double prev_hi = 0.0;
+        std::size_t idx = 0;
+        while (idx < nc) {
+          double group_lo = crossing[idx].lo;
+          double group_hi = crossing[idx].hi;
+          std::size_t end = idx + 1;
+          while (end < nc && crossing[end].lo <= group_hi) {
+            group_hi = std::max(group_hi, crossing[end].hi);
+            ++end;
+          }
+          const std::ptrdiff_t hi3[3] = {cell[0] + side[0], cell[1] + side[1], cell[2] + side[2]};
+          add_piece(cell, hi3, prev_hi, group_lo, prev_lo, group_hi, true);
+          std::ptrdiff_t after[3] = {cell[0], cell[1], cell[2]};
+          for (std::size_t n = idx; n < end; ++n) after[crossing[n].axis] += crossing[n].step;
+          if (end - idx >= 2) {
+            // Crossings whose parameters cannot be ordered: any order of the steps is possible, so
+            // the window gets the worst speed over the whole index box between the two cells.
+            std::ptrdiff_t blo[3];
+            std::ptrdiff_t bhi[3];
+            for (int a = 0; a < 3; ++a) {
+              blo[a] = std::min(cell[a], after[a]);
+              bhi[a] = std::max(cell[a], after[a]) + side[a];
+            }
+            add_piece(blo, bhi, group_lo, group_hi, group_lo, group_hi, false);
+          }
+          cell[0] = after[0];
+          cell[1] = after[1];
+          cell[2] = after[2];
+          prev_lo = group_lo;
+          prev_hi = group_hi;
+          idx = end;
         }
         const std::ptrdiff_t hi3[3] = {cell[0] + side[0], cell[1] + side[1], cell[2] + side[2]};
-        add_piece(cell, hi3, prev_hi, group_lo, prev_lo, group_hi, true);
-        std::ptrdiff_t after[3] = {cell[0], cell[1], cell[2]};
-        for (std::size_t n = idx; n < end; ++n) after[crossing[n].axis] += crossing[n].step;
-        if (end - idx >= 2) {
-          // Crossings whose parameters cannot be ordered: any order of the steps is possible, so
-          // the window gets the worst speed over the whole index box between the two cells.
-          std::ptrdiff_t blo[3];
-          std::ptrdiff_t bhi[3];
-          for (int a = 0; a < 3; ++a) {
-            blo[a] = std::min(cell[a], after[a]);
-            bhi[a] = std::max(cell[a], after[a]) + side[a];
+        add_piece(cell, hi3, prev_hi, 1.0, prev_lo, 1.0, true);
+      };
+      if (!time_varying) {
+        walk();
+      } else {
+        // Time-varying currents (docs/evaluator.md "Time-varying currents"): the leg is entered
+        // during `entry` and left by entry.hi + T+_leg; its boxes are the hulls over the snapshots
+        // that can be in force in [entry.lo, entry.hi + T+_leg]. T+_leg depends on those boxes, so
+        // the span is widened until it holds the exit bound (at most nt walks). If T+_leg is
+        // infinite the vehicle may stay on the leg for ever: every later snapshot is included, so
+        // that T-_leg (from the fastest box) stays a lower bound.
+        const Interval entry(round_down(depart_at_s + time_lo), round_up(depart_at_s + time_hi));
+        span = currents_.snapshots_over(entry);
+        const std::size_t last_snapshot = currents_.snapshot_count() - 1;
+        for (;;) {
+          walk();
+          if (!(leg_hi < kInf)) {
+            if (span.last == last_snapshot) break;
+            span.last = last_snapshot;
+            continue;
           }
-          add_piece(blo, bhi, group_lo, group_hi, group_lo, group_hi, false);
+          const SnapshotSpan reach =
+              currents_.snapshots_over(Interval(entry.lo(), round_up(entry.hi() + leg_hi)));
+          if (reach.last <= span.last) break;
+          span.last = reach.last;
         }
-        cell[0] = after[0];
-        cell[1] = after[1];
-        cell[2] = after[2];
-        prev_lo = group_lo;
-        prev_hi = group_hi;
-        idx = end;
       }
-      const std::ptrdiff_t hi3[3] = {cell[0] + side[0], cell[1] + side[1], cell[2] + side[2]};
-      add_piece(cell, hi3, prev_hi, 1.0, prev_lo, 1.0, true);
       if (invalid) record(r, ConstraintKind::invalid_current_cell, leg, 1.0);
       if (impassable) record(r, ConstraintKind::impassable_leg, leg, 1.0);
     }

@@ -28,16 +28,23 @@ RealisedValues Evaluator::evaluate_realisation(std::span<const double> decision,
   if (decision.size() != decision_size()) return {kInf, 1.0, false};
   const FpEnvironmentGuard guard;
   frame_.to_local(decision, ws.free_points_);
-  return evaluate_realisation_free_points(ws.free_points_, realisation, ws);
+  return evaluate_realisation_free_points(ws.free_points_, departure_s(decision), realisation, ws);
 }
 
 RealisedValues Evaluator::evaluate_realisation_free_points(std::span<const Vec3> free_points,
                                                            const Realisation& realisation,
                                                            EvaluatorWorkspace& ws) const noexcept {
+  return evaluate_realisation_free_points(free_points, departure_earliest_s_, realisation, ws);
+}
+
+RealisedValues Evaluator::evaluate_realisation_free_points(std::span<const Vec3> free_points,
+                                                           double depart_at_s, const Realisation& realisation,
+                                                           EvaluatorWorkspace& ws) const noexcept {
   RealisedValues out;
-  if (free_points.size() != route_.free_point_count() ||
-      realisation.current_east_mps.size() != currents_.cell_count() ||
-      realisation.current_north_mps.size() != currents_.cell_count() ||
+  const std::size_t field_size = currents_.cell_count() * currents_.snapshot_count();
+  if (free_points.size() != route_.free_point_count() || !std::isfinite(depart_at_s) ||
+      realisation.current_east_mps.size() != field_size ||
+      realisation.current_north_mps.size() != field_size ||
       realisation.hazard_positions.size() != environment_->hazards.size()) {
     return {kInf, 1.0, false};
   }
@@ -46,6 +53,8 @@ RealisedValues Evaluator::evaluate_realisation_free_points(std::span<const Vec3>
   const std::span<const Vec3> pts = ws.points_;
   const double V = environment_->auv_speed_mps;
   const std::vector<double>* edges[3] = {&currents_.x_edges_m(), &currents_.y_edges_m(), &currents_.z_edges_m()};
+  const bool time_varying = currents_.time_varying();
+  const std::size_t cells = currents_.cell_count();
   double time = 0.0;
   for (std::size_t leg = 0; leg + 1 < pts.size(); ++leg) {
     const Vec3& p = pts[leg];
@@ -88,19 +97,55 @@ RealisedValues Evaluator::evaluate_realisation_free_points(std::span<const Vec3>
       const double tm = 0.5 * (t0 + t1);
       const std::size_t cell = currents_.index(cell_of(*edges[0], p.x + tm * d.x), cell_of(*edges[1], p.y + tm * d.y),
                                                cell_of(*edges[2], p.z + tm * d.z));
-      if (!currents_.box(cell).valid) {
-        out.passable = false;
-        time = kInf;
+      if (!time_varying) {
+        if (!currents_.box(cell).valid) {
+          out.passable = false;
+          time = kInf;
+          continue;
+        }
+        const double g = realised_ground_speed(realisation.current_east_mps[cell],
+                                               realisation.current_north_mps[cell], ex, ey, V);
+        if (g <= 0.0) {
+          out.passable = false;
+          time = kInf;
+          continue;
+        }
+        time += (t1 - t0) * length / g;
         continue;
       }
-      const double g = realised_ground_speed(realisation.current_east_mps[cell], realisation.current_north_mps[cell], ex,
-                                             ey, V);
-      if (g <= 0.0) {
-        out.passable = false;
-        time = kInf;
-        continue;
+      // Time-consistent (docs/evaluator.md "Time-varying currents"): the piece is flown with the
+      // vector of the snapshot in force; when a snapshot's support ends before the piece does, the
+      // distance covered so far is kept and the rest is flown with the next snapshot.
+      if (!(time < kInf)) continue;  // an earlier piece could not be flown: the time is +inf
+      double remaining_m = (t1 - t0) * length;
+      double now_s = depart_at_s + time;
+      std::size_t snap = currents_.snapshot_at(now_s);
+      double piece_s = 0.0;
+      while (remaining_m > 0.0) {
+        const std::size_t at = snap * cells + cell;
+        double g = 0.0;
+        if (currents_.snapshot_box(snap, cell).valid) {
+          g = realised_ground_speed(realisation.current_east_mps[at], realisation.current_north_mps[at], ex,
+                                    ey, V);
+        }
+        if (g <= 0.0) {
+          out.passable = false;
+          piece_s = kInf;
+          break;
+        }
+        const double end_s = currents_.support_end_s(snap);
+        const double needed_s = remaining_m / g;
+        if (now_s + needed_s <= end_s) {
+          piece_s += needed_s;
+          break;
+        }
+        const double flown_s = end_s - now_s > 0.0 ? end_s - now_s : 0.0;
+        piece_s += flown_s;
+        remaining_m -= g * flown_s;
+        now_s = end_s;
+        ++snap;
       }
-      time += (t1 - t0) * length / g;
+      time += piece_s;
     }
   }
   out.time_s = time;
@@ -119,7 +164,8 @@ RealisedValues Evaluator::evaluate_realisation_free_points(std::span<const Vec3>
 }
 
 void Evaluator::sample_realisation(RandomStream& stream, RealisationSampling mode, Realisation& realisation) const {
-  const std::size_t cells = currents_.cell_count();
+  // Every snapshot of every cell inside that snapshot's box (the time-consistent field).
+  const std::size_t cells = currents_.cell_count() * currents_.snapshot_count();
   realisation.current_east_mps.resize(cells);
   realisation.current_north_mps.resize(cells);
   realisation.hazard_positions.resize(environment_->hazards.size());
@@ -132,7 +178,7 @@ void Evaluator::sample_realisation(RandomStream& stream, RealisationSampling mod
     return stream.uniform(lo, hi);
   };
   for (std::size_t c = 0; c < cells; ++c) {
-    const CurrentBox& box = currents_.box(c);
+    const CurrentBox& box = currents_.snapshot_box(c / currents_.cell_count(), c % currents_.cell_count());
     if (!box.valid) {
       realisation.current_east_mps[c] = 0.0;
       realisation.current_north_mps[c] = 0.0;

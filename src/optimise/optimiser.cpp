@@ -149,9 +149,9 @@ Expected<void> Run::prepare() {
     hi = encoding_->encoded_upper_bounds();
     if (auto ok = check_box(lo, hi, dim_, "encoding.bounds"); !ok) return Unexpected(ok.error());
   }
-  if (options_.mutation.enabled && dim_ % options_.mutation.block_size != 0) {
+  if (options_.mutation.enabled && options_.mutation.block_size > dim_) {
     return fail(ErrorCode::invalid_argument,
-                "expected a mutation block size that divides the dimension " + std::to_string(dim_),
+                "expected a mutation block size of at most the dimension " + std::to_string(dim_),
                 "OptimiserOptions", "mutation.block_size");
   }
   offset_.assign(dim_, 0.0);
@@ -305,7 +305,9 @@ std::size_t Run::remaining_evaluations() const noexcept {
 Expected<void> Run::mutation_step() {
   // ranking_ is that of the population after the last phase (update_archive()).
   const std::size_t block = options_.mutation.block_size;
-  const std::size_t blocks = dim_ / block;
+  // A dimension that is not a multiple of the block (a route's control points plus its departure
+  // time, issue 11) ends with one shorter block.
+  const std::size_t blocks = (dim_ + block - 1) / block;
   std::vector<std::size_t> mutants;
   for (std::size_t i = 0; i < n_; ++i) {
     if (fit_[i].feasible && in_front_[i] != 0 && !(options_.mutation.mutate_clones && is_clone(i))) continue;
@@ -316,7 +318,7 @@ Expected<void> Run::mutation_step() {
     const std::span<double> y = row(cand_pos_, i, dim_);
     const std::span<const double> x = row(pos_, i, dim_);
     std::copy(x.begin(), x.end(), y.begin());
-    for (std::size_t j = b * block; j < (b + 1) * block; ++j) {
+    for (std::size_t j = b * block; j < std::min(dim_, (b + 1) * block); ++j) {
       const double sigma = options_.mutation.sigma_fraction * (upper_[j] - lower_[j]);
       y[j] = std::clamp(y[j] + sigma * rng.normal(), lower_[j], upper_[j]);
     }

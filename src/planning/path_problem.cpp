@@ -18,8 +18,8 @@ double clamp_to(double v, double lo, double hi) { return std::min(std::max(v, lo
 }  // namespace
 
 SphericalLegEncoding::SphericalLegEncoding(const Vec3& start, const Vec3& end, const RegionBox& region,
-                                           std::size_t free_points)
-    : start_(start), region_(region), free_points_(free_points) {
+                                           std::size_t free_points, double departure_window_s)
+    : start_(start), region_(region), free_points_(free_points), departure_(departure_window_s > 0.0) {
   const Vec3 chord = end - start;
   const double distance = std::max(norm(chord), 1.0);
   const double depth_range = std::max(region.max_z_m - region.min_z_m, 1.0);
@@ -29,6 +29,10 @@ SphericalLegEncoding::SphericalLegEncoding(const Vec3& start, const Vec3& end, c
   for (std::size_t k = 0; k < free_points; ++k) {
     lower_.insert(lower_.end(), {0.0, -el_max, az0 - std::numbers::pi / 2});
     upper_.insert(upper_.end(), {distance, el_max, az0 + std::numbers::pi / 2});
+  }
+  if (departure_) {
+    lower_.push_back(0.0);
+    upper_.push_back(departure_window_s);
   }
 }
 
@@ -46,6 +50,7 @@ void SphericalLegEncoding::decode(std::span<const double> encoded, std::span<dou
     decision[3 * k + 1] = point.y - region_.min_y_m;
     decision[3 * k + 2] = point.z - region_.min_z_m;
   }
+  if (departure_) decision[3 * free_points_] = encoded[3 * free_points_];
 }
 
 void SphericalLegEncoding::encode(std::span<const double> decision, std::span<double> encoded) const noexcept {
@@ -65,14 +70,19 @@ void SphericalLegEncoding::encode(std::span<const double> decision, std::span<do
     encoded[3 * k + 2] = clamp_to(az, lower_[3 * k + 2], upper_[3 * k + 2]);
     previous = point;
   }
+  if (departure_) {
+    const std::size_t d = 3 * free_points_;
+    encoded[d] = clamp_to(decision[d], lower_[d], upper_[d]);
+  }
 }
 
 PathProblem::PathProblem(std::shared_ptr<const Evaluator> evaluator)
     : evaluator_(std::move(evaluator)),
-      lower_(evaluator_->frame().lower_bounds()),
-      upper_(evaluator_->frame().upper_bounds()),
-      encoding_(evaluator_->environment().start, evaluator_->environment().end, evaluator_->environment().region,
-                evaluator_->route().free_point_count()) {}
+      lower_(evaluator_->decision_lower_bounds()),
+      upper_(evaluator_->decision_upper_bounds()),
+      encoding_(evaluator_->environment().start, evaluator_->environment().end,
+                evaluator_->environment().region, evaluator_->route().free_point_count(),
+                evaluator_->departure_latest_s() - evaluator_->departure_earliest_s()) {}
 
 std::unique_ptr<optimise::EvaluationWorkspace> PathProblem::make_workspace() const {
   return std::make_unique<PathWorkspace>(evaluator_->make_workspace());

@@ -37,6 +37,7 @@ Expected<PlanResult> plan_routes_in(const Scenario& scenario, std::shared_ptr<co
     const optimise::ArchiveEntry& entry = result.optimiser.archive[k];
     PlannedRoute planned;
     planned.decision = entry.decision;
+    planned.departure_s = shared_evaluator->departure_s(entry.decision);
     planned.evaluation = shared_evaluator->evaluate(entry.decision, workspace);
     planned.samples.assign(workspace.points().begin(), workspace.points().end());
     std::vector<Vec3> free_points(route.free_point_count());

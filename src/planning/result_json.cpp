@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "auvplan/environment/local_frame.hpp"
+#include "auvplan/environment/utc_time.hpp"
 #include "auvplan/version.hpp"
 
 namespace auvplan {
@@ -184,6 +185,18 @@ Expected<std::string> plan_result_json(const PlanResult& plan, const ResultProve
     route["chosen"] = r.chosen;
     route["feasible"] = ev.feasible();
     route["time_s"] = interval_json(ev.time_s);
+    // Departure and arrival (ISO 8601 UTC; docs/result.md): the arrival window is departure + [T-, T+].
+    {
+      const double arrive_lo = round_down(r.departure_s + ev.time_s.lo());
+      const double arrive_hi = round_up(r.departure_s + ev.time_s.hi());
+      route["departure"] = {
+          {"time_utc", format_utc_time(r.departure_s)},
+          {"time_s", r.departure_s},
+          {"chosen_by_optimiser", plan.evaluator && plan.evaluator->departure_is_decision()}};
+      route["arrival_utc"] = {format_utc_time(arrive_lo), std::isfinite(ev.time_s.hi())
+                                                              ? Json(format_utc_time(arrive_hi))
+                                                              : Json(nullptr)};
+    }
     route["danger"] = interval_json(ev.danger);
     route["length_m"] = interval_json(ev.length_m);
     route["min_clearance_m"] = interval_json(ev.min_clearance_m);

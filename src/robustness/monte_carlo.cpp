@@ -41,20 +41,23 @@ Expected<RealisationSampler> RealisationSampler::create(const Evaluator& evaluat
   if (auto ok = options.validate(); !ok) return Unexpected(ok.error());
   const CurrentModel& model = evaluator.currents();
   const CurrentGrid& grid = evaluator.environment().currents;
-  const std::size_t cells = model.cell_count();
-  if (grid.nt() == 0 || grid.cells.size() < cells || grid.nx() != model.nx() || grid.ny() != model.ny() ||
-      grid.nz() != model.nz()) {
+  const std::size_t spatial = model.cell_count();
+  const std::size_t cells = spatial * model.snapshot_count();
+  if (grid.nt() != model.snapshot_count() || grid.cells.size() != cells || grid.nx() != model.nx() ||
+      grid.ny() != model.ny() || grid.nz() != model.nz()) {
     return fail(ErrorCode::invalid_argument, "the evaluator's current grid does not match its model",
                 "RealisationSampler", "currents");
   }
   RealisationSampler s;
+  s.spatial_cells_ = spatial;
   s.speed_mps_.resize(cells);
   s.direction_rad_.resize(cells);
   s.valid_.resize(cells);
-  // Snapshot 0: CurrentGrid index (0, k, j, i) equals CurrentModel::index(i, j, k) for t = 0.
+  // Every snapshot: CurrentGrid index (t, k, j, i) equals t * spatial + CurrentModel::index(i, j, k),
+  // the Realisation's layout; the nominal of each snapshot is perturbed (time-consistent field).
   for (std::size_t c = 0; c < cells; ++c) {
     const CurrentCell& cell = grid.cells[c];
-    s.valid_[c] = (cell.valid && model.box(c).valid) ? 1 : 0;
+    s.valid_[c] = (cell.valid && model.snapshot_box(c / spatial, c % spatial).valid) ? 1 : 0;
     s.speed_mps_[c] = std::hypot(cell.east_mps, cell.north_mps);
     s.direction_rad_[c] = std::atan2(cell.north_mps, cell.east_mps);
   }
@@ -151,8 +154,15 @@ void RealisationSampler::draw_cells(std::uint64_t seed, std::uint64_t stream_id,
                                     std::span<const std::uint32_t> cells, Realisation& realisation) const {
   double ds = 0.0, dd = 0.0;
   draw_common(seed, stream_id, index, ds, dd, realisation);
+  // `cells` are spatial: every snapshot of each is drawn (tag s * spatial + c: with one snapshot
+  // the tags, hence the numbers, of the snapshot model).
+  const std::size_t snapshots = spatial_cells_ == 0 ? 0 : speed_mps_.size() / spatial_cells_;
   for (std::uint32_t c : cells) {
-    if (c < speed_mps_.size()) draw_cell(seed, stream_id, index, c, ds, dd, realisation);
+    if (c >= spatial_cells_) continue;
+    for (std::size_t s = 0; s < snapshots; ++s) {
+      draw_cell(seed, stream_id, index, static_cast<std::uint32_t>(s * spatial_cells_ + c), ds, dd,
+                realisation);
+    }
   }
 }
 
@@ -200,6 +210,7 @@ struct Worker {
   std::span<const Vec3> free_points;
   std::span<const std::uint32_t> cells;
   std::uint64_t seed = 0, stream_id = 0;
+  double departure_s = 0.0;
   std::vector<double>* time_s = nullptr;
   std::vector<double>* danger = nullptr;
   void run(std::size_t first, std::size_t last) const {
@@ -207,7 +218,8 @@ struct Worker {
     Realisation realisation;
     for (std::size_t s = first; s < last; ++s) {
       sampler->draw_cells(seed, stream_id, s, cells, realisation);
-      const RealisedValues v = evaluator->evaluate_realisation_free_points(free_points, realisation, ws);
+      const RealisedValues v =
+          evaluator->evaluate_realisation_free_points(free_points, departure_s, realisation, ws);
       (*time_s)[s] = v.passable && std::isfinite(v.time_s) ? v.time_s : std::numeric_limits<double>::infinity();
       (*danger)[s] = v.danger;
     }
@@ -226,7 +238,7 @@ Expected<RouteRobustness> assess_route(const Evaluator& evaluator, const Realisa
                 "expected " + std::to_string(evaluator.route().free_point_count()) + " free control points",
                 "assess_route", "free_points");
   }
-  if (sampler.cell_count() != evaluator.currents().cell_count()) {
+  if (sampler.cell_count() != evaluator.currents().cell_count() * evaluator.currents().snapshot_count()) {
     return fail(ErrorCode::invalid_argument, "the sampler was made for another current grid", "assess_route",
                 "sampler");
   }
@@ -234,9 +246,15 @@ Expected<RouteRobustness> assess_route(const Evaluator& evaluator, const Realisa
   std::vector<double> times(m), dangers(m);
   // The cells the route can read: its sampled polyline is that of the plain evaluation.
   EvaluatorWorkspace probe = evaluator.make_workspace();
-  (void)evaluator.evaluate_free_points(free_points, probe);
+  const double departure_s = options.departure_s.value_or(evaluator.departure_earliest_s());
+  if (!std::isfinite(departure_s)) {
+    return fail(ErrorCode::invalid_argument, "expected a finite departure time (s since 1970 UTC)",
+                "assess_route", "departure_s");
+  }
+  (void)evaluator.evaluate_free_points(free_points, departure_s, probe);
   const std::vector<std::uint32_t> cells = cells_near_route(evaluator.currents(), probe.points());
-  Worker worker{&evaluator, &sampler, free_points, cells, options.seed, stream_id, &times, &dangers};
+  Worker worker{&evaluator, &sampler,    free_points, cells,   options.seed,
+                stream_id,  departure_s, &times,      &dangers};
   std::size_t threads = options.threads == 0 ? std::max<std::size_t>(1, std::thread::hardware_concurrency())
                                              : options.threads;
   threads = std::min(threads, m);

@@ -35,5 +35,21 @@ TEST(EvaluatorEnclosure, HoldsOnFineGridsWithManyCrossingsPerLeg) {
                 50);
 }
 
+// Issue 11: time-varying currents (12 snapshots 10 h apart, turning by 0.7 rad and changing speed
+// between snapshots), realisations drawn per snapshot and flown time-consistently. First with the
+// fixed departure at the first snapshot, then with a departure window of 3 days in the decision.
+TEST(EvaluatorEnclosure, HoldsForTimeConsistentRealisationsOfATimeVaryingField) {
+  run_enclosure(testing::make_time_varying_environment(), "EvaluatorEnclosure.TimeVarying",
+                auvplan::testing::scaled_cases(500), 200);
+}
+
+TEST(EvaluatorEnclosure, HoldsWhenTheDepartureIsADecisionVariable) {
+  auto env = testing::make_time_varying_environment({}, 16, 6.0 * 3600.0);
+  EvaluatorOptions options;
+  options.departure_earliest_s = env->currents.times_s.front() - 86400.0;  // before the data: persistence
+  options.departure_latest_s = env->currents.times_s.front() + 2.0 * 86400.0;
+  run_enclosure(env, "EvaluatorEnclosure.DepartureWindow", auvplan::testing::scaled_cases(200), 100, options);
+}
+
 }  // namespace
 }  // namespace auvplan

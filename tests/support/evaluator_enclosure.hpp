@@ -30,12 +30,14 @@ struct Stored {
 // Decision vectors: a third uniform in the whole box, the rest near the straight line at moderate
 // depth (mostly feasible, passing hazards and the jet).
 inline std::vector<double> random_decision(const Evaluator& ev, RandomStream& rs) {
-  const auto ub = ev.frame().upper_bounds();
+  const auto ub = ev.decision_upper_bounds();
   std::vector<double> d(ub.size());
   const Environment& env = ev.environment();
   const bool uniform = rs.uniform01() < 0.33;
   const bool shallow = rs.uniform01() < 0.5;
-  const std::size_t n = d.size() / 3;
+  const std::size_t n = ev.route().free_point_count();
+  // A departure offset (time-varying scenarios with a departure window): uniform in the window.
+  if (ev.departure_is_decision()) d.back() = rs.uniform(0.0, ub.back());
   for (std::size_t i = 0; i < n; ++i) {
     if (uniform) {
       for (std::size_t a = 0; a < 3; ++a) d[3 * i + a] = rs.uniform(0.0, ub[3 * i + a]);

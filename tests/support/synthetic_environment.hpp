@@ -92,4 +92,36 @@ inline std::shared_ptr<Environment> make_synthetic_environment(const SyntheticOp
   return env;
 }
 
+// The synthetic map with a time axis (issue 11): `snapshots` snapshots `spacing_s` apart from
+// `first_time_s`; at snapshot s every cell's current is the steady one turned by s * turn_rad and
+// scaled by 0.6 + 0.5 sin(s) (the strong jet and the seabed mask stay), each in its paper box.
+inline std::shared_ptr<Environment> make_time_varying_environment(const SyntheticOptions& o = {},
+                                                                  std::size_t snapshots = 12,
+                                                                  double spacing_s = 10.0 * 3600.0,
+                                                                  double first_time_s = 1.7e9,
+                                                                  double turn_rad = 0.7) {
+  auto env = make_synthetic_environment(o);
+  CurrentGrid& g = env->currents;
+  const std::vector<CurrentCell> steady = g.cells;
+  g.times_s.clear();
+  g.cells.clear();
+  for (std::size_t s = 0; s < snapshots; ++s) {
+    g.times_s.push_back(first_time_s + static_cast<double>(s) * spacing_s);
+    const double turn = static_cast<double>(s) * turn_rad;
+    const double scale = 0.6 + 0.5 * std::sin(static_cast<double>(s));
+    for (const CurrentCell& c0 : steady) {
+      CurrentCell c = c0;
+      const double speed = std::hypot(c0.east_mps, c0.north_mps) * (c0.speed_mps.hi() > 1.3 ? 1.0 : scale);
+      const double dir = std::atan2(c0.north_mps, c0.east_mps) + turn;
+      c.east_mps = speed * std::cos(dir);
+      c.north_mps = speed * std::sin(dir);
+      c.speed_mps = Interval(std::max(0.0, speed - o.speed_halfwidth_mps), speed + o.speed_halfwidth_mps);
+      c.direction_rad = Interval(dir - o.direction_halfwidth_rad, dir + o.direction_halfwidth_rad);
+      g.cells.push_back(c);
+    }
+  }
+  env->name = "synthetic-map1-time-varying";
+  return env;
+}
+
 }  // namespace auvplan::testing

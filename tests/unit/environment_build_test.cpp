@@ -301,6 +301,54 @@ TEST(EnvironmentFromData, UncertaintyOffGivesPointCurrentsOfOneSnapshotEvenInEnv
   EXPECT_TRUE(c.speed_mps.contains(std::hypot(0.3, 0.1)));  // day 1
 }
 
+TEST(EnvironmentFromData, VaryingModeKeepsEverySnapshotEachEqualToIndexModeAtItsTime) {
+  // Issue 11: the time axis of the data becomes the grid's; snapshot t of the varying grid is, cell
+  // for cell, the index-mode grid at time index t (the paper's box at that time).
+  Scenario sc = file_scenario();
+  sc.currents.time_mode = CurrentTimeMode::varying;
+  const GeoCurrentData data = small_currents(9.9, 19.9, 20, 3);
+  auto env = build_environment(sc, readers_for(data));
+  ASSERT_TRUE(env) << env.error().describe();
+  const CurrentGrid& g = env->currents;
+  ASSERT_EQ(g.nt(), 3u);
+  EXPECT_EQ(g.times_s, data.time_s);
+  const std::size_t spatial = g.nx() * g.ny() * g.nz();
+  ASSERT_EQ(g.cells.size(), 3 * spatial);
+  for (std::size_t t = 0; t < 3; ++t) {
+    Scenario at = file_scenario();
+    at.currents.time_mode = CurrentTimeMode::index;
+    at.currents.time_index = t;
+    auto one = build_environment(at, readers_for(data));
+    ASSERT_TRUE(one);
+    ASSERT_EQ(one->currents.nt(), 1u);
+    EXPECT_EQ(one->currents.times_s.front(), data.time_s[t]);
+    std::size_t differing = 0;
+    for (std::size_t c = 0; c < spatial; ++c) {
+      const CurrentCell& a = g.cells[t * spatial + c];
+      const CurrentCell& b = one->currents.cells[c];
+      differing += a.valid != b.valid || a.speed_mps.lo() != b.speed_mps.lo() ||
+                   a.speed_mps.hi() != b.speed_mps.hi() || a.direction_rad.lo() != b.direction_rad.lo() ||
+                   a.direction_rad.hi() != b.direction_rad.hi();
+    }
+    EXPECT_EQ(differing, 0u) << "snapshot " << t;
+  }
+  // The day-2 box holds the day-2 vector (0.3, 0.2) but not the day-0 speed 0.3 - 2 phi.
+  const CurrentCell& mid = g.cell(2, g.nz() - 1, g.ny() / 2, g.nx() / 2);
+  ASSERT_TRUE(mid.valid);
+  EXPECT_TRUE(mid.speed_mps.contains(std::hypot(0.3, 0.2)));
+  EXPECT_FALSE(mid.speed_mps.contains(0.3 - 0.02));
+}
+
+TEST(EnvironmentFromData, VaryingModeRejectsRepeatedTimesNamingTheMode) {
+  Scenario sc = file_scenario();
+  sc.currents.time_mode = CurrentTimeMode::varying;
+  GeoCurrentData data = small_currents(9.9, 19.9, 20, 3);
+  data.time_s = {0.0, 0.0, 86400.0};  // ensemble members concatenated along time
+  auto env = build_environment(sc, readers_for(data));
+  ASSERT_FALSE(env);
+  EXPECT_EQ(env.error().field, "currents.time.mode");
+}
+
 TEST(EnvironmentFromData, ProjectedGridWithoutLonLatIsLocatedThroughProj) {
   // Arctic-20km-like polar stereographic lattice given only by native x/y (metres).
   GeoCurrentData d;

@@ -37,7 +37,7 @@ void expect_no_allocation(const std::shared_ptr<const Environment>& env, const E
   const PlainEvaluator plain(*ev);
   RandomStream rs(99);
   std::vector<std::vector<double>> decisions;
-  const auto ub = ev->frame().upper_bounds();
+  const auto ub = ev->decision_upper_bounds();
   for (int n = 0; n < 200; ++n) {
     std::vector<double> d(ub.size());
     for (std::size_t i = 0; i < d.size(); ++i) d[i] = rs.uniform(0.0, ub[i]);
@@ -62,6 +62,16 @@ void expect_no_allocation(const std::shared_ptr<const Environment>& env, const E
 
 TEST(EvaluatorAllocation, EvaluateAllocatesNothingAfterTheWorkspaceIsMade) {
   expect_no_allocation(testing::make_synthetic_environment(), {});
+}
+
+TEST(EvaluatorAllocation, TimeVaryingCurrentsWithADepartureWindowAllocateNothing) {
+  // 12 snapshots 10 h apart: windows of one, two (pre-computed) and more snapshots (hulled on
+  // demand into the workspace-free scratch box) all occur over 200 random routes.
+  auto env = testing::make_time_varying_environment();
+  EvaluatorOptions options;
+  options.departure_earliest_s = env->currents.times_s.front();
+  options.departure_latest_s = env->currents.times_s.front() + 3.0 * 86400.0;
+  expect_no_allocation(env, options);
 }
 
 TEST(EvaluatorAllocation, EvaluateWithHeightFieldClearanceAllocatesNothing) {

@@ -36,7 +36,10 @@ struct HazardSpec {
 };
 
 enum class CurrentSourceKind { files, builtin };
-enum class CurrentTimeMode { index, envelope };
+// index: the paper's box at one snapshot; envelope: the hull over every snapshot (both steady);
+// varying: every snapshot kept, each with the paper's box, the evaluator following the time
+// (docs/scenarios.md "Currents", docs/evaluator.md "Time-varying currents").
+enum class CurrentTimeMode { index, envelope, varying };
 
 struct ScenarioCurrents {
   CurrentSourceKind kind = CurrentSourceKind::builtin;
@@ -82,6 +85,14 @@ struct ScenarioRoute {
   std::size_t samples = 100;
 };
 
+// When the vehicle leaves (docs/scenarios.md "Departure time"), seconds since 1970-01-01T00:00:00Z
+// (ISO 8601 UTC in the file). Both absent: the first snapshot of the current data. earliest only:
+// a fixed departure; earliest < latest: a window in which the planner also chooses the departure.
+struct DepartureSpec {
+  std::optional<double> earliest_s;
+  std::optional<double> latest_s;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -101,6 +112,7 @@ struct Scenario {
   double seabed_clearance_m = 0.0;
   VehicleLimits vehicle;
   ScenarioRoute route;
+  DepartureSpec departure;
   std::string optimiser_json = "{}";  // the optional "optimiser" section, verbatim (validated later)
 };
 

@@ -1,12 +1,16 @@
 // CurrentModel: the evaluator's pre-processed view of a CurrentGrid (immutable, shared by threads).
 //
 // For every spatial cell it holds the current box the evaluator uses and the cosines and sines of
-// its direction bounds, enclosed once at set-up. Time: a leg entered during the arrival window
-// [t-, t+] meets in each cell the hull of that cell's boxes over the snapshots that can be in force
-// while it is there (issue 11). current_box_over_window() is that lookup; with one snapshot it
-// returns the snapshot. Until the evaluator propagates arrival windows (issue 11), a grid with
-// several snapshots is pre-processed with the window "all time" (the hull over every snapshot),
-// which is conservative for every time-varying realisation consistent with the data.
+// its direction bounds, enclosed once at set-up. Time (issue 11, docs/evaluator.md "Time-varying
+// currents"): the field is piecewise constant in time, snapshot s being in force on
+// [b_s, b_{s+1}) with b_s = (t_{s-1} + t_s) / 2 (nearest-snapshot rule; the first and last
+// snapshots persist before and after the data). A leg entered during the arrival window [t-, t+]
+// meets in each cell the hull of that cell's boxes over the snapshots that can be in force while it
+// is there. The model pre-computes the trig boxes of every snapshot and of every pair of
+// consecutive snapshots (the windows of legs shorter than the snapshot spacing); longer spans are
+// hulled on demand, without allocation. trig(cell) / box(cell) / plain(cell) are the hull over
+// every snapshot (time-independent users: certification, the plain twin); with one snapshot all of
+// these are that snapshot.
 #pragma once
 
 #include <cstddef>
@@ -34,6 +38,16 @@ struct CurrentBox {
 CurrentBox current_box_over_window(const CurrentGrid& grid, std::size_t k, std::size_t j, std::size_t i,
                                    const Interval& window_s) noexcept;
 
+// The hull of boxes[0 .. count - 1] (count >= 1): speed hull, validity the conjunction, direction
+// arcs unwrapped to the turn nearest the first box's arc (shifts by 2 pi n enclosed) and hulled.
+CurrentBox hull_of_boxes(const CurrentBox* boxes, std::size_t count, std::size_t stride) noexcept;
+
+// The snapshots [first, last] that can be in force during a time window.
+struct SnapshotSpan {
+  std::size_t first = 0;
+  std::size_t last = 0;
+};
+
 class CurrentModel {
  public:
   // Validates the grid: edges strictly increasing and finite (>= 2 each), at least one snapshot,
@@ -55,6 +69,26 @@ class CurrentModel {
   [[nodiscard]] const CurrentBox& box(std::size_t cell) const noexcept { return box_[cell]; }
   [[nodiscard]] bool time_varying() const noexcept { return time_varying_; }
 
+  // Time axis. snapshot_count() >= 1; times in seconds since 1970-01-01T00:00:00Z.
+  [[nodiscard]] std::size_t snapshot_count() const noexcept { return times_.size(); }
+  [[nodiscard]] const std::vector<double>& times_s() const noexcept { return times_; }
+  // Every snapshot whose support can meet [window.lo, window.hi] (support boundaries enclosed, so
+  // a snapshot is left out only when it is certainly not in force anywhere in the window).
+  [[nodiscard]] SnapshotSpan snapshots_over(const Interval& window_s) const noexcept;
+  // The snapshot in force at time t (plain doubles: the boundary as the rounded midpoint, which lies
+  // inside the enclosure the rigorous lookup uses). For realisations.
+  [[nodiscard]] std::size_t snapshot_at(double t_s) const noexcept;
+  // Start of the support of snapshot s + 1 as a plain double (+inf for the last snapshot).
+  [[nodiscard]] double support_end_s(std::size_t s) const noexcept;
+  // The trig box of `cell` over the snapshots of `span` (hull): a pre-computed one when the span
+  // has one or two snapshots, else computed into `scratch` (returned). No allocation.
+  [[nodiscard]] const CurrentBoxTrig& trig_over(std::size_t cell, SnapshotSpan span,
+                                                CurrentBoxTrig& scratch) const noexcept;
+  // The box of `cell` at snapshot s (s < snapshot_count()).
+  [[nodiscard]] const CurrentBox& snapshot_box(std::size_t s, std::size_t cell) const noexcept {
+    return snapshot_box_.empty() ? box_[cell] : snapshot_box_[s * trig_.size() + cell];
+  }
+
  private:
   CurrentModel() = default;
   std::size_t nx_ = 0, ny_ = 0, nz_ = 0;
@@ -63,6 +97,11 @@ class CurrentModel {
   std::vector<PlainCurrentBox> plain_;
   std::vector<CurrentBox> box_;
   bool time_varying_ = false;
+  std::vector<double> times_;
+  std::vector<double> boundary_lo_, boundary_hi_, boundary_mid_;  // b_s for s = 1 .. nt-1, at [s - 1]
+  std::vector<CurrentBox> snapshot_box_;                          // nt * cells (empty when nt == 1)
+  std::vector<CurrentBoxTrig> snapshot_trig_;                     // nt * cells (empty when nt == 1)
+  std::vector<CurrentBoxTrig> pair_trig_;  // (nt - 1) * cells: hull of snapshots s and s + 1
 };
 
 }  // namespace auvplan

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -39,13 +40,19 @@ struct EvaluatorOptions {
   double w1 = 1.0;                        // S = w1 P1 + w2 P2 (algorithms.md section 7)
   double w2 = 1.0;
   std::size_t max_recorded_violations = 32;
+  // Departure time, seconds since 1970-01-01T00:00:00Z (docs/evaluator.md "Departure time").
+  // Absent earliest: the current grid's first snapshot time. latest > earliest makes the departure a
+  // decision variable: the decision vector gets one more, last, entry, the departure offset in
+  // [0, latest - earliest] s after earliest. Absent latest (or equal): a fixed departure.
+  std::optional<double> departure_earliest_s;
+  std::optional<double> departure_latest_s;
   // Every number finite, margins >= 0, 0 < max_pitch_deg <= 90, radius >= 0, weights >= 0.
   [[nodiscard]] Expected<void> validate() const;
 };
 
 // Per-leg record of the last evaluation (issue 11 propagates arrival windows through it).
 struct LegRecord {
-  Interval arrival_s;    // [T-, T+] of the route up to the start of this leg
+  Interval arrival_s;    // [T-, T+] of the route up to the start of this leg, from the departure
   Interval time_s;       // this leg's navigation time interval
   Interval clearance_m;  // this leg's seabed clearance enclosure (+inf without bathymetry)
   bool clearance_exact = false;  // from the kernel's exact walk; false: the cheap node bound, used
@@ -82,8 +89,10 @@ class EvaluatorWorkspace {
   EvaluationResult result_;
 };
 
-// One sampled realisation of the uncertainty: a current vector for every spatial cell of the
-// CurrentModel (index() order; inside or outside its box) and a position for every hazard.
+// One sampled realisation of the uncertainty: a current vector for every snapshot and spatial cell
+// of the CurrentModel (index s * cell_count() + index(i, j, k); inside or outside its box) and a
+// position for every hazard. The vehicle in a cell at time t meets the vector of the snapshot in
+// force at t (CurrentModel::snapshot_at), so a realisation is a time-consistent field.
 struct Realisation {
   std::vector<double> current_east_mps;
   std::vector<double> current_north_mps;
@@ -111,8 +120,11 @@ class Evaluator {
   // Evaluates the route of a decision vector in the D-frame (decision_size() entries). A wrong
   // size or a non-finite entry gives an Infeasible result with reason invalid_decision.
   const EvaluationResult& evaluate(std::span<const double> decision, EvaluatorWorkspace& workspace) const noexcept;
-  // Evaluates the route through the given free control points (local frame).
+  // Evaluates the route through the given free control points (local frame), departing at
+  // departure_earliest_s() or at `depart_at_s` (seconds since 1970 UTC).
   const EvaluationResult& evaluate_free_points(std::span<const Vec3> free_points,
+                                               EvaluatorWorkspace& workspace) const noexcept;
+  const EvaluationResult& evaluate_free_points(std::span<const Vec3> free_points, double depart_at_s,
                                                EvaluatorWorkspace& workspace) const noexcept;
 
   // The plain time and danger of one realisation for the route of `decision` (Monte Carlo, tests).
@@ -120,10 +132,27 @@ class Evaluator {
                                       EvaluatorWorkspace& workspace) const noexcept;
   RealisedValues evaluate_realisation_free_points(std::span<const Vec3> free_points, const Realisation& realisation,
                                                   EvaluatorWorkspace& workspace) const noexcept;
+  RealisedValues evaluate_realisation_free_points(std::span<const Vec3> free_points, double depart_at_s,
+                                                  const Realisation& realisation,
+                                                  EvaluatorWorkspace& workspace) const noexcept;
   // Fills `realisation` (resized on first use) with a draw inside the boxes and balls.
   void sample_realisation(RandomStream& stream, RealisationSampling mode, Realisation& realisation) const;
 
-  [[nodiscard]] std::size_t decision_size() const noexcept { return route_.decision_size(); }
+  // Route entries (3 per free point, D-frame) plus one departure offset when the departure is a
+  // decision variable.
+  [[nodiscard]] std::size_t decision_size() const noexcept {
+    return route_.decision_size() + (departure_is_decision() ? 1 : 0);
+  }
+  [[nodiscard]] std::vector<double> decision_lower_bounds() const;
+  [[nodiscard]] std::vector<double> decision_upper_bounds() const;
+  [[nodiscard]] bool departure_is_decision() const noexcept { return departure_window_s_ > 0.0; }
+  [[nodiscard]] double departure_earliest_s() const noexcept { return departure_earliest_s_; }
+  [[nodiscard]] double departure_latest_s() const noexcept {
+    return departure_earliest_s_ + departure_window_s_;
+  }
+  // The departure of a decision vector (seconds since 1970 UTC): earliest + its last entry clamped
+  // to the window, or the fixed departure.
+  [[nodiscard]] double departure_s(std::span<const double> decision) const noexcept;
   [[nodiscard]] const DecisionFrame& frame() const noexcept { return frame_; }
   [[nodiscard]] const BSplineRoute& route() const noexcept { return route_; }
   [[nodiscard]] const CurrentModel& currents() const noexcept { return currents_; }
@@ -136,7 +165,8 @@ class Evaluator {
             DecisionFrame frame, CurrentModel currents);
   void record(EvaluationResult& result, ConstraintKind kind, std::size_t leg, double amount) const noexcept;
   void sample_route(std::span<const Vec3> free_points, EvaluatorWorkspace& ws) const noexcept;
-  void evaluate_sampled(const FpEnvironmentGuard& guard, EvaluatorWorkspace& ws) const noexcept;
+  void evaluate_sampled(const FpEnvironmentGuard& guard, double depart_at_s,
+                        EvaluatorWorkspace& ws) const noexcept;
 
   std::shared_ptr<const Environment> environment_;
   EvaluatorOptions options_;
@@ -144,6 +174,8 @@ class Evaluator {
   DecisionFrame frame_;
   CurrentModel currents_;
   Interval tan_max_pitch_;
+  double departure_earliest_s_ = 0.0;
+  double departure_window_s_ = 0.0;
 };
 
 // Plain-double twin of Evaluator: the same model and the same constraint checks with ordinary

@@ -54,7 +54,8 @@ struct MutationOptions {
   bool enabled = true;            // single-point Gaussian mutation (seed Eq. 18, Z10, 2.9)
   double probability = 0.2;       // p_mut per disadvantaged member (CV > 0 or rank > 1)
   double sigma_fraction = 0.1;    // sigma_k = sigma_fraction * (ub_k - lb_k), mu = 0
-  std::size_t block_size = 1;     // coordinates moved together (3 = one control point of a path)
+  std::size_t block_size = 1;     // coordinates moved together (3 = one control point of a path);
+                                  // a last, shorter block takes the rest of the dimension
   // Also count as disadvantaged a member whose position repeats an earlier member's (our
   // extension of Z10: a population of clones is entirely in the first front and would otherwise
   // never be mutated again; seen with WOA on ZDT2, see docs/optimiser.md).

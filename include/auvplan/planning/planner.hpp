@@ -25,7 +25,8 @@ struct PlanRequest {
 };
 
 struct PlannedRoute {
-  std::vector<double> decision;         // D-frame decision vector
+  std::vector<double> decision;         // D-frame decision vector (+ departure offset, if chosen)
+  double departure_s = 0.0;             // departure, seconds since 1970-01-01T00:00:00Z
   std::vector<Vec3> control_points;     // local frame (S, S, S, F1..Fn, E, E, E)
   std::vector<Vec3> samples;            // the sampled polyline, local frame
   EvaluationResult evaluation;          // re-evaluated with the full record of reasons

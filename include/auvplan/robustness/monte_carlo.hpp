@@ -46,18 +46,23 @@ struct MonteCarloOptions {
   FieldDraw field = FieldDraw::per_cell;
   std::size_t threads = 1;        // worker threads over realisations; 0 = hardware concurrency
   bool keep_samples = true;       // keep every realised time and danger (histograms)
+  // When the route leaves (seconds since 1970-01-01T00:00:00Z); absent: the evaluator's fixed or
+  // earliest departure. Matters only for time-varying currents.
+  std::optional<double> departure_s;
   // samples >= 1, finite non-negative half-widths and radius.
   [[nodiscard]] Expected<void> validate() const;
 };
 
-// Draws realisations for one evaluator's current grid and hazards (snapshot 0 of the grid).
+// Draws realisations for one evaluator's current grid and hazards: every snapshot of every cell is
+// perturbed about its own nominal (time-varying grids: a time-consistent field, docs/evaluator.md).
 class RealisationSampler {
  public:
   static Expected<RealisationSampler> create(const Evaluator& evaluator, const MonteCarloOptions& options);
   // Fills every cell and hazard of `realisation` (resized on first use) for realisation index
   // `index`. Invalid cells get a zero current.
   void draw(std::uint64_t seed, std::uint64_t stream_id, std::uint64_t index, Realisation& realisation) const;
-  // The same values, but only for `cells` (and every hazard); other cells are left as they are.
+  // The same values, but only for the spatial `cells` (all their snapshots) and every hazard; other
+  // cells are left as they are. cell_count() is snapshots x spatial cells.
   void draw_cells(std::uint64_t seed, std::uint64_t stream_id, std::uint64_t index, std::span<const std::uint32_t> cells,
                   Realisation& realisation) const;
   [[nodiscard]] std::size_t cell_count() const noexcept { return speed_mps_.size(); }
@@ -76,6 +81,7 @@ class RealisationSampler {
                  double shared_speed, double shared_direction, Realisation& realisation) const;
   void draw_common(std::uint64_t seed, std::uint64_t stream_id, std::uint64_t index, double& shared_speed,
                    double& shared_direction, Realisation& realisation) const;
+  std::size_t spatial_cells_ = 0;
   std::vector<double> speed_mps_, direction_rad_;
   std::vector<unsigned char> valid_;
   std::vector<Vec3> centres_;
