@@ -41,6 +41,13 @@ Fixture& fixture(std::size_t hazards) {
     }
     env = std::make_shared<Environment>(std::move(*built));
     eo = evaluator_options_for(*sc);
+  } else if (hazards >= 1000) {
+    // Time-varying synthetic map (issue 11), 5 hazards: snapshots every (hazards - 1000) hours,
+    // enough to cover the longest routes (about 6 days), 0.7 rad of turning between snapshots.
+    testing::SyntheticOptions o;
+    o.hazards = 5;
+    const double spacing_h = static_cast<double>(hazards - 1000);
+    env = testing::make_time_varying_environment(o, static_cast<std::size_t>(200.0 / spacing_h) + 1, spacing_h * 3600.0);
   } else {
     testing::SyntheticOptions o;
     o.hazards = hazards;
@@ -54,7 +61,7 @@ Fixture& fixture(std::size_t hazards) {
   }
   auto* f = new Fixture{env, std::move(*ev), {}};
   RandomStream rs(2026);
-  const auto ub = f->evaluator.frame().upper_bounds();
+  const auto ub = f->evaluator.decision_upper_bounds();
   for (int n = 0; n < 64; ++n) {
     std::vector<double> d(ub.size());
     for (std::size_t i = 0; i < 4; ++i) {
@@ -115,6 +122,10 @@ void BM_RealisationEvaluation(benchmark::State& state) {
 BENCHMARK(BM_RigorousEvaluation)->Arg(5)->Arg(10)->Arg(0)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlainEvaluation)->Arg(5)->Arg(10)->Arg(0)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RealisationEvaluation)->Arg(10)->Unit(benchmark::kMicrosecond);
+// Arg 1000 + h: the synthetic map with 5 hazards and time-varying currents, snapshots every h hours
+// (24: daily files as in Paria; 6: 6-hourly). Compared with Arg 5 (the same map, one snapshot).
+BENCHMARK(BM_RigorousEvaluation)->Arg(1024)->Arg(1006)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RealisationEvaluation)->Arg(1024)->Unit(benchmark::kMicrosecond);
 
 // Collects per-run times so that the ratios can be printed from the same run.
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -134,6 +145,16 @@ class RatioReporter : public benchmark::ConsoleReporter {
                     std::string(arg) == "0" ? "builtin-map1" : (std::string("synthetic-hazards=") + arg).c_str(), r->second, p->second,
                     r->second / p->second);
         (void)0;
+      }
+    }
+    // The cost of the time dimension (issue 11 goal: <= 1.5x the snapshot model).
+    const auto snapshot = times_.find("BM_RigorousEvaluation/5");
+    for (const char* arg : {"1024", "1006"}) {
+      const auto varying = times_.find(std::string("BM_RigorousEvaluation/") + arg);
+      if (snapshot != times_.end() && varying != times_.end()) {
+        std::printf("time-varying snapshots-every-%sh rigorous_cpu_us=%.3f snapshot_cpu_us=%.3f ratio=%.3f\n",
+                    std::string(arg).substr(2).c_str(), varying->second, snapshot->second,
+                    varying->second / snapshot->second);
       }
     }
   }

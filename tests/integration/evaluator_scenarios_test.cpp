@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <sstream>
 
@@ -22,6 +23,46 @@ TEST(EvaluatorScenarios, EnclosureHoldsOnTheBuiltinMap1) {
   ASSERT_TRUE(env) << env.error().describe();
   ASSERT_TRUE(env->seabed.has_value());
   testing::run_enclosure(std::make_shared<Environment>(std::move(*env)), "EvaluatorScenarios.Map1",
+                         testing::scaled_cases(500), 200, evaluator_options_for(*sc));
+}
+
+// The Paria scenario as a Scenario, or nullopt (with the reason) when the data is absent.
+std::optional<Scenario> paria_scenario(std::string& why) {
+  const std::filesystem::path file = std::filesystem::path(AUVPLAN_SOURCE_DIR) / "data" / "scenarios" / "paria.json";
+  if (!std::filesystem::exists(std::string(AUVPLAN_SHARED_DATA_DIR) +
+                               "/currents_cmems_glo12_paria_4x4deg/paria_gebco_bathymetry.nc")) {
+    why = std::string("Paria data absent from ") + AUVPLAN_SHARED_DATA_DIR;
+    return std::nullopt;
+  }
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::filesystem::path shared = std::filesystem::weakly_canonical(AUVPLAN_SHARED_DATA_DIR);
+  const std::filesystem::path natural = std::filesystem::weakly_canonical(file.parent_path() / "../../../shared/data");
+  const std::string base = natural == shared ? file.parent_path().string()
+                                             : (shared.parent_path().parent_path() / "project" / "data" / "scenarios").string();
+  auto sc = parse_scenario(text.str(), file.string(), base);
+  if (!sc) {
+    why = sc.error().describe();
+    return std::nullopt;
+  }
+  return *sc;
+}
+
+// Issue 11: the real 8 daily GLO12 files as a time axis (mode varying, each day the paper's box
+// widened by the scenario's phi and theta); realisations per day, flown time-consistently.
+TEST(EvaluatorScenarios, EnclosureHoldsForTimeVaryingCurrentsOnTheRealPariaDays) {
+  std::string why;
+  auto sc = paria_scenario(why);
+  if (!sc) GTEST_SKIP() << why;
+  sc->currents.time_mode = CurrentTimeMode::varying;
+  auto env = build_environment(*sc);
+  if (!env && env.error().message.find("not available in this build yet") != std::string::npos) {
+    GTEST_SKIP() << "NetCDF readers not in this build: " << env.error().describe();
+  }
+  ASSERT_TRUE(env) << env.error().describe();
+  ASSERT_EQ(env->currents.nt(), 8u);
+  testing::run_enclosure(std::make_shared<Environment>(std::move(*env)), "EvaluatorScenarios.PariaTimeVarying",
                          testing::scaled_cases(500), 200, evaluator_options_for(*sc));
 }
 

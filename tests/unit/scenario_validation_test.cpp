@@ -285,3 +285,87 @@ TEST(ScenarioValidation, WithoutUncertaintyZeroesEveryRadiusAndHalfWidth) {
 
 }  // namespace
 }  // namespace auvplan
+
+// ---- departure time (issue 11) --------------------------------------------------------------------
+
+#include "auvplan/environment/utc_time.hpp"
+
+namespace auvplan {
+namespace {
+
+TEST(UtcTime, ParsesIso8601UtcAndFormatsItBack) {
+  // Known answers from GNU date (`date -u -d 2017-04-22T00:00:00Z +%s` = 1492819200, ...). The
+  // first Paria GLO12 day is time = 590004 "hours since 1950-01-01" (ncdump), 2017-04-22T12:00:00Z.
+  auto t = parse_utc_time("2017-04-22T00:00:00Z");
+  ASSERT_TRUE(t);
+  EXPECT_EQ(*t, 1492819200.0);
+  EXPECT_EQ(*parse_utc_time("2017-04-22T12:00:00Z"), (590004.0 - 7305.0 * 24.0) * 3600.0);
+  EXPECT_EQ(*parse_utc_time("1970-01-01T00:00Z"), 0.0);
+  EXPECT_EQ(*parse_utc_time("2000-02-29T12:30:15+00:00"), 951827415.0);
+  EXPECT_EQ(*parse_utc_time("1969-12-31T23:59:59Z"), -1.0);
+  EXPECT_EQ(*parse_utc_time("2024-03-01"), 1709251200.0);
+  EXPECT_DOUBLE_EQ(*parse_utc_time("2024-03-01T00:00:00.25Z"), 1709251200.25);
+  EXPECT_EQ(format_utc_time(1492819200.0), "2017-04-22T00:00:00Z");
+  EXPECT_EQ(format_utc_time(951827415.5), "2000-02-29T12:30:15.500Z");
+  EXPECT_EQ(format_utc_time(-1.0), "1969-12-31T23:59:59Z");
+  // Round trip over 400 years of whole seconds at random.
+  std::uint64_t x = 12345;
+  for (int n = 0; n < 2000; ++n) {
+    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double s = static_cast<double>(static_cast<std::int64_t>(x >> 31) % 12623040000LL) - 2208988800.0;
+    auto back = parse_utc_time(format_utc_time(s));
+    ASSERT_TRUE(back) << format_utc_time(s);
+    ASSERT_EQ(*back, s) << format_utc_time(s);
+  }
+}
+
+TEST(UtcTime, RejectsNonUtcAndMalformedTimesNamingTheField) {
+  for (const char* bad : {"2017-04-22T00:00:00", "2017-04-22T00:00:00+01:00", "2017-02-30T00:00Z", "22/04/2017",
+                          "2017-04-22T25:00Z", "2017-04-22 00:00Z", ""}) {
+    auto t = parse_utc_time(bad, "departure.time");
+    ASSERT_FALSE(t) << bad;
+    EXPECT_EQ(t.error().field, "departure.time") << bad;
+    EXPECT_NE(t.error().message.find("ISO 8601"), std::string::npos);
+  }
+}
+
+TEST(ScenarioValidation, DepartureIsParsedAsUtcAndEveryProblemNamesItsField) {
+  json doc = valid_scenario();
+  doc["departure"] = {{"earliest", "2017-04-22T00:00:00Z"}, {"latest", "2017-04-23T12:00:00Z"}};
+  ASSERT_TRUE(issues_for(doc).empty()) << dump(issues_for(doc));
+  auto sc = parse_scenario(doc.dump(), "test.json");
+  ASSERT_TRUE(sc);
+  EXPECT_EQ(sc->departure.earliest_s, 1492819200.0);
+  EXPECT_EQ(sc->departure.latest_s, 1492819200.0 + 36 * 3600.0);
+  doc["departure"] = {{"time", "2017-04-22T06:00Z"}};
+  sc = parse_scenario(doc.dump(), "test.json");
+  ASSERT_TRUE(sc);
+  EXPECT_EQ(sc->departure.earliest_s, 1492819200.0 + 6 * 3600.0);
+  EXPECT_FALSE(sc->departure.latest_s);
+
+  doc["departure"] = {{"time", "tomorrow"}};
+  EXPECT_TRUE(has_issue(issues_for(doc), "departure.time")) << dump(issues_for(doc));
+  doc["departure"] = {{"earliest", "2017-04-23T00:00Z"}, {"latest", "2017-04-22T00:00Z"}};
+  EXPECT_TRUE(has_issue(issues_for(doc), "departure.latest")) << dump(issues_for(doc));
+  doc["departure"] = {{"latest", "2017-04-22T00:00Z"}};
+  EXPECT_TRUE(has_issue(issues_for(doc), "departure.latest"));
+  doc["departure"] = {{"time", "2017-04-22T00:00Z"}, {"earliest", "2017-04-22T00:00Z"}};
+  EXPECT_TRUE(has_issue(issues_for(doc), "departure.time"));
+  doc["departure"] = json::object();
+  EXPECT_TRUE(has_issue(issues_for(doc), "departure"));
+  doc["departure"] = {{"when", "2017-04-22T00:00Z"}};
+  EXPECT_TRUE(has_issue(issues_for(doc), "departure.when")) << dump(issues_for(doc));
+  doc["departure"] = {{"time", 12}};
+  EXPECT_TRUE(has_issue(issues_for(doc), "departure.time")) << dump(issues_for(doc));
+}
+
+TEST(ScenarioValidation, CurrentTimeModeVaryingIsAcceptedWithoutAnIndex) {
+  json doc = valid_scenario();
+  doc["currents"] = {{"source", "files"}, {"files", {"/nonexistent.nc"}}, {"time", {{"mode", "varying"}, {"index", 1}}}};
+  const auto issues = issues_for(doc);
+  EXPECT_TRUE(has_issue(issues, "currents.time.index")) << dump(issues);
+  EXPECT_FALSE(has_issue(issues, "currents.time.mode")) << dump(issues);
+}
+
+}  // namespace
+}  // namespace auvplan
