@@ -43,11 +43,13 @@ Fixture& fixture(std::size_t hazards) {
     eo = evaluator_options_for(*sc);
   } else if (hazards >= 1000) {
     // Time-varying synthetic map (issue 11), 5 hazards: snapshots every (hazards - 1000) hours,
-    // enough to cover the longest routes (about 6 days), 0.7 rad of turning between snapshots.
+    // enough to cover the longest routes (about 6 days); the field turns by 0.7 rad a day (and
+    // its speed changes by up to 50 % from snapshot to snapshot).
     testing::SyntheticOptions o;
     o.hazards = 5;
     const double spacing_h = static_cast<double>(hazards - 1000);
-    env = testing::make_time_varying_environment(o, static_cast<std::size_t>(200.0 / spacing_h) + 1, spacing_h * 3600.0);
+    env = testing::make_time_varying_environment(o, static_cast<std::size_t>(200.0 / spacing_h) + 1,
+                                                 spacing_h * 3600.0, 1.7e9, 0.7 * spacing_h / 24.0);
   } else {
     testing::SyntheticOptions o;
     o.hazards = hazards;

@@ -12,6 +12,18 @@
 namespace auvplan {
 
 namespace {
+// The class of the arc [lo, hi] by its enclosed width: the rule of make_current_box_trig
+// (ground_speed.cpp), which the test CurrentModelTime.LongSpanHullsEqualTheDirectComputation
+// keeps equal.
+DirectionArc arc_class(double lo_rad, double hi_rad) noexcept {
+  const Interval width = Interval(hi_rad) - Interval(lo_rad);
+  const Interval pi = interval_pi();
+  const Interval two_pi = Interval(2.0) * pi;
+  if (!width.is_finite() || width.hi() >= two_pi.lo()) return DirectionArc::full;
+  if (width.hi() < pi.lo()) return DirectionArc::narrow;
+  return DirectionArc::wide;
+}
+
 // Direction arc of `c` shifted by 2 pi n to the turn nearest `reference_rad` (rigorous shift).
 Interval unwrap_arc(const Interval& direction_rad, double reference_rad) noexcept {
   const double turns = std::nearbyint((reference_rad - direction_rad.midpoint()) / (2.0 * std::numbers::pi));
@@ -70,9 +82,18 @@ CurrentBox current_box_over_window(const CurrentGrid& grid, std::size_t k, std::
 SnapshotSpan CurrentModel::snapshots_over(const Interval& window_s) const noexcept {
   const std::size_t nt = times_.size();
   SnapshotSpan span{0, nt - 1};
-  // first: the smallest s whose support can end after the window starts (b_{s+1}.hi >= lo).
+  if (nt == 1) return span;
+  if (sorted_boundaries_) {
+    // first: the smallest s whose support can end after the window starts (b_{s+1}.hi >= lo);
+    // last: the largest s whose support can start before the window ends (b_s.lo <= hi).
+    span.first = static_cast<std::size_t>(
+        std::lower_bound(boundary_hi_.begin(), boundary_hi_.end(), window_s.lo()) - boundary_hi_.begin());
+    const auto starts = static_cast<std::size_t>(
+        std::upper_bound(boundary_lo_.begin(), boundary_lo_.end(), window_s.hi()) - boundary_lo_.begin());
+    span.last = std::max(span.first, starts);
+    return span;
+  }
   while (span.first + 1 < nt && boundary_hi_[span.first] < window_s.lo()) ++span.first;
-  // last: the largest s whose support can start before the window ends (b_s.lo <= hi).
   while (span.last > span.first && boundary_lo_[span.last - 1] > window_s.hi()) --span.last;
   return span;
 }
@@ -94,9 +115,60 @@ const CurrentBoxTrig& CurrentModel::trig_over(std::size_t cell, SnapshotSpan spa
   if (span.first == span.last) return snapshot_trig_[span.first * cells + cell];
   if (span.last == span.first + 1) return pair_trig_[span.first * cells + cell];
   if (span.first == 0 && span.last + 1 == times_.size()) return trig_[cell];
-  const CurrentBox box =
-      hull_of_boxes(&snapshot_box_[span.first * cells + cell], span.last - span.first + 1, cells);
-  scratch = make_current_box_trig(box.speed_mps, box.direction_rad, box.valid);
+  // Three or more snapshots. When no arc needs a turn of unwrapping (the usual case: directions
+  // within pi of the first snapshot's), the hull's bounds are bounds of some snapshots' arcs, as
+  // the same doubles, so their cos/sin enclosures are those snapshots' pre-computed ones: the box
+  // is exactly what make_current_box_trig(hull_of_boxes(...)) gives, without any sin/cos.
+  // The cell's snapshots are contiguous in span_boxes_ (cell-major), for this loop.
+  const SpanBox* boxes = &span_boxes_[cell * times_.size()];
+  const double reference_rad = boxes[span.first].dir_mid;
+  std::size_t lo_at = span.first, hi_at = span.first;
+  double speed_lo = boxes[span.first].speed_lo, speed_hi = boxes[span.first].speed_hi;
+  double dir_lo = boxes[span.first].dir_lo, dir_hi = boxes[span.first].dir_hi;
+  bool valid = boxes[span.first].valid;
+  bool unwrapped = true;
+  for (std::size_t s = span.first + 1; s <= span.last; ++s) {
+    const SpanBox& b = boxes[s];
+    // The turn hull_of_boxes would unwrap by is 0 when |difference| < 3 < pi (no division).
+    const double d = reference_rad - b.dir_mid;
+    if (!(std::fabs(d) < 3.0) && std::nearbyint(d / (2.0 * std::numbers::pi)) != 0.0) {
+      unwrapped = false;
+      break;
+    }
+    valid = valid && b.valid;
+    speed_lo = std::min(speed_lo, b.speed_lo);
+    speed_hi = std::max(speed_hi, b.speed_hi);
+    if (b.dir_lo < dir_lo) {
+      dir_lo = b.dir_lo;
+      lo_at = s;
+    }
+    if (b.dir_hi > dir_hi) {
+      dir_hi = b.dir_hi;
+      hi_at = s;
+    }
+  }
+  if (!unwrapped) {
+    const CurrentBox box =
+        hull_of_boxes(&snapshot_box_[span.first * cells + cell], span.last - span.first + 1, cells);
+    scratch = make_current_box_trig(box.speed_mps, box.direction_rad, box.valid);
+    return scratch;
+  }
+  const CurrentBoxTrig& at_lo = snapshot_trig_[lo_at * cells + cell];
+  const CurrentBoxTrig& at_hi = snapshot_trig_[hi_at * cells + cell];
+  scratch.valid = valid;
+  scratch.speed_lo_mps = speed_lo < 0.0 ? 0.0 : speed_lo;
+  scratch.speed_hi_mps = speed_hi < scratch.speed_lo_mps ? scratch.speed_lo_mps : speed_hi;
+  scratch.cos_lo = at_lo.cos_lo;
+  scratch.sin_lo = at_lo.sin_lo;
+  scratch.cos_lo_mid = at_lo.cos_lo_mid;
+  scratch.sin_lo_mid = at_lo.sin_lo_mid;
+  scratch.cos_hi = at_hi.cos_hi;
+  scratch.sin_hi = at_hi.sin_hi;
+  scratch.cos_hi_mid = at_hi.cos_hi_mid;
+  scratch.sin_hi_mid = at_hi.sin_hi_mid;
+  scratch.narrow_trig = scratch.cos_lo.width() <= 1e-15 && scratch.sin_lo.width() <= 1e-15 &&
+                        scratch.cos_hi.width() <= 1e-15 && scratch.sin_hi.width() <= 1e-15;
+  scratch.arc = arc_class(dir_lo, dir_hi);
   return scratch;
 }
 
@@ -193,6 +265,17 @@ Expected<CurrentModel> CurrentModel::create(const CurrentGrid& grid) {
             make_current_box_trig(box.speed_mps, box.direction_rad, box.valid);
       }
     }
+    model.span_boxes_.resize(nt * spatial);
+    for (std::size_t cell = 0; cell < spatial; ++cell) {
+      for (std::size_t s = 0; s < nt; ++s) {
+        const CurrentBox& b = model.snapshot_box_[s * spatial + cell];
+        model.span_boxes_[cell * nt + s] = {b.speed_mps.lo(),           b.speed_mps.hi(),
+                                            b.direction_rad.lo(),       b.direction_rad.hi(),
+                                            b.direction_rad.midpoint(), b.valid};
+      }
+    }
+    model.sorted_boundaries_ = std::is_sorted(model.boundary_lo_.begin(), model.boundary_lo_.end()) &&
+                               std::is_sorted(model.boundary_hi_.begin(), model.boundary_hi_.end());
     for (std::size_t s = 0; s + 1 < nt; ++s) {
       for (std::size_t cell = 0; cell < spatial; ++cell) {
         const CurrentBox box = hull_of_boxes(&model.snapshot_box_[s * spatial + cell], 2, spatial);

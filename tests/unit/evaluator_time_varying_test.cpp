@@ -126,6 +126,42 @@ TEST(CurrentModelTime, SnapshotSpansFollowTheNearestSnapshotRuleWithEnclosedBoun
   EXPECT_TRUE(std::isinf(model->support_end_s(2)));
 }
 
+// trig_over for three or more snapshots assembles the box from the snapshots' pre-computed
+// enclosures; it must equal the direct computation make_current_box_trig(hull_of_boxes(...)).
+TEST(CurrentModelTime, LongSpanHullsEqualTheDirectComputation) {
+  auto env = testing::make_time_varying_environment({}, 12, 3600.0, 0.0, 0.9);  // turns past pi: both paths
+  auto model = CurrentModel::create(env->currents);
+  ASSERT_TRUE(model);
+  const std::size_t cells = model->cell_count();
+  RandomStream rs(testing::test_seed("CurrentModelTime.LongSpans"));
+  std::size_t compared = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const std::size_t cell = rs.uniform_index(cells);
+    const std::size_t first = rs.uniform_index(10);
+    const std::size_t last = std::min<std::size_t>(11, first + 2 + rs.uniform_index(6));
+    if (first == 0 && last == 11) continue;
+    std::vector<CurrentBox> boxes;
+    for (std::size_t s = first; s <= last; ++s) boxes.push_back(model->snapshot_box(s, cell));
+    const CurrentBox hull = hull_of_boxes(boxes.data(), boxes.size(), 1);
+    if (!hull.valid) continue;
+    const CurrentBoxTrig direct = make_current_box_trig(hull.speed_mps, hull.direction_rad, hull.valid);
+    CurrentBoxTrig scratch;
+    const CurrentBoxTrig& t = model->trig_over(cell, SnapshotSpan{first, last}, scratch);
+    ASSERT_EQ(t.speed_lo_mps, direct.speed_lo_mps);
+    ASSERT_EQ(t.speed_hi_mps, direct.speed_hi_mps);
+    for (auto [a, b] : {std::pair{t.cos_lo, direct.cos_lo}, std::pair{t.sin_lo, direct.sin_lo},
+                        std::pair{t.cos_hi, direct.cos_hi}, std::pair{t.sin_hi, direct.sin_hi}}) {
+      ASSERT_EQ(a.lo(), b.lo());
+      ASSERT_EQ(a.hi(), b.hi());
+    }
+    ASSERT_EQ(t.arc, direct.arc);
+    ASSERT_EQ(t.narrow_trig, direct.narrow_trig);
+    ASSERT_EQ(t.cos_lo_mid, direct.cos_lo_mid);
+    ++compared;
+  }
+  EXPECT_GT(compared, 10000u);
+}
+
 // A strait 100 km long with a uniform eastward current of 0.6 m/s that reverses (westward) at
 // t = 33 h, 6-hourly snapshots; the route runs east; departures allowed in [0, 48 h].
 std::shared_ptr<Environment> reversing_strait() {

@@ -102,6 +102,12 @@ class CurrentModel {
   std::vector<CurrentBox> snapshot_box_;                          // nt * cells (empty when nt == 1)
   std::vector<CurrentBoxTrig> snapshot_trig_;                     // nt * cells (empty when nt == 1)
   std::vector<CurrentBoxTrig> pair_trig_;  // (nt - 1) * cells: hull of snapshots s and s + 1
+  struct SpanBox {
+    double speed_lo, speed_hi, dir_lo, dir_hi, dir_mid;
+    bool valid;
+  };
+  std::vector<SpanBox> span_boxes_;  // cells * nt, cell-major: the boxes trig_over hulls
+  bool sorted_boundaries_ = false;   // boundary enclosures non-decreasing: binary search
 };
 
 }  // namespace auvplan
