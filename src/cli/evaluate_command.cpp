@@ -54,6 +54,21 @@ std::string scenario_of_result(const std::string& path) {
   return source;
 }
 
+// The current time mode a result.json was planned with (scenario.currents.time_mode), or "".
+std::string time_mode_of_result(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return {};
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
+  if (doc.is_discarded() || !doc.is_object() || !doc.contains("scenario") || !doc["scenario"].is_object())
+    return {};
+  const nlohmann::json& sc = doc["scenario"];
+  if (!sc.contains("currents") || !sc["currents"].is_object()) return {};
+  const std::string mode = sc["currents"].value("time_mode", "");
+  return mode == "steady" ? std::string() : mode;
+}
+
 // The departure (s since 1970 UTC) recorded with a route of a result.json (route `id`, or the
 // chosen one), if any.
 std::optional<double> departure_of_result(const std::string& path, const std::string& id) {
@@ -93,7 +108,12 @@ int run_evaluate(const EvaluateArguments& args) {
   auto scenario = load_scenario(scenario_name);
   if (!scenario) return report(scenario.error());
   scenario->route.free_control_points = free_geo->size();
-  if (auto applied = apply_time_options(args.time, *scenario); !applied) return report(applied.error());
+  // A result.json is evaluated on the current model it was planned with, unless the flag says.
+  TimeArguments time = args.time;
+  if (time.current_time_mode.empty() && scenario->currents.kind == CurrentSourceKind::files) {
+    time.current_time_mode = time_mode_of_result(args.route);
+  }
+  if (auto applied = apply_time_options(time, *scenario); !applied) return report(applied.error());
   // A result.json's route departs when it was planned to, unless --depart says otherwise.
   const std::optional<double> planned_departure =
       args.time.depart.empty() ? departure_of_result(args.route, args.route_id) : std::nullopt;

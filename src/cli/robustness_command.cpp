@@ -10,6 +10,7 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -50,6 +51,7 @@ struct ReadRoute {
   std::string id;
   bool chosen = false;
   std::vector<GeoPoint> free_geo;
+  std::optional<double> departure_s;  // the route's departure in result.json (s since 1970 UTC)
 };
 
 Expected<std::vector<GeoPoint>> read_points(const nlohmann::json& array, const std::string& source,
@@ -95,7 +97,13 @@ Expected<void> run_robustness_job(const RobustnessArguments& args) {
     if (!r.is_object()) return fail(ErrorCode::file_format, "expected an object", args.result, "routes[" + std::to_string(k) + "]");
     auto pts = read_points(r.value("control_points", nlohmann::json()), args.result, field);
     if (!pts) return Unexpected(pts.error());
-    routes.push_back({r.value("id", "route-" + std::to_string(k + 1)), r.value("chosen", false), std::move(*pts)});
+    std::optional<double> departure;
+    if (r.contains("departure") && r["departure"].is_object() && r["departure"].contains("time_s") &&
+        r["departure"]["time_s"].is_number()) {
+      departure = r["departure"]["time_s"].get<double>();
+    }
+    routes.push_back({r.value("id", "route-" + std::to_string(k + 1)), r.value("chosen", false),
+                      std::move(*pts), departure});
   }
 
   // The scenario as planned (the result's uncertainty; MOSBOA: without uncertainty).
@@ -109,6 +117,15 @@ Expected<void> run_robustness_job(const RobustnessArguments& args) {
       tested.uncertainty.theta_deg = u.value("theta_deg", tested.uncertainty.theta_deg);
       tested.uncertainty.hazard_radius_m = u.value("hazard_radius_m", tested.uncertainty.hazard_radius_m);
     }
+  }
+  // The current model over time as planned (issue 11; absent in older results: the scenario's).
+  if (tested.currents.kind == CurrentSourceKind::files && doc.contains("scenario") &&
+      doc["scenario"].is_object() && doc["scenario"].contains("currents") &&
+      doc["scenario"]["currents"].is_object()) {
+    const std::string mode = doc["scenario"]["currents"].value("time_mode", "");
+    if (mode == "varying") tested.currents.time_mode = CurrentTimeMode::varying;
+    if (mode == "envelope") tested.currents.time_mode = CurrentTimeMode::envelope;
+    if (mode == "index") tested.currents.time_mode = CurrentTimeMode::index;
   }
   Scenario planned = strategy == "mosboa" ? without_uncertainty(tested) : tested;
   planned.route.free_control_points = routes.front().free_geo.size();
@@ -153,8 +170,13 @@ Expected<void> run_robustness_job(const RobustnessArguments& args) {
   for (std::size_t k = 0; k < routes.size(); ++k) {
     std::vector<Vec3> free_local;
     for (const GeoPoint& g : routes[k].free_geo) free_local.push_back(frame->to_local(g));
-    const EvaluationResult planned_eval = evaluator->evaluate_free_points(free_local, ws);
-    auto r = robustness::assess_route(*evaluator, *sampler, free_local, planned_eval.time_s, planned_eval.danger, mc, 0);
+    // Each route departs when it was planned to (time-varying currents; issue 11).
+    const double departure = routes[k].departure_s.value_or(evaluator->departure_earliest_s());
+    const EvaluationResult planned_eval = evaluator->evaluate_free_points(free_local, departure, ws);
+    robustness::MonteCarloOptions route_mc = mc;
+    route_mc.departure_s = departure;
+    auto r = robustness::assess_route(*evaluator, *sampler, free_local, planned_eval.time_s,
+                                      planned_eval.danger, route_mc, 0);
     if (!r) return Unexpected(r.error());
     Json times = Json::array(), dangers = Json::array();
     for (double t : r->time_samples_s) times.push_back(number_or_null(t));

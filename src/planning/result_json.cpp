@@ -170,6 +170,18 @@ Expected<std::string> plan_result_json(const PlanResult& plan, const ResultProve
                        {"l_max_m", h.l_max_m}});
   }
   scenario["hazards"] = hazards;
+  // The current model over time (issue 11), so that evaluate and robustness can rebuild it.
+  {
+    const CurrentGrid& grid = env.currents;
+    const char* mode = sc.currents.kind == CurrentSourceKind::builtin       ? "steady"
+                       : sc.currents.time_mode == CurrentTimeMode::varying  ? "varying"
+                       : sc.currents.time_mode == CurrentTimeMode::envelope ? "envelope"
+                                                                            : "index";
+    scenario["currents"] = {{"time_mode", mode},
+                            {"snapshots", grid.nt()},
+                            {"first_time_utc", format_utc_time(grid.times_s.front())},
+                            {"last_time_utc", format_utc_time(grid.times_s.back())}};
+  }
   scenario["frame"] = {{"origin_lon_deg", env.frame.origin_lon_deg},
                        {"origin_lat_deg", env.frame.origin_lat_deg},
                        {"method", env.frame.method},

@@ -280,11 +280,16 @@ TEST(Optimiser, EncodingHookIsUsedByStrategiesThatAskForIt) {
   EXPECT_FALSE(plain_run->used_problem_encoding);
 }
 
-TEST(Optimiser, MutationBlockMustDivideTheDimension) {
+TEST(Optimiser, MutationBlockMayEndRaggedButNotExceedTheDimension) {
+  // A route's control points (blocks of 3) plus its departure time (issue 11): 10 = 3 + 3 + 3 + 1.
   const testing::IntervalZdtProblem problem(testing::ZdtKind::zdt1, 10);
   SboaStrategy sboa;
   OptimiserOptions o = quick();
   o.mutation.block_size = 3;
+  auto ragged = optimise(problem, sboa, o);
+  ASSERT_TRUE(ragged.has_value()) << ragged.error().describe();
+  EXPECT_FALSE(ragged->archive.empty());
+  o.mutation.block_size = 11;
   auto r = optimise(problem, sboa, o);
   ASSERT_FALSE(r.has_value());
   EXPECT_EQ(r.error().field, "mutation.block_size");
