@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "auvplan/environment/utc_time.hpp"
+
 namespace auvplan::cli {
 
 namespace {
@@ -47,6 +49,16 @@ std::string summary_table(const PlanResult& plan) {
     out += line;
   }
   out += "  (* = chosen: the smoothest archived route; every interval is a proven enclosure)\n";
+  // Time-varying currents and departure windows (issue 11): when each route leaves.
+  if (plan.evaluator &&
+      (plan.evaluator->departure_is_decision() || plan.evaluator->currents().time_varying())) {
+    for (std::size_t k = 0; k < plan.routes.size(); ++k) {
+      std::snprintf(line, sizeof line, "  route-%-3zu departs %s%s\n", k + 1,
+                    format_utc_time(plan.routes[k].departure_s).c_str(),
+                    plan.evaluator->departure_is_decision() ? " (chosen in the departure window)" : "");
+      out += line;
+    }
+  }
   return out;
 }
 

@@ -368,6 +368,55 @@ TEST(CliEndToEnd, RealPariaScenarioPlansWithProvenanceOfEveryDataFile) {
   }
 }
 
+// Issue 11: time-varying currents and a departure window from the command line; the departure is
+// chosen inside the window and reported in ISO 8601 UTC, and evaluate rebuilds the same model.
+TEST(CliEndToEnd, PariaWithTimeVaryingCurrentsChoosesTheDepartureInTheWindow) {
+  if (!fs::is_directory(AUVPLAN_SHARED_DATA_DIR)) {
+    GTEST_SKIP() << "shared data folder " << AUVPLAN_SHARED_DATA_DIR << " absent";
+  }
+  TempDir dir;
+  const fs::path scenario = paria_scenario(dir);
+  const RunResult r =
+      run_cli("plan " + quoted(scenario.string()) + " --population 8 --iterations 20 --no-certify" +
+                  " --current-time-mode varying --depart 2017-04-22T12:00:00Z" +
+                  " --depart-latest 2017-04-24T12:00:00Z --out " + quoted((dir / "out").string()),
+              dir);
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 4) << r.exit_code << " " << r.err;
+  expect_valid_outputs(dir / "out");
+  const Json result = Json::parse(read_text(dir / "out" / "result.json"));
+  EXPECT_EQ(result["scenario"]["currents"]["time_mode"], "varying");
+  EXPECT_EQ(result["scenario"]["currents"]["snapshots"], 8);
+  EXPECT_EQ(result["scenario"]["currents"]["first_time_utc"], "2017-04-22T12:00:00Z");
+  for (const Json& route : result["routes"]) {
+    const double t = route["departure"]["time_s"].get<double>();
+    EXPECT_GE(t, 1492862400.0);                // 2017-04-22T12:00:00Z
+    EXPECT_LE(t, 1492862400.0 + 2 * 86400.0);  // 2017-04-24T12:00:00Z
+    EXPECT_TRUE(route["departure"]["chosen_by_optimiser"].get<bool>());
+    EXPECT_EQ(route["departure"]["time_utc"].get<std::string>().substr(0, 8), "2017-04-");
+  }
+  EXPECT_NE(r.out.find("(chosen in the departure window)"), std::string::npos) << r.out;
+  const RunResult e = run_cli(
+      "evaluate " + quoted((dir / "out" / "result.json").string()) + " " + quoted(scenario.string()), dir);
+  EXPECT_NE(e.out.find("varying (follows the arrival time), 8 snapshot(s)"), std::string::npos)
+      << e.out << e.err;
+  EXPECT_NE(e.out.find("departure                 2017-04-2"), std::string::npos) << e.out;
+}
+
+TEST(CliBadInput, MalformedOrNonUtcDepartureIsAnErrorNamingTheFlag) {
+  TempDir dir;
+  for (const char* bad : {"--depart 2017-04-22T12:00:00", "--depart tomorrow",
+                          "--depart 2017-04-22T12:00Z --depart-latest 2017-04-21T12:00Z",
+                          "--depart-latest 2017-04-21T12:00Z"}) {
+    const RunResult r = run_cli(std::string("plan ") + bad + " --out " + quoted((dir / "out").string()), dir);
+    EXPECT_NE(r.exit_code, 0) << bad;
+    EXPECT_NE(r.err.find("--depart"), std::string::npos) << bad << ": " << r.err;
+  }
+  const RunResult builtin =
+      run_cli("plan --current-time-mode varying --out " + quoted((dir / "out").string()), dir);
+  EXPECT_NE(builtin.exit_code, 0);
+  EXPECT_NE(builtin.err.find("--current-time-mode"), std::string::npos) << builtin.err;
+}
+
 TEST(CliEndToEnd, SameSeedGivesByteIdenticalResultApartFromTiming) {
   TempDir dir;
   const std::string command = std::string("plan --seed 7 ") + kSmallBudget + " --quiet --out " +
