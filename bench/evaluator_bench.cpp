@@ -42,6 +42,15 @@ Fixture& fixture(std::size_t hazards) {
     }
     env = std::make_shared<Environment>(std::move(*built));
     eo = evaluator_options_for(*sc);
+  } else if (hazards >= 1000) {
+    // Time-varying synthetic map (issue 11), 5 hazards: snapshots every (hazards - 1000) hours,
+    // enough to cover the longest routes (about 6 days); the field turns by 0.7 rad a day (and
+    // its speed changes by up to 50 % from snapshot to snapshot).
+    testing::SyntheticOptions o;
+    o.hazards = 5;
+    const double spacing_h = static_cast<double>(hazards - 1000);
+    env = testing::make_time_varying_environment(o, static_cast<std::size_t>(200.0 / spacing_h) + 1,
+                                                 spacing_h * 3600.0, 1.7e9, 0.7 * spacing_h / 24.0);
   } else {
     testing::SyntheticOptions o;
     o.hazards = hazards;
@@ -55,7 +64,7 @@ Fixture& fixture(std::size_t hazards) {
   }
   auto* f = new Fixture{env, std::move(*ev), {}};
   RandomStream rs(2026);
-  const auto ub = f->evaluator.frame().upper_bounds();
+  const auto ub = f->evaluator.decision_upper_bounds();
   for (int n = 0; n < 64; ++n) {
     std::vector<double> d(ub.size());
     for (std::size_t i = 0; i < 4; ++i) {
@@ -132,6 +141,10 @@ void BM_RealisationEvaluation(benchmark::State& state) {
 BENCHMARK(BM_RigorousEvaluation)->ArgsProduct({{5, 10, 0}, {0, 1}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlainEvaluation)->ArgsProduct({{5, 10, 0}, {0, 1}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RealisationEvaluation)->Arg(10)->Unit(benchmark::kMicrosecond);
+// Arg 1000 + h: the synthetic map with 5 hazards and time-varying currents, snapshots every h hours
+// (24: daily files as in Paria; 6: 6-hourly). Compared with Arg 5 (the same map, one snapshot).
+BENCHMARK(BM_RigorousEvaluation)->Arg(1024)->Arg(1006)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RealisationEvaluation)->Arg(1024)->Unit(benchmark::kMicrosecond);
 
 // Collects per-run times so that the ratios can be printed from the same run.
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -153,6 +166,16 @@ class RatioReporter : public benchmark::ConsoleReporter {
           std::printf("%s %s rigorous_cpu_us=%.3f plain_cpu_us=%.3f ratio=%.3f\n", name.c_str(),
                       std::string(mode) == "0" ? "full  " : "search", r->second, p->second, r->second / p->second);
         }
+      }
+    }
+    // The cost of the time dimension (issue 11 goal: <= 1.5x the snapshot model).
+    const auto snapshot = times_.find("BM_RigorousEvaluation/5");
+    for (const char* arg : {"1024", "1006"}) {
+      const auto varying = times_.find(std::string("BM_RigorousEvaluation/") + arg);
+      if (snapshot != times_.end() && varying != times_.end()) {
+        std::printf("time-varying snapshots-every-%sh rigorous_cpu_us=%.3f snapshot_cpu_us=%.3f ratio=%.3f\n",
+                    std::string(arg).substr(2).c_str(), varying->second, snapshot->second,
+                    varying->second / snapshot->second);
       }
     }
   }

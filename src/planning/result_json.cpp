@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "auvplan/environment/local_frame.hpp"
+#include "auvplan/environment/utc_time.hpp"
 #include "auvplan/version.hpp"
 
 namespace auvplan {
@@ -169,6 +170,18 @@ Expected<std::string> plan_result_json(const PlanResult& plan, const ResultProve
                        {"l_max_m", h.l_max_m}});
   }
   scenario["hazards"] = hazards;
+  // The current model over time (issue 11), so that evaluate and robustness can rebuild it.
+  {
+    const CurrentGrid& grid = env.currents;
+    const char* mode = sc.currents.kind == CurrentSourceKind::builtin       ? "steady"
+                       : sc.currents.time_mode == CurrentTimeMode::varying  ? "varying"
+                       : sc.currents.time_mode == CurrentTimeMode::envelope ? "envelope"
+                                                                            : "index";
+    scenario["currents"] = {{"time_mode", mode},
+                            {"snapshots", grid.nt()},
+                            {"first_time_utc", format_utc_time(grid.times_s.front())},
+                            {"last_time_utc", format_utc_time(grid.times_s.back())}};
+  }
   scenario["frame"] = {{"origin_lon_deg", env.frame.origin_lon_deg},
                        {"origin_lat_deg", env.frame.origin_lat_deg},
                        {"method", env.frame.method},
@@ -184,6 +197,18 @@ Expected<std::string> plan_result_json(const PlanResult& plan, const ResultProve
     route["chosen"] = r.chosen;
     route["feasible"] = ev.feasible();
     route["time_s"] = interval_json(ev.time_s);
+    // Departure and arrival (ISO 8601 UTC; docs/result.md): the arrival window is departure + [T-, T+].
+    {
+      const double arrive_lo = round_down(r.departure_s + ev.time_s.lo());
+      const double arrive_hi = round_up(r.departure_s + ev.time_s.hi());
+      route["departure"] = {
+          {"time_utc", format_utc_time(r.departure_s)},
+          {"time_s", r.departure_s},
+          {"chosen_by_optimiser", plan.evaluator && plan.evaluator->departure_is_decision()}};
+      route["arrival_utc"] = {format_utc_time(arrive_lo), std::isfinite(ev.time_s.hi())
+                                                              ? Json(format_utc_time(arrive_hi))
+                                                              : Json(nullptr)};
+    }
     route["danger"] = interval_json(ev.danger);
     route["length_m"] = interval_json(ev.length_m);
     route["min_clearance_m"] = interval_json(ev.min_clearance_m);
