@@ -328,6 +328,10 @@ Expected<std::vector<double>> clamped_uniform_knots(std::size_t control_point_co
   }
   const std::size_t n = control_point_count - 1;
   const std::size_t spans = n - kP + 1;  // n - p + 1 non-empty spans, n - p interior knots
+  // The knots define the certified curve, so they must not depend on the caller's rounding mode:
+  // j / spans is rounded to nearest here whatever the caller left (found by fuzz/certifier: an
+  // upward-rounding caller got a different curve and certificate, docs/fuzzing.md C1).
+  const FpEnvironmentGuard guard;
   std::vector<double> knots(control_point_count + kP + 1, 0.0);
   for (std::size_t j = 1; j < spans; ++j) {
     knots[kP + j] = static_cast<double>(j) / static_cast<double>(spans);

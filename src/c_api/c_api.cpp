@@ -122,6 +122,10 @@ const char* auvplan_error_message(int code) {
 }
 
 int auvplan_scenario_load_ex(const char* path_or_builtin, auvplan_scenario** out, char* message, std::size_t capacity) {
+  // A C caller may run with FTZ/DAZ or a directed rounding mode (-ffast-math code, interval
+  // libraries): the whole call, scenario parsing and unit conversions included, runs in
+  // round-to-nearest so that its answer does not depend on the caller (docs/safety-manual.md).
+  const auvplan::FpEnvironmentGuard fp_guard;
   if (out == nullptr) return AUVPLAN_INVALID_ARGUMENT;
   *out = nullptr;
   try {
@@ -168,6 +172,7 @@ const char* auvplan_scenario_last_error(const auvplan_scenario* scenario) {
 void auvplan_scenario_free(auvplan_scenario* scenario) { delete scenario; }
 
 int auvplan_evaluate_route(auvplan_scenario* s, std::size_t n_points, const double* lld, auvplan_evaluation** out) {
+  const auvplan::FpEnvironmentGuard fp_guard;  // as auvplan_scenario_load_ex
   if (s == nullptr || out == nullptr) return AUVPLAN_INVALID_ARGUMENT;
   *out = nullptr;
   try {
@@ -218,6 +223,7 @@ void auvplan_evaluation_free(auvplan_evaluation* evaluation) { delete evaluation
 
 int auvplan_certify_route(auvplan_scenario* s, std::size_t n_points, const double* lld, double hull_radius_m,
                           auvplan_certificate** out) {
+  const auvplan::FpEnvironmentGuard fp_guard;  // as auvplan_scenario_load_ex
   if (s == nullptr || out == nullptr) return AUVPLAN_INVALID_ARGUMENT;
   *out = nullptr;
   try {

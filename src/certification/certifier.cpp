@@ -675,8 +675,10 @@ Expected<RouteCertificate> Certifier::certify(const FpEnvironmentGuard& guard, c
     h_lo = std::max(h_lo, danger_lower(near_hi, hz.l_min_m, hz.l_max_m));
   }
   cert.danger = Interval(std::min(h_lo, h_hi), h_hi);
-  cert.time_s = time;
-  cert.length_m = length;
+  // Sums of non-negative pieces: the outward rounding of summing zero-length pieces (degenerate
+  // knot spans) had left lower bounds of -2^-1014 (fuzz/certifier finding C2, docs/fuzzing.md).
+  cert.time_s = time.nonnegative_by_construction();
+  cert.length_m = length.nonnegative_by_construction();
   return cert;
 }
 

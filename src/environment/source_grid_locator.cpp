@@ -2,6 +2,8 @@
 
 #include <proj.h>
 
+#include "auvplan/geometry/fp_environment.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -43,6 +45,10 @@ std::optional<double> axis_position(const std::vector<double>& axis, double v) {
 }
 
 Expected<SourceGridLocator> SourceGridLocator::create(const GeoHorizontalGrid& grid, const std::string& source) {
+  // PROJ parses and checks its parameters in the caller's rounding mode: rounding upward, lat_0=90
+  // became 90 + 1 ulp after the degree/radian round trip and was refused (found by the hostile-FP
+  // suite run, docs/testing.md). Its arithmetic runs in round-to-nearest, whatever the caller left.
+  const FpEnvironmentGuard fp_guard;
   SourceGridLocator loc;
   loc.nx_ = grid.nx;
   loc.ny_ = grid.ny;
@@ -130,6 +136,7 @@ Expected<SourceGridLocator> SourceGridLocator::create(const GeoHorizontalGrid& g
 
 std::optional<std::pair<double, double>> SourceGridLocator::locate(double lon_deg, double lat_deg) const {
   if (projection_) {
+    const FpEnvironmentGuard fp_guard;  // PROJ in round-to-nearest (see create)
     PJ_COORD c = projection_->angular_input ? proj_coord(proj_torad(lon_deg), proj_torad(lat_deg), 0, 0)
                                             : proj_coord(lon_deg, lat_deg, 0, 0);
     c = proj_trans(projection_->pj, PJ_FWD, c);

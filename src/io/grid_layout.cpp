@@ -3,6 +3,8 @@
 #include <netcdf.h>
 #include <proj.h>
 
+#include "auvplan/geometry/fp_environment.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -74,6 +76,9 @@ class Projection {
         definition.erase(at, std::string(drop).size());
       }
     }
+    // PROJ checks its parameters in the caller's rounding mode (lat_0=90 fails rounding upward):
+    // it runs in round-to-nearest (docs/testing.md, hostile-FP run).
+    const FpEnvironmentGuard fp_guard;
     Projection p;
     p.ctx_.reset(proj_context_create());
     if (!p.ctx_) return std::nullopt;
@@ -84,6 +89,7 @@ class Projection {
   }
   // False when PROJ cannot project the point.
   bool forward(double lon_deg, double lat_deg, double& x, double& y) const {
+    const FpEnvironmentGuard fp_guard;
     PJ_COORD in = proj_coord(proj_torad(lon_deg), proj_torad(lat_deg), 0.0, 0.0);
     PJ_COORD out = proj_trans(pj_.get(), PJ_FWD, in);
     x = out.xy.x;
@@ -91,6 +97,7 @@ class Projection {
     return std::isfinite(x) && std::isfinite(y);
   }
   bool inverse(double x, double y, double& lon_deg, double& lat_deg) const {
+    const FpEnvironmentGuard fp_guard;
     PJ_COORD in = proj_coord(x, y, 0.0, 0.0);
     PJ_COORD out = proj_trans(pj_.get(), PJ_INV, in);
     lon_deg = proj_todeg(out.lp.lam);

@@ -6,9 +6,12 @@
 #include <limits>
 #include <sstream>
 
+#include "auvplan/geometry/fp_environment.hpp"
+
 namespace auvplan {
 
 Expected<GeoBathymetry> read_medslik_bathymetry(const std::string& path) {
+  const FpEnvironmentGuard fp_guard;  // decimal parsing rounds in the current mode: round to nearest
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     return fail(ErrorCode::file_not_found, "no such file (expected a MEDSLIK-II bathymetry file)", path);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <utility>
 
+#include "auvplan/geometry/fp_environment.hpp"
 #include "io/cf_conventions.hpp"
 #include "io/grid_layout.hpp"
 #include "io/netcdf_file.hpp"
@@ -157,7 +158,11 @@ std::string joined(const std::vector<std::string>& items, const char* sep) {
 
 namespace io::detail {
 
+// Both readers convert units and scale packed values in round-to-nearest whatever the caller's
+// floating-point state: rounding upward turned 1000 cm into 10.000000000000002 m (found by the
+// hostile-FP suite run, docs/testing.md).
 Expected<GeoCurrentData> read_currents_impl(const CurrentSource& spec, bool with_values) {
+  const FpEnvironmentGuard fp_guard;
   if (spec.paths.empty()) {
     return fail(ErrorCode::invalid_argument, "no current file given (expected one or more paths)", "read_currents",
                 "paths");
@@ -334,6 +339,7 @@ Expected<GeoCurrentData> read_currents_impl(const CurrentSource& spec, bool with
 }
 
 Expected<GeoBathymetry> read_bathymetry_impl(const BathymetrySource& spec, bool with_values) {
+  const FpEnvironmentGuard fp_guard;  // as read_currents_impl
   auto opened = NetcdfFile::open(spec.path);
   if (!opened) return Unexpected(opened.error());
   const NetcdfFile& file = *opened;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/optimise/hypervolume.hpp"
 #include "auvplan/optimise/ranking.hpp"
 #include "optimise/streams.hpp"
@@ -536,6 +537,11 @@ inline void mix(std::uint64_t& h, std::uint64_t value) noexcept {
 
 Expected<OptimiserResult> optimise(const Problem& problem, Strategy& strategy, const OptimiserOptions& options,
                                    const ProgressCallback& progress) {
+  // The same seed must give the same archive whatever floating-point state the caller left: the
+  // strategies' plain-double arithmetic (and the helper threads, which start with a copy of this
+  // thread's state) runs in round-to-nearest without FTZ/DAZ. Found by the hostile-FP suite run
+  // (docs/testing.md): rounding upward changed the pinned SBOA fingerprint.
+  const FpEnvironmentGuard fp_guard;
   Run run(problem, strategy, options, progress);
   return run.execute();
 }

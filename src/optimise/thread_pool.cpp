@@ -1,5 +1,7 @@
 #include "optimise/thread_pool.hpp"
 
+#include "auvplan/geometry/fp_environment.hpp"
+
 namespace auvplan::optimise::detail {
 
 ThreadPool::ThreadPool(std::size_t threads) {
@@ -26,6 +28,9 @@ void ThreadPool::work(std::size_t worker) {
 }
 
 void ThreadPool::helper_loop(std::size_t worker) {
+  // Each helper computes in the kernel's floating-point environment (round-to-nearest, no
+  // FTZ/DAZ) whatever the creating thread's was: results must not depend on which thread ran a task.
+  const FpEnvironmentGuard fp_guard;
   std::size_t seen = 0;
   while (true) {
     {

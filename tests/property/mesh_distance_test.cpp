@@ -9,6 +9,7 @@
 // hide here. Degenerate triangles and zero-length segments need no special case: singular faces
 // are skipped and a lower-dimensional face carries the minimum.
 #include "auvplan/geometry/triangle_mesh.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 
 #include <gmpxx.h>
 #include <gtest/gtest.h>
@@ -212,6 +213,9 @@ std::string check_case(const TriangleMesh& mesh, const Segment3& s, const Q& exa
     ++tally.errors;
     return "error: " + result.error().describe();
   }
+  // The comparisons with the exact value (GMP conversions of the bounds) in the default
+  // environment, also when the process runs hostile (AUVPLAN_HOSTILE_FP=1, DAZ).
+  const auvplan::FpEnvironmentGuard oracle_environment;
   const MeshDistance& d = *result;
   tally.certified += d.triangles_certified;
   tally.fallbacks += d.exact_fallbacks;
@@ -431,12 +435,22 @@ TEST(MeshDistanceProperty, TouchingAndDegenerateContactsAreEnclosedWithoutAbort)
   const std::array<Vec3, 3> offsets{{{0, 0, 0}, {1e6, -1e6, 0}, {-3e6, 5e6, -4e3}}};
   for (const NamedCase& c : named_cases()) {
     for (const Vec3& offset : offsets) {
+      // The fixture's own arithmetic and its exact oracle run in the kernel's environment (round
+      // to nearest, no FTZ/DAZ), whatever the process's: under AUVPLAN_HOSTILE_FP=1
+      // (docs/testing.md) DAZ would read the subnormal z = 1e-310 as zero, both in `a + offset`
+      // and in GMP's conversion of the double to a rational, and the case would no longer be the
+      // named one. Only the library calls below see the hostile environment.
       std::vector<Vec3> vertices = c.vertices;
-      for (Vec3& v : vertices) v = v + offset;
-      const Segment3 s{c.segment.a + offset, c.segment.b + offset};
+      Segment3 s{};
+      Q exact;
+      {
+        const auvplan::FpEnvironmentGuard fixture_environment;
+        for (Vec3& v : vertices) v = v + offset;
+        s = Segment3{c.segment.a + offset, c.segment.b + offset};
+        exact = oracle_mesh_squared_distance(vertices, c.triangles, s, false);
+      }
       auto mesh = TriangleMesh::create(vertices, c.triangles);
       ASSERT_TRUE(mesh) << c.name << ": " << mesh.error().describe();
-      const Q exact = oracle_mesh_squared_distance(vertices, c.triangles, s, false);
       // The offset may round coordinates (the subnormal case): the oracle decides what the stored
       // input means, and the named expectation applies at offset zero.
       if (offset == Vec3{0, 0, 0}) {

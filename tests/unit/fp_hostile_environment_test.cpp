@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "auvplan/geometry/bspline_enclosure.hpp"
 #include "auvplan/geometry/distance_bounds.hpp"
 #include "auvplan/geometry/fp_environment.hpp"
 #include "property/distance_oracle.hpp"
@@ -188,6 +189,25 @@ TEST(FpHostileEnvironment, GuardRestoresFtzDazAndRoundingAfterScope) {
   EXPECT_EQ(control_bits(), before);
   EXPECT_EQ(std::fegetround(), FE_DOWNWARD);
 #endif
+}
+
+// The knot vector defines the curve that is evaluated and certified, so a caller's rounding mode
+// must not change it (fuzz finding C1, docs/fuzzing.md: 1/3 rounded upward gave another curve).
+TEST(FpHostileEnvironment, ClampedUniformKnotsDoNotDependOnTheCallersEnvironment) {
+  for (std::size_t n = kMinBSplineControlPoints; n <= 40; ++n) {
+    const auto reference = clamped_uniform_knots(n);
+    ASSERT_TRUE(reference.has_value());
+    for (const int mode : {FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO}) {
+      std::vector<double> knots;
+      {
+        const HostileEnvironment hostile(mode);
+        auto k = clamped_uniform_knots(n);
+        ASSERT_TRUE(k.has_value());
+        knots = *k;
+      }
+      EXPECT_EQ(knots, *reference) << n << " control points, rounding mode " << mode;
+    }
+  }
 }
 
 }  // namespace

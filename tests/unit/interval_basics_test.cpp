@@ -56,6 +56,24 @@ TEST(IntervalBasics, ZeroTimesInfinityIsTheWholeLineNotNan) {
   EXPECT_EQ(p, Interval::entire());
 }
 
+// Fuzz finding I1 (docs/fuzzing.md): [x, inf] - [inf, inf] computed inf - inf = NaN as its upper
+// bound. An operand [+inf, +inf] or [-inf, -inf] holds no real, so the bound becomes infinite.
+TEST(IntervalBasics, InfinityMinusInfinityGivesAnInfiniteBoundNotNan) {
+  const FpEnvironmentGuard guard;
+  const double inf = std::numeric_limits<double>::infinity();
+  const Interval d = Interval(-DBL_MIN, inf) - Interval(inf, inf);
+  EXPECT_EQ(d, Interval(-inf, inf));
+  const Interval s = Interval(inf, inf) + Interval(-inf, 1.0);
+  EXPECT_EQ(s, Interval(-inf, inf));
+  const Interval t = Interval(1.0, 2.0) + Interval(-inf, -inf);
+  EXPECT_EQ(t.lo(), -inf);
+  EXPECT_EQ(t.hi(), -DBL_MAX);  // round_up(-inf): the largest finite value above it
+  // NaN operands still give NaN bounds (the flag of invalid input), not a silent whole line.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Interval n = Interval(nan, nan) + Interval(1.0);
+  EXPECT_TRUE(std::isnan(n.lo()) && std::isnan(n.hi()));
+}
+
 TEST(IntervalBasics, OverflowGivesInfiniteUpperBoundAndFiniteLowerBound) {
   const FpEnvironmentGuard guard;
   const Interval big = Interval(DBL_MAX) + Interval(DBL_MAX);

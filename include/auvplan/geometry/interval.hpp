@@ -15,7 +15,8 @@
 //
 // No silent clamps: sqrt of an interval reaching below zero is an error (checked_sqrt), division by
 // an interval containing zero yields the whole line, and NaN bounds are never produced from
-// finite, ordered operands except for 0 * infinity, which is mapped to the whole line.
+// finite, ordered operands except for 0 * infinity, which is mapped to the whole line; likewise
+// inf - inf in a sum or difference (an operand [+inf, +inf] or [-inf, -inf]) gives an infinite bound.
 #pragma once
 
 #include <algorithm>
@@ -111,11 +112,30 @@ class Interval {
 
 // ---- arithmetic ----------------------------------------------------------------------------
 
+namespace interval_detail {
+// Bounds of a sum or difference where one is NaN. From NaN-free operands that is inf - inf: an
+// operand is [+inf, +inf] or [-inf, -inf], which holds no real number, so any interval encloses the
+// result; the NaN bound becomes the infinite one (found by fuzz/interval_kernel, docs/fuzzing.md
+// I1: [x, inf] - [inf, inf] had an upper bound NaN). NaN operands keep their NaN bounds.
+inline Interval widen_nan_bounds(const Interval& a, const Interval& b, double lo, double hi) noexcept {
+  if (std::isnan(a.lo()) || std::isnan(a.hi()) || std::isnan(b.lo()) || std::isnan(b.hi())) {
+    return {round_down(lo), round_up(hi)};
+  }
+  return {std::isnan(lo) ? -infinity : round_down(lo), std::isnan(hi) ? infinity : round_up(hi)};
+}
+}  // namespace interval_detail
+
 inline Interval operator+(const Interval& a, const Interval& b) noexcept {
-  return {round_down(a.lo() + b.lo()), round_up(a.hi() + b.hi())};
+  const double lo = a.lo() + b.lo();
+  const double hi = a.hi() + b.hi();
+  if (std::isnan(lo) || std::isnan(hi)) [[unlikely]] return interval_detail::widen_nan_bounds(a, b, lo, hi);
+  return {round_down(lo), round_up(hi)};
 }
 inline Interval operator-(const Interval& a, const Interval& b) noexcept {
-  return {round_down(a.lo() - b.hi()), round_up(a.hi() - b.lo())};
+  const double lo = a.lo() - b.hi();
+  const double hi = a.hi() - b.lo();
+  if (std::isnan(lo) || std::isnan(hi)) [[unlikely]] return interval_detail::widen_nan_bounds(a, b, lo, hi);
+  return {round_down(lo), round_up(hi)};
 }
 inline constexpr Interval operator-(const Interval& a) noexcept { return {-a.hi(), -a.lo()}; }
 
