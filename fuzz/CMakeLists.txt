@@ -2,6 +2,10 @@
 #  - fuzz_replay_<name>: replays fuzz/corpus/<name>/* (and fuzz/regressions/<name>/*) through the
 #    harness with any compiler; registered in CTest, so every corpus input is a regression test;
 #  - fuzz_<name>: the libFuzzer target, only when AUVPLAN_FUZZ=ON with clang (see docs/fuzzing.md).
+# The interval_kernel harness checks enclosures against the exact oracles of the property tests
+# (GMP rationals, MPFR), so every harness links them.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FUZZ_MPFR REQUIRED IMPORTED_TARGET mpfr gmp)
 file(GLOB harnesses CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)
 foreach(harness IN LISTS harnesses)
   get_filename_component(stem ${harness} NAME_WE)
@@ -9,7 +13,7 @@ foreach(harness IN LISTS harnesses)
   add_executable(fuzz_replay_${name} ${harness} ${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cpp)
   target_include_directories(fuzz_replay_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(fuzz_replay_${name} PRIVATE auvplan::auvplan CGAL::CGAL fcl ccd Eigen3::Eigen
-                                                    nlohmann_json::nlohmann_json netCDF::netcdf)
+                                                    nlohmann_json::nlohmann_json netCDF::netcdf PkgConfig::FUZZ_MPFR)
   auvplan_strict_warnings(fuzz_replay_${name})
   add_test(NAME fuzz_replay_${name}
            COMMAND fuzz_replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
@@ -19,7 +23,7 @@ foreach(harness IN LISTS harnesses)
     add_executable(fuzz_${name} ${harness})
     target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
     target_link_libraries(fuzz_${name} PRIVATE auvplan::auvplan CGAL::CGAL fcl ccd Eigen3::Eigen
-                                               nlohmann_json::nlohmann_json netCDF::netcdf)
+                                               nlohmann_json::nlohmann_json netCDF::netcdf PkgConfig::FUZZ_MPFR)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   endif()
 endforeach()

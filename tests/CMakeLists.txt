@@ -29,13 +29,20 @@ function(auvplan_add_test_folder folder)
       AUVPLAN_CLI_PATH="$<TARGET_FILE:auvplan>"
       AUVPLAN_MPIRUN="${AUVPLAN_TEST_MPIRUN}")
     auvplan_strict_warnings(${target})
-    # Tests of parallel code (file names with "parallel", "thread", "determinism" or "golden") also carry the
+    # Tests of parallel code (file names with "parallel", "thread", "determinism", "golden" or "monte_carlo") also carry the
     # label "threads", which the ThreadSanitizer run in tools/test-hardening.sh selects.
     set(labels ${folder})
-    if(name MATCHES "parallel|thread|determinism|golden")
+    if(name MATCHES "parallel|thread|determinism|golden|monte_carlo")
       list(APPEND labels threads)
     endif()
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
+    # gtest_discover_tests flattens a list value in PROPERTIES (CMake issue 17812: "LABELS unit
+    # threads" made "threads" a property name, so no test carried the label), so the labels are set
+    # by a script CTest includes after the discovered tests, on the list of their names.
+    set(labels_script ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
+    file(WRITE ${labels_script}
+         "if(DEFINED ${target}_TESTS)\n  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${labels}\")\nendif()\n")
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_LIST ${target}_TESTS)
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_script})
   endforeach()
 endfunction()
 
