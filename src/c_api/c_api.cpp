@@ -29,6 +29,20 @@ struct auvplan_scenario {
   std::map<double, std::unique_ptr<auvplan::Certifier>> certifiers;        // by hull radius
   std::string last_error;
 };
+// A long-lived handle used with many point counts or hull radii must not grow without bound (the
+// c_api fuzz harness, which keeps one handle for its whole run and certifies with raw hull radii,
+// climbed past 850 MB of resident memory; docs/fuzzing.md): each cache keeps at most this many
+// entries and is emptied when a new key would exceed it. Rebuilding an evaluator or a certifier
+// gives the same results, so this changes only the cost.
+namespace {
+constexpr std::size_t kMaxCachedPerHandle = 8;
+
+template <class Map, class Key>
+void make_room(Map& cache, const Key& key) {
+  if (cache.size() >= kMaxCachedPerHandle && cache.find(key) == cache.end()) cache.clear();
+}
+}  // namespace
+
 struct auvplan_evaluation {
   auvplan::EvaluationResult result;
 };
@@ -179,6 +193,7 @@ int auvplan_evaluate_route(auvplan_scenario* s, std::size_t n_points, const doub
     s->last_error.clear();
     std::vector<auvplan::Vec3> free;
     if (int rc = local_points(s, n_points, lld, free); rc != AUVPLAN_OK) return rc;
+    make_room(s->evaluators, n_points);
     auto& evaluator = s->evaluators[n_points];
     if (!evaluator) {
       auvplan::Scenario copy = s->scenario;
@@ -234,6 +249,7 @@ int auvplan_certify_route(auvplan_scenario* s, std::size_t n_points, const doubl
     }
     std::vector<auvplan::Vec3> free;
     if (int rc = local_points(s, n_points, lld, free); rc != AUVPLAN_OK) return rc;
+    make_room(s->certifiers, hull_radius_m);
     auto& certifier = s->certifiers[hull_radius_m];
     if (!certifier) {
       auvplan::Scenario copy = s->scenario;
