@@ -151,6 +151,10 @@ struct KernelResults {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace auvplan;
+  // The harness's own decoding and oracle checks run in the default environment even when the
+  // whole process was started hostile (AUVPLAN_HOSTILE_FP=1, docs/testing.md): under DAZ the
+  // comparisons of subnormal inputs would be read as comparisons of zeros.
+  const FpEnvironmentGuard harness_environment;
   FuzzInput in(data, size);
   const Interval a = take_interval(in);
   const Interval b = take_interval(in);
