@@ -29,6 +29,20 @@ struct auvplan_scenario {
   std::map<double, std::unique_ptr<auvplan::Certifier>> certifiers;        // by hull radius
   std::string last_error;
 };
+// A long-lived handle used with many point counts or hull radii must not grow without bound (the
+// c_api fuzz harness, which keeps one handle for its whole run and certifies with raw hull radii,
+// climbed past 850 MB of resident memory; docs/fuzzing.md): each cache keeps at most this many
+// entries and is emptied when a new key would exceed it. Rebuilding an evaluator or a certifier
+// gives the same results, so this changes only the cost.
+namespace {
+constexpr std::size_t kMaxCachedPerHandle = 8;
+
+template <class Map, class Key>
+void make_room(Map& cache, const Key& key) {
+  if (cache.size() >= kMaxCachedPerHandle && cache.find(key) == cache.end()) cache.clear();
+}
+}  // namespace
+
 struct auvplan_evaluation {
   auvplan::EvaluationResult result;
 };
@@ -122,6 +136,10 @@ const char* auvplan_error_message(int code) {
 }
 
 int auvplan_scenario_load_ex(const char* path_or_builtin, auvplan_scenario** out, char* message, std::size_t capacity) {
+  // A C caller may run with FTZ/DAZ or a directed rounding mode (-ffast-math code, interval
+  // libraries): the whole call, scenario parsing and unit conversions included, runs in
+  // round-to-nearest so that its answer does not depend on the caller (docs/safety-manual.md).
+  const auvplan::FpEnvironmentGuard fp_guard;
   if (out == nullptr) return AUVPLAN_INVALID_ARGUMENT;
   *out = nullptr;
   try {
@@ -168,12 +186,14 @@ const char* auvplan_scenario_last_error(const auvplan_scenario* scenario) {
 void auvplan_scenario_free(auvplan_scenario* scenario) { delete scenario; }
 
 int auvplan_evaluate_route(auvplan_scenario* s, std::size_t n_points, const double* lld, auvplan_evaluation** out) {
+  const auvplan::FpEnvironmentGuard fp_guard;  // as auvplan_scenario_load_ex
   if (s == nullptr || out == nullptr) return AUVPLAN_INVALID_ARGUMENT;
   *out = nullptr;
   try {
     s->last_error.clear();
     std::vector<auvplan::Vec3> free;
     if (int rc = local_points(s, n_points, lld, free); rc != AUVPLAN_OK) return rc;
+    make_room(s->evaluators, n_points);
     auto& evaluator = s->evaluators[n_points];
     if (!evaluator) {
       auvplan::Scenario copy = s->scenario;
@@ -218,6 +238,7 @@ void auvplan_evaluation_free(auvplan_evaluation* evaluation) { delete evaluation
 
 int auvplan_certify_route(auvplan_scenario* s, std::size_t n_points, const double* lld, double hull_radius_m,
                           auvplan_certificate** out) {
+  const auvplan::FpEnvironmentGuard fp_guard;  // as auvplan_scenario_load_ex
   if (s == nullptr || out == nullptr) return AUVPLAN_INVALID_ARGUMENT;
   *out = nullptr;
   try {
@@ -228,6 +249,7 @@ int auvplan_certify_route(auvplan_scenario* s, std::size_t n_points, const doubl
     }
     std::vector<auvplan::Vec3> free;
     if (int rc = local_points(s, n_points, lld, free); rc != AUVPLAN_OK) return rc;
+    make_room(s->certifiers, hull_radius_m);
     auto& certifier = s->certifiers[hull_radius_m];
     if (!certifier) {
       auvplan::Scenario copy = s->scenario;
