@@ -67,23 +67,10 @@ TEST(EvaluatorScenarios, EnclosureHoldsForTimeVaryingCurrentsOnTheRealPariaDays)
 }
 
 TEST(EvaluatorScenarios, EnclosureHoldsOnTheRealPariaScenario) {
-  const std::filesystem::path file = std::filesystem::path(AUVPLAN_SOURCE_DIR) / "data" / "scenarios" / "paria.json";
-  if (!std::filesystem::exists(std::string(AUVPLAN_SHARED_DATA_DIR) +
-                               "/currents_cmems_glo12_paria_4x4deg/paria_gebco_bathymetry.nc")) {
-    GTEST_SKIP() << "Paria data absent from " << AUVPLAN_SHARED_DATA_DIR;
-  }
-  std::ifstream in(file);
-  ASSERT_TRUE(in) << file;
-  std::stringstream text;
-  text << in.rdbuf();
-  // The scenario's relative data paths point at ../shared/data from the main repository; resolve
-  // them against the shared data folder of this build instead.
-  const std::filesystem::path shared = std::filesystem::weakly_canonical(AUVPLAN_SHARED_DATA_DIR);
-  const std::filesystem::path natural = std::filesystem::weakly_canonical(file.parent_path() / "../../../shared/data");
-  const std::string base = natural == shared ? file.parent_path().string()
-                                             : (shared.parent_path().parent_path() / "project" / "data" / "scenarios").string();
-  auto sc = parse_scenario(text.str(), file.string(), base);
-  ASSERT_TRUE(sc) << sc.error().describe();
+  std::string why;
+  const std::optional<Scenario> sc = paria_scenario(why);
+  if (!sc && why.rfind("Paria data absent", 0) == 0) GTEST_SKIP() << why;
+  ASSERT_TRUE(sc) << why;
   auto env = build_environment(*sc);
   if (!env && env.error().message.find("not available in this build yet") != std::string::npos) {
     GTEST_SKIP() << "NetCDF readers not in this build: " << env.error().describe();
