@@ -9,6 +9,8 @@
 // built-in paper-map1 currents, start 124 E and end 126 E on the 3 N parallel.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <span>
@@ -365,7 +367,9 @@ TEST(MeshSeabed, SkippingFarLegsGivesTheSameEnclosureAndViolationsAsQueryingEver
   ASSERT_TRUE(ev);
   auto ws = ev->make_workspace();
   RandomStream rs(testing::test_seed("MeshSeabed.SkippingFarLegs"));
-  const std::uint64_t cases = testing::scaled_cases(60);
+  // Not scaled below 60: the test also checks that the random routes include both kinds (hitting
+  // and clearing the meshes), which a tenth of the cases (sanitizer runs) does not guarantee.
+  const std::uint64_t cases = std::max<std::uint64_t>(testing::scaled_cases(60), 60);
   std::size_t with_contact = 0, without = 0;
   const RegionBox& box = env->region;
   std::vector<Vec3> free(ev->route().free_point_count());
