@@ -1,4 +1,5 @@
 // Scenario -> Environment (environment_builder.hpp; docs/scenarios.md "From data to the model").
+#include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/environment/environment_builder.hpp"
 
 #include <algorithm>
@@ -713,6 +714,9 @@ Expected<Environment> build_environment(const Scenario& scenario) {
 }
 
 Expected<Environment> build_environment(const Scenario& sc, const DataReaders& readers) {
+  // The environment must not depend on the caller's rounding mode or FTZ/DAZ (docs/numerics.md):
+  // frames, resampling and unit conversions all run in the default environment.
+  const FpEnvironmentGuard guard;
   const double origin_lon = sc.origin_lon_deg.value_or(0.5 * (sc.region.lon_min_deg + sc.region.lon_max_deg));
   const double origin_lat = sc.origin_lat_deg.value_or(0.5 * (sc.region.lat_min_deg + sc.region.lat_max_deg));
   auto frame = LocalFrame::create(origin_lon, origin_lat);

@@ -1,5 +1,6 @@
 // Scenario parsing and validation (scenario.hpp, docs/scenarios.md): JSON syntax, then the JSON
 // Schema (valijson), then the semantic rules, every problem collected before anything fails.
+#include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/environment/scenario.hpp"
 #include "auvplan/environment/utc_time.hpp"
 
@@ -551,6 +552,8 @@ std::vector<ScenarioIssue> validate_scenario_text(std::string_view json_text, st
 }
 
 Expected<Scenario> parse_scenario(std::string_view json_text, std::string_view source_name, std::string_view base_dir) {
+  // Decimal parsing and unit conversions in the default environment, whatever the caller's mode.
+  const FpEnvironmentGuard guard;
   std::vector<ScenarioIssue> issues;
   const std::optional<json> doc = parse_json(json_text, issues);
   if (doc) issues = issues_of(*doc, base_dir);

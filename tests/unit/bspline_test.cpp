@@ -8,6 +8,7 @@
 #include <limits>
 #include <vector>
 
+#include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/geometry/bspline_enclosure.hpp"
 #include "support/bspline_oracle.hpp"
 #include "support/test_seed.hpp"
@@ -43,7 +44,9 @@ ExactVec3 cox_de_boor_point(const ExactSpline& spline, const mpq_class& u) {
 // ---- construction and validation -----------------------------------------------------------------
 
 TEST(BSpline, ClampedUniformKnotsForTenControlPointsAreSevenths) {
-  // algorithms.md section 4: U = [0,0,0,0, 1/7, ..., 6/7, 1,1,1,1].
+  // algorithms.md section 4: U = [0,0,0,0, 1/7, ..., 6/7, 1,1,1,1]. The expected j / 7.0 is the
+  // round-to-nearest value whatever mode the test runs in (hostile-FP runs round upward).
+  const FpEnvironmentGuard fixture_guard;
   const auto knots = clamped_uniform_knots(10).value();
   ASSERT_EQ(knots.size(), 14U);
   for (int i = 0; i < 4; ++i) EXPECT_EQ(knots[static_cast<std::size_t>(i)], 0.0);
@@ -137,6 +140,7 @@ TEST(BSpline, ParameterOutsideTheDomainIsAnError) {
 }
 
 TEST(BSpline, FindSpanUsesHalfOpenSpansAndClosesTheLast) {
+  const FpEnvironmentGuard fixture_guard;  // 1.0 / 7.0 below must be the knot's round-to-nearest value
   const CubicBSpline spline = default_route();
   EXPECT_EQ(spline.find_span(0.0).value(), 0U);
   EXPECT_EQ(spline.find_span(1.0 / 7.0).value(), 1U);

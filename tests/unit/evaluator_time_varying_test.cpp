@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/environment/builtin_scenarios.hpp"
 #include "auvplan/environment/environment_builder.hpp"
 #include "auvplan/evaluation/evaluator.hpp"
@@ -41,7 +42,11 @@ std::uint64_t result_hash(const std::shared_ptr<Environment>& env, const Evaluat
   RandomStream rs(20260611);
   std::uint64_t h = 0xcbf29ce484222325ULL;
   for (int n = 0; n < 300; ++n) {
-    const std::vector<double> d = testing::random_decision(*ev, rs);
+    std::vector<double> d;
+    {
+      const FpEnvironmentGuard fixture_guard;  // the same routes in every rounding mode (hostile-FP runs)
+      d = testing::random_decision(*ev, rs);
+    }
     const EvaluationResult& r = ev->evaluate(d, ws);
     for (double v : {r.time_s.lo(), r.time_s.hi(), r.danger.lo(), r.danger.hi(), r.min_clearance_m.lo(),
                      r.min_clearance_m.hi(), r.constraint_violation}) {

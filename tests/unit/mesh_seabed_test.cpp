@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/certification/certificate_json.hpp"
 #include "auvplan/certification/route_certificate.hpp"
 #include "auvplan/environment/environment_builder.hpp"
@@ -311,7 +312,11 @@ TEST(MeshSeabed, GeographicVerticesArePutIntoTheLocalFrame) {
   ASSERT_TRUE(env2->seabed_mesh);
   auto frame = LocalFrame::create(125.0, 3.0);
   ASSERT_TRUE(frame);
-  const Vec3 expected = frame->to_local({125.11, 3.0, 400.0});
+  Vec3 expected;
+  {
+    const FpEnvironmentGuard fixture_guard;  // the builder converts in the default environment
+    expected = frame->to_local({125.11, 3.0, 400.0});
+  }
   EXPECT_EQ(env2->seabed_mesh->vertices()[1].x, expected.x);
   EXPECT_EQ(env2->seabed_mesh->vertices()[1].y, expected.y);
   EXPECT_EQ(env2->seabed_mesh->vertices()[1].z, -400.0);
