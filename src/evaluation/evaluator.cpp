@@ -725,16 +725,12 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   // ---- vehicle turning limit and smoothness (plain doubles; docs/evaluator.md) ----
   route_.sample_first_derivative(ws.control_, ws.first_derivative_);
   route_.sample_second_derivative(ws.control_, ws.second_derivative_);
-  evaluation_detail::check_turning(pts, ws.first_derivative_, ws.second_derivative_, options_,
-                                   [&](std::size_t s, double amount) { record(r, ConstraintKind::turning_radius, s, amount); });
-  if (purpose == EvaluationPurpose::report) {
-    const evaluation_detail::ShapeSummary shape = evaluation_detail::route_smoothness(pts, options_);
-    r.p1_rad = shape.p1_rad;
-    r.p2_rad = shape.p2_rad;
-    r.smoothness = options_.w1 * shape.p1_rad + options_.w2 * shape.p2_rad;
-  } else {
-    r.p1_rad = r.p2_rad = r.smoothness = std::numeric_limits<double>::quiet_NaN();
-  }
+  const evaluation_detail::ShapeSummary shape = evaluation_detail::shape_pass(
+      pts, ws.first_derivative_, ws.second_derivative_, options_, purpose,
+      [&](std::size_t s, double amount) { record(r, ConstraintKind::turning_radius, s, amount); });
+  r.p1_rad = shape.p1_rad;
+  r.p2_rad = shape.p2_rad;
+  r.smoothness = shape.smoothness;
 }
 
 }  // namespace auvplan

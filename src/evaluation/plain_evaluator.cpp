@@ -214,16 +214,12 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
   out.danger_hi = danger_hi;
   ev.route_.sample_first_derivative(ws.control_, ws.first_derivative_);
   ev.route_.sample_second_derivative(ws.control_, ws.second_derivative_);
-  evaluation_detail::check_turning(pts, ws.first_derivative_, ws.second_derivative_, opt,
-                                   [&](std::size_t, double amount) { violate(amount * opt.min_turning_radius_m); });
-  if (purpose == EvaluationPurpose::report) {
-    const evaluation_detail::ShapeSummary shape = evaluation_detail::route_smoothness(pts, opt);
-    out.p1_rad = shape.p1_rad;
-    out.p2_rad = shape.p2_rad;
-    out.smoothness = opt.w1 * shape.p1_rad + opt.w2 * shape.p2_rad;
-  } else {
-    out.p1_rad = out.p2_rad = out.smoothness = std::numeric_limits<double>::quiet_NaN();
-  }
+  const evaluation_detail::ShapeSummary shape = evaluation_detail::shape_pass(
+      pts, ws.first_derivative_, ws.second_derivative_, opt, purpose,
+      [&](std::size_t, double amount) { violate(amount * opt.min_turning_radius_m); });
+  out.p1_rad = shape.p1_rad;
+  out.p2_rad = shape.p2_rad;
+  out.smoothness = shape.smoothness;
   out.feasible = violations == 0;
   return out;
 }

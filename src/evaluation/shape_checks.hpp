@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <numbers>
 #include <span>
 
@@ -17,6 +18,7 @@ namespace auvplan::evaluation_detail {
 struct ShapeSummary {
   double p1_rad = 0.0;
   double p2_rad = 0.0;
+  double smoothness = 0.0;  // S = w1 P1 + w2 P2 (set by shape_pass)
 };
 
 // Legs shorter than this have no defined heading (algorithms.md section 7: 1e-9 km).
@@ -108,6 +110,23 @@ inline ShapeSummary route_smoothness(std::span<const Vec3> pts, const EvaluatorO
     }
   }
   return out;
+}
+
+// The shape pass both evaluators make: the turning limit at every sample (each violation to
+// `on_turning(sample, amount)`) and, for a report evaluation, the smoothness; a search evaluation
+// does not need it (docs/evaluator.md §10) and gets NaN.
+template <class OnTurningViolation>
+ShapeSummary shape_pass(std::span<const Vec3> pts, std::span<const Vec3> d1, std::span<const Vec3> d2,
+                        const EvaluatorOptions& options, EvaluationPurpose purpose,
+                        OnTurningViolation&& on_turning) {
+  check_turning(pts, d1, d2, options, on_turning);
+  if (purpose != EvaluationPurpose::report) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan, nan};
+  }
+  ShapeSummary shape = route_smoothness(pts, options);
+  shape.smoothness = options.w1 * shape.p1_rad + options.w2 * shape.p2_rad;
+  return shape;
 }
 
 }  // namespace auvplan::evaluation_detail
