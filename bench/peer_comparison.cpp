@@ -88,6 +88,8 @@ struct RunResult {
   double wall_s = 0.0;
   double cpu_s = 0.0;  // process CPU time of the optimisation (less inflated by a shared machine)
   double outside_share = 0.0;  // wall time outside PathProblem::evaluate / wall time (optimiser's own cost)
+  double feasible_eval_us = 0.0;    // mean wall time of one feasible evaluation
+  double infeasible_eval_us = 0.0;  // mean wall time of one infeasible evaluation
   double hypervolume = 0.0;
   std::size_t evaluations = 0;
   double feasible_share_evaluations = 0.0;
@@ -185,6 +187,8 @@ class Bench {
     RunResult r = summarise(name, seed, wall, set);
     r.cpu_s = cpu;
     r.outside_share = wall > 0.0 ? (wall - counting_.inside_s()) / wall : 0.0;
+    r.feasible_eval_us = counting_.mean_feasible_us();
+    r.infeasible_eval_us = counting_.mean_infeasible_us();
     // Our final set is the archive: its own chosen index (smallest smoothness) is the same rule.
     return r;
   }
@@ -216,6 +220,8 @@ class Bench {
       const double cpu = process_cpu_s() - c0;
       // Re-evaluate the final population to recover the intervals (outside the timing and the count).
       const double inside = counting_.inside_s();
+      const double feasible_us = counting_.mean_feasible_us();
+      const double infeasible_us = counting_.mean_infeasible_us();
       const auto evals = counting_.evaluations();
       const auto feas = counting_.feasible();
       auto ws = setup_.problem->make_workspace();
@@ -227,6 +233,8 @@ class Bench {
       RunResult r = summarise(name, seed, wall, set);
       r.cpu_s = cpu;
       r.outside_share = wall > 0.0 ? (wall - inside) / wall : 0.0;
+      r.feasible_eval_us = feasible_us;
+      r.infeasible_eval_us = infeasible_us;
       r.evaluations = evals;
       r.feasible_share_evaluations = evals ? static_cast<double>(feas) / static_cast<double>(evals) : 0.0;
       return r;
@@ -388,15 +396,17 @@ int main(int argc, char** argv) {
   std::vector<std::string> names = ours;
   names.insert(names.end(), peers.begin(), peers.end());
   std::map<std::string, std::map<std::string, double>> med;
-  std::printf("\n%-6s %9s %9s %9s %8s %12s %9s %9s %7s %9s %11s %8s\n", "algo", "evals", "wall_s", "cpu_s", "outside", "hypervolume", "feas_eval",
-              "feas_final", "front", "mc_infeas", "chosen_T+_s", "chosen_H+");
+  std::printf("\n%-6s %9s %9s %9s %8s %8s %8s %12s %9s %9s %7s %9s %11s %8s\n", "algo", "evals", "wall_s", "cpu_s", "outside",
+              "us_feas", "us_infe", "hypervolume", "feas_eval", "feas_final", "front", "mc_infeas", "chosen_T+_s", "chosen_H+");
   for (const auto& n : names) {
-    std::vector<double> outside, cpu, wall, hv, fe, ff, fr, mc, ct, ch, ev;
+    std::vector<double> outside, cpu, wall, hv, fe, ff, fr, mc, ct, ch, ev, ufe, uin;
     for (const RunResult& r : runs) {
       if (r.algorithm != n) continue;
       wall.push_back(r.wall_s);
       cpu.push_back(r.cpu_s);
       outside.push_back(r.outside_share);
+      ufe.push_back(r.feasible_eval_us);
+      uin.push_back(r.infeasible_eval_us);
       hv.push_back(r.hypervolume);
       fe.push_back(r.feasible_share_evaluations);
       ff.push_back(r.feasible_share_final);
@@ -411,6 +421,8 @@ int main(int argc, char** argv) {
     m["wall_s"] = median(wall);
     m["cpu_s"] = median(cpu);
     m["outside_share"] = median(outside);
+    m["feasible_eval_us"] = median(ufe);
+    m["infeasible_eval_us"] = median(uin);
     m["hypervolume"] = median(hv);
     m["feasible_share_evaluations"] = median(fe);
     m["feasible_share_final"] = median(ff);
@@ -418,8 +430,8 @@ int main(int argc, char** argv) {
     m["mc_infeasible"] = median(mc);
     m["chosen_time_hi_s"] = median(ct);
     m["chosen_danger_hi"] = median(ch);
-    std::printf("%-6s %9.0f %9.4f %9.4f %8.4f %12.6g %9.3f %9.3f %7.1f %9.4f %11.6g %8.4f\n", n.c_str(), m["evaluations"], m["wall_s"], m["cpu_s"], m["outside_share"],
-                m["hypervolume"], m["feasible_share_evaluations"], m["feasible_share_final"], m["front_size"],
+    std::printf("%-6s %9.0f %9.4f %9.4f %8.4f %8.2f %8.2f %12.6g %9.3f %9.3f %7.1f %9.4f %11.6g %8.4f\n", n.c_str(), m["evaluations"], m["wall_s"],
+                m["cpu_s"], m["outside_share"], m["feasible_eval_us"], m["infeasible_eval_us"], m["hypervolume"], m["feasible_share_evaluations"], m["feasible_share_final"], m["front_size"],
                 m["mc_infeasible"], m["chosen_time_hi_s"], m["chosen_danger_hi"]);
   }
   std::printf("(medians over %zu seeds; hypervolume in s x danger units)\n", config.seeds);
@@ -448,6 +460,8 @@ int main(int argc, char** argv) {
                            {"wall_s", r.wall_s},
                            {"cpu_s", r.cpu_s},
                            {"outside_share", r.outside_share},
+                           {"feasible_eval_us", r.feasible_eval_us},
+                           {"infeasible_eval_us", r.infeasible_eval_us},
                            {"hypervolume", r.hypervolume},
                            {"evaluations", r.evaluations},
                            {"feasible_share_evaluations", r.feasible_share_evaluations},

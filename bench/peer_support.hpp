@@ -89,6 +89,7 @@ class CountingProblem final : public optimise::Problem {
     if (timed_) {
       const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
       inside_ns_.fetch_add(static_cast<std::uint64_t>(ns), std::memory_order_relaxed);
+      if (r && r->feasible) inside_feasible_ns_.fetch_add(static_cast<std::uint64_t>(ns), std::memory_order_relaxed);
     }
     evaluations_.fetch_add(1, std::memory_order_relaxed);
     if (r && r->feasible) feasible_.fetch_add(1, std::memory_order_relaxed);
@@ -107,10 +108,20 @@ class CountingProblem final : public optimise::Problem {
     evaluations_ = 0;
     feasible_ = 0;
     inside_ns_ = 0;
+    inside_feasible_ns_ = 0;
   }
   [[nodiscard]] std::uint64_t evaluations() const noexcept { return evaluations_.load(); }
   [[nodiscard]] std::uint64_t feasible() const noexcept { return feasible_.load(); }
   [[nodiscard]] double inside_s() const noexcept { return 1e-9 * static_cast<double>(inside_ns_.load()); }
+  // Mean wall time inside evaluate() of the feasible and of the infeasible evaluations (timed mode).
+  [[nodiscard]] double mean_feasible_us() const noexcept {
+    const auto n = feasible_.load();
+    return n ? 1e-3 * static_cast<double>(inside_feasible_ns_.load()) / static_cast<double>(n) : 0.0;
+  }
+  [[nodiscard]] double mean_infeasible_us() const noexcept {
+    const auto n = evaluations_.load() - feasible_.load();
+    return n ? 1e-3 * static_cast<double>(inside_ns_.load() - inside_feasible_ns_.load()) / static_cast<double>(n) : 0.0;
+  }
 
  private:
   const optimise::Problem* inner_;
@@ -118,6 +129,7 @@ class CountingProblem final : public optimise::Problem {
   mutable std::atomic<std::uint64_t> evaluations_{0};
   mutable std::atomic<std::uint64_t> feasible_{0};
   mutable std::atomic<std::uint64_t> inside_ns_{0};
+  mutable std::atomic<std::uint64_t> inside_feasible_ns_{0};
 };
 
 }  // namespace auvplan::bench

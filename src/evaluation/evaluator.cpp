@@ -574,33 +574,72 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   }
 
   // ---- seabed clearance, pass 2: the kernel's exact walk where it can matter ----
-  // A leg whose cheap lower bound is at least the margin and at least the smallest cheap upper
-  // bound over all legs can neither violate the margin nor be the leg of minimum clearance: its
-  // cheap enclosure is kept. Every other leg gets the kernel's exact vertical_clearance. For the
-  // search, only the margin counts: a leg that cannot violate it changes neither feasibility nor
-  // the CV, and min(lo), min(hi) over the legs' enclosures still enclose the minimum clearance.
+  // A leg whose cheap lower bound is at least the margin and at least the smallest upper bound
+  // known for any leg's clearance can neither violate the margin nor be the leg of minimum
+  // clearance: its cheap enclosure is kept. Every other leg gets the kernel's exact
+  // vertical_clearance. A report first walks the leg of the lowest cheap lower bound (the likeliest
+  // minimum): its exact upper bound usually lowers the threshold far below the cheap ones, and every
+  // walk lowers it further, so the legs skipped still satisfy lo >= threshold >= the exact minimum's
+  // upper bound and min_clearance_m is the same enclosure as with every leg walked.
+  // For the search, only the margin counts: a leg that cannot violate it changes neither
+  // feasibility nor the CV, and min(lo), min(hi) over the legs' enclosures still enclose the
+  // minimum clearance. A leg whose cheap UPPER bound is already below the margin violates it for
+  // certain, so the search skips its walk too and measures the violation by the cheap lower bound:
+  // the same violations (kinds and legs) and feasibility as a report, with amounts that are upper
+  // bounds of the exact shortfalls (docs/evaluator.md "Seabed clearance", the search CV).
   if (have_seabed) {
-    const double skip_above =
-        purpose == EvaluationPurpose::search ? options_.clearance_margin_m : std::max(options_.clearance_margin_m, cheap_upper);
+    const bool search = purpose == EvaluationPurpose::search;
+    const double margin = options_.clearance_margin_m;
+    double known_hi = cheap_upper;  // smallest upper bound of some leg's minimum clearance so far
+    // Returns false when the kernel refuses the leg (recorded by the caller as outside_bathymetry).
+    auto walk = [&](std::size_t leg) {
+      LegRecord& rec = ws.legs_[leg];
+      const Expected<VerticalClearance> vc = vertical_clearance(guard, *env.seabed, Segment3{pts[leg], pts[leg + 1]});
+      if (!vc) return false;
+      rec.clearance_m = vc->min_clearance_m;
+      rec.clearance_exact = true;
+      known_hi = std::min(known_hi, rec.clearance_m.hi());
+      return true;
+    };
+    if (!search) {
+      std::size_t lowest = ns;
+      for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+        if (ws.needs_exact_clearance_[leg] != 0 && (lowest == ns || ws.legs_[leg].clearance_m.lo() < ws.legs_[lowest].clearance_m.lo())) {
+          lowest = leg;
+        }
+      }
+      if (lowest != ns && ws.legs_[lowest].clearance_m.lo() < std::max(margin, known_hi)) {
+        // walked already; a refused walk is retried (and recorded) in leg order below
+        if (walk(lowest)) ws.needs_exact_clearance_[lowest] = 2;
+      }
+    }
     for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
       LegRecord& rec = ws.legs_[leg];
-      if (ws.needs_exact_clearance_[leg] == 0) continue;
+      const unsigned char need = ws.needs_exact_clearance_[leg];
+      if (need == 0) continue;
       ws.needs_exact_clearance_[leg] = 0;
-      if (rec.clearance_m.lo() < skip_above) {
-        const Expected<VerticalClearance> vc = vertical_clearance(guard, *env.seabed, Segment3{pts[leg], pts[leg + 1]});
-        if (!vc) {
+      if (need == 1) {
+        const double skip_above = search ? margin : std::max(margin, known_hi);
+        bool certainly_short = search && rec.clearance_m.hi() < margin;
+        if (search && !certainly_short && rec.clearance_m.lo() < margin) {
+          // The clearance at any point of the leg bounds its minimum from above: at the leg's lower
+          // end point (one rigorous surface evaluation, far cheaper than the walk) it usually
+          // decides a leg that runs into the seabed. The point lies over the grid (pass 1).
+          const Vec3& low_end = pts[leg].z <= pts[leg + 1].z ? pts[leg] : pts[leg + 1];
+          const Expected<Interval> ground = seabed_elevation(guard, *env.seabed, low_end.x, low_end.y);
+          certainly_short = ground && (Interval(low_end.z) - *ground).hi() < margin;
+        }
+        if (rec.clearance_m.lo() < skip_above && !certainly_short && !walk(leg)) {
           record(r, ConstraintKind::outside_bathymetry, leg, 1.0);
           rec.clearance_m = Interval(-kInf, kInf);
           clear_lo = -kInf;
           continue;
         }
-        rec.clearance_m = vc->min_clearance_m;
-        rec.clearance_exact = true;
       }
       clear_lo = std::min(clear_lo, rec.clearance_m.lo());
       clear_hi = std::min(clear_hi, rec.clearance_m.hi());
-      if (rec.clearance_m.lo() < options_.clearance_margin_m) {
-        record(r, ConstraintKind::seabed_clearance, leg, options_.clearance_margin_m - rec.clearance_m.lo());
+      if (rec.clearance_m.lo() < margin) {
+        record(r, ConstraintKind::seabed_clearance, leg, margin - rec.clearance_m.lo());
       }
     }
   }

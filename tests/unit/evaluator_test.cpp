@@ -4,6 +4,7 @@
 
 #include <cfenv>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #if defined(__SSE2__)
 #include <xmmintrin.h>
@@ -132,9 +133,11 @@ TEST(Evaluator, ResultsDoNotDependOnTheCallersRoundingModeOrFlushToZero) {
 }
 
 // EvaluationPurpose::search (what the optimiser's PathProblem uses) leaves out P1, P2, S; the
-// objectives, feasibility, violations, CV and leg times are bit-identical, and the minimum
-// clearance is a (possibly wider) enclosure of the exact one.
-TEST(Evaluator, SearchPurposeChangesOnlyTheSmoothnessAndTheClearanceWidth) {
+// objectives, feasibility, the violations' kinds and legs and the leg times are bit-identical; the
+// minimum clearance is a (possibly wider) enclosure of the exact one; a seabed violation's amount
+// may be larger (the cheap bound of a leg certainly short of the margin), every other amount is
+// the same, so the search CV is >= the report CV and 0 exactly when the report's is.
+TEST(Evaluator, SearchPurposeChangesOnlyTheSmoothnessTheClearanceWidthAndSeabedAmounts) {
   // The synthetic map with its fill-mask seabed, and the same map with a rippled height field
   // (where the clearance pass 2 differs between the purposes).
   testing::SyntheticOptions so;
@@ -154,7 +157,7 @@ TEST(Evaluator, SearchPurposeChangesOnlyTheSmoothnessAndTheClearanceWidth) {
   auto with_field = std::make_shared<Environment>(*env);
   with_field->seabed = std::move(*field);
   RandomStream rs(auvplan::testing::test_seed("Evaluator.SearchPurpose"));
-  std::size_t infeasible = 0, walks_saved = 0;
+  std::size_t infeasible = 0, walks_saved = 0, larger_amounts = 0, compared_minima = 0;
   for (const auto& environment : {env, with_field}) {
     auto ev = Evaluator::create(environment, {});
     ASSERT_TRUE(ev);
@@ -179,14 +182,35 @@ TEST(Evaluator, SearchPurposeChangesOnlyTheSmoothnessAndTheClearanceWidth) {
       EXPECT_LE(skip.min_clearance_m.lo(), full.min_clearance_m.lo()) << n;
       EXPECT_GE(skip.min_clearance_m.hi(), full.min_clearance_m.hi()) << n;
       EXPECT_EQ(skip.length_m, full.length_m) << n;
-      EXPECT_EQ(skip.constraint_violation, full.constraint_violation) << n;
+      EXPECT_GE(skip.constraint_violation, full.constraint_violation) << n;
+      EXPECT_EQ(skip.constraint_violation == 0.0, full.constraint_violation == 0.0) << n;
       EXPECT_EQ(skip.feasibility, full.feasibility) << n;
       EXPECT_EQ(skip.violation_count, full.violation_count) << n;
       ASSERT_EQ(skip.violations.size(), full.violations.size()) << n;
       for (std::size_t v = 0; v < skip.violations.size(); ++v) {
         EXPECT_EQ(skip.violations[v].kind, full.violations[v].kind) << n;
         EXPECT_EQ(skip.violations[v].leg, full.violations[v].leg) << n;
-        EXPECT_EQ(skip.violations[v].amount, full.violations[v].amount) << n;
+        if (skip.violations[v].kind == ConstraintKind::seabed_clearance) {
+          EXPECT_GE(skip.violations[v].amount, full.violations[v].amount) << n;
+          larger_amounts += skip.violations[v].amount > full.violations[v].amount ? 1 : 0;
+        } else {
+          EXPECT_EQ(skip.violations[v].amount, full.violations[v].amount) << n;
+        }
+      }
+      if (environment->seabed && full.min_clearance_m.lo() > -std::numeric_limits<double>::infinity()) {
+        // The report walks only the legs that can matter, lowest cheap bound first; its minimum
+        // must be exactly the minimum of the kernel's walk over every leg.
+        double all_lo = std::numeric_limits<double>::infinity(), all_hi = all_lo;
+        const auto pts = full_ws.points();
+        for (std::size_t leg = 0; leg + 1 < pts.size(); ++leg) {
+          const auto vc = vertical_clearance(*environment->seabed, Segment3{pts[leg], pts[leg + 1]});
+          ASSERT_TRUE(vc.has_value()) << n;
+          all_lo = std::min(all_lo, vc->min_clearance_m.lo());
+          all_hi = std::min(all_hi, vc->min_clearance_m.hi());
+        }
+        EXPECT_EQ(full.min_clearance_m.lo(), all_lo) << n;
+        EXPECT_EQ(full.min_clearance_m.hi(), all_hi) << n;
+        ++compared_minima;
       }
       for (std::size_t leg = 0; leg < skip_ws.legs().size(); ++leg) {
         EXPECT_EQ(skip_ws.legs()[leg].time_s, full_ws.legs()[leg].time_s) << n;
@@ -205,6 +229,8 @@ TEST(Evaluator, SearchPurposeChangesOnlyTheSmoothnessAndTheClearanceWidth) {
   // height field makes the search skip some exact walks.
   EXPECT_GT(infeasible, 0u);
   EXPECT_GT(walks_saved, 0u);
+  EXPECT_GT(larger_amounts, 0u);  // some legs were decided short without their walk
+  EXPECT_GT(compared_minima, 0u);
 }
 
 TEST(Evaluator, StraightLegTimeIsLengthOverGroundSpeedWithoutCurrent) {

@@ -30,12 +30,15 @@ enum class VerticalSmoothness : std::uint8_t {
 };
 
 // What an evaluation is for. `search` gives what an optimiser needs to rank a candidate, and only
-// that: the objectives (time, danger), feasibility, the violations with their amounts and the CV
-// are bit-identical to `report`; the smoothness P1, P2, S is NaN (only the final choice among the
+// that: the objectives (time, danger), feasibility and the violations' kinds and legs are
+// bit-identical to `report`; the smoothness P1, P2, S is NaN (only the final choice among the
 // archive members needs it, algorithms.md 2.10: PathProblem::smoothness computes it on demand);
-// and min_clearance_m is a proven but possibly wider enclosure, because a leg whose cheap node
-// bound already clears the margin keeps that bound instead of the kernel's exact walk (such a leg
-// can change neither feasibility nor the CV; docs/evaluator.md "Seabed clearance").
+// min_clearance_m is a proven but possibly wider enclosure, because a leg whose cheap node bound
+// already clears the margin keeps that bound instead of the kernel's exact walk (such a leg can
+// change neither feasibility nor the CV); and a leg proven short of the margin by a cheap bound
+// (its node bound or its lower end point) is not walked either: its seabed_clearance amount is the
+// cheap shortfall, an upper bound of the exact one. So the search CV is >= the report CV and is 0
+// exactly when the report's is (docs/evaluator.md "Seabed clearance").
 enum class EvaluationPurpose : std::uint8_t {
   report = 0,  // default: everything, exact minimum clearance
   search = 1,
