@@ -9,6 +9,8 @@ foreach(source IN LISTS sources)
   target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(bench_${name} PRIVATE auvplan::auvplan benchmark::benchmark CGAL::CGAL fcl ccd
                                               Eigen3::Eigen Pagmo::pagmo nlohmann_json::nlohmann_json)
-  target_compile_definitions(bench_${name} PRIVATE AUVPLAN_SHARED_DATA_DIR="${AUVPLAN_SHARED_DATA_DIR}")
+  # The source tree, so that the benchmarks find data/scenarios/*.json from any working directory.
+  target_compile_definitions(bench_${name} PRIVATE AUVPLAN_SHARED_DATA_DIR="${AUVPLAN_SHARED_DATA_DIR}"
+                                                   AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   auvplan_strict_warnings(bench_${name})
 endforeach()

@@ -14,11 +14,47 @@
 #include "auvplan/environment/environment_builder.hpp"
 #include "auvplan/evaluation/evaluator.hpp"
 #include "auvplan/evaluation/scenario_options.hpp"
+#include "auvplan/optimise/optimiser.hpp"
+#include "auvplan/optimise/strategy_factory.hpp"
+#include "auvplan/planning/path_problem.hpp"
+#include "peer_support.hpp"
 #include "support/synthetic_environment.hpp"
 
 namespace {
 
 using namespace auvplan;
+
+// Delegates to `inner` and keeps a copy of every n-th decision it is asked to evaluate (one thread).
+class RecordingProblem final : public optimise::Problem {
+ public:
+  RecordingProblem(const optimise::Problem& inner, std::size_t every) : inner_(&inner), every_(every) {}
+  [[nodiscard]] std::size_t dimension() const noexcept override { return inner_->dimension(); }
+  [[nodiscard]] std::size_t objective_count() const noexcept override { return inner_->objective_count(); }
+  [[nodiscard]] std::span<const double> lower_bounds() const noexcept override { return inner_->lower_bounds(); }
+  [[nodiscard]] std::span<const double> upper_bounds() const noexcept override { return inner_->upper_bounds(); }
+  [[nodiscard]] std::unique_ptr<optimise::EvaluationWorkspace> make_workspace() const override {
+    return inner_->make_workspace();
+  }
+  [[nodiscard]] Expected<optimise::IntervalFitness> evaluate(std::span<const double> decision,
+                                                             optimise::EvaluationWorkspace& workspace) const override {
+    if (calls_++ % every_ == 0) recorded_.emplace_back(decision.begin(), decision.end());
+    return inner_->evaluate(decision, workspace);
+  }
+  [[nodiscard]] const optimise::DecisionEncoding* encoding() const noexcept override { return inner_->encoding(); }
+  bool initial_decision(std::size_t index, RandomStream& rng, std::span<double> decision) const override {
+    return inner_->initial_decision(index, rng, decision);
+  }
+  [[nodiscard]] const std::vector<std::vector<double>>& recorded() const noexcept { return recorded_; }
+
+ private:
+  const optimise::Problem* inner_;
+  std::size_t every_;
+  mutable std::size_t calls_ = 0;
+  mutable std::vector<std::vector<double>> recorded_;
+};
+
+// Fixture argument for the real Paria scenario (the others: hazards on the synthetic map, 0 = Map 1).
+constexpr std::size_t kRealParia = 2;
 
 struct Fixture {
   std::shared_ptr<Environment> env;
@@ -26,19 +62,23 @@ struct Fixture {
   std::vector<std::vector<double>> decisions;
 };
 
-Fixture& fixture(std::size_t hazards) {
+// The fixture, or nullptr with the reason printed once (only the real-data one can be missing).
+Fixture* fixture(std::size_t hazards) {
   static std::map<std::size_t, Fixture*> cache;
   auto it = cache.find(hazards);
-  if (it != cache.end()) return *it->second;
+  if (it != cache.end()) return it->second;
   std::shared_ptr<Environment> env;
   EvaluatorOptions eo;
-  if (hazards == 0) {
-    // The built-in Map 1 (scenario branch): its own seabed (height field), currents and hazards.
-    auto sc = builtin_scenario("paper-map1");
+  if (hazards == 0 || hazards == kRealParia) {
+    // The built-in Map 1 (scenario branch): its own seabed (height field), currents and hazards;
+    // or the real Paria scenario (GLO12 envelope over 8 days, GEBCO seabed), read in place.
+    auto sc = hazards == 0 ? builtin_scenario("paper-map1") : bench::load_bench_scenario("paria");
     auto built = sc ? build_environment(*sc) : Expected<Environment>(Unexpected(sc.error()));
     if (!built) {
       std::fprintf(stderr, "%s\n", built.error().describe().c_str());
-      std::abort();
+      if (hazards != kRealParia) std::abort();
+      cache[hazards] = nullptr;
+      return nullptr;
     }
     env = std::make_shared<Environment>(std::move(*built));
     eo = evaluator_options_for(*sc);
@@ -65,6 +105,27 @@ Fixture& fixture(std::size_t hazards) {
   auto* f = new Fixture{env, std::move(*ev), {}};
   RandomStream rs(2026);
   const auto ub = f->evaluator.decision_upper_bounds();
+  if (hazards == kRealParia) {
+    // A straight line along the Paria shelf runs into the seabed, so these routes are the ones a
+    // plan evaluates: every 28th candidate of a short IMOSBOA plan (30 x 60, seed 7, one thread).
+    auto problem = std::make_shared<const PathProblem>(std::make_shared<const Evaluator>(f->evaluator));
+    const RecordingProblem recording(*problem, 28);
+    auto strategy = optimise::make_strategy("sboa");
+    optimise::OptimiserOptions options;
+    options.seed = 7;
+    options.population_size = 30;
+    options.budget.max_iterations = 60;
+    options.threads = 1;
+    auto run = strategy ? optimise::optimise(recording, **strategy, options)
+                        : Expected<optimise::OptimiserResult>(Unexpected(strategy.error()));
+    if (!run || recording.recorded().size() < 64) {
+      std::fprintf(stderr, "the Paria plan for the bench routes failed\n");
+      std::abort();
+    }
+    f->decisions.assign(recording.recorded().begin(), recording.recorded().begin() + 64);
+    cache[hazards] = f;
+    return f;
+  }
   for (int n = 0; n < 64; ++n) {
     std::vector<double> d(ub.size());
     for (std::size_t i = 0; i < 4; ++i) {
@@ -76,7 +137,14 @@ Fixture& fixture(std::size_t hazards) {
     f->decisions.push_back(d);
   }
   cache[hazards] = f;
-  return *f;
+  return f;
+}
+
+// Skips a benchmark whose fixture is missing (the real Paria data absent).
+Fixture* fixture_or_skip(benchmark::State& state) {
+  Fixture* f = fixture(static_cast<std::size_t>(state.range(0)));
+  if (f == nullptr) state.SkipWithError("the real Paria scenario is not readable (see the message above)");
+  return f;
 }
 
 // Second argument: 0 = full evaluation (with the smoothness P1, P2), 1 = as the optimiser's
@@ -86,7 +154,9 @@ EvaluationPurpose evaluation_purpose(const benchmark::State& state) {
 }
 
 void BM_RigorousEvaluation(benchmark::State& state) {
-  Fixture& f = fixture(static_cast<std::size_t>(state.range(0)));
+  Fixture* fp = fixture_or_skip(state);
+  if (fp == nullptr) return;
+  Fixture& f = *fp;
   auto ws = f.evaluator.make_workspace();
   const EvaluationPurpose mode = evaluation_purpose(state);
   std::size_t n = 0;
@@ -112,7 +182,9 @@ void BM_RigorousEvaluation(benchmark::State& state) {
 }
 
 void BM_PlainEvaluation(benchmark::State& state) {
-  Fixture& f = fixture(static_cast<std::size_t>(state.range(0)));
+  Fixture* fp = fixture_or_skip(state);
+  if (fp == nullptr) return;
+  Fixture& f = *fp;
   auto ws = f.evaluator.make_workspace();
   const PlainEvaluator plain(f.evaluator);
   const EvaluationPurpose mode = evaluation_purpose(state);
@@ -125,7 +197,9 @@ void BM_PlainEvaluation(benchmark::State& state) {
 }
 
 void BM_RealisationEvaluation(benchmark::State& state) {
-  Fixture& f = fixture(static_cast<std::size_t>(state.range(0)));
+  Fixture* fp = fixture_or_skip(state);
+  if (fp == nullptr) return;
+  Fixture& f = *fp;
   auto ws = f.evaluator.make_workspace();
   RandomStream rs(5);
   Realisation real;
@@ -137,9 +211,11 @@ void BM_RealisationEvaluation(benchmark::State& state) {
   }
 }
 
-// Arg: hazards on the synthetic 40 x 40 map (fill-mask seabed); 0 = the built-in Map 1 (height field).
-BENCHMARK(BM_RigorousEvaluation)->ArgsProduct({{5, 10, 0}, {0, 1}})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PlainEvaluation)->ArgsProduct({{5, 10, 0}, {0, 1}})->Unit(benchmark::kMicrosecond);
+// Arg: hazards on the synthetic 40 x 40 map (fill-mask seabed); 0 = the built-in Map 1 (height
+// field); 2 = the real Paria scenario (needs AUVPLAN_SHARED_DATA_DIR; aborts with the loader's
+// message when the data is absent).
+BENCHMARK(BM_RigorousEvaluation)->ArgsProduct({{5, 10, 0, 2}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlainEvaluation)->ArgsProduct({{5, 10, 0, 2}, {0, 1}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RealisationEvaluation)->Arg(10)->Unit(benchmark::kMicrosecond);
 // Arg 1000 + h: the synthetic map with 5 hazards and time-varying currents, snapshots every h hours
 // (24: daily files as in Paria; 6: 6-hourly). Compared with Arg 5 (the same map, one snapshot).
@@ -157,12 +233,13 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
   void print_ratios() const {
     for (const char* mode : {"0", "1"}) {
-      for (const char* arg : {"5", "10", "0"}) {
+      for (const char* arg : {"5", "10", "0", "2"}) {
         const std::string key = std::string(arg) + "/" + mode;
         const auto r = times_.find("BM_RigorousEvaluation/" + key);
         const auto p = times_.find("BM_PlainEvaluation/" + key);
         if (r != times_.end() && p != times_.end()) {
-          const std::string name = std::string(arg) == "0" ? "builtin-map1" : std::string("synthetic-hazards=") + arg;
+          const std::string a(arg);
+          const std::string name = a == "0" ? "builtin-map1" : a == "2" ? "real-paria" : "synthetic-hazards=" + a;
           std::printf("%s %s rigorous_cpu_us=%.3f plain_cpu_us=%.3f ratio=%.3f\n", name.c_str(),
                       std::string(mode) == "0" ? "full  " : "search", r->second, p->second, r->second / p->second);
         }

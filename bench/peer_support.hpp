@@ -33,12 +33,12 @@ inline std::string scenario_base_dir(const std::filesystem::path& file) {
   return (shared.parent_path().parent_path() / "project" / "data" / "scenarios").string();
 }
 
-// "map1" (built-in paper-map1) or "paria" (data/scenarios/paria.json next to this source tree).
+// "map1" (built-in paper-map1) or "paria" (data/scenarios/paria.json of this source tree, found from
+// any working directory through AUVPLAN_SOURCE_DIR).
 inline Expected<Scenario> load_bench_scenario(const std::string& name) {
   if (name == "map1" || name == "paper-map1") return builtin_scenario("paper-map1");
   if (name != "paria") return builtin_scenario(name);
-  const std::filesystem::path file =
-      std::filesystem::path(__FILE__).parent_path().parent_path() / "data" / "scenarios" / "paria.json";
+  const std::filesystem::path file = std::filesystem::path(AUVPLAN_SOURCE_DIR) / "data" / "scenarios" / "paria.json";
   std::ifstream in(file);
   if (!in) return fail(ErrorCode::file_not_found, "a readable data/scenarios/paria.json", file.string(), "scenario");
   std::stringstream text;
