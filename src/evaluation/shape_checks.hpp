@@ -12,6 +12,7 @@
 
 #include "auvplan/evaluation/evaluator.hpp"
 #include "auvplan/geometry/vec3.hpp"
+#include "evaluation/smoothness_atan2.hpp"
 
 namespace auvplan::evaluation_detail {
 
@@ -90,20 +91,20 @@ inline ShapeSummary route_smoothness(std::span<const Vec3> pts, const EvaluatorO
     const Vec3 d = pts[s + 1] - pts[s];
     const double horizontal = std::sqrt(d.x * d.x + d.y * d.y);
     if (horizontal >= kShortLeg_m) {
-      const double h = std::atan2(d.y, d.x);
+      const double h = smoothness_atan2(d.y, d.x);
       if (have_heading) out.p1_rad += std::fabs(wrap_angle(h - heading));
       heading = h;
       have_heading = true;
     }
     if (options.vertical_smoothness == VerticalSmoothness::pitch) {
       if (horizontal >= kShortLeg_m || std::fabs(d.z) >= kShortLeg_m) {
-        const double v = std::atan2(d.z, horizontal);
+        const double v = smoothness_atan2(d.z, horizontal);
         if (have_vertical) out.p2_rad += std::fabs(v - vertical);
         vertical = v;
         have_vertical = true;
       }
     } else if (d.y * d.y + d.z * d.z >= kShortLeg_m * kShortLeg_m) {
-      const double v = std::atan2(d.y, d.z);
+      const double v = smoothness_atan2(d.y, d.z);
       if (have_vertical) out.p2_rad += std::fabs(wrap_angle(v - vertical));
       vertical = v;
       have_vertical = true;
