@@ -14,6 +14,7 @@
 #include <string>
 
 #include "auvplan/geometry/interval_math.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 
 namespace auvplan {
 
@@ -354,6 +355,7 @@ Expected<CubicBSpline> route_spline(const Vec3& start, const std::vector<Vec3>& 
 }
 
 Vec3 evaluate_plain(const CubicBSpline& spline, double u) noexcept {
+  const FpEnvironmentGuard guard;
   const double clamped = u < spline.u_min() ? spline.u_min() : (u > spline.u_max() ? spline.u_max() : u);
   const std::size_t span = spline.find_span(std::isnan(clamped) ? spline.u_min() : clamped).value_or(0);
   const std::size_t s = spline.span_knot_index(span);

@@ -1,6 +1,7 @@
 // TriangleMesh construction: validation, exact degeneracy screening, the bounding-volume tree of
 // the pruning pass, and mesh files through CGAL's polygon soup reader (docs/numerics-mesh.md).
 #include "auvplan/geometry/triangle_mesh.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 
 #include <algorithm>
 #include <array>
@@ -292,6 +293,7 @@ Expected<TriangleMesh> TriangleMesh::create(std::vector<Vec3> vertices, std::vec
 Expected<TriangleMesh> TriangleMesh::from_grid(double origin_x_m, double origin_y_m, double spacing_x_m,
                                                double spacing_y_m, std::size_t nx, std::size_t ny,
                                                const std::vector<double>& elevation_m) {
+  const FpEnvironmentGuard guard;
   if (auto ok = validate_grid(origin_x_m, origin_y_m, spacing_x_m, spacing_y_m, nx, ny, elevation_m); !ok) {
     return Unexpected(ok.error());
   }
@@ -329,6 +331,9 @@ Expected<TriangleMesh> TriangleMesh::from_grid(double origin_x_m, double origin_
 }
 
 Expected<TriangleMesh> TriangleMesh::read_file(const std::string& path) {
+  // CGAL's readers parse decimal vertex coordinates with the C library, which rounds in the
+  // current mode: the same file must give the same vertices whatever the caller's FP state.
+  const FpEnvironmentGuard guard;
   std::string extension;
   if (const auto dot = path.rfind('.'); dot != std::string::npos) {
     extension = path.substr(dot + 1);

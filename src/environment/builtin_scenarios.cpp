@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "auvplan/environment/local_frame.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 
 namespace auvplan {
 
@@ -117,6 +118,7 @@ const std::vector<double>& builtin_depth_levels_m() {
 }
 
 double synthetic_seabed_elevation_m(std::string_view field, double xi, double eta) {
+  const FpEnvironmentGuard guard;
   const MapDefinition* map = find_map(field);
   if (map == nullptr) return std::nan("");
   double elevation = -base_depth_m(map->base_kind, xi, eta);
@@ -128,6 +130,7 @@ double synthetic_seabed_elevation_m(std::string_view field, double xi, double et
 
 SyntheticCurrent synthetic_current(std::string_view field, double xi, double eta, double depth_m,
                                    double seabed_elevation_m) {
+  const FpEnvironmentGuard guard;
   const MapDefinition* map = find_map(field);
   if (map == nullptr) return {};
   // Surface field: gyre (clockwise, peak speed gyre_speed at distance gyre_l from its centre) plus
@@ -170,6 +173,7 @@ std::vector<BuiltinScenarioInfo> list_builtin_scenarios() {
 }
 
 Expected<Scenario> builtin_scenario(std::string_view name) {
+  const FpEnvironmentGuard guard;
   std::string_view base = name;
   bool mosboa = false;
   constexpr std::string_view suffix = "-mosboa";

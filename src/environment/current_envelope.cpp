@@ -92,6 +92,7 @@ std::string number_text(double v) {
 }  // namespace
 
 bool direction_in_interval(double angle_rad, const Interval& direction) noexcept {
+  const FpEnvironmentGuard guard;
   if (!std::isfinite(angle_rad)) return false;
   if (direction.hi() - direction.lo() >= kTwoPi) return true;
   // Bring the angle to the first turn at or after the lower bound.

@@ -1,5 +1,4 @@
 // Scenario -> Environment (environment_builder.hpp; docs/scenarios.md "From data to the model").
-#include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/environment/environment_builder.hpp"
 
 #include <algorithm>
@@ -12,6 +11,7 @@
 
 #include "auvplan/environment/builtin_scenarios.hpp"
 #include "auvplan/environment/current_envelope.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 #include "direction_hull.hpp"
 #include "environment_readers.hpp"
 #include "seabed_mesh.hpp"
@@ -147,6 +147,7 @@ struct NodeBox {
 Expected<std::vector<double>> resample_bathymetry(const GeoBathymetry& bathymetry, const LocalFrame& frame,
                                                   const RegionBox& region, std::size_t nx, std::size_t ny,
                                                   ResampleMode mode, double land_elevation_m) {
+  const FpEnvironmentGuard guard;
   const std::string source = source_of(bathymetry.provenance);
   if (nx < 2 || ny < 2) return fail(ErrorCode::invalid_argument, "the height field needs nx, ny >= 2", source, "grid");
   if (bathymetry.elevation_m.size() != bathymetry.grid.nx * bathymetry.grid.ny || bathymetry.elevation_m.empty()) {
@@ -225,6 +226,7 @@ Expected<std::vector<double>> resample_bathymetry(const GeoBathymetry& bathymetr
 Expected<HeightField> height_field_from_geo(const GeoBathymetry& bathymetry, const LocalFrame& frame,
                                             const RegionBox& region, std::size_t nx, std::size_t ny,
                                             ResampleMode mode, double land_elevation_m) {
+  const FpEnvironmentGuard guard;
   auto values = resample_bathymetry(bathymetry, frame, region, nx, ny, mode, land_elevation_m);
   if (!values) return Unexpected(values.error());
   return HeightField::create(region.min_x_m, region.min_y_m, (region.max_x_m - region.min_x_m) / static_cast<double>(nx - 1),
@@ -232,6 +234,7 @@ Expected<HeightField> height_field_from_geo(const GeoBathymetry& bathymetry, con
 }
 
 Expected<GeoBathymetry> bathymetry_from_fill_mask(const GeoCurrentData& currents) {
+  const FpEnvironmentGuard guard;
   const std::string source = source_of(currents.provenance);
   const std::size_t nx = currents.grid.nx, ny = currents.grid.ny, nz = currents.depth_m.size();
   const std::size_t nt = currents.time_s.size();
@@ -365,6 +368,7 @@ Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, con
 Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, const LocalFrame& frame,
                                             const RegionBox& region, std::size_t nx, std::size_t ny,
                                             const CurrentUncertainty& unc) {
+  const FpEnvironmentGuard guard;
   const std::string source = source_of(currents.provenance);
   const std::size_t n = currents.grid.nx * currents.grid.ny * currents.depth_m.size() * currents.time_s.size();
   if (n > 0 && currents.east_mps.size() == n && currents.north_mps.size() == n) {

@@ -10,6 +10,8 @@
 #include <limits>
 #include <vector>
 
+#include "auvplan/geometry/fp_environment.hpp"
+
 namespace auvplan {
 
 namespace {
@@ -32,6 +34,11 @@ double relative_lon(double lon_deg, double lon0_deg) {
 }  // namespace
 
 Expected<LocalFrame> LocalFrame::create(double origin_lon_deg, double origin_lat_deg) {
+  // Every public function of the frame runs in the default FP environment (docs/numerics.md): the
+  // projection is plain double arithmetic, and a caller's rounding mode would move every point by
+  // ulps (and, on the first call, the coefficients GeographicLib computes once for the process).
+  const FpEnvironmentGuard guard;
+
   if (!std::isfinite(origin_lon_deg) || !std::isfinite(origin_lat_deg)) {
     return fail(ErrorCode::non_finite_input, "frame origin must be finite", "LocalFrame::create", "origin");
   }
@@ -54,6 +61,8 @@ const char* LocalFrame::method() noexcept {
 }
 
 Vec3 LocalFrame::to_local(const GeoPoint& p) const {
+  const FpEnvironmentGuard guard;
+
   double x = 0.0;
   double y = 0.0;
   projection().Forward(0.0, p.lat_deg, relative_lon(p.lon_deg, origin_lon_deg_), x, y);
@@ -61,6 +70,8 @@ Vec3 LocalFrame::to_local(const GeoPoint& p) const {
 }
 
 GeoPoint LocalFrame::to_geographic(const Vec3& p) const {
+  const FpEnvironmentGuard guard;
+
   double lat = 0.0;
   double lon = 0.0;
   projection().Reverse(0.0, p.x, p.y + origin_northing_m_, lat, lon);
@@ -68,6 +79,8 @@ GeoPoint LocalFrame::to_geographic(const Vec3& p) const {
 }
 
 double LocalFrame::convergence_deg(double lon_deg, double lat_deg) const {
+  const FpEnvironmentGuard guard;
+
   double x = 0.0, y = 0.0, gamma = 0.0, k = 0.0;
   projection().Forward(0.0, lat_deg, relative_lon(lon_deg, origin_lon_deg_), x, y, gamma, k);
   // GeographicLib's gamma is the bearing of grid north clockwise from true north; a direction
@@ -76,12 +89,16 @@ double LocalFrame::convergence_deg(double lon_deg, double lat_deg) const {
 }
 
 double LocalFrame::point_scale(double lon_deg, double lat_deg) const {
+  const FpEnvironmentGuard guard;
+
   double x = 0.0, y = 0.0, gamma = 0.0, k = 0.0;
   projection().Forward(0.0, lat_deg, relative_lon(lon_deg, origin_lon_deg_), x, y, gamma, k);
   return k;
 }
 
 RegionBox LocalFrame::inner_region(const GeoBox& box, double depth_min_m, double depth_max_m) const {
+  const FpEnvironmentGuard guard;
+
   constexpr int samples = 64;
   double west = -std::numeric_limits<double>::infinity();
   double east = std::numeric_limits<double>::infinity();
@@ -109,6 +126,8 @@ RegionBox LocalFrame::inner_region(const GeoBox& box, double depth_min_m, double
 }
 
 FrameDistortion LocalFrame::distortion(const GeoBox& box, std::size_t grid_n) const {
+  const FpEnvironmentGuard guard;
+
   FrameDistortion d;
   d.scale_min = std::numeric_limits<double>::infinity();
   d.scale_max = -std::numeric_limits<double>::infinity();
@@ -159,6 +178,8 @@ FrameDistortion LocalFrame::distortion(const GeoBox& box, std::size_t grid_n) co
 }
 
 FrameInfo LocalFrame::info(const GeoBox& box) const {
+  const FpEnvironmentGuard guard;
+
   FrameInfo fi;
   fi.origin_lon_deg = origin_lon_deg_;
   fi.origin_lat_deg = origin_lat_deg_;

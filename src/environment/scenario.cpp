@@ -1,6 +1,5 @@
 // Scenario parsing and validation (scenario.hpp, docs/scenarios.md): JSON syntax, then the JSON
 // Schema (valijson), then the semantic rules, every problem collected before anything fails.
-#include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/environment/scenario.hpp"
 #include "auvplan/environment/utc_time.hpp"
 
@@ -25,6 +24,7 @@
 #include <sstream>
 
 #include "auvplan/environment/builtin_scenarios.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 
 namespace auvplan {
 
@@ -545,6 +545,7 @@ std::optional<json> parse_json(std::string_view text, std::vector<ScenarioIssue>
 }  // namespace
 
 std::vector<ScenarioIssue> validate_scenario_text(std::string_view json_text, std::string_view base_dir) {
+  const FpEnvironmentGuard guard;
   std::vector<ScenarioIssue> issues;
   const std::optional<json> doc = parse_json(json_text, issues);
   if (!doc) return issues;

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "auvplan/geometry/fp_environment.hpp"
+
 namespace auvplan {
 
 namespace {
@@ -41,6 +43,7 @@ bool digits(std::string_view text, std::size_t pos, std::size_t width, int& valu
 }  // namespace
 
 Expected<double> parse_utc_time(std::string_view text, std::string_view field) {
+  const FpEnvironmentGuard guard;
   auto bad = [&](const char* why) {
     // append, not operator+ (GCC 12 -Wrestrict false positive at -O3).
     std::string message("'");
@@ -90,6 +93,7 @@ Expected<double> parse_utc_time(std::string_view text, std::string_view field) {
 }
 
 std::string format_utc_time(double seconds_since_1970) {
+  const FpEnvironmentGuard guard;
   if (!std::isfinite(seconds_since_1970)) return "invalid";
   const double whole = std::floor(seconds_since_1970);
   const auto millis = static_cast<int>(std::lround((seconds_since_1970 - whole) * 1000.0));

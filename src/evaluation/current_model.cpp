@@ -8,6 +8,7 @@
 #include <string>
 
 #include "auvplan/geometry/interval_math.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 
 namespace auvplan {
 
@@ -36,6 +37,7 @@ Interval unwrap_arc(const Interval& direction_rad, double reference_rad) noexcep
 }  // namespace
 
 CurrentBox hull_of_boxes(const CurrentBox* boxes, std::size_t count, std::size_t stride) noexcept {
+  const FpEnvironmentGuard guard;
   CurrentBox hull = boxes[0];
   const double reference_rad = boxes[0].direction_rad.midpoint();
   for (std::size_t n = 1; n < count; ++n) {
@@ -49,6 +51,7 @@ CurrentBox hull_of_boxes(const CurrentBox* boxes, std::size_t count, std::size_t
 
 CurrentBox current_box_over_window(const CurrentGrid& grid, std::size_t k, std::size_t j, std::size_t i,
                                    const Interval& window_s) noexcept {
+  const FpEnvironmentGuard guard;
   const std::size_t nt = grid.nt();
   if (nt <= 1) {
     const CurrentCell& c = grid.cell(0, k, j, i);
@@ -115,6 +118,9 @@ const CurrentBoxTrig& CurrentModel::trig_over(std::size_t cell, SnapshotSpan spa
   if (span.first == span.last) return snapshot_trig_[span.first * cells + cell];
   if (span.last == span.first + 1) return pair_trig_[span.first * cells + cell];
   if (span.first == 0 && span.last + 1 == times_.size()) return trig_[cell];
+  // The turn test (nearbyint) and the arc class round: the default FP environment, whatever the
+  // caller's (a nested guard inside evaluate() only reads the control registers).
+  const FpEnvironmentGuard guard;
   // Three or more snapshots. When no arc needs a turn of unwrapping (the usual case: directions
   // within pi of the first snapshot's), the hull's bounds are bounds of some snapshots' arcs, as
   // the same doubles, so their cos/sin enclosures are those snapshots' pre-computed ones: the box
@@ -187,6 +193,7 @@ Expected<void> check_edges(const std::vector<double>& edges, const char* field) 
 }  // namespace
 
 Expected<CurrentModel> CurrentModel::create(const CurrentGrid& grid) {
+  const FpEnvironmentGuard guard;
   if (auto ok = check_edges(grid.x_edges_m, "x_edges_m"); !ok) return Unexpected(ok.error());
   if (auto ok = check_edges(grid.y_edges_m, "y_edges_m"); !ok) return Unexpected(ok.error());
   if (auto ok = check_edges(grid.z_edges_m, "z_edges_m"); !ok) return Unexpected(ok.error());

@@ -104,6 +104,7 @@ Evaluator::Evaluator(std::shared_ptr<const Environment> environment, const Evalu
 }
 
 Expected<Evaluator> Evaluator::create(std::shared_ptr<const Environment> environment, const EvaluatorOptions& options) {
+  const FpEnvironmentGuard guard;  // cell boxes, frame and windows independent of the caller's FP state
   if (!environment) return fail(ErrorCode::invalid_argument, "an environment is required", "Evaluator::create", "environment");
   if (auto ok = kernel_ready(); !ok) return Unexpected(ok.error());
   if (auto ok = options.validate(); !ok) return Unexpected(ok.error());
@@ -154,6 +155,7 @@ std::vector<double> Evaluator::decision_upper_bounds() const {
 }
 
 double Evaluator::departure_s(std::span<const double> decision) const noexcept {
+  const FpEnvironmentGuard guard;
   if (!departure_is_decision() || decision.size() != decision_size()) return departure_earliest_s_;
   const double offset = decision[decision.size() - 1];
   const double clamped = offset > departure_window_s_ ? departure_window_s_ : (offset > 0.0 ? offset : 0.0);

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "auvplan/geometry/interval_math.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 #include "evaluation/ground_speed_fast.hpp"
 
 namespace auvplan {
@@ -30,6 +31,7 @@ inline void sqrt_pair(double lo, double hi, double& root_lo, double& root_hi) no
 }  // namespace
 
 CurrentBoxTrig make_current_box_trig(const Interval& speed_mps, const Interval& direction_rad, bool valid) noexcept {
+  const FpEnvironmentGuard guard;
   CurrentBoxTrig box;
   box.valid = valid;
   box.speed_lo_mps = speed_mps.lo() < 0.0 ? 0.0 : speed_mps.lo();

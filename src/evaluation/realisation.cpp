@@ -164,6 +164,7 @@ RealisedValues Evaluator::evaluate_realisation_free_points(std::span<const Vec3>
 }
 
 void Evaluator::sample_realisation(RandomStream& stream, RealisationSampling mode, Realisation& realisation) const {
+  const FpEnvironmentGuard guard;
   // Every snapshot of every cell inside that snapshot's box (the time-consistent field).
   const std::size_t cells = currents_.cell_count() * currents_.snapshot_count();
   realisation.current_east_mps.resize(cells);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "auvplan/io/netcdf_reader.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 #include "io/cf_conventions.hpp"
 #include "io/netcdf_file.hpp"
 #include "io/readers_internal.hpp"
@@ -52,6 +53,7 @@ void grid_range(const GeoHorizontalGrid& g, NetcdfFileSummary& s) {
 }  // namespace
 
 Expected<NetcdfFileSummary> describe_netcdf_file(const std::string& path) {
+  const FpEnvironmentGuard guard;
   auto opened = io::detail::NetcdfFile::open(path);
   if (!opened) return Unexpected(opened.error());
   const io::detail::NetcdfFile& file = *opened;

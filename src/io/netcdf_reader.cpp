@@ -447,6 +447,7 @@ Expected<GeoBathymetry> read_bathymetry(const BathymetrySource& spec) {
 }
 
 Expected<GeoBathymetry> derive_seabed_from_fill_mask(const GeoCurrentData& currents) {
+  const FpEnvironmentGuard guard;
   const std::size_t nx = currents.grid.nx, ny = currents.grid.ny, nz = currents.depth_m.size(),
                     nt = currents.time_s.size();
   const std::size_t plane = nx * ny;

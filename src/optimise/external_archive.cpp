@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "auvplan/optimise/ranking.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 #include "optimise/dominance_keys.hpp"
 
 namespace auvplan::optimise {
@@ -155,6 +156,7 @@ bool ExternalArchive::all_feasible() const noexcept {
 }
 
 void ExternalArchive::update(const CandidateRows& candidates) {
+  const FpEnvironmentGuard guard;
   // C: archive members first (so that an existing member wins a duplicate), then candidates.
   std::vector<Pooled> pool;
   pool.reserve(members_.size() + candidates.fitness.size());

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "auvplan/geometry/fp_environment.hpp"
+
 namespace auvplan::optimise {
 namespace {
 
@@ -34,6 +36,7 @@ double slice(std::vector<const std::vector<double>*> points, std::size_t dims, s
 }  // namespace
 
 double hypervolume(std::span<const std::vector<double>> points, std::span<const double> reference) {
+  const FpEnvironmentGuard guard;
   const std::size_t dims = reference.size();
   if (dims == 0) return std::numeric_limits<double>::quiet_NaN();
   std::vector<const std::vector<double>*> inside;
@@ -47,6 +50,7 @@ double hypervolume(std::span<const std::vector<double>> points, std::span<const 
 }
 
 double worst_case_hypervolume(std::span<const IntervalFitness* const> fitness, std::span<const double> reference) {
+  const FpEnvironmentGuard guard;
   if (reference.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::vector<std::vector<double>> points;
   for (const IntervalFitness* f : fitness) {

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "auvplan/geometry/fp_environment.hpp"
+
 namespace auvplan::optimise {
 namespace {
 
@@ -28,6 +30,7 @@ inline int degenerate_order(double a, double b) noexcept {
 }  // namespace
 
 int exact_sign_of_sum(double a, double b, double c, double d) noexcept {
+  const FpEnvironmentGuard guard;
   const double terms[4] = {a, b, c, d};
   constexpr double safe = 0x1p1020;  // four terms below 2^1020 cannot overflow a partial sum
   bool representable = true;
@@ -59,6 +62,7 @@ int exact_sign_of_sum(double a, double b, double c, double d) noexcept {
 }
 
 double possibility_less_equal(const Interval& a, const Interval& b) noexcept {
+  const FpEnvironmentGuard guard;
   const double width_sum = (a.hi() - a.lo()) + (b.hi() - b.lo());
   if (!(width_sum > 0.0)) {
     const int order = degenerate_order(a.lo(), b.lo());

@@ -4,9 +4,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "auvplan/geometry/fp_environment.hpp"
+
 namespace auvplan::optimise {
 
 double mantegna_sigma_u(double beta) noexcept {
+  const FpEnvironmentGuard guard;
   const double numerator = std::tgamma(1.0 + beta) * std::sin(std::numbers::pi * beta / 2.0);
   const double denominator = std::tgamma((1.0 + beta) / 2.0) * beta * std::pow(2.0, (beta - 1.0) / 2.0);
   return std::pow(numerator / denominator, 1.0 / beta);
@@ -21,6 +24,7 @@ double levy_step(RandomStream& rng) noexcept {
 }
 
 void levy_steps(RandomStream& rng, std::span<double> out) noexcept {
+  const FpEnvironmentGuard guard;
   for (double& x : out) x = levy_step(rng);
 }
 

@@ -8,6 +8,8 @@
 #include <limits>
 #include <numeric>
 
+#include "auvplan/geometry/fp_environment.hpp"
+
 namespace auvplan::optimise {
 namespace {
 
@@ -44,6 +46,7 @@ void add_coordinate(std::span<const std::size_t> front, std::span<double> crowdi
 
 std::vector<std::vector<std::size_t>> non_dominated_fronts(std::span<const IntervalFitness> fitness,
                                                            DominanceRule rule, std::vector<std::size_t>& rank_out) {
+  const FpEnvironmentGuard guard;
   const std::size_t n = fitness.size();
   rank_out.assign(n, 0);
   std::vector<std::vector<std::size_t>> dominated_by_me(n);
@@ -84,6 +87,7 @@ std::vector<std::vector<std::size_t>> non_dominated_fronts(std::span<const Inter
 
 void front_crowding(std::span<const IntervalFitness> fitness, std::span<const std::size_t> front, CrowdingRule rule,
                     std::span<double> crowding_out, std::span<double> width_out) {
+  const FpEnvironmentGuard guard;
   const std::size_t n = front.size();
   if (n == 0) return;
   const std::size_t k_count = fitness[front[0]].objective_count;
@@ -123,6 +127,7 @@ void front_crowding(std::span<const IntervalFitness> fitness, std::span<const st
 
 void rank_population(std::span<const IntervalFitness> fitness, DominanceRule rule, CrowdingRule crowding_rule,
                      PopulationRanking& out) {
+  const FpEnvironmentGuard guard;
   out.fronts = non_dominated_fronts(fitness, rule, out.rank);
   out.crowding.assign(fitness.size(), 0.0);
   out.width.assign(fitness.size(), 0.0);
@@ -140,6 +145,7 @@ void rank_population(std::span<const IntervalFitness> fitness, DominanceRule rul
 }
 
 void first_front(std::span<const IntervalFitness> fitness, DominanceRule rule, std::vector<std::size_t>& front_out) {
+  const FpEnvironmentGuard guard;
   front_out.clear();
   const std::size_t n = fitness.size();
   // Each unordered pair once; a pair whose members are both known to be dominated is skipped.

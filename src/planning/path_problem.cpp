@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "auvplan/geometry/fp_environment.hpp"
+
 namespace auvplan {
 
 namespace {
@@ -20,6 +22,7 @@ double clamp_to(double v, double lo, double hi) { return std::min(std::max(v, lo
 SphericalLegEncoding::SphericalLegEncoding(const Vec3& start, const Vec3& end, const RegionBox& region,
                                            std::size_t free_points, double departure_window_s)
     : start_(start), region_(region), free_points_(free_points), departure_(departure_window_s > 0.0) {
+  const FpEnvironmentGuard guard;
   const Vec3 chord = end - start;
   const double distance = std::max(norm(chord), 1.0);
   const double depth_range = std::max(region.max_z_m - region.min_z_m, 1.0);
@@ -37,6 +40,7 @@ SphericalLegEncoding::SphericalLegEncoding(const Vec3& start, const Vec3& end, c
 }
 
 void SphericalLegEncoding::decode(std::span<const double> encoded, std::span<double> decision) const noexcept {
+  const FpEnvironmentGuard guard;
   Vec3 point = start_;
   for (std::size_t k = 0; k < free_points_; ++k) {
     const double rho = encoded[3 * k];
@@ -54,6 +58,7 @@ void SphericalLegEncoding::decode(std::span<const double> encoded, std::span<dou
 }
 
 void SphericalLegEncoding::encode(std::span<const double> decision, std::span<double> encoded) const noexcept {
+  const FpEnvironmentGuard guard;
   Vec3 previous = start_;
   for (std::size_t k = 0; k < free_points_; ++k) {
     const Vec3 point{decision[3 * k] + region_.min_x_m, decision[3 * k + 1] + region_.min_y_m,
@@ -126,6 +131,7 @@ double PathProblem::smoothness(std::span<const double> decision, const optimise:
 }
 
 std::vector<double> PathProblem::hypervolume_reference() const {
+  const FpEnvironmentGuard guard;
   const Environment& env = evaluator_->environment();
   const double straight_m = norm(env.end - env.start);
   return {3.0 * straight_m / env.auv_speed_mps, 1.0};

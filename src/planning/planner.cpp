@@ -6,11 +6,13 @@
 #include "auvplan/evaluation/scenario_options.hpp"
 #include "auvplan/optimise/strategy_factory.hpp"
 #include "auvplan/planning/path_problem.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 
 namespace auvplan {
 
 Expected<PlanResult> plan_routes_in(const Scenario& scenario, std::shared_ptr<const Environment> environment,
                                     const PlanRequest& request, const optimise::ProgressCallback& progress) {
+  const FpEnvironmentGuard guard;
   const auto started = std::chrono::steady_clock::now();
   auto strategy = optimise::make_strategy(request.strategy);
   if (!strategy) return Unexpected(strategy.error());

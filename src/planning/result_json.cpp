@@ -7,6 +7,7 @@
 #include "auvplan/environment/local_frame.hpp"
 #include "auvplan/environment/utc_time.hpp"
 #include "auvplan/version.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 
 namespace auvplan {
 
@@ -109,6 +110,7 @@ Expected<std::vector<ExportedRoute>> exported_routes(const PlanResult& plan) {
 }
 
 Expected<std::string> plan_result_json(const PlanResult& plan, const ResultProvenance& provenance) {
+  const FpEnvironmentGuard guard;
   const Environment& env = *plan.environment;
   auto frame = LocalFrame::create(env.frame.origin_lon_deg, env.frame.origin_lat_deg);
   if (!frame) return Unexpected(frame.error());

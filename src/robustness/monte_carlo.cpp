@@ -8,6 +8,8 @@
 #include <thread>
 #include <utility>
 
+#include "auvplan/geometry/fp_environment.hpp"
+
 namespace auvplan::robustness {
 
 namespace {
@@ -38,6 +40,7 @@ Expected<void> MonteCarloOptions::validate() const {
 }
 
 Expected<RealisationSampler> RealisationSampler::create(const Evaluator& evaluator, const MonteCarloOptions& options) {
+  const FpEnvironmentGuard guard;
   if (auto ok = options.validate(); !ok) return Unexpected(ok.error());
   const CurrentModel& model = evaluator.currents();
   const CurrentGrid& grid = evaluator.environment().currents;
@@ -143,6 +146,7 @@ void RealisationSampler::draw_cell(std::uint64_t seed, std::uint64_t stream_id, 
 
 void RealisationSampler::draw(std::uint64_t seed, std::uint64_t stream_id, std::uint64_t index,
                               Realisation& realisation) const {
+  const FpEnvironmentGuard guard;
   double ds = 0.0, dd = 0.0;
   draw_common(seed, stream_id, index, ds, dd, realisation);
   for (std::size_t c = 0; c < speed_mps_.size(); ++c) {
@@ -152,6 +156,7 @@ void RealisationSampler::draw(std::uint64_t seed, std::uint64_t stream_id, std::
 
 void RealisationSampler::draw_cells(std::uint64_t seed, std::uint64_t stream_id, std::uint64_t index,
                                     std::span<const std::uint32_t> cells, Realisation& realisation) const {
+  const FpEnvironmentGuard guard;
   double ds = 0.0, dd = 0.0;
   draw_common(seed, stream_id, index, ds, dd, realisation);
   // `cells` are spatial: every snapshot of each is drawn (tag s * spatial + c: with one snapshot
@@ -183,6 +188,7 @@ std::pair<std::size_t, std::size_t> span_cells(const std::vector<double>& e, dou
 }  // namespace
 
 std::vector<std::uint32_t> cells_near_route(const CurrentModel& model, std::span<const Vec3> points) {
+  const FpEnvironmentGuard guard;
   std::vector<std::uint32_t> cells;
   if (model.nx() == 0 || model.ny() == 0 || model.nz() == 0) return cells;
   for (std::size_t k = 0; k + 1 < points.size() || (points.size() == 1 && k == 0); ++k) {
@@ -214,6 +220,7 @@ struct Worker {
   std::vector<double>* time_s = nullptr;
   std::vector<double>* danger = nullptr;
   void run(std::size_t first, std::size_t last) const {
+    const FpEnvironmentGuard guard;  // each helper thread computes in the default FP environment
     EvaluatorWorkspace ws = evaluator->make_workspace();
     Realisation realisation;
     for (std::size_t s = first; s < last; ++s) {
@@ -232,6 +239,7 @@ Expected<RouteRobustness> assess_route(const Evaluator& evaluator, const Realisa
                                        std::span<const Vec3> free_points, const Interval& planned_time_s,
                                        const Interval& planned_danger, const MonteCarloOptions& options,
                                        std::uint64_t stream_id) {
+  const FpEnvironmentGuard guard;
   if (auto ok = options.validate(); !ok) return Unexpected(ok.error());
   if (free_points.size() != evaluator.route().free_point_count()) {
     return fail(ErrorCode::invalid_argument,
@@ -344,6 +352,7 @@ Expected<RouteRobustness> assess_route(const Evaluator& evaluator, const Realisa
 Expected<RouteRobustness> assess_route(const Evaluator& evaluator, std::span<const Vec3> free_points,
                                        const Interval& planned_time_s, const Interval& planned_danger,
                                        const MonteCarloOptions& options, std::uint64_t stream_id) {
+  const FpEnvironmentGuard guard;
   auto sampler = RealisationSampler::create(evaluator, options);
   if (!sampler) return Unexpected(sampler.error());
   return assess_route(evaluator, *sampler, free_points, planned_time_s, planned_danger, options, stream_id);

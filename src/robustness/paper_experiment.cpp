@@ -14,6 +14,7 @@
 #include "auvplan/environment/scenario.hpp"
 #include "auvplan/planning/planner.hpp"
 #include "auvplan/robustness/monte_carlo.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 
 namespace auvplan::robustness {
 
@@ -208,6 +209,7 @@ Expected<void> PaperExperimentOptions::validate() const {
 
 Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOptions& options,
                                                      const ExperimentProgress& progress) {
+  const FpEnvironmentGuard guard;
   if (auto ok = options.validate(); !ok) return Unexpected(ok.error());
   PaperExperimentOptions o = options;
   const auto started = std::chrono::steady_clock::now();

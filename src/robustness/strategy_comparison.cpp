@@ -10,6 +10,7 @@
 
 #include "auvplan/planning/planner.hpp"
 #include "auvplan/robustness/monte_carlo.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 
 namespace auvplan::robustness {
 
@@ -41,6 +42,7 @@ std::string median_range(std::vector<double> v, int digits) {
 }  // namespace
 
 Expected<ComparisonOutput> compare_strategies(const Scenario& scenario, const ComparisonOptions& o) {
+  const FpEnvironmentGuard guard;
   if (o.strategies.empty() || o.seeds.empty()) {
     return fail(ErrorCode::invalid_argument, "expected at least one strategy and one seed", "compare", "strategies");
   }

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "auvplan/geometry/fp_environment.hpp"
+
 namespace auvplan {
 
 Expected<void> BSplineRouteOptions::validate() const {
@@ -18,6 +20,7 @@ Expected<void> BSplineRouteOptions::validate() const {
 }
 
 Expected<BSplineRoute> BSplineRoute::create(const BSplineRouteOptions& options) {
+  const FpEnvironmentGuard guard;
   if (auto ok = options.validate(); !ok) return Unexpected(ok.error());
   BSplineRoute route;
   route.options_ = options;
@@ -79,7 +82,10 @@ double BSplineRoute::basis_recursive(std::size_t i, std::size_t degree, double u
   return value;
 }
 
-double BSplineRoute::basis(std::size_t i, double u) const noexcept { return basis_recursive(i, 3, u); }
+double BSplineRoute::basis(std::size_t i, double u) const noexcept {
+  const FpEnvironmentGuard guard;
+  return basis_recursive(i, 3, u);
+}
 
 void BSplineRoute::assemble_control_points(const Vec3& start, const Vec3& end, std::span<const Vec3> free_points,
                                            std::span<Vec3> control) const noexcept {
@@ -103,6 +109,7 @@ void combine(std::span<const Vec3> control, std::size_t first, const Weights& w,
 }  // namespace
 
 void BSplineRoute::sample(std::span<const Vec3> control, std::span<Vec3> points) const noexcept {
+  const FpEnvironmentGuard guard;
   const std::size_t ns = sample_basis_.size();
   for (std::size_t s = 0; s < ns; ++s) combine(control, sample_basis_[s].first_control, sample_basis_[s].w, points[s]);
   // The curve interpolates S and E exactly (clamped knots): use the exact end points so that the
@@ -112,18 +119,21 @@ void BSplineRoute::sample(std::span<const Vec3> control, std::span<Vec3> points)
 }
 
 void BSplineRoute::sample_first_derivative(std::span<const Vec3> control, std::span<Vec3> derivative) const noexcept {
+  const FpEnvironmentGuard guard;
   for (std::size_t s = 0; s < sample_basis_.size(); ++s) {
     combine(control, sample_basis_[s].first_control, sample_basis_[s].d1, derivative[s]);
   }
 }
 
 void BSplineRoute::sample_second_derivative(std::span<const Vec3> control, std::span<Vec3> derivative) const noexcept {
+  const FpEnvironmentGuard guard;
   for (std::size_t s = 0; s < sample_basis_.size(); ++s) {
     combine(control, sample_basis_[s].first_control, sample_basis_[s].d2, derivative[s]);
   }
 }
 
 Vec3 BSplineRoute::evaluate(std::span<const Vec3> control, double u) const noexcept {
+  const FpEnvironmentGuard guard;
   const std::size_t s = span_index(u);
   Vec3 d[4];
   for (std::size_t j = 0; j <= kDegree; ++j) d[j] = control[s - kDegree + j];
@@ -140,9 +150,10 @@ Vec3 BSplineRoute::evaluate(std::span<const Vec3> control, double u) const noexc
 
 DecisionFrame::DecisionFrame(double min_x_m, double min_y_m, double min_z_m, double max_x_m, double max_y_m,
                              double max_z_m, std::size_t free_points) noexcept
-    : min_{min_x_m, min_y_m, min_z_m},
-      extent_{max_x_m - min_x_m, max_y_m - min_y_m, max_z_m - min_z_m},
-      free_points_(free_points) {}
+    : min_{min_x_m, min_y_m, min_z_m}, free_points_(free_points) {
+  const FpEnvironmentGuard guard;  // the bounds of the search space, whatever the caller's FP state
+  extent_ = {max_x_m - min_x_m, max_y_m - min_y_m, max_z_m - min_z_m};
+}
 
 std::vector<double> DecisionFrame::lower_bounds() const { return std::vector<double>(decision_size(), 0.0); }
 
@@ -157,12 +168,14 @@ std::vector<double> DecisionFrame::upper_bounds() const {
 }
 
 void DecisionFrame::to_local(std::span<const double> decision, std::span<Vec3> free_points) const noexcept {
+  const FpEnvironmentGuard guard;
   for (std::size_t i = 0; i < free_points_; ++i) {
     free_points[i] = {min_.x + decision[3 * i], min_.y + decision[3 * i + 1], min_.z + decision[3 * i + 2]};
   }
 }
 
 void DecisionFrame::to_decision(std::span<const Vec3> free_points, std::span<double> decision) const noexcept {
+  const FpEnvironmentGuard guard;
   for (std::size_t i = 0; i < free_points_; ++i) {
     decision[3 * i] = free_points[i].x - min_.x;
     decision[3 * i + 1] = free_points[i].y - min_.y;

@@ -10,6 +10,7 @@
 #include "auvplan/evaluation/scenario_options.hpp"
 #include "auvplan/planning/planner.hpp"
 #include "auvplan/robustness/monte_carlo.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 
 namespace auvplan::sweep {
 
@@ -47,6 +48,7 @@ Expected<const SweepJobRunner::Built*> SweepJobRunner::built_for(const SweepJob&
 }
 
 Expected<std::string> SweepJobRunner::run(std::size_t job_index) {
+  const FpEnvironmentGuard guard;
   const SweepSpec& spec = *spec_;
   if (job_index >= spec.job_count()) {
     return Unexpected(make_error(ErrorCode::invalid_argument,

@@ -16,6 +16,7 @@
 #include "auvplan/optimise/strategy_factory.hpp"
 #include "auvplan/output/sha256.hpp"
 #include "auvplan/version.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 
 namespace auvplan::sweep {
 
@@ -212,6 +213,7 @@ std::string job_key(const SweepSpec& spec, const SweepJob& job) {
 
 Expected<SweepSpec> parse_sweep_spec(std::string_view json_text, std::string_view source_name,
                                      std::string_view base_dir) {
+  const FpEnvironmentGuard guard;
   Json doc = Json::parse(json_text.begin(), json_text.end(), nullptr, /*allow_exceptions=*/false);
   if (doc.is_discarded()) {
     return Unexpected(make_error(ErrorCode::invalid_scenario, "not valid JSON (a sweep file is one JSON object)",
@@ -406,6 +408,7 @@ Expected<SweepSpec> parse_sweep_spec(std::string_view json_text, std::string_vie
 }
 
 Expected<SweepSpec> load_sweep_spec(const std::string& path) {
+  const FpEnvironmentGuard guard;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     return Unexpected(make_error(ErrorCode::file_not_found, "sweep file not found", path));

@@ -30,6 +30,7 @@ struct Stored {
 // Decision vectors: a third uniform in the whole box, the rest near the straight line at moderate
 // depth (mostly feasible, passing hazards and the jet).
 inline std::vector<double> random_decision(const Evaluator& ev, RandomStream& rs) {
+  const FpEnvironmentGuard fixture_guard;  // the same routes for a seed in every FP environment
   const auto ub = ev.decision_upper_bounds();
   std::vector<double> d(ub.size());
   const Environment& env = ev.environment();

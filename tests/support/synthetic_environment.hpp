@@ -11,15 +11,21 @@
 #include <vector>
 
 #include "auvplan/environment/environment.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/random/random_stream.hpp"
 
 namespace auvplan::testing {
+
+// Ten degrees, folded at compile time: as a default member initializer the product would be
+// computed at run time (the tests build with -frounding-math) in the caller's rounding mode, before
+// any guard of the fixture (the hostile-FP run, docs/testing.md).
+inline constexpr double kSyntheticDirectionHalfwidth_rad = 10.0 * std::numbers::pi / 180.0;
 
 struct SyntheticOptions {
   std::size_t nx = 40, ny = 40;
   double cell_m = 11100.0;
   double speed_halfwidth_mps = 0.05;    // phi
-  double direction_halfwidth_rad = 10.0 * std::numbers::pi / 180.0;  // theta
+  double direction_halfwidth_rad = kSyntheticDirectionHalfwidth_rad;  // theta
   double hazard_radius_m = 5000.0;
   std::size_t hazards = 10;
   bool strong_jet = true;               // a region with |c| up to 1.3 m/s (> V = 0.9 m/s)
@@ -40,6 +46,9 @@ inline double synthetic_seabed_m(double x, double y, const SyntheticOptions& o) 
 }
 
 inline std::shared_ptr<Environment> make_synthetic_environment(const SyntheticOptions& o = {}) {
+  // The fixture's own arithmetic (cell boxes, hazard draws) in the default FP environment, so that
+  // the hostile-FP run (docs/testing.md) tests the library on the same environment as the normal run.
+  const FpEnvironmentGuard fixture_guard;
   auto env = std::make_shared<Environment>();
   env->name = "synthetic-map1";
   const double ex = static_cast<double>(o.nx) * o.cell_m;
@@ -100,6 +109,7 @@ inline std::shared_ptr<Environment> make_time_varying_environment(const Syntheti
                                                                   double spacing_s = 10.0 * 3600.0,
                                                                   double first_time_s = 1.7e9,
                                                                   double turn_rad = 0.7) {
+  const FpEnvironmentGuard fixture_guard;  // as make_synthetic_environment
   auto env = make_synthetic_environment(o);
   CurrentGrid& g = env->currents;
   const std::vector<CurrentCell> steady = g.cells;

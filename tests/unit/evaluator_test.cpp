@@ -12,6 +12,8 @@
 #include "auvplan/evaluation/evaluator.hpp"
 #include "auvplan/geometry/height_field.hpp"
 #include "evaluation/shape_checks.hpp"
+#include "support/evaluator_enclosure.hpp"
+#include "support/hostile_fp.hpp"
 #include "support/synthetic_environment.hpp"
 #include "support/test_seed.hpp"
 
@@ -127,6 +129,40 @@ TEST(Evaluator, ResultsDoNotDependOnTheCallersRoundingModeOrFlushToZero) {
       EXPECT_EQ(time, reference.time_s) << n << " mode " << mode;
       EXPECT_EQ(danger, reference.danger) << n;
       EXPECT_EQ(cv, reference.constraint_violation) << n;
+    }
+  }
+}
+
+// Evaluator::create precomputes the decision frame, the cell boxes' sin/cos enclosures and the
+// snapshot boundaries (CurrentModel::create): it holds a guard, so an evaluator created by a caller
+// in a directed rounding mode or with FTZ/DAZ evaluates every route to the very bits of one created
+// in the default environment (before the guard, the boxes followed the caller's mode: still
+// enclosures, other bits; EvaluatorTimeVarying.OneSnapshotIsBitIdenticalToTheSnapshotEvaluator
+// failed in the hostile-FP run).
+TEST(Evaluator, CreateDoesNotDependOnTheCallersFpEnvironment) {
+  testing::SyntheticOptions small;  // a coarser grid keeps the 4 creations per map cheap
+  small.nx = small.ny = 16;
+  small.cell_m = 27750.0;
+  for (const auto& env : {testing::make_synthetic_environment(), testing::make_time_varying_environment(small, 4)}) {
+    auto reference = Evaluator::create(env, {});
+    ASSERT_TRUE(reference);
+    auto ws = reference->make_workspace();
+    for (const testing::HostileFpEnvironment& e : testing::kHostileFpEnvironments) {
+      if (!e.flush_denormals) continue;  // each of these is also a directed rounding mode (time)
+      auto ev = testing::in_fp_environment(e, [&] { return Evaluator::create(env, {}); });
+      ASSERT_TRUE(ev) << e.name;
+      auto ws2 = ev->make_workspace();
+      EXPECT_EQ(ev->decision_upper_bounds(), reference->decision_upper_bounds()) << e.name;
+      RandomStream rs(auvplan::testing::test_seed("Evaluator.CreateCallerFpEnvironment"));
+      for (int n = 0; n < 20; ++n) {
+        const std::vector<double> d = testing::random_decision(*reference, rs);
+        const EvaluationResult& a = reference->evaluate(d, ws);
+        const EvaluationResult& b = ev->evaluate(d, ws2);
+        EXPECT_EQ(a.time_s, b.time_s) << e.name << " route " << n;
+        EXPECT_EQ(a.danger, b.danger) << e.name << " route " << n;
+        EXPECT_EQ(a.min_clearance_m, b.min_clearance_m) << e.name << " route " << n;
+        EXPECT_EQ(a.constraint_violation, b.constraint_violation) << e.name << " route " << n;
+      }
     }
   }
 }

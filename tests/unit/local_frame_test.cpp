@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "support/hostile_fp.hpp"
 #include "support/test_seed.hpp"
 
 namespace auvplan {
@@ -99,6 +100,60 @@ TEST(LocalFrame, InnerRegionLiesInsideTheGeographicBox) {
   // The box loses little: Map 2 is about 370 x 445 km.
   EXPECT_GT(r.max_x_m - r.min_x_m, 350e3);
   EXPECT_GT(r.max_y_m - r.min_y_m, 440e3);
+}
+
+// Every public function of the frame holds an FpEnvironmentGuard: a caller in a directed rounding
+// mode, with or without FTZ/DAZ, gets the very doubles of the default environment (without the
+// guards, the origin's northing and every projected point moved by ulps, which changed a mesh
+// vertex of MeshSeabed.GeographicVerticesArePutIntoTheLocalFrame in the hostile-FP run).
+TEST(LocalFrame, ConversionsDoNotDependOnTheCallersFpEnvironment) {
+  RandomStream rng(testing::test_seed("LocalFrame.CallerFpEnvironment"));
+  for (const GeoBox& box : {kMap1, kMap2}) {
+    const double lon0 = 0.5 * (box.lon_min_deg + box.lon_max_deg);
+    const double lat0 = 0.5 * (box.lat_min_deg + box.lat_max_deg) + 0.123456789;
+    auto frame = LocalFrame::create(lon0, lat0);
+    ASSERT_TRUE(frame);
+    const RegionBox region = frame->inner_region(box, 0.0, 1500.0);
+    const FrameDistortion distortion = frame->distortion(box, 4);
+    for (int n = 0; n < 50; ++n) {
+      const GeoPoint g{rng.uniform(box.lon_min_deg, box.lon_max_deg), rng.uniform(box.lat_min_deg, box.lat_max_deg),
+                       rng.uniform(0.0, 1500.0)};
+      const Vec3 local = frame->to_local(g);
+      const GeoPoint back = frame->to_geographic(local);
+      const double gamma = frame->convergence_deg(g.lon_deg, g.lat_deg);
+      const double k = frame->point_scale(g.lon_deg, g.lat_deg);
+      for (const testing::HostileFpEnvironment& e : testing::kHostileFpEnvironments) {
+        struct Results {
+          Expected<LocalFrame> frame;
+          Vec3 local;
+          GeoPoint back;
+          double gamma, k;
+          RegionBox region;
+          FrameDistortion distortion;
+        };
+        const Results r = testing::in_fp_environment(e, [&] {
+          auto f = LocalFrame::create(lon0, lat0);
+          const Vec3 l = f ? f->to_local(g) : Vec3{};
+          return Results{f, l, f ? f->to_geographic(local) : GeoPoint{},
+                         f ? f->convergence_deg(g.lon_deg, g.lat_deg) : 0.0, f ? f->point_scale(g.lon_deg, g.lat_deg) : 0.0,
+                         f && n == 0 ? f->inner_region(box, 0.0, 1500.0) : region,
+                         f && n == 0 ? f->distortion(box, 4) : distortion};
+        });
+        ASSERT_TRUE(r.frame) << e.name;
+        EXPECT_EQ(r.local.x, local.x) << e.name << " case " << n;
+        EXPECT_EQ(r.local.y, local.y) << e.name << " case " << n;
+        EXPECT_EQ(r.local.z, local.z) << e.name << " case " << n;
+        EXPECT_EQ(r.back.lon_deg, back.lon_deg) << e.name << " case " << n;
+        EXPECT_EQ(r.back.lat_deg, back.lat_deg) << e.name << " case " << n;
+        EXPECT_EQ(r.gamma, gamma) << e.name << " case " << n;
+        EXPECT_EQ(r.k, k) << e.name << " case " << n;
+        EXPECT_EQ(r.region.min_x_m, region.min_x_m) << e.name;
+        EXPECT_EQ(r.region.max_y_m, region.max_y_m) << e.name;
+        EXPECT_EQ(r.distortion.measured_max_relative_error, distortion.measured_max_relative_error) << e.name;
+        EXPECT_EQ(r.distortion.scale_max, distortion.scale_max) << e.name;
+      }
+    }
+  }
 }
 
 TEST(LocalFrame, RejectsNonFiniteAndPolarOrigins) {

@@ -6,6 +6,7 @@
 
 #include "auvplan/optimise/interval_order.hpp"
 #include "optimise/dominance_keys.hpp"
+#include "support/hostile_fp.hpp"
 #include "support/test_seed.hpp"
 
 namespace auvplan::optimise {
@@ -112,6 +113,30 @@ TEST(ExactSign, DecidesSumsThatRoundingGetsWrong) {
   // 0.1 + 0.3 < 0.2 + 0.2 exactly in binary64 (0.4000000000000000028 < 0.4000000000000000222).
   EXPECT_EQ(exact_sign_of_sum(0.1, 0.3, -0.2, -0.2), -1);
   EXPECT_EQ(exact_sign_of_sum(HUGE_VAL, 0.0, 0.0, 0.0), 1);
+}
+
+// The expansion is error-free only in round-to-nearest (TwoSum), so exact_sign_of_sum holds a guard:
+// in every directed mode, with or without FTZ/DAZ, it still decides cancellations whose exact
+// sign is known by construction: big + small - big - (small moved by k ulps) has the sign of -k.
+TEST(ExactSign, IsExactWhateverTheCallersFpEnvironment) {
+  RandomStream rng(testing::test_seed("ExactSign.CallerFpEnvironment"));
+  const std::uint64_t cases = testing::scaled_cases(2000);
+  for (std::uint64_t c = 0; c < cases; ++c) {
+    const double big = std::ldexp(rng.uniform(1.0, 2.0), static_cast<int>(rng.uniform_index(80)));
+    const double small = std::ldexp(rng.uniform(1.0, 2.0), -static_cast<int>(rng.uniform_index(80)));
+    const int k = static_cast<int>(rng.uniform_index(5)) - 2;  // -2 .. 2 ulps
+    double moved = small;
+    for (int step = 0; step < (k < 0 ? -k : k); ++step) moved = std::nextafter(moved, k < 0 ? 0.0 : 4.0);
+    const int expected = k > 0 ? -1 : (k < 0 ? 1 : 0);
+    const bool sign_flip = rng.uniform01() < 0.5;
+    const double s = sign_flip ? -1.0 : 1.0;
+    for (const testing::HostileFpEnvironment& e : testing::kHostileFpEnvironments) {
+      const int got = testing::in_fp_environment(e, [&] { return exact_sign_of_sum(s * big, s * small, -s * big, -s * moved); });
+      ASSERT_EQ(got, sign_flip ? -expected : expected) << e.name << " big " << big << " small " << small << " k " << k;
+      const int hand = testing::in_fp_environment(e, [] { return exact_sign_of_sum(0.1, 0.3, -0.2, -0.2); });
+      ASSERT_EQ(hand, -1) << e.name;
+    }
+  }
 }
 
 TEST(Dominance, DefaultEqualsMidpointParetoDominanceOnRandomIntervals) {
