@@ -20,6 +20,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
 
+#include "off_file_check.hpp"
 #include "triangle_mesh_data.hpp"
 
 namespace auvplan {
@@ -352,6 +353,11 @@ Expected<TriangleMesh> TriangleMesh::read_file(const std::string& path) {
   if (extension == "ply") {
     if (const std::string problem = ply_header_problem(path); !problem.empty()) {
       return fail(ErrorCode::file_format, problem, path, "header");
+    }
+  }
+  if (extension == "off") {
+    if (auto problem = mesh_detail::off_file_problem(path)) {
+      return fail(ErrorCode::file_format, problem->message, path, problem->field);
     }
   }
   std::vector<Epick::Point_3> points;

@@ -23,6 +23,11 @@ for arg in "$@"; do
   esac
 done
 mkdir -p "$build"
+# ccache (when installed) makes a re-run after a small change cheap; it caches the .gcno notes too.
+launcher=()
+if command -v ccache > /dev/null; then
+  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 # The hostile-FP object goes onto the link line of every C++ executable (not into the C compiler
 # checks, which link without libstdc++).
 extra_libraries=""
@@ -36,7 +41,8 @@ if ((rebuild)); then
     -DCMAKE_CXX_FLAGS_COVERAGE="-O1 --coverage -DNDEBUG" -DCMAKE_C_FLAGS_COVERAGE="-O1 --coverage -DNDEBUG" \
     -DCMAKE_EXE_LINKER_FLAGS="--coverage" -DCMAKE_SHARED_LINKER_FLAGS="--coverage" \
     -DCMAKE_CXX_STANDARD_LIBRARIES="$extra_libraries" \
-    -DAUVPLAN_BUILD_BENCHMARKS=OFF -DAUVPLAN_SHARED_DATA_DIR="${AUVPLAN_SHARED_DATA_DIR:-$here/../shared/data}"
+    -DAUVPLAN_BUILD_BENCHMARKS=OFF -DAUVPLAN_SHARED_DATA_DIR="${AUVPLAN_SHARED_DATA_DIR:-$here/../shared/data}" \
+    "${launcher[@]}"
   cmake --build "$build" -j "$jobs"
 fi
 find "$build" -name '*.gcda' -delete
