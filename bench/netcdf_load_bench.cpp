@@ -1,24 +1,36 @@
 // Load time and memory of the NetCDF readers on synthetic files generated at bench time in /tmp:
-// a 2000 x 2000 bathymetry grid (float32, GEBCO-like) and a 500 x 500 x 50 current grid (int16
-// packed uo/vo with fill below a synthetic seabed, CMEMS-like). Each reader runs beside the plain
-// baseline of the same bytes: nc_get_vara_double of the same variables into double vectors, with no
-// CF processing. Memory: the loaded structures against the raw data size (values x 8 bytes, the
-// contract's double), and the process's peak-RSS growth during one load.
+// a 2000 x 2000 bathymetry grid (float32, GEBCO-like, 1/480 degree) and a 500 x 500 x 50 current
+// grid (int16 packed uo/vo with fill below a synthetic seabed, CMEMS-like, 1/120 degree), both over
+// the same 4.2 x 4.2 degree box. Each reader runs beside the plain baseline of the same bytes:
+// nc_get_vara_double of the same variables into double vectors, with no CF processing. Memory: the
+// loaded structures against the raw data size (values x 8 bytes, the contract's double), and the
+// process's peak-RSS growth during one load; then the whole load into the evaluator's model (read
+// + build, and build_environment of a scenario on both files), and what Evaluator::create adds.
+// Every memory measurement runs in its own forked child, so that no heap left by an earlier one is
+// reused (the peaks would be too low).
 //
 // Run: build/bench/bench_netcdf_load --benchmark_min_time=0.5
 // Numbers and the command are recorded in docs/performance-data.md.
 #include <benchmark/benchmark.h>
 #include <netcdf.h>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
+#include "auvplan/environment/environment_builder.hpp"
+#include "auvplan/evaluation/evaluator.hpp"
+#include "auvplan/evaluation/scenario_options.hpp"
 #include "auvplan/io/netcdf_reader.hpp"
 #include "io/netcdf_file.hpp"
 
@@ -117,7 +129,7 @@ void write_currents() {
   std::vector<double> depth(kCurNZ);
   for (std::size_t k = 0; k < kCurNZ; ++k) depth[k] = 5000.0 * std::pow(static_cast<double>(k) / (kCurNZ - 1), 2.0);
   check(f.write_doubles(vz, {0}, {kCurNZ}, depth.data()));
-  const auto lat = axis(kCurNY, 0.0, 1.0 / 12.0), lon = axis(kCurNX, 10.0, 1.0 / 12.0);
+  const auto lat = axis(kCurNY, 0.0, 1.0 / 120.0), lon = axis(kCurNX, 10.0, 1.0 / 120.0);
   check(f.write_doubles(vy, {0}, {kCurNY}, lat.data()));
   check(f.write_doubles(vx, {0}, {kCurNX}, lon.data()));
   std::vector<double> slab(kCurNY * kCurNX);
@@ -159,20 +171,61 @@ std::size_t grid_bytes(const GeoHorizontalGrid& g) {
 }
 
 struct MemoryReport {
-  double loaded_over_raw = 0.0;
-  double peak_rss_over_raw = -1.0;
+  double loaded_over_raw = 0.0;     // the structure's own bytes (vector capacities) / raw
+  double peak_rss_over_raw = -1.0;  // peak RSS growth during the work / raw (-1: not measurable)
+  double wall_s = 0.0;
+  double cpu_s = 0.0;
 };
 
-template <class Load, class Bytes>
-MemoryReport measure_memory(Load load, Bytes bytes, double raw_bytes) {
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// Runs `work` (returns the bytes of what it built) in a forked child and reports its peak-RSS
+// growth, structure size, wall and CPU time. `prepare` runs in the child before the peak is reset
+// (e.g. the Environment that Evaluator::create is measured on).
+template <class Prepare, class Work>
+MemoryReport in_child(Prepare prepare, Work work, double raw_bytes) {
+  int fds[2];
+  if (pipe(fds) != 0) return {};
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    auto state = prepare();
+    MemoryReport r;
+    const bool can_reset = reset_peak();
+    const long before = status_kb("VmRSS:");
+    const auto wall0 = std::chrono::steady_clock::now();
+    const double cpu0 = cpu_seconds();
+    const double bytes = work(state);
+    r.cpu_s = cpu_seconds() - cpu0;
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const long peak = status_kb("VmHWM:");
+    r.loaded_over_raw = bytes / raw_bytes;
+    if (can_reset && before > 0 && peak > 0) r.peak_rss_over_raw = static_cast<double>(peak - before) * 1024.0 / raw_bytes;
+    const ssize_t written = write(fds[1], &r, sizeof r);
+    _exit(written == static_cast<ssize_t>(sizeof r) ? 0 : 1);
+  }
+  close(fds[1]);
   MemoryReport r;
-  const bool can_reset = reset_peak();
-  const long before = status_kb("VmRSS:");
-  auto data = load();
-  const long peak = status_kb("VmHWM:");
-  r.loaded_over_raw = static_cast<double>(bytes(data)) / raw_bytes;
-  if (can_reset && before > 0 && peak > 0) r.peak_rss_over_raw = static_cast<double>(peak - before) * 1024.0 / raw_bytes;
+  const ssize_t got = pid > 0 ? read(fds[0], &r, sizeof r) : -1;
+  close(fds[0]);
+  int status = 0;
+  if (pid > 0) waitpid(pid, &status, 0);
+  if (got != static_cast<ssize_t>(sizeof r) || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::fprintf(stderr, "memory measurement failed in the child process\n");
+    std::exit(2);
+  }
   return r;
+}
+template <class Work>
+MemoryReport in_child(Work work, double raw_bytes) {
+  return in_child([] { return 0; }, [&](int) { return work(); }, raw_bytes);
 }
 
 GeoBathymetry load_bathymetry() {
@@ -234,18 +287,81 @@ BENCHMARK(BM_ReadBathymetry2000x2000_plainNetcdf)->Unit(benchmark::kMillisecond)
 BENCHMARK(BM_ReadCurrents500x500x50_auvplan)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReadCurrents500x500x50_plainNetcdf)->Unit(benchmark::kMillisecond);
 
+// ---- the whole load: file -> the evaluator's model ----------------------------------------------
+
+const GeoBox kRegionBox{10.1, 14.0, 0.1, 4.0};  // inside both files (lon 10-14.16, lat 0-4.16)
+
+LocalFrame bench_frame() { return check(LocalFrame::create(0.5 * (kRegionBox.lon_min_deg + kRegionBox.lon_max_deg),
+                                                            0.5 * (kRegionBox.lat_min_deg + kRegionBox.lat_max_deg))); }
+
+double current_grid_bytes(const CurrentGrid& g) { return static_cast<double>(g.memory_bytes()); }
+
+// A scenario on both generated files: 500 x 500 local current cells, 2000 x 2000 seabed nodes.
+Scenario bench_scenario() {
+  Scenario sc;
+  sc.name = "bench";
+  sc.source = "bench";
+  sc.region = kRegionBox;
+  sc.depth_min_m = 0.0;
+  sc.depth_max_m = 400.0;
+  sc.start = {10.42, 0.42, 10.0};
+  sc.end = {13.75, 3.75, 10.0};
+  sc.currents.kind = CurrentSourceKind::files;
+  sc.currents.files = {kCurrentsPath};
+  sc.currents.nx = kCurNX;
+  sc.currents.ny = kCurNY;
+  sc.bathymetry.kind = BathymetrySourceKind::file;
+  sc.bathymetry.file = kBathyPath;
+  sc.bathymetry.nx = kBathyN;
+  sc.bathymetry.ny = kBathyN;
+  return sc;
+}
+
+void print_load(const char* what, const MemoryReport& r, const char* model) {
+  std::printf("whole load: %-58s peak RSS growth/raw = %.3f, %s/raw = %.3f, wall %.2f s, CPU %.2f s\n", what,
+              r.peak_rss_over_raw, model, r.loaded_over_raw, r.wall_s, r.cpu_s);
+}
+
+void report_whole_loads() {
+  const LocalFrame frame = bench_frame();
+  const RegionBox region = frame.inner_region(kRegionBox, 0.0, 400.0);
+  print_load("currents: read_currents + current_grid_from_geo", in_child([&] {
+    GeoCurrentData data = load_currents();
+    const CurrentGrid g = check(current_grid_from_geo(data, frame, region, kCurNX, kCurNY, CurrentUncertainty{}));
+    return current_grid_bytes(g);
+  }, kCurrentsRawBytes), "grid");
+  print_load("bathymetry: read_bathymetry + height_field_from_geo", in_child([&] {
+    GeoBathymetry b = load_bathymetry();
+    const HeightField hf = check(height_field_from_geo(b, frame, region, kBathyN, kBathyN, ResampleMode::conservative_max, 10.0));
+    return static_cast<double>(vector_bytes(hf.elevations_m()));
+  }, kBathyRawBytes), "height field");
+  const Scenario sc = bench_scenario();
+  print_load("build_environment (both files; raw = currents + bathymetry)", in_child([&] {
+    const Environment env = check(build_environment(sc));
+    return current_grid_bytes(env.currents) + static_cast<double>(vector_bytes(env.seabed->elevations_m()));
+  }, kCurrentsRawBytes + kBathyRawBytes), "model");
+  print_load("Evaluator::create on that environment (raw = currents)", in_child([&] {
+    return std::make_shared<const Environment>(check(build_environment(sc)));
+  }, [&](const std::shared_ptr<const Environment>& env) {
+    const Evaluator ev = check(Evaluator::create(env, evaluator_options_for(sc)));
+    return 0.0;
+  }, kCurrentsRawBytes), "-");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   write_bathymetry();
   write_currents();
-  // Memory first, in a quiet process (before the benchmarks grow the heap).
-  const MemoryReport bathy = measure_memory(load_bathymetry, [](const GeoBathymetry& b) {
-    return vector_bytes(b.elevation_m) + grid_bytes(b.grid);
+  // Memory first, each in its own child process (before the benchmarks grow the heap).
+  const MemoryReport bathy = in_child([] {
+    const GeoBathymetry b = load_bathymetry();
+    return static_cast<double>(vector_bytes(b.elevation_m) + grid_bytes(b.grid));
   }, kBathyRawBytes);
-  const MemoryReport cur = measure_memory(load_currents, [](const GeoCurrentData& c) {
-    return vector_bytes(c.east_mps) + vector_bytes(c.north_mps) + vector_bytes(c.depth_m) + vector_bytes(c.time_s) +
-           grid_bytes(c.grid);
+  const MemoryReport cur = in_child([] {
+    const GeoCurrentData c = load_currents();
+    return static_cast<double>(vector_bytes(c.east_mps) + vector_bytes(c.north_mps) + vector_bytes(c.depth_m) +
+                               vector_bytes(c.time_s) + grid_bytes(c.grid));
   }, kCurrentsRawBytes);
   std::printf("memory: bathymetry 2000x2000: loaded/raw = %.4f, peak RSS growth/raw = %.3f\n", bathy.loaded_over_raw,
               bathy.peak_rss_over_raw);
@@ -255,6 +371,7 @@ int main(int argc, char** argv) {
               kBathyRawBytes / 1e6, kCurrentsRawBytes / 1e6,
               static_cast<double>(std::filesystem::file_size(kBathyPath)) / 1e6,
               static_cast<double>(std::filesystem::file_size(kCurrentsPath)) / 1e6);
+  report_whole_loads();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

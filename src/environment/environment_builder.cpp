@@ -233,44 +233,82 @@ Expected<HeightField> height_field_from_geo(const GeoBathymetry& bathymetry, con
                              (region.max_y_m - region.min_y_m) / static_cast<double>(ny - 1), nx, ny, std::move(*values));
 }
 
+namespace {
+
+// The fill-mask seabed rule, fed slab by slab in increasing level order, so that the level-by-level
+// build (build_environment) and bathymetry_from_fill_mask share one implementation. Per column:
+// `deepest` is the deepest level so far that is valid at every time with every level above it.
+class FillMaskSeabed {
+ public:
+  FillMaskSeabed(std::size_t nx, std::size_t ny, std::size_t nz, std::size_t nt)
+      : nx_(nx), ny_(ny), nz_(nz), nt_(nt), deepest_(nx * ny, kNone), open_(nx * ny, true) {}
+
+  // Levels [first, first + count) at every time, laid out as GeoCurrentData with nz = count.
+  void add_levels(const std::vector<double>& east, const std::vector<double>& north, std::size_t first,
+                  std::size_t count) {
+    const std::size_t plane = nx_ * ny_;
+    for (std::size_t k = 0; k < count; ++k) {
+      for (std::size_t c = 0; c < plane; ++c) {
+        if (!open_[c]) continue;
+        bool valid = true;
+        for (std::size_t t = 0; t < nt_ && valid; ++t) {
+          const std::size_t idx = (t * count + k) * plane + c;
+          valid = std::isfinite(east[idx]) && std::isfinite(north[idx]);
+        }
+        if (valid) {
+          deepest_[c] = first + k;
+        } else {
+          open_[c] = false;
+        }
+      }
+    }
+    levels_seen_ = first + count;
+  }
+
+  Expected<GeoBathymetry> result(const GeoCurrentData& axes) const {
+    const std::string source = source_of(axes.provenance);
+    if (levels_seen_ != nz_) {
+      return fail(ErrorCode::internal, "the fill mask did not see every depth level", source, "currents");
+    }
+    GeoBathymetry out;
+    out.grid = axes.grid;
+    out.provenance = axes.provenance;
+    out.provenance.assumptions.push_back(
+        "seabed from the current fill mask: depth of the deepest level valid at every snapshot with all levels above "
+        "it (the shallowest seabed the mask allows)");
+    out.elevation_m.assign(nx_ * ny_, std::nan(""));
+    std::size_t water = 0;
+    for (std::size_t c = 0; c < nx_ * ny_; ++c) {
+      if (deepest_[c] == kNone) continue;
+      out.elevation_m[c] = -axes.depth_m[deepest_[c]];
+      ++water;
+    }
+    if (water == 0) return fail(ErrorCode::invalid_data, "the current data has no valid (water) column", source, "");
+    return out;
+  }
+
+ private:
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::size_t nx_, ny_, nz_, nt_;
+  std::size_t levels_seen_ = 0;
+  std::vector<std::size_t> deepest_;
+  std::vector<bool> open_;
+};
+
+}  // namespace
+
 Expected<GeoBathymetry> bathymetry_from_fill_mask(const GeoCurrentData& currents) {
   const FpEnvironmentGuard guard;
-  const std::string source = source_of(currents.provenance);
   const std::size_t nx = currents.grid.nx, ny = currents.grid.ny, nz = currents.depth_m.size();
   const std::size_t nt = currents.time_s.size();
   if (nx == 0 || ny == 0 || nz == 0 || nt == 0 || currents.east_mps.size() != nt * nz * ny * nx ||
       currents.north_mps.size() != currents.east_mps.size()) {
-    return fail(ErrorCode::invalid_data, "current data is empty or its size does not match its axes", source,
-                currents.provenance.variable);
+    return fail(ErrorCode::invalid_data, "current data is empty or its size does not match its axes",
+                source_of(currents.provenance), currents.provenance.variable);
   }
-  GeoBathymetry out;
-  out.grid = currents.grid;
-  out.provenance = currents.provenance;
-  out.provenance.assumptions.push_back(
-      "seabed from the current fill mask: depth of the deepest level valid at every snapshot with all levels above it "
-      "(the shallowest seabed the mask allows)");
-  out.elevation_m.assign(nx * ny, std::nan(""));
-  std::size_t water = 0;
-  for (std::size_t j = 0; j < ny; ++j) {
-    for (std::size_t i = 0; i < nx; ++i) {
-      std::size_t deepest = nz;  // none
-      for (std::size_t k = 0; k < nz; ++k) {
-        bool valid = true;
-        for (std::size_t t = 0; t < nt && valid; ++t) {
-          const std::size_t idx = ((t * nz + k) * ny + j) * nx + i;
-          valid = std::isfinite(currents.east_mps[idx]) && std::isfinite(currents.north_mps[idx]);
-        }
-        if (!valid) break;
-        deepest = k;
-      }
-      if (deepest < nz) {
-        out.elevation_m[j * nx + i] = -currents.depth_m[deepest];
-        ++water;
-      }
-    }
-  }
-  if (water == 0) return fail(ErrorCode::invalid_data, "the current data has no valid (water) column", source, "");
-  return out;
+  FillMaskSeabed mask(nx, ny, nz, nt);
+  mask.add_levels(currents.east_mps, currents.north_mps, 0, nz);
+  return mask.result(currents);
 }
 
 // ---- currents ----------------------------------------------------------------------------------
@@ -310,9 +348,10 @@ std::optional<IndexWindow> region_window(const detail::SourceGridLocator& locato
                      clampi(std::floor(fj_lo) - 2.0, locator.ny()), clampi(std::ceil(fj_hi) + 2.0, locator.ny())};
 }
 
-GeoCurrentData cut_currents(const GeoCurrentData& d, const IndexWindow& w) {
+// The axes of `d` (grid, depths, times, provenance; no values) cut to the index window.
+GeoCurrentData cut_axes(const GeoCurrentData& d, const IndexWindow& w) {
   GeoCurrentData out;
-  const std::size_t nx = d.grid.nx, ny = d.grid.ny, nz = d.depth_m.size(), nt = d.time_s.size();
+  const std::size_t nx = d.grid.nx, ny = d.grid.ny;
   const std::size_t cx = w.i1 - w.i0 + 1, cy = w.j1 - w.j0 + 1;
   out.grid = d.grid;
   out.grid.nx = cx;
@@ -345,23 +384,60 @@ GeoCurrentData cut_currents(const GeoCurrentData& d, const IndexWindow& w) {
   out.depth_m = d.depth_m;
   out.time_s = d.time_s;
   out.provenance = d.provenance;
-  out.east_mps.reserve(nt * nz * cy * cx);
-  out.north_mps.reserve(nt * nz * cy * cx);
-  for (std::size_t t = 0; t < nt; ++t)
-    for (std::size_t k = 0; k < nz; ++k)
-      for (std::size_t j = w.j0; j <= w.j1; ++j) {
-        const std::size_t row = ((t * nz + k) * ny + j) * nx;
-        out.east_mps.insert(out.east_mps.end(), d.east_mps.begin() + static_cast<std::ptrdiff_t>(row + w.i0),
-                            d.east_mps.begin() + static_cast<std::ptrdiff_t>(row + w.i1 + 1));
-        out.north_mps.insert(out.north_mps.end(), d.north_mps.begin() + static_cast<std::ptrdiff_t>(row + w.i0),
-                             d.north_mps.begin() + static_cast<std::ptrdiff_t>(row + w.i1 + 1));
-      }
   return out;
 }
 
-Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, const LocalFrame& frame,
-                                             const RegionBox& region, std::size_t nx, std::size_t ny,
-                                             const CurrentUncertainty& unc);
+// Values of levels [first, first + count) at every time (layout of GeoCurrentData with nz = count)
+// inside the index window, from `values` laid out on the whole (nx, ny) grid with `nz` levels, of
+// which `values` holds levels [values_first, values_first + values_levels).
+void cut_level_values(const std::vector<double>& values, std::size_t nx, std::size_t ny, std::size_t nt,
+                      std::size_t values_first, std::size_t values_levels, std::size_t first, std::size_t count,
+                      const IndexWindow& w, std::vector<double>& out) {
+  const std::size_t cx = w.i1 - w.i0 + 1, cy = w.j1 - w.j0 + 1;
+  out.clear();
+  out.reserve(nt * count * cy * cx);
+  for (std::size_t t = 0; t < nt; ++t)
+    for (std::size_t k = first; k < first + count; ++k)
+      for (std::size_t j = w.j0; j <= w.j1; ++j) {
+        const std::size_t row = ((t * values_levels + (k - values_first)) * ny + j) * nx;
+        out.insert(out.end(), values.begin() + static_cast<std::ptrdiff_t>(row + w.i0),
+                   values.begin() + static_cast<std::ptrdiff_t>(row + w.i1 + 1));
+      }
+}
+
+// Levels [first, first + count) at every time, in the layout of GeoCurrentData with nz = count.
+struct LevelValues {
+  std::vector<double> east_mps, north_mps;
+};
+using LevelReader = std::function<Expected<LevelValues>(std::size_t first, std::size_t count)>;
+
+// Levels per slab of at most slab_bytes of source values (both components, every time), at least one.
+std::size_t levels_per_slab(std::size_t slab_bytes, std::size_t nodes_per_level_all_times, std::size_t nz) {
+  const std::size_t level_bytes = std::max<std::size_t>(1, 2 * sizeof(double) * nodes_per_level_all_times);
+  return std::clamp<std::size_t>(slab_bytes / level_bytes, 1, std::max<std::size_t>(1, nz));
+}
+
+Expected<CurrentGrid> current_grid_in_window(const FpEnvironmentGuard& guard, const GeoCurrentData& axes,
+                                             const LevelReader& read_levels, std::size_t slab_levels,
+                                             const LocalFrame& frame, const RegionBox& region, std::size_t nx,
+                                             std::size_t ny, const CurrentUncertainty& unc);
+
+// The window of the source that holds the region (the whole grid if none is smaller).
+IndexWindow source_window(const GeoCurrentData& axes, const LocalFrame& frame, const RegionBox& region) {
+  IndexWindow whole{0, axes.grid.nx == 0 ? 0 : axes.grid.nx - 1, 0, axes.grid.ny == 0 ? 0 : axes.grid.ny - 1};
+  auto locator = detail::SourceGridLocator::create(axes.grid, source_of(axes.provenance));
+  if (!locator) return whole;  // reported by the build
+  if (auto w = region_window(*locator, frame, region)) {
+    if (w->i1 > w->i0 && w->j1 > w->j0 && (w->i1 - w->i0 + 1 < axes.grid.nx || w->j1 - w->j0 + 1 < axes.grid.ny)) {
+      return *w;
+    }
+  }
+  return whole;
+}
+
+bool axes_are_usable(const GeoCurrentData& axes) {
+  return axes.grid.nx > 0 && axes.grid.ny > 0 && !axes.depth_m.empty() && !axes.time_s.empty();
+}
 
 }  // namespace
 
@@ -369,35 +445,73 @@ Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, cons
                                             const RegionBox& region, std::size_t nx, std::size_t ny,
                                             const CurrentUncertainty& unc) {
   const FpEnvironmentGuard guard;
-  const std::string source = source_of(currents.provenance);
-  const std::size_t n = currents.grid.nx * currents.grid.ny * currents.depth_m.size() * currents.time_s.size();
-  if (n > 0 && currents.east_mps.size() == n && currents.north_mps.size() == n) {
-    // Work on the part of the source that holds the region: less time and memory for big files.
-    auto locator = detail::SourceGridLocator::create(currents.grid, source);
-    if (locator) {
-      if (auto w = region_window(*locator, frame, region)) {
-        if (w->i1 > w->i0 && w->j1 > w->j0 && (w->i1 - w->i0 + 1 < currents.grid.nx || w->j1 - w->j0 + 1 < currents.grid.ny)) {
-          return current_grid_in_window(cut_currents(currents, *w), frame, region, nx, ny, unc);
-        }
-      }
-    }
-  }
-  return current_grid_in_window(currents, frame, region, nx, ny, unc);
-}
-
-namespace {
-
-Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, const LocalFrame& frame,
-                                             const RegionBox& region, std::size_t nx, std::size_t ny,
-                                             const CurrentUncertainty& unc) {
-  const std::string source = source_of(currents.provenance);
   const std::size_t snx = currents.grid.nx, sny = currents.grid.ny, snz = currents.depth_m.size();
   const std::size_t snt = currents.time_s.size();
   if (snx == 0 || sny == 0 || snz == 0 || snt == 0 || currents.east_mps.size() != snt * snz * sny * snx ||
       currents.north_mps.size() != currents.east_mps.size()) {
-    return fail(ErrorCode::invalid_data, "current data is empty or its size does not match its axes", source,
-                currents.provenance.variable);
+    return fail(ErrorCode::invalid_data, "current data is empty or its size does not match its axes",
+                source_of(currents.provenance), currents.provenance.variable);
   }
+  // Work on the part of the source that holds the region (less time and memory for big files),
+  // copied one slab of levels at a time: the window is never copied whole.
+  const IndexWindow w = source_window(currents, frame, region);
+  const GeoCurrentData axes = cut_axes(currents, w);
+  const LevelReader read = [&](std::size_t first, std::size_t count) -> Expected<LevelValues> {
+    LevelValues v;
+    cut_level_values(currents.east_mps, snx, sny, snt, 0, snz, first, count, w, v.east_mps);
+    cut_level_values(currents.north_mps, snx, sny, snt, 0, snz, first, count, w, v.north_mps);
+    return v;
+  };
+  return current_grid_in_window(guard, axes, read,
+                                levels_per_slab(CurrentLevelSource{}.slab_bytes, axes.grid.nx * axes.grid.ny * snt, snz),
+                                frame, region, nx, ny, unc);
+}
+
+Expected<CurrentGrid> current_grid_from_levels(const CurrentLevelSource& source, const LocalFrame& frame,
+                                               const RegionBox& region, std::size_t nx, std::size_t ny,
+                                               const CurrentUncertainty& unc) {
+  const FpEnvironmentGuard guard;
+  const GeoCurrentData& whole = source.axes;
+  const std::string name = source_of(whole.provenance);
+  if (!axes_are_usable(whole) || !source.read_levels) {
+    return fail(ErrorCode::invalid_data, "current data is empty or its size does not match its axes", name,
+                whole.provenance.variable);
+  }
+  const std::size_t snx = whole.grid.nx, sny = whole.grid.ny, snz = whole.depth_m.size(), snt = whole.time_s.size();
+  const IndexWindow w = source_window(whole, frame, region);
+  const GeoCurrentData axes = cut_axes(whole, w);
+  const LevelReader read = [&](std::size_t first, std::size_t count) -> Expected<LevelValues> {
+    auto slab = source.read_levels(first, count);
+    if (!slab) return Unexpected(slab.error());
+    const std::size_t n = snt * count * sny * snx;
+    if (slab->grid.nx != snx || slab->grid.ny != sny || slab->time_s.size() != snt ||
+        slab->depth_m.size() != count || slab->east_mps.size() != n || slab->north_mps.size() != n) {
+      return fail(ErrorCode::invalid_data,
+                  "levels " + std::to_string(first) + " .. " + std::to_string(first + count) +
+                      " (exclusive) of the currents do not match the grid, levels and times of the data",
+                  name, whole.provenance.variable);
+    }
+    LevelValues v;
+    cut_level_values(slab->east_mps, snx, sny, snt, first, count, first, count, w, v.east_mps);
+    cut_level_values(slab->north_mps, snx, sny, snt, first, count, first, count, w, v.north_mps);
+    return v;
+  };
+  // Slabs sized on the source's whole level: that is what each read holds.
+  return current_grid_in_window(guard, axes, read, levels_per_slab(source.slab_bytes, snx * sny * snt, snz), frame,
+                                region, nx, ny, unc);
+}
+
+namespace {
+
+// `currents` holds the axes (no values) of the source window; read_levels gives its values, slab by
+// slab (every level once, in increasing order, `slab_levels` at a time).
+Expected<CurrentGrid> current_grid_in_window(const FpEnvironmentGuard& guard, const GeoCurrentData& currents,
+                                             const LevelReader& read_levels, std::size_t slab_levels,
+                                             const LocalFrame& frame, const RegionBox& region, std::size_t nx,
+                                             std::size_t ny, const CurrentUncertainty& unc) {
+  const std::string source = source_of(currents.provenance);
+  const std::size_t snx = currents.grid.nx, sny = currents.grid.ny, snz = currents.depth_m.size();
+  const std::size_t snt = currents.time_s.size();
   for (std::size_t k = 0; k < snz; ++k) {
     if (!std::isfinite(currents.depth_m[k]) || currents.depth_m[k] < 0.0 ||
         (k > 0 && !(currents.depth_m[k] > currents.depth_m[k - 1]))) {
@@ -460,17 +574,20 @@ Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, con
     }
   }
   const std::size_t out_nt = varying ? snt : 1;
-  // The boxes of depth level k; in mode varying those of output snapshot `snapshot` (the paper's box
-  // at that time).
-  auto level_boxes = [&](std::size_t k, std::size_t snapshot) -> Expected<GeoCurrentEnvelope> {
+  // The boxes of the level in `level`; in mode varying those of output snapshot `snapshot` (the
+  // paper's box at that time).
+  // Copies level k (index `in_slab` of the slab) into `level`.
+  auto load_level = [&](const LevelValues& slab, std::size_t slab_count, std::size_t in_slab, std::size_t k) {
     level.depth_m[0] = currents.depth_m[k];
     for (std::size_t t = 0; t < snt; ++t) {
-      const std::size_t from = (t * snz + k) * level_size;
-      std::copy_n(currents.east_mps.begin() + static_cast<std::ptrdiff_t>(from), level_size,
+      const std::size_t from = (t * slab_count + in_slab) * level_size;
+      std::copy_n(slab.east_mps.begin() + static_cast<std::ptrdiff_t>(from), level_size,
                   level.east_mps.begin() + static_cast<std::ptrdiff_t>(t * level_size));
-      std::copy_n(currents.north_mps.begin() + static_cast<std::ptrdiff_t>(from), level_size,
+      std::copy_n(slab.north_mps.begin() + static_cast<std::ptrdiff_t>(from), level_size,
                   level.north_mps.begin() + static_cast<std::ptrdiff_t>(t * level_size));
     }
+  };
+  auto level_boxes = [&](std::size_t snapshot) -> Expected<GeoCurrentEnvelope> {
     if (varying) {
       return current_box_at_time(level, snapshot, CurrentBoxOptions{unc.phi_mps, theta_rad, unc.calm_speed_mps});
     }
@@ -548,12 +665,12 @@ Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, con
   } else {
     grid.times_s = {currents.time_s[unc.mode == CurrentTimeMode::index ? unc.time_index : 0]};
   }
-  grid.cells.resize(out_nt * snz * ny * nx);
+  grid.cells.resize(out_nt * snz * ny * nx);  // exactly: one allocation of 24 B and a bit per cell
   std::size_t valid_cells = 0;
   detail::DirectionHull dirs;
-  for (std::size_t t = 0; t < out_nt; ++t) {
-  for (std::size_t k = 0; k < snz; ++k) {
-    Expected<GeoCurrentEnvelope> boxes = level_boxes(k, t);
+  // The local cells of level k at output snapshot t, from the boxes of that level in `level`.
+  auto build_level = [&](std::size_t k, std::size_t t) -> Expected<void> {
+    Expected<GeoCurrentEnvelope> boxes = level_boxes(t);
     if (!boxes) return Unexpected(boxes.error());
     source_boxes = &*boxes;
     for (std::size_t j = 0; j < ny; ++j) {
@@ -587,10 +704,23 @@ Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, con
           }
         }
         // Local layer index runs from the deepest (0) to the surface.
-        grid.cells[grid.index(t, snz - 1 - k, j, i)] = cell;
+        grid.cells.set(guard, grid.index(t, snz - 1 - k, j, i), cell);
       }
     }
-  }
+    return {};
+  };
+  // Slab by slab, level by level: the source's values are held one slab at a time (read_levels may
+  // read them from the file), the boxes of its nodes one level at a time.
+  for (std::size_t k0 = 0; k0 < snz; k0 += slab_levels) {
+    const std::size_t slab_count = std::min(slab_levels, snz - k0);
+    const Expected<LevelValues> slab = read_levels(k0, slab_count);
+    if (!slab) return Unexpected(slab.error());
+    for (std::size_t k = k0; k < k0 + slab_count; ++k) {
+      load_level(*slab, slab_count, k - k0, k);
+      for (std::size_t t = 0; t < out_nt; ++t) {
+        if (auto ok = build_level(k, t); !ok) return Unexpected(ok.error());
+      }
+    }
   }
   if (valid_cells == 0) {
     return fail(ErrorCode::invalid_data, "the current data has no valid (water) value in the region", source, "region");
@@ -618,8 +748,9 @@ Expected<HeightField> builtin_seabed(const std::string& name, const RegionBox& r
 
 // seabed(xi, eta): elevation under a cell centre; the analytic field when the seabed is the same
 // built-in, else the environment's height field (so real bathymetry masks the synthetic flow).
-CurrentGrid builtin_currents(const std::string& name, const RegionBox& region, std::size_t nx, std::size_t ny,
-                             double phi_mps, double theta_rad, const std::function<double(double, double)>& seabed_at) {
+CurrentGrid builtin_currents(const FpEnvironmentGuard& guard, const std::string& name, const RegionBox& region,
+                             std::size_t nx, std::size_t ny, double phi_mps, double theta_rad,
+                             const std::function<double(double, double)>& seabed_at) {
   const std::vector<double>& levels = builtin_depth_levels_m();
   const std::size_t nz = levels.size();
   CurrentGrid grid;
@@ -641,23 +772,28 @@ CurrentGrid builtin_currents(const std::string& name, const RegionBox& region, s
         // The node is water when it lies above the seabed (the reanalysis' NaN masking).
         if (-depth > seabed) {
           const SyntheticCurrent c = synthetic_current(name, xi, eta, depth, seabed);
-          const double s = std::hypot(c.east_mps, c.north_mps);
-          const double d = std::atan2(c.north_mps, c.east_mps);
+          // The box is built around the nominal as the grid stores it (binary32, nearest), so that
+          // the Monte Carlo sampler's perturbations of the stored nominal by at most phi and theta
+          // stay inside the (outward-rounded) stored box (robustness/monte_carlo.cpp). Through
+          // float_nearest, not a cast: g++ 12.2 -O2 drops a pair of double -> float -> double
+          // casts here (its SLP vectorizer; reduced case in packed_current_cells.hpp).
+          cell.east_mps = float_nearest(guard, c.east_mps);
+          cell.north_mps = float_nearest(guard, c.north_mps);
+          const double s = std::hypot(cell.east_mps, cell.north_mps);
+          const double d = std::atan2(cell.north_mps, cell.east_mps);
           cell.valid = true;
-          cell.east_mps = c.east_mps;
-          cell.north_mps = c.north_mps;
           cell.speed_mps = Interval(std::max(0.0, round_down(s - phi_mps)), round_up(s + phi_mps));
           cell.direction_rad = Interval(round_down(d - theta_rad), round_up(d + theta_rad));
         }
-        grid.cells[grid.index(0, nz - 1 - k, j, i)] = cell;
+        grid.cells.set(guard, grid.index(0, nz - 1 - k, j, i), cell);
       }
     }
   }
   return grid;
 }
 
-// The cell of the current grid containing p, or nullptr outside.
-const CurrentCell* cell_at(const CurrentGrid& g, const Vec3& p) {
+// The cell of the current grid containing p, or nothing outside.
+std::optional<CurrentCell> cell_at(const CurrentGrid& g, const Vec3& p) {
   auto find = [](const std::vector<double>& e, double v) -> std::optional<std::size_t> {
     if (e.size() < 2 || v < e.front() || v > e.back()) return std::nullopt;
     auto it = std::upper_bound(e.begin(), e.end(), v);
@@ -667,8 +803,8 @@ const CurrentCell* cell_at(const CurrentGrid& g, const Vec3& p) {
     return k - 1;
   };
   const auto i = find(g.x_edges_m, p.x), j = find(g.y_edges_m, p.y), k = find(g.z_edges_m, p.z);
-  if (!i || !j || !k) return nullptr;
-  return &g.cell(0, *k, *j, *i);
+  if (!i || !j || !k) return std::nullopt;
+  return g.cell(0, *k, *j, *i);
 }
 
 // Checks of one endpoint; returns an error description or nothing.
@@ -681,8 +817,8 @@ std::optional<Error> check_endpoint(const Environment& env, const Vec3& p, const
                       where + " is outside the planning box (the largest local rectangle inside the region)", "scenario",
                       field);
   }
-  const CurrentCell* cell = cell_at(env.currents, p);
-  if (cell == nullptr) {
+  const std::optional<CurrentCell> cell = cell_at(env.currents, p);
+  if (!cell) {
     return make_error(ErrorCode::position_outside_data, where + " is outside the current data", "scenario", field);
   }
   if (env.seabed) {
@@ -701,8 +837,8 @@ std::optional<Error> check_endpoint(const Environment& env, const Vec3& p, const
     if (auto problem = detail::mesh_endpoint_problem(*env.seabed_mesh, p, where, field)) return problem;
   }
   if (!cell->valid) {
-    const CurrentCell* top = cell_at(env.currents, {p.x, p.y, 0.0});
-    const bool land = top == nullptr || !top->valid;
+    const std::optional<CurrentCell> top = cell_at(env.currents, {p.x, p.y, 0.0});
+    const bool land = !top || !top->valid;
     return make_error(ErrorCode::position_on_land,
                       where + (land ? " is on land in the current data (no valid current at the surface)"
                                     : " is in a cell the current data marks as under the seabed"),
@@ -734,16 +870,31 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
   const double phi = uncertain ? sc.uncertainty.phi_mps : 0.0;
   const double theta_deg = uncertain ? sc.uncertainty.theta_deg : 0.0;
 
-  // Currents (read once; the fill-mask seabed reuses them).
+  // Currents. With a level-by-level reader (the NetCDF default) the source is read one slab of
+  // depth levels at a time and never held whole, and a fill-mask seabed is taken from the same
+  // slabs; otherwise it is read once, whole (the fill-mask seabed then reuses it), and released as
+  // soon as it is consumed (docs/performance-data.md).
   std::optional<GeoCurrentData> geo_currents;
+  std::optional<GeoBathymetry> fill_mask_seabed;
   if (sc.currents.kind == CurrentSourceKind::builtin) {
     // Built after the seabed (below), which masks it.
   } else {
-    if (!readers.read_currents) return fail(ErrorCode::internal, "no current reader configured", sc.source, "currents");
-    auto data = readers.read_currents(sc.currents);
-    if (!data) return Unexpected(data.error());
-    geo_currents = std::move(*data);
-    auto locator = detail::SourceGridLocator::create(geo_currents->grid, source_of(geo_currents->provenance));
+    const bool by_level = static_cast<bool>(readers.open_currents_by_level);
+    if (!by_level && !readers.read_currents) {
+      return fail(ErrorCode::internal, "no current reader configured", sc.source, "currents");
+    }
+    std::optional<CurrentLevelSource> levels;
+    if (by_level) {
+      auto opened = readers.open_currents_by_level(sc.currents);
+      if (!opened) return Unexpected(opened.error());
+      levels = std::move(*opened);
+    } else {
+      auto data = readers.read_currents(sc.currents);
+      if (!data) return Unexpected(data.error());
+      geo_currents = std::move(*data);
+    }
+    const GeoCurrentData& axes = by_level ? levels->axes : *geo_currents;
+    auto locator = detail::SourceGridLocator::create(axes.grid, source_of(axes.provenance));
     if (!locator) return Unexpected(locator.error());
     const std::size_t nx = sc.currents.nx ? sc.currents.nx : default_count(*locator, *frame, env.region, true);
     const std::size_t ny = sc.currents.ny ? sc.currents.ny : default_count(*locator, *frame, env.region, false);
@@ -751,11 +902,33 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
     // beyond an exactly zero vector.
     CurrentUncertainty unc{phi, theta_deg, sc.currents.time_mode, sc.currents.time_index, uncertain ? 1e-3 : 0.0};
     if (!uncertain && unc.mode == CurrentTimeMode::envelope) unc.mode = CurrentTimeMode::index;
-    auto grid = current_grid_from_geo(*geo_currents, *frame, env.region, nx, ny, unc);
+    Expected<CurrentGrid> grid = Unexpected(make_error(ErrorCode::internal, "not built", sc.source, "currents"));
+    if (by_level) {
+      const bool fill_mask = sc.bathymetry.kind == BathymetrySourceKind::from_current_fill_mask;
+      std::optional<FillMaskSeabed> mask;
+      if (fill_mask) mask.emplace(axes.grid.nx, axes.grid.ny, axes.depth_m.size(), axes.time_s.size());
+      CurrentLevelSource observed{axes, nullptr, levels->slab_bytes};
+      observed.read_levels = [&](std::size_t first, std::size_t count) -> Expected<GeoCurrentData> {
+        auto slab = levels->read_levels(first, count);
+        if (slab && mask && slab->east_mps.size() == slab->north_mps.size() &&
+            slab->east_mps.size() == axes.grid.nx * axes.grid.ny * count * axes.time_s.size()) {
+          mask->add_levels(slab->east_mps, slab->north_mps, first, count);
+        }
+        return slab;
+      };
+      grid = current_grid_from_levels(observed, *frame, env.region, nx, ny, unc);
+      if (grid && mask) {
+        auto seabed = mask->result(axes);
+        if (!seabed) return Unexpected(seabed.error());
+        fill_mask_seabed = std::move(*seabed);
+      }
+    } else {
+      grid = current_grid_from_geo(*geo_currents, *frame, env.region, nx, ny, unc);
+    }
     if (!grid) return Unexpected(grid.error());
     env.currents = std::move(*grid);
     // The source is consumed: release it before the bathymetry is read, unless the seabed comes from
-    // its fill mask (docs/performance-data.md).
+    // its fill mask.
     if (sc.bathymetry.kind != BathymetrySourceKind::from_current_fill_mask) geo_currents.reset();
   }
   if (sc.currents.kind == CurrentSourceKind::files && env.region.min_z_m < env.currents.z_edges_m.front()) {
@@ -783,14 +956,19 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
         if (!data) return Unexpected(data.error());
         bathymetry = std::move(*data);
       } else {
-        if (!geo_currents) {
-          return fail(ErrorCode::invalid_scenario, "from_current_fill_mask needs currents from files", sc.source,
-                      "bathymetry.source");
+        if (fill_mask_seabed) {
+          bathymetry = std::move(*fill_mask_seabed);
+          fill_mask_seabed.reset();
+        } else {
+          if (!geo_currents) {
+            return fail(ErrorCode::invalid_scenario, "from_current_fill_mask needs currents from files", sc.source,
+                        "bathymetry.source");
+          }
+          auto data = bathymetry_from_fill_mask(*geo_currents);
+          if (!data) return Unexpected(data.error());
+          bathymetry = std::move(*data);
+          geo_currents.reset();
         }
-        auto data = bathymetry_from_fill_mask(*geo_currents);
-        if (!data) return Unexpected(data.error());
-        bathymetry = std::move(*data);
-        geo_currents.reset();
       }
       auto locator = detail::SourceGridLocator::create(bathymetry.grid, source_of(bathymetry.provenance));
       if (!locator) return Unexpected(locator.error());
@@ -835,7 +1013,7 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
                                       env.region.min_y_m + eta * (env.region.max_y_m - env.region.min_y_m));
       };
     }
-    env.currents = builtin_currents(sc.currents.builtin, env.region, sc.currents.nx ? sc.currents.nx : 40,
+    env.currents = builtin_currents(guard, sc.currents.builtin, env.region, sc.currents.nx ? sc.currents.nx : 40,
                                     sc.currents.ny ? sc.currents.ny : 40, phi, theta_deg * kDegToRad, seabed_at);
     if (env.region.min_z_m < env.currents.z_edges_m.front()) {
       return fail(ErrorCode::position_outside_data,

@@ -57,6 +57,24 @@ DataReaders default_data_readers() {
     spec.variable = source.variable;
     return read_bathymetry(spec);
   };
+  // Level by level: the axes once, then each slab of levels (re-opening the files; the values are
+  // those of the whole read, CurrentSource::levels).
+  readers.open_currents_by_level = [](const ScenarioCurrents& source) -> Expected<CurrentLevelSource> {
+    CurrentSource spec;
+    spec.paths = source.files;
+    spec.east_variable = source.east_variable;
+    spec.north_variable = source.north_variable;
+    auto axes = read_current_axes(spec);
+    if (!axes) return Unexpected(axes.error());
+    CurrentLevelSource levels;
+    levels.axes = std::move(*axes);
+    levels.read_levels = [spec](std::size_t first, std::size_t count) -> Expected<GeoCurrentData> {
+      CurrentSource slab = spec;
+      slab.levels = CurrentSource::LevelRange{first, count};
+      return read_currents(slab);
+    };
+    return levels;
+  };
 #else
   readers.read_currents = [](const ScenarioCurrents& source) -> Expected<GeoCurrentData> {
     return fail(ErrorCode::file_format, "NetCDF current reading is not available in this build yet",

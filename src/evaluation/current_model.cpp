@@ -54,7 +54,7 @@ CurrentBox current_box_over_window(const CurrentGrid& grid, std::size_t k, std::
   const FpEnvironmentGuard guard;
   const std::size_t nt = grid.nt();
   if (nt <= 1) {
-    const CurrentCell& c = grid.cell(0, k, j, i);
+    const CurrentCell c = grid.cell(0, k, j, i);
     return {c.speed_mps, c.direction_rad, c.valid};
   }
   CurrentBox hull;
@@ -68,7 +68,7 @@ CurrentBox current_box_over_window(const CurrentGrid& grid, std::size_t k, std::
         s + 1 == nt ||
         (Interval(0.5) * (Interval(grid.times_s[s]) + Interval(grid.times_s[s + 1]))).hi() >= window_s.lo();
     if (!starts_before_window_end || !ends_after_window_start) continue;
-    const CurrentCell& c = grid.cell(s, k, j, i);
+    const CurrentCell c = grid.cell(s, k, j, i);
     if (first) {
       hull = {c.speed_mps, c.direction_rad, c.valid};
       reference_rad = c.direction_rad.midpoint();
@@ -211,7 +211,7 @@ Expected<CurrentModel> CurrentModel::create(const CurrentGrid& grid) {
                 "CurrentGrid", "cells");
   }
   for (std::size_t n = 0; n < grid.cells.size(); ++n) {
-    const CurrentCell& c = grid.cells[n];
+    const CurrentCell c = grid.cells[n];
     if (!c.valid) continue;
     if (!c.speed_mps.is_finite() || !c.direction_rad.is_finite() || c.speed_mps.lo() < 0.0 ||
         c.speed_mps.lo() > c.speed_mps.hi() || c.direction_rad.lo() > c.direction_rad.hi()) {
@@ -265,7 +265,7 @@ Expected<CurrentModel> CurrentModel::create(const CurrentGrid& grid) {
     model.pair_trig_.resize((nt - 1) * spatial);
     for (std::size_t s = 0; s < nt; ++s) {
       for (std::size_t cell = 0; cell < spatial; ++cell) {
-        const CurrentCell& c = grid.cells[s * spatial + cell];
+        const CurrentCell c = grid.cells[s * spatial + cell];
         CurrentBox& box = model.snapshot_box_[s * spatial + cell];
         box = {c.speed_mps, c.direction_rad, c.valid};
         model.snapshot_trig_[s * spatial + cell] =

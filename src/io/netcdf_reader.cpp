@@ -234,9 +234,22 @@ Expected<GeoCurrentData> read_currents_impl(const CurrentSource& spec, bool with
       std::vector<double> increasing = depths;
       if (z_rev) std::reverse(increasing.begin(), increasing.end());
       const std::size_t keep = levels_for_limit(increasing, spec.max_depth_m);
-      zsel.out_length = keep;
-      zsel.runs.push_back(io::detail::AxisRun{z_rev ? depths.size() - keep : 0, keep, 0, z_rev});
-      out.depth_m.assign(increasing.begin(), increasing.begin() + static_cast<std::ptrdiff_t>(keep));
+      // Levels [first, first + count) of the kept ones, shallowest first (CurrentSource::levels).
+      std::size_t first = 0, count = keep;
+      if (spec.levels) {
+        first = spec.levels->first;
+        count = spec.levels->count;
+        if (count == 0 || first >= keep || count > keep - first) {
+          return fail(ErrorCode::invalid_argument,
+                      "levels " + std::to_string(first) + " .. " + std::to_string(first + count) +
+                          " (exclusive) are outside the " + std::to_string(keep) + " depth levels of the data",
+                      path, "levels");
+        }
+      }
+      zsel.out_length = count;
+      zsel.runs.push_back(io::detail::AxisRun{z_rev ? depths.size() - first - count : first, count, 0, z_rev});
+      out.depth_m.assign(increasing.begin() + static_cast<std::ptrdiff_t>(first),
+                         increasing.begin() + static_cast<std::ptrdiff_t>(first + count));
       grid_relative = spec.vector_frame == VectorFrame::grid_relative ||
                       (spec.vector_frame == VectorFrame::from_metadata && choice->grid_relative);
       choice_reason = choice->reason;
@@ -441,6 +454,9 @@ Expected<GeoBathymetry> read_bathymetry_impl(const BathymetrySource& spec, bool 
 }  // namespace io::detail
 
 Expected<GeoCurrentData> read_currents(const CurrentSource& spec) { return io::detail::read_currents_impl(spec, true); }
+Expected<GeoCurrentData> read_current_axes(const CurrentSource& spec) {
+  return io::detail::read_currents_impl(spec, false);
+}
 
 Expected<GeoBathymetry> read_bathymetry(const BathymetrySource& spec) {
   return io::detail::read_bathymetry_impl(spec, true);

@@ -394,6 +394,64 @@ TEST(NetcdfRealData, ArcticSeabedFromFillMaskFollowsTheModelBathymetry) {
   EXPECT_NEAR(static_cast<double>(land) / (91 * 51), 0.078, 0.005);  // SOURCE.md: 7.8 % land
 }
 
+// CurrentSource::levels: reading slab by slab (how build_environment reads) gives every value of
+// the whole read, bit for bit, with the depths of the slab; and read_current_axes gives the axes
+// alone. On the 8 Paria days (4 levels, concatenated along time) and the Arctic grid (17 levels,
+// grid-relative vectors rotated per node) with a depth cut. Levels outside the data are an error.
+TEST(NetcdfRealData, ReadingSlabsOfLevelsGivesTheValuesOfTheWholeRead) {
+  REQUIRE_FILE(paria_day(22));
+  REQUIRE_FILE(kArctic);
+  CurrentSource arctic = currents_of({kArctic});
+  arctic.max_depth_m = 800.0;
+  for (const CurrentSource& spec : {currents_of(paria_days()), arctic}) {
+    const auto whole = read_currents(spec);
+    ASSERT_TRUE(whole) << whole.error().describe();
+    const auto axes = read_current_axes(spec);
+    ASSERT_TRUE(axes) << axes.error().describe();
+    EXPECT_TRUE(axes->east_mps.empty() && axes->north_mps.empty());
+    EXPECT_EQ(axes->depth_m, whole->depth_m);
+    EXPECT_EQ(axes->time_s, whole->time_s);
+    EXPECT_EQ(axes->grid.lon_deg, whole->grid.lon_deg);
+    EXPECT_EQ(axes->provenance.assumptions, whole->provenance.assumptions);
+    const std::size_t nz = whole->depth_m.size(), nt = whole->time_s.size();
+    const std::size_t plane = whole->grid.nx * whole->grid.ny;
+    ASSERT_GE(nz, 4u);
+    for (const std::size_t per_slab : {std::size_t{1}, std::size_t{3}}) {
+      std::size_t mismatches = 0;
+      for (std::size_t first = 0; first < nz; first += per_slab) {
+        CurrentSource slab_spec = spec;
+        slab_spec.levels = CurrentSource::LevelRange{first, std::min(per_slab, nz - first)};
+        const auto slab = read_currents(slab_spec);
+        ASSERT_TRUE(slab) << slab.error().describe();
+        const std::size_t count = slab_spec.levels->count;
+        ASSERT_EQ(slab->depth_m.size(), count);
+        EXPECT_EQ(slab->depth_m.front(), whole->depth_m[first]);
+        ASSERT_EQ(slab->east_mps.size(), nt * count * plane);
+        for (std::size_t t = 0; t < nt; ++t) {
+          for (std::size_t k = 0; k < count; ++k) {
+            for (std::size_t c = 0; c < plane; ++c) {
+              const std::size_t a = (t * count + k) * plane + c, b = (t * nz + first + k) * plane + c;
+              const double e1 = slab->east_mps[a], e2 = whole->east_mps[b];
+              const double n1 = slab->north_mps[a], n2 = whole->north_mps[b];
+              const bool same = (e1 == e2 || (std::isnan(e1) && std::isnan(e2))) &&
+                                (n1 == n2 || (std::isnan(n1) && std::isnan(n2)));
+              mismatches += same ? 0 : 1;
+            }
+          }
+        }
+      }
+      EXPECT_EQ(mismatches, 0u) << spec.paths.front() << ", " << per_slab << " levels per slab";
+    }
+    CurrentSource beyond = spec;
+    beyond.levels = CurrentSource::LevelRange{nz - 1, 2};
+    const auto bad = read_currents(beyond);
+    ASSERT_FALSE(bad);
+    EXPECT_EQ(bad.error().code, ErrorCode::invalid_argument);
+    EXPECT_EQ(bad.error().field, "levels");
+    EXPECT_NE(bad.error().message.find(std::to_string(nz) + " depth levels"), std::string::npos) << bad.error().message;
+  }
+}
+
 TEST(NetcdfRealData, Etopo20RegionCutsFindTheNamedNodes) {
   REQUIRE_FILE(kEtopo20);
   // Celebes Sea box of the paper's Map 1.

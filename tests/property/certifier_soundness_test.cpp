@@ -48,7 +48,7 @@ std::shared_ptr<const Environment> flat_world(double seabed_m = -1000.0) {
   cell.speed_mps = Interval(0.0, 0.1);
   cell.direction_rad = Interval(0.0, 0.5);
   cell.valid = true;
-  env.currents.cells = {cell};
+  env.currents.cells.push_back(cell);
   env.hazards.push_back({"h", {5000.0, 5000.0, -500.0}, 100.0, 200.0, 2000.0});
   return std::make_shared<const Environment>(std::move(env));
 }

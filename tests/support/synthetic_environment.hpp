@@ -74,7 +74,7 @@ inline std::shared_ptr<Environment> make_synthetic_environment(const SyntheticOp
       for (std::size_t i = 0; i < o.nx; ++i) {
         const double x = (static_cast<double>(i) + 0.5) * o.cell_m;
         const double y = (static_cast<double>(j) + 0.5) * o.cell_m;
-        CurrentCell& c = g.cells[g.index(0, k, j, i)];
+        CurrentCell c;
         c.valid = z_lo >= synthetic_seabed_m(x, y, o);
         // Gyre about the centre, weakening and turning with depth; counter-current near 1000 m.
         const double rx = x - 0.5 * ex, ry = y - 0.5 * ey;
@@ -87,6 +87,7 @@ inline std::shared_ptr<Environment> make_synthetic_environment(const SyntheticOp
         c.north_mps = speed * std::sin(dir);
         c.speed_mps = Interval(std::max(0.0, speed - o.speed_halfwidth_mps), speed + o.speed_halfwidth_mps);
         c.direction_rad = Interval(dir - o.direction_halfwidth_rad, dir + o.direction_halfwidth_rad);
+        g.cells.set(g.index(0, k, j, i), c);
       }
     }
   }
@@ -112,14 +113,14 @@ inline std::shared_ptr<Environment> make_time_varying_environment(const Syntheti
   const FpEnvironmentGuard fixture_guard;  // as make_synthetic_environment
   auto env = make_synthetic_environment(o);
   CurrentGrid& g = env->currents;
-  const std::vector<CurrentCell> steady = g.cells;
+  const PackedCurrentCells steady = g.cells;
   g.times_s.clear();
   g.cells.clear();
   for (std::size_t s = 0; s < snapshots; ++s) {
     g.times_s.push_back(first_time_s + static_cast<double>(s) * spacing_s);
     const double turn = static_cast<double>(s) * turn_rad;
     const double scale = 0.6 + 0.5 * std::sin(static_cast<double>(s));
-    for (const CurrentCell& c0 : steady) {
+    for (const CurrentCell c0 : steady) {
       CurrentCell c = c0;
       const double speed = std::hypot(c0.east_mps, c0.north_mps) * (c0.speed_mps.hi() > 1.3 ? 1.0 : scale);
       const double dir = std::atan2(c0.north_mps, c0.east_mps) + turn;

@@ -7,11 +7,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "auvplan/environment/builtin_scenarios.hpp"
 
 namespace auvplan {
 namespace {
+
+// What the grid's binary32 storage may add to a box (packed_current_cells.hpp): each bound moves
+// outwards by less than one float ulp, at most 2^-23 of its magnitude.
+double float_slack(double bound) { return 0x1p-23 * std::fabs(bound); }
+double float_slack(const Interval& box) { return float_slack(box.lo()) + float_slack(box.hi()); }
 
 double distance_point_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 ab = b - a;
@@ -119,8 +128,8 @@ TEST_P(BuiltinMaps, CurrentsWeakenWithDepthAndReverseNearTheSeabed) {
   // Boxes: phi and theta around the nominal value.
   const CurrentCell& c = g.cell(0, top, g.ny() / 2, g.nx() / 2);
   ASSERT_TRUE(c.valid);
-  EXPECT_NEAR(c.speed_mps.hi() - std::hypot(c.east_mps, c.north_mps), 0.05, 1e-9);
-  EXPECT_NEAR(c.direction_rad.width(), 20.0 * M_PI / 180.0, 1e-9);
+  EXPECT_NEAR(c.speed_mps.hi() - std::hypot(c.east_mps, c.north_mps), 0.05, 1e-9 + float_slack(c.speed_mps.hi()));
+  EXPECT_NEAR(c.direction_rad.width(), 20.0 * M_PI / 180.0, 1e-9 + float_slack(c.direction_rad));
 }
 
 TEST_P(BuiltinMaps, SeabedHasShelfDeepWaterSeamountsAndAnIsland) {
@@ -182,9 +191,9 @@ TEST(BuiltinScenarios, MosboaVariantHasPointHazardsAndPointCurrents) {
   const CurrentGrid& g = env->currents;
   const CurrentCell& c = g.cell(0, g.nz() - 1, g.ny() / 2, g.nx() / 2);
   ASSERT_TRUE(c.valid);
-  // Outward rounding leaves at most a few ulps.
-  EXPECT_LT(c.speed_mps.width(), 1e-12);
-  EXPECT_LT(c.direction_rad.width(), 1e-12);
+  // Outward rounding (in double, then to binary32) leaves at most a few float ulps.
+  EXPECT_LT(c.speed_mps.width(), 1e-12 + float_slack(c.speed_mps));
+  EXPECT_LT(c.direction_rad.width(), 1e-12 + float_slack(c.direction_rad));
 }
 
 // ---- synthetic geographic data through DataReaders ---------------------------------------------
@@ -240,6 +249,109 @@ DataReaders readers_for(GeoCurrentData data) {
   return r;
 }
 
+// The level-by-level path of build_environment (DataReaders::open_currents_by_level) over the same
+// in-memory data, in slabs of `slab_bytes` (every read recorded as (first, count)).
+DataReaders level_readers_for(const GeoCurrentData& data, std::size_t slab_bytes,
+                              std::vector<std::pair<std::size_t, std::size_t>>* reads) {
+  DataReaders r = readers_for(data);
+  r.read_currents = nullptr;  // must not be used
+  r.open_currents_by_level = [data, slab_bytes, reads](const ScenarioCurrents&) -> Expected<CurrentLevelSource> {
+    CurrentLevelSource source;
+    source.axes = data;
+    source.axes.east_mps.clear();
+    source.axes.north_mps.clear();
+    source.slab_bytes = slab_bytes;
+    source.read_levels = [data, reads](std::size_t first, std::size_t count) -> Expected<GeoCurrentData> {
+      if (reads != nullptr) reads->emplace_back(first, count);
+      GeoCurrentData slab = data;
+      const std::size_t plane = data.grid.nx * data.grid.ny, nz = data.depth_m.size();
+      slab.depth_m.assign(data.depth_m.begin() + static_cast<std::ptrdiff_t>(first),
+                          data.depth_m.begin() + static_cast<std::ptrdiff_t>(first + count));
+      slab.east_mps.clear();
+      slab.north_mps.clear();
+      for (std::size_t t = 0; t < data.time_s.size(); ++t) {
+        const auto from = static_cast<std::ptrdiff_t>((t * nz + first) * plane);
+        const auto to = static_cast<std::ptrdiff_t>((t * nz + first + count) * plane);
+        slab.east_mps.insert(slab.east_mps.end(), data.east_mps.begin() + from, data.east_mps.begin() + to);
+        slab.north_mps.insert(slab.north_mps.end(), data.north_mps.begin() + from, data.north_mps.begin() + to);
+      }
+      return slab;
+    };
+    return source;
+  };
+  return r;
+}
+
+// Same axes and the same stored bytes in every cell.
+void expect_identical_grids(const CurrentGrid& a, const CurrentGrid& b, const std::string& what) {
+  EXPECT_EQ(a.x_edges_m, b.x_edges_m) << what;
+  EXPECT_EQ(a.y_edges_m, b.y_edges_m) << what;
+  EXPECT_EQ(a.z_edges_m, b.z_edges_m) << what;
+  EXPECT_EQ(a.times_s, b.times_s) << what;
+  ASSERT_EQ(a.cells.size(), b.cells.size()) << what;
+  std::size_t differing = 0;
+  for (std::size_t n = 0; n < a.cells.size(); ++n) {
+    differing += a.cells.valid(n) != b.cells.valid(n) ||
+                 std::memcmp(&a.cells.packed(n), &b.cells.packed(n), sizeof(PackedCurrentCells::Packed)) != 0;
+  }
+  EXPECT_EQ(differing, 0u) << what;
+}
+
+// Reading the source one slab of levels at a time (so that the whole source is never in memory)
+// gives the same environment, bit for bit, as reading it whole: in every time mode, with the
+// fill-mask seabed taken from the same slabs, and for any slab size.
+TEST(EnvironmentFromData, LevelByLevelBuildIsBitIdenticalToTheWholeBuild) {
+  const GeoCurrentData data = small_currents(9.9, 19.9, 20, 3);
+  const std::size_t level_bytes = 2 * sizeof(double) * 20 * 20 * 3;
+  for (const CurrentTimeMode mode : {CurrentTimeMode::index, CurrentTimeMode::envelope, CurrentTimeMode::varying}) {
+    Scenario sc = file_scenario();  // fill-mask seabed; a region smaller than the data (a window cut)
+    sc.currents.time_mode = mode;
+    sc.currents.time_index = 1;
+    auto whole = build_environment(sc, readers_for(data));
+    ASSERT_TRUE(whole) << whole.error().describe();
+    for (const std::size_t levels_per_read : {std::size_t{1}, std::size_t{3}, std::size_t{4}}) {
+      std::vector<std::pair<std::size_t, std::size_t>> reads;
+      auto by_level = build_environment(sc, level_readers_for(data, levels_per_read * level_bytes, &reads));
+      ASSERT_TRUE(by_level) << by_level.error().describe();
+      const std::string what = "mode " + std::to_string(static_cast<int>(mode)) + ", " +
+                               std::to_string(levels_per_read) + " levels per read";
+      expect_identical_grids(whole->currents, by_level->currents, what);
+      ASSERT_TRUE(whole->seabed && by_level->seabed);
+      EXPECT_EQ(whole->seabed->elevations_m(), by_level->seabed->elevations_m()) << what;
+      // Every level read once, in order, in slabs of the size asked for.
+      std::size_t next = 0;
+      for (const auto& [first, count] : reads) {
+        EXPECT_EQ(first, next) << what;
+        EXPECT_EQ(count, std::min(levels_per_read, 4 - first)) << what;
+        next = first + count;
+      }
+      EXPECT_EQ(next, 4u) << what;
+    }
+  }
+}
+
+TEST(EnvironmentFromData, LevelSlabsThatDoNotMatchTheAxesAreInvalidDataNamingTheSource) {
+  const GeoCurrentData data = small_currents(9.9, 19.9, 20, 1);
+  DataReaders r = level_readers_for(data, 1, nullptr);
+  const auto open = r.open_currents_by_level;
+  r.open_currents_by_level = [open](const ScenarioCurrents& c) -> Expected<CurrentLevelSource> {
+    auto source = open(c);
+    if (!source) return source;
+    const auto read = source->read_levels;
+    source->read_levels = [read](std::size_t first, std::size_t count) -> Expected<GeoCurrentData> {
+      auto slab = read(first, count);
+      if (slab && first == 2) slab->north_mps.pop_back();  // a short read at the third level
+      return slab;
+    };
+    return source;
+  };
+  auto env = build_environment(file_scenario(), r);
+  ASSERT_FALSE(env);
+  EXPECT_EQ(env.error().code, ErrorCode::invalid_data) << env.error().describe();
+  EXPECT_EQ(env.error().source, "synthetic.nc");  // the data file
+  EXPECT_NE(env.error().message.find("levels 2 .. 3"), std::string::npos) << env.error().message;
+}
+
 TEST(EnvironmentFromData, FillMaskSeabedAndCurrentsBuildInTheLocalFrame) {
   auto env = build_environment(file_scenario(), readers_for(small_currents(9.9, 19.9, 20, 1)));
   ASSERT_TRUE(env) << env.error().describe();
@@ -268,7 +380,7 @@ TEST(EnvironmentFromData, EnvelopeCoversEveryDayAndIndexModeOnlyOne) {
   // Days: (0.3, 0), (0.3, 0.1), (0.3, 0.2): speeds 0.3 .. 0.3606, directions 0 .. atan2(0.2, 0.3).
   EXPECT_LE(c.speed_mps.lo(), 0.3);
   EXPECT_GE(c.speed_mps.hi(), std::hypot(0.3, 0.2));
-  EXPECT_LT(c.speed_mps.hi(), std::hypot(0.3, 0.2) + 1e-9);
+  EXPECT_LT(c.speed_mps.hi(), std::hypot(0.3, 0.2) + 1e-9 + float_slack(c.speed_mps.hi()));
   const double gamma = 0.02;  // the convergence here is below about 0.3 deg; allow it
   EXPECT_LE(c.direction_rad.lo(), 0.0 + gamma);
   EXPECT_GE(c.direction_rad.hi(), std::atan2(0.2, 0.3) - gamma);
@@ -278,7 +390,7 @@ TEST(EnvironmentFromData, EnvelopeCoversEveryDayAndIndexModeOnlyOne) {
   auto one = build_environment(sc, readers_for(small_currents(9.9, 19.9, 20, 3)));
   ASSERT_TRUE(one);
   const CurrentCell& d = one->currents.cell(0, g.nz() - 1, g.ny() / 2, g.nx() / 2);
-  EXPECT_NEAR(d.speed_mps.lo(), std::hypot(0.3, 0.2), 1e-9);
+  EXPECT_NEAR(d.speed_mps.lo(), std::hypot(0.3, 0.2), 1e-9 + float_slack(d.speed_mps.lo()));
   sc.currents.time_index = 3;
   auto beyond = build_environment(sc, readers_for(small_currents(9.9, 19.9, 20, 3)));
   ASSERT_FALSE(beyond);
@@ -294,7 +406,7 @@ TEST(EnvironmentFromData, UncertaintyOffGivesPointCurrentsOfOneSnapshotEvenInEnv
   const CurrentGrid& g = env->currents;
   const CurrentCell& c = g.cell(0, g.nz() - 1, g.ny() / 2, g.nx() / 2);
   ASSERT_TRUE(c.valid);
-  EXPECT_LT(c.speed_mps.width(), 1e-12);
+  EXPECT_LT(c.speed_mps.width(), 1e-12 + float_slack(c.speed_mps));
   // Not a point in direction: the cell hulls the nodes of its footprint, each rotated by its own
   // meridian convergence (0.1 deg of longitude at 21 N: 0.036 deg = 6.2e-4 rad apart).
   EXPECT_LT(c.direction_rad.width(), 1e-3);

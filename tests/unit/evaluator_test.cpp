@@ -35,14 +35,13 @@ std::shared_ptr<Environment> small_environment(std::size_t nx, std::size_t ny, s
   for (std::size_t j = 0; j <= ny; ++j) g.y_edges_m.push_back(D(j) * cell);
   for (std::size_t k = 0; k <= nz; ++k) g.z_edges_m.push_back(-(static_cast<double>(nz - k)) * cell_z);
   g.times_s = {0.0};
-  g.cells.resize(nx * ny * nz);
-  for (auto& c : g.cells) {
-    c.valid = true;
-    c.east_mps = m * std::cos(a);
-    c.north_mps = m * std::sin(a);
-    c.speed_mps = Interval(std::max(0.0, m - phi), m + phi);
-    c.direction_rad = Interval(a - theta, a + theta);
-  }
+  CurrentCell c;
+  c.valid = true;
+  c.east_mps = m * std::cos(a);
+  c.north_mps = m * std::sin(a);
+  c.speed_mps = Interval(std::max(0.0, m - phi), m + phi);
+  c.direction_rad = Interval(a - theta, a + theta);
+  for (std::size_t n = 0; n < nx * ny * nz; ++n) g.cells.push_back(c);
   return env;
 }
 
@@ -95,8 +94,13 @@ TEST(Evaluator, DeterministicLimitCollapsesToTheNominalTimeAndDanger) {
       continue;
     }
     ++finite;
-    EXPECT_LE(r.time_s.width(), 1e-9 * r.time_s.hi()) << n;
-    EXPECT_NEAR(r.time_s.lo(), v.time_s, 1e-9 * v.time_s) << n;
+    // The grid stores its boxes in binary32 rounded outwards (packed_current_cells.hpp): a point
+    // box keeps a width of about one float ulp (2^-24 of the speed, up to 2.4e-7 rad of the
+    // direction), which leaves the time enclosure about 6e-8 wide, relative. The nominal time is
+    // inside it.
+    EXPECT_LE(r.time_s.width(), 0x1p-22 * r.time_s.hi()) << n;
+    EXPECT_LE(r.time_s.lo(), v.time_s * (1 + 1e-12)) << n;
+    EXPECT_GE(r.time_s.hi(), v.time_s * (1 - 1e-12)) << n;
     EXPECT_LE(r.danger.width(), 1e-12) << n;
     EXPECT_NEAR(r.danger.hi(), v.danger, 1e-12) << n;
   }
@@ -289,7 +293,9 @@ TEST(Evaluator, LegThroughASeabedCellBetweenSamplesIsCaught) {
   // Three columns of cells; the bottom layer of the middle column is seabed. Both end points are
   // in water, only the straight leg between them dips into the seabed cell.
   auto env = small_environment(3, 1, 2, 0.2, 0.0, 0.05, 0.1);
-  env->currents.cells[env->currents.index(0, 0, 0, 1)].valid = false;  // k = 0 is the deepest layer
+  CurrentCell seabed = env->currents.cell(0, 0, 0, 1);  // k = 0 is the deepest layer
+  seabed.valid = false;
+  env->currents.cells.set(env->currents.index(0, 0, 0, 1), seabed);
   env->start = {100, 500, -120};
   env->end = {2900, 500, -190};
   auto ev = Evaluator::create(env, straight_leg_options());
@@ -429,9 +435,10 @@ TEST(Evaluator, LegAlongACellFaceUsesBothCells) {
   // The leg runs exactly on the face y = 1000 between row 0 (still water) and row 1 (head current).
   auto env = small_environment(4, 2, 1, 0.0, 0.0, 0.0, 0.0);
   for (std::size_t i = 0; i < 4; ++i) {
-    CurrentCell& c = env->currents.cells[env->currents.index(0, 0, 1, i)];
+    CurrentCell c = env->currents.cell(0, 0, 1, i);
     c.speed_mps = Interval(0.5, 0.5);
     c.direction_rad = Interval(kPi, kPi);
+    env->currents.cells.set(env->currents.index(0, 0, 1, i), c);
   }
   env->start = {100, 1000, -50};
   env->end = {3900, 1000, -50};
@@ -537,10 +544,11 @@ CurrentGrid three_snapshot_grid() {
   g.y_edges_m = {0, 1};
   g.z_edges_m = {-1, 0};
   g.times_s = {0, 100, 200};
-  g.cells.resize(3);
-  g.cells[0] = {0, 0, Interval(0.1, 0.2), Interval(3.0, 3.1), true};
-  g.cells[1] = {0, 0, Interval(0.3, 0.4), Interval(-3.1, -3.0), true};  // across -pi from snapshot 0
-  g.cells[2] = {0, 0, Interval(0.5, 0.6), Interval(0.0, 0.1), true};
+  // Bounds exact in binary32, so that the stored boxes are these (the grid stores floats rounded
+  // outwards, packed_current_cells.hpp).
+  g.cells.push_back({0, 0, Interval(0.125, 0.25), Interval(3.0, 3.125), true});
+  g.cells.push_back({0, 0, Interval(0.3125, 0.375), Interval(-3.125, -3.0), true});  // across -pi from snapshot 0
+  g.cells.push_back({0, 0, Interval(0.5, 0.625), Interval(0.0, 0.125), true});
   return g;
 }
 
@@ -549,26 +557,26 @@ TEST(CurrentWindow, SingleSnapshotIsReturnedUnchanged) {
   g.times_s = {0};
   g.cells.resize(1);
   const CurrentBox b = current_box_over_window(g, 0, 0, 0, Interval(-1e9, 1e9));
-  EXPECT_EQ(b.speed_mps, Interval(0.1, 0.2));
-  EXPECT_EQ(b.direction_rad, Interval(3.0, 3.1));
+  EXPECT_EQ(b.speed_mps, Interval(0.125, 0.25));
+  EXPECT_EQ(b.direction_rad, Interval(3.0, 3.125));
   EXPECT_TRUE(b.valid);
 }
 
 TEST(CurrentWindow, HullCoversTheSnapshotsInForceAndUnwrapsDirections) {
   const CurrentGrid g = three_snapshot_grid();
   const CurrentBox only_first = current_box_over_window(g, 0, 0, 0, Interval(0, 40));
-  EXPECT_EQ(only_first.speed_mps, Interval(0.1, 0.2));
+  EXPECT_EQ(only_first.speed_mps, Interval(0.125, 0.25));
   const CurrentBox first_two = current_box_over_window(g, 0, 0, 0, Interval(40, 60));
-  EXPECT_EQ(first_two.speed_mps.lo(), 0.1);
-  EXPECT_EQ(first_two.speed_mps.hi(), 0.4);
-  // -3.1..-3.0 unwrapped next to 3.0..3.1 is 3.18..3.28: the hull is about [3.0, 3.29], not [-3.1, 3.1].
+  EXPECT_EQ(first_two.speed_mps.lo(), 0.125);
+  EXPECT_EQ(first_two.speed_mps.hi(), 0.375);
+  // -3.125..-3.0 unwrapped next to 3.0..3.125 is 3.16..3.28: the hull is about [3.0, 3.29], not [-3.1, 3.1].
   EXPECT_LT(first_two.direction_rad.width(), 0.3);
   EXPECT_TRUE(first_two.direction_rad.contains(-3.05 + 2 * kPi));
   const CurrentBox late = current_box_over_window(g, 0, 0, 0, Interval(170, 1000));
-  EXPECT_EQ(late.speed_mps, Interval(0.5, 0.6));
+  EXPECT_EQ(late.speed_mps, Interval(0.5, 0.625));
   const CurrentBox boundary = current_box_over_window(g, 0, 0, 0, Interval(150, 150));  // on b_2 exactly
-  EXPECT_EQ(boundary.speed_mps.lo(), 0.3);
-  EXPECT_EQ(boundary.speed_mps.hi(), 0.6);
+  EXPECT_EQ(boundary.speed_mps.lo(), 0.3125);
+  EXPECT_EQ(boundary.speed_mps.hi(), 0.625);
 }
 
 // ---- smoothness and turning (algorithms.md section 7) ----

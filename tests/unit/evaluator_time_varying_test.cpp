@@ -60,7 +60,10 @@ std::uint64_t result_hash(const std::shared_ptr<Environment>& env, const Evaluat
 // paths of evaluator.md §10, before issue 11's time propagation was merged): with one snapshot the
 // time-varying evaluator must give bit-identical results. (Commit e0b6702, before the fast paths,
 // gave 0xff72316fdb9d2a0d / 0x49ee7101b4d28a4c: the fast ground-speed bound moves enclosures by
-// about 1e-14 relative, evaluator.md §10.)
+// about 1e-14 relative, evaluator.md §10. Commit 55de2b2, before the grid stored its cells in
+// binary32, gave 0x0d865dc34cd68699 / 0x6f72c59259e146b2; the values below are what 55de2b2 gives
+// when its cells are rounded as PackedCurrentCells rounds them, bounds outwards, nominal to
+// nearest, and Map 1's box built around the rounded nominal: so the change is exactly that.)
 TEST(EvaluatorTimeVarying, OneSnapshotIsBitIdenticalToTheSnapshotEvaluator) {
   const std::uint64_t synthetic = result_hash(testing::make_synthetic_environment(), EvaluatorOptions{});
   auto sc = builtin_scenario("paper-map1");
@@ -70,8 +73,8 @@ TEST(EvaluatorTimeVarying, OneSnapshotIsBitIdenticalToTheSnapshotEvaluator) {
   const std::uint64_t map1 =
       result_hash(std::make_shared<Environment>(std::move(*env)), evaluator_options_for(*sc));
   std::printf("[ hashes   ] synthetic 0x%016" PRIx64 " map1 0x%016" PRIx64 "\n", synthetic, map1);
-  EXPECT_EQ(synthetic, 0x0d865dc34cd68699ULL);
-  EXPECT_EQ(map1, 0x6f72c59259e146b2ULL);
+  EXPECT_EQ(synthetic, 0x31fa7e9bed267b83ULL);
+  EXPECT_EQ(map1, 0xcc07e69d2c496b0eULL);
 }
 
 // A grid with several identical snapshots takes the time-varying path (windows, pairs, hulls on
@@ -80,10 +83,12 @@ TEST(EvaluatorTimeVarying, IdenticalSnapshotsReproduceTheSteadyResultExactly) {
   auto steady = testing::make_synthetic_environment();
   auto repeated = std::make_shared<Environment>(*steady);
   CurrentGrid& g = repeated->currents;
-  const std::vector<CurrentCell> one = g.cells;
+  const PackedCurrentCells one = g.cells;
   g.times_s = {0.0, 4.0 * 3600.0, 8.0 * 3600.0, 12.0 * 3600.0, 16.0 * 3600.0};
   g.cells.clear();
-  for (std::size_t s = 0; s < g.times_s.size(); ++s) g.cells.insert(g.cells.end(), one.begin(), one.end());
+  for (std::size_t s = 0; s < g.times_s.size(); ++s) {
+    for (std::size_t n = 0; n < one.size(); ++n) g.cells.push_back(one[n]);  // re-packing a packed cell is exact
+  }
   auto a = Evaluator::create(steady, {});
   auto b = Evaluator::create(repeated, {});
   ASSERT_TRUE(a && b);
@@ -108,10 +113,12 @@ TEST(EvaluatorTimeVarying, IdenticalSnapshotsReproduceTheSteadyResultExactly) {
 TEST(CurrentModelTime, SnapshotSpansFollowTheNearestSnapshotRuleWithEnclosedBoundaries) {
   auto env = testing::make_synthetic_environment();
   CurrentGrid& g = env->currents;
-  const std::vector<CurrentCell> one = g.cells;
+  const PackedCurrentCells one = g.cells;
   g.times_s = {0.0, 100.0, 300.0};  // supports (-inf, 50), [50, 200), [200, +inf)
   g.cells.clear();
-  for (int s = 0; s < 3; ++s) g.cells.insert(g.cells.end(), one.begin(), one.end());
+  for (int s = 0; s < 3; ++s) {
+    for (std::size_t n = 0; n < one.size(); ++n) g.cells.push_back(one[n]);
+  }
   auto model = CurrentModel::create(g);
   ASSERT_TRUE(model);
   auto span = [&](double lo, double hi) {

@@ -232,8 +232,11 @@ TEST(MonteCarloRobustness, ZeroUncertaintyGivesZeroVarianceAndTheNominalTime) {
   EXPECT_EQ(rob->time_variance_s2, 0.0);
   EXPECT_EQ(rob->danger_variance, 0.0);
   EXPECT_EQ(rob->infeasible, 0u);
-  // The enclosure of the nominal time is a few ulps wide; the plain evaluation lies at it.
-  EXPECT_NEAR(rob->time_mean_s, e.time_s.lo(), 1e-9 * e.time_s.lo());
+  // The enclosure of the nominal time is a few float ulps wide (the grid's binary32 boxes,
+  // packed_current_cells.hpp); the plain evaluation lies in it.
+  EXPECT_LE(e.time_s.width(), 0x1p-22 * e.time_s.hi());
+  EXPECT_GE(rob->time_mean_s, e.time_s.lo() * (1 - 1e-12));
+  EXPECT_LE(rob->time_mean_s, e.time_s.hi() * (1 + 1e-12));
   EXPECT_NEAR(rob->danger_mean, e.danger.lo(), 1e-9);
 }
 

@@ -54,15 +54,42 @@ Expected<GeoBathymetry> bathymetry_from_fill_mask(const GeoCurrentData& currents
 // each node's direction rotated by the frame's meridian convergence there; the nominal current is
 // their mean; the cell is invalid when the source node nearest its centre is missing (NaN) or no
 // node of its footprint is valid.
+// The cells are stored packed (current_grid.hpp): box bounds rounded outwards to binary32.
+// The source is used one slab of depth levels at a time (the part of it that holds the region), so
+// the build adds the grid and about 16 MiB of temporaries to the source (docs/performance-data.md).
 Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, const LocalFrame& frame,
                                             const RegionBox& region, std::size_t nx, std::size_t ny,
                                             const CurrentUncertainty& uncertainty);
+
+// A current source read one slab of depth levels at a time, so that a build never holds the whole
+// source (build_environment with the NetCDF readers). `axes` is the data without its values (grid,
+// every depth level, times, provenance; east_mps and north_mps empty); read_levels(first, count)
+// returns levels [first, first + count) at every time: the same grid and times, depth_m of those
+// levels, values laid out as GeoCurrentData with nz = count.
+struct CurrentLevelSource {
+  GeoCurrentData axes;
+  std::function<Expected<GeoCurrentData>(std::size_t first_level, std::size_t level_count)> read_levels;
+  // Source values (both components, all times, as doubles) per read; a slab holds at least one
+  // level. Fewer, larger reads cost fewer file openings; smaller ones less memory.
+  std::size_t slab_bytes = std::size_t{16} << 20;
+};
+
+// current_grid_from_geo on a level source, with the same result as on the whole data. Reads every
+// level exactly once, in increasing order, in slabs of at most slab_bytes (at least one level); a
+// slab that does not match the axes is an invalid_data error naming the source.
+Expected<CurrentGrid> current_grid_from_levels(const CurrentLevelSource& source, const LocalFrame& frame,
+                                               const RegionBox& region, std::size_t nx, std::size_t ny,
+                                               const CurrentUncertainty& uncertainty);
 
 // Where data files are read; the default uses the NetCDF readers of src/io/. Tests inject their
 // own to build from synthetic geographic data.
 struct DataReaders {
   std::function<Expected<GeoCurrentData>(const ScenarioCurrents&)> read_currents;
   std::function<Expected<GeoBathymetry>(const ScenarioBathymetry&)> read_bathymetry;
+  // Optional, preferred when set: the currents one slab of depth levels at a time, so that
+  // build_environment never holds the whole source beside the grid it builds (the default NetCDF
+  // readers set it; docs/performance-data.md). read_currents is then not used.
+  std::function<Expected<CurrentLevelSource>(const ScenarioCurrents&)> open_currents_by_level;
 };
 DataReaders default_data_readers();
 

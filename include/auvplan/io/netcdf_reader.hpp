@@ -10,6 +10,7 @@
 // (Error::field).
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +55,14 @@ struct CurrentSource {
   // Keep the levels down to this depth (metres, positive down): every level <= limit, plus the first
   // deeper level when the limit falls between two levels, so the limit itself is bracketed.
   std::optional<double> max_depth_m;
+  // Read only the depth levels [first, first + count) of those kept (0 = the shallowest); depth_m
+  // then holds those levels only. Reading a file slab by slab gives the same values as reading it
+  // whole (the level-by-level build of build_environment, docs/performance-data.md).
+  struct LevelRange {
+    std::size_t first = 0;
+    std::size_t count = 0;
+  };
+  std::optional<LevelRange> levels;
 };
 
 struct BathymetrySource {
@@ -68,6 +77,10 @@ struct BathymetrySource {
 
 // Reads the currents; velocities in m/s east/north, NaN where the file has fill (land, seabed).
 Expected<GeoCurrentData> read_currents(const CurrentSource& spec);
+
+// Everything read_currents returns except the values (east_mps and north_mps empty): the grid,
+// every kept depth level, the times, the provenance. The units are still checked.
+Expected<GeoCurrentData> read_current_axes(const CurrentSource& spec);
 
 // Reads a bathymetry / relief grid as elevation in metres positive up (NaN where missing).
 Expected<GeoBathymetry> read_bathymetry(const BathymetrySource& spec);
