@@ -1,7 +1,8 @@
 // Cost of turning geographic data into the evaluator's model: a 2000 x 2000 bathymetry resampled
 // onto a 2000 x 2000 local height field (conservative maximum beside plain bilinear, the
-// non-conservative baseline), and a 500 x 500 x 50 current grid (one snapshot) into local cells.
-// docs/scenarios.md records the numbers.
+// non-conservative baseline), and a 500 x 500 x 50 current grid (one snapshot) into local cells
+// (counter grid_bytes_per_cell: the built grid's memory per cell). docs/performance-data.md records
+// the numbers and the digests (bench/netcdf_load_bench.cpp measures the whole load from files).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -84,12 +85,18 @@ void BM_CurrentGrid(benchmark::State& state) {
   const GeoCurrentData d = big_currents(n, 50);
   const LocalFrame frame = *LocalFrame::create(12.0, 22.0);
   const RegionBox region = frame.inner_region(kBox, 0.0, 400.0);
+  double bytes_per_cell = 0.0;
   for (auto _ : state) {
     auto g = current_grid_from_geo(d, frame, region, n, n, CurrentUncertainty{});
-    if (g) digest = grid_digest(*g);
+    if (g) {
+      digest = grid_digest(*g);
+      bytes_per_cell = static_cast<double>(g->memory_bytes()) / static_cast<double>(g->cells.size());
+    }
     benchmark::DoNotOptimize(g);
   }
   std::fprintf(stderr, "BM_CurrentGrid/%zu digest %016llx\n", n, static_cast<unsigned long long>(digest));
+  // The built grid's bytes (cells, bit vector and axes) per cell; the source holds 16 per node.
+  state.counters["grid_bytes_per_cell"] = bytes_per_cell;
 }
 BENCHMARK(BM_CurrentGrid)->Arg(500)->Unit(benchmark::kMillisecond)->Iterations(1);
 

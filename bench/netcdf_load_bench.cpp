@@ -330,9 +330,36 @@ void report_whole_loads() {
     const CurrentGrid g = check(current_grid_from_geo(data, frame, region, kCurNX, kCurNY, CurrentUncertainty{}));
     return current_grid_bytes(g);
   }, kCurrentsRawBytes), "grid");
+  print_load("currents: slabs of levels + current_grid_from_levels", in_child([&] {
+    CurrentSource spec;
+    spec.paths = {kCurrentsPath};
+    CurrentLevelSource levels;
+    levels.axes = check(read_current_axes(spec));
+    levels.read_levels = [&](std::size_t first, std::size_t count) {
+      CurrentSource slab = spec;
+      slab.levels = CurrentSource::LevelRange{first, count};
+      return read_currents(slab);
+    };
+    const CurrentGrid g = check(current_grid_from_levels(levels, frame, region, kCurNX, kCurNY, CurrentUncertainty{}));
+    return current_grid_bytes(g);
+  }, kCurrentsRawBytes), "grid");
   print_load("bathymetry: read_bathymetry + height_field_from_geo", in_child([&] {
     GeoBathymetry b = load_bathymetry();
     const HeightField hf = check(height_field_from_geo(b, frame, region, kBathyN, kBathyN, ResampleMode::conservative_max, 10.0));
+    return static_cast<double>(vector_bytes(hf.elevations_m()));
+  }, kBathyRawBytes), "height field");
+  print_load("bathymetry: bands of rows + height_field_from_rows", in_child([&] {
+    BathymetrySource spec;
+    spec.path = kBathyPath;
+    BathymetryRowSource rows;
+    rows.axes = check(read_bathymetry_axes(spec));
+    rows.read_rows = [&](std::size_t first, std::size_t count) {
+      BathymetrySource band = spec;
+      band.rows = BathymetrySource::RowRange{first, count};
+      return read_bathymetry(band);
+    };
+    const HeightField hf =
+        check(height_field_from_rows(rows, frame, region, kBathyN, kBathyN, ResampleMode::conservative_max, 10.0));
     return static_cast<double>(vector_bytes(hf.elevations_m()));
   }, kBathyRawBytes), "height field");
   const Scenario sc = bench_scenario();

@@ -83,14 +83,15 @@ std::size_t default_count(const detail::SourceGridLocator& locator, const LocalF
   return std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(count)));
 }
 
-double bilinear(const std::vector<double>& v, std::size_t nx, std::size_t ny, double fi, double fj,
-                double missing_value) {
+// `at(i, j)` is the source value at node (i, j).
+template <class At>
+double bilinear(const At& at_node, std::size_t nx, std::size_t ny, double fi, double fj, double missing_value) {
   const std::size_t i0 = std::min(static_cast<std::size_t>(std::floor(fi)), nx - 2);
   const std::size_t j0 = std::min(static_cast<std::size_t>(std::floor(fj)), ny - 2);
   const double s = fi - static_cast<double>(i0);
   const double t = fj - static_cast<double>(j0);
   auto at = [&](std::size_t i, std::size_t j) {
-    const double x = v[j * nx + i];
+    const double x = at_node(i, j);
     return std::isnan(x) ? missing_value : x;
   };
   return (1 - s) * (1 - t) * at(i0, j0) + s * (1 - t) * at(i0 + 1, j0) + (1 - s) * t * at(i0, j0 + 1) +
@@ -144,16 +145,92 @@ struct NodeBox {
 
 // ---- bathymetry ------------------------------------------------------------------------------
 
-Expected<std::vector<double>> resample_bathymetry(const GeoBathymetry& bathymetry, const LocalFrame& frame,
-                                                  const RegionBox& region, std::size_t nx, std::size_t ny,
-                                                  ResampleMode mode, double land_elevation_m) {
-  const FpEnvironmentGuard guard;
+namespace {
+
+// The source rows a resampling can see: all of an in-memory grid, or a window of rows read band by
+// band (each band at most band_rows rows) and dropped once no later local row needs them.
+class SourceRows {
+ public:
+  using Reader = std::function<Expected<std::vector<double>>(std::size_t first, std::size_t count)>;
+  // The whole grid in memory.
+  SourceRows(const std::vector<double>& all, std::size_t nx) : nx_(nx), base_(all.data()), rows_(all.size() / nx) {}
+  // Rows read on demand.
+  SourceRows(Reader read, std::size_t nx, std::size_t ny, std::size_t band_rows)
+      : nx_(nx), ny_(ny), band_rows_(std::max<std::size_t>(1, band_rows)), read_(std::move(read)) {}
+
+  // Makes rows lo .. hi (inclusive, hi < ny) available. The window follows the local rows in
+  // either direction (north-first sources are walked backwards): rows beyond the side it moves
+  // away from are dropped, bands are read on the side it moves towards.
+  Expected<void> ensure(std::size_t lo, std::size_t hi) {
+    if (!read_) return {};
+    const std::size_t end = first_ + held_rows();
+    if (held_rows() == 0 || hi < first_ || lo >= end) {  // no overlap: a new window
+      const bool backwards = held_rows() != 0 && hi < first_;
+      window_.clear();
+      first_ = backwards ? (hi + 1 > band_rows_ ? std::min(lo, hi + 1 - band_rows_) : 0) : lo;
+      return append_until(hi);
+    }
+    if (hi >= end) {
+      if (lo > first_) drop_front(lo - first_);
+      if (auto ok = append_until(hi); !ok) return ok;
+    }
+    if (lo < first_) {
+      if (hi + 1 < first_ + held_rows()) drop_back(first_ + held_rows() - (hi + 1));
+      while (first_ > lo) {
+        const std::size_t from = first_ > band_rows_ ? first_ - band_rows_ : 0;
+        auto band = read_band(from, first_ - from);
+        if (!band) return Unexpected(band.error());
+        window_.insert(window_.begin(), band->begin(), band->end());
+        first_ = from;
+      }
+    }
+    base_ = window_.data();
+    return {};
+  }
+  [[nodiscard]] double at(std::size_t i, std::size_t j) const { return base_[(j - first_) * nx_ + i]; }
+  // Finite values among the rows read (a streamed source); an in-memory one is counted whole.
+  [[nodiscard]] std::size_t finite_read() const { return finite_; }
+  [[nodiscard]] bool streamed() const { return static_cast<bool>(read_); }
+
+ private:
+  [[nodiscard]] std::size_t held_rows() const { return window_.size() / nx_; }
+  Expected<std::vector<double>> read_band(std::size_t from, std::size_t count) {
+    auto band = read_(from, count);
+    if (band) {
+      for (double e : *band) finite_ += std::isfinite(e) ? 1 : 0;
+    }
+    return band;
+  }
+  // Reads bands after the window until it holds row hi.
+  Expected<void> append_until(std::size_t hi) {
+    while (first_ + held_rows() <= hi) {
+      const std::size_t from = first_ + held_rows();
+      auto band = read_band(from, std::min(band_rows_, ny_ - from));
+      if (!band) return Unexpected(band.error());
+      window_.insert(window_.end(), band->begin(), band->end());
+    }
+    base_ = window_.data();
+    return {};
+  }
+  void drop_front(std::size_t rows) {
+    window_.erase(window_.begin(), window_.begin() + static_cast<std::ptrdiff_t>(rows * nx_));
+    first_ += rows;
+  }
+  void drop_back(std::size_t rows) { window_.resize(window_.size() - rows * nx_); }
+  std::size_t nx_ = 0, ny_ = 0, band_rows_ = 1;
+  const double* base_ = nullptr;
+  std::size_t rows_ = 0;
+  std::size_t first_ = 0;
+  std::vector<double> window_;
+  Reader read_;
+  std::size_t finite_ = 0;
+};
+
+Expected<std::vector<double>> resample_rows(const GeoBathymetry& bathymetry, SourceRows& rows,
+                                            const LocalFrame& frame, const RegionBox& region, std::size_t nx,
+                                            std::size_t ny, ResampleMode mode, double land_elevation_m) {
   const std::string source = source_of(bathymetry.provenance);
   if (nx < 2 || ny < 2) return fail(ErrorCode::invalid_argument, "the height field needs nx, ny >= 2", source, "grid");
-  if (bathymetry.elevation_m.size() != bathymetry.grid.nx * bathymetry.grid.ny || bathymetry.elevation_m.empty()) {
-    return fail(ErrorCode::invalid_data, "bathymetry is empty or its size does not match its grid", source,
-                bathymetry.provenance.variable);
-  }
   auto locator = detail::SourceGridLocator::create(bathymetry.grid, source);
   if (!locator) return Unexpected(locator.error());
   const std::size_t snx = bathymetry.grid.nx;
@@ -177,14 +254,27 @@ Expected<std::vector<double>> resample_bathymetry(const GeoBathymetry& bathymetr
   };
   auto fi_at = [&](std::size_t b, std::size_t a) { return row_fi[(b % kRows) * nx + a]; };
   auto fj_at = [&](std::size_t b, std::size_t a) { return row_fj[(b % kRows) * nx + a]; };
+  const auto clampi = [](double v, std::size_t n) {
+    return static_cast<std::size_t>(std::clamp(v, 0.0, static_cast<double>(n - 1)));
+  };
+  // The source cells of node (i, j) of this row (conservative_max): its footprint box.
+  struct Footprint {
+    std::size_t i0, i1, j0, j1;
+  };
+  std::vector<Footprint> footprints(nx);
+  const auto at_node = [&](std::size_t a, std::size_t b) { return rows.at(a, b); };
   for (std::size_t j = 0; j < ny; ++j) {
     while (rows_located < std::min(j + 2, ny)) {
       if (auto ok = locate_row(rows_located); !ok) return Unexpected(ok.error());
       ++rows_located;
     }
+    // The source rows this local row needs, made available before it is resampled.
+    std::size_t need_lo = sny, need_hi = 0;
     for (std::size_t i = 0; i < nx; ++i) {
       if (mode == ResampleMode::bilinear) {
-        out[j * nx + i] = bilinear(bathymetry.elevation_m, snx, sny, fi_at(j, i), fj_at(j, i), land_elevation_m);
+        const std::size_t j0 = std::min(static_cast<std::size_t>(std::floor(fj_at(j, i))), sny - 2);
+        need_lo = std::min(need_lo, j0);
+        need_hi = std::max(need_hi, j0 + 1);
         continue;
       }
       // conservative_max: the local cells touching node (i, j) are covered by the lattice nodes
@@ -200,27 +290,86 @@ Expected<std::vector<double>> resample_bathymetry(const GeoBathymetry& bathymetr
           fj_hi = std::max(fj_hi, fj_at(b, a));
         }
       }
-      const auto clampi = [](double v, std::size_t n) {
-        return static_cast<std::size_t>(std::clamp(v, 0.0, static_cast<double>(n - 1)));
-      };
-      const std::size_t i0 = clampi(std::floor(fi_lo - kFootprintPad), snx);
-      const std::size_t i1 = clampi(std::ceil(fi_hi + kFootprintPad), snx);
-      const std::size_t j0 = clampi(std::floor(fj_lo - kFootprintPad), sny);
-      const std::size_t j1 = clampi(std::ceil(fj_hi + kFootprintPad), sny);
+      Footprint& f = footprints[i];
+      f.i0 = clampi(std::floor(fi_lo - kFootprintPad), snx);
+      f.i1 = clampi(std::ceil(fi_hi + kFootprintPad), snx);
+      f.j0 = clampi(std::floor(fj_lo - kFootprintPad), sny);
+      f.j1 = clampi(std::ceil(fj_hi + kFootprintPad), sny);
+      need_lo = std::min(need_lo, f.j0);
+      need_hi = std::max(need_hi, f.j1);
+    }
+    if (auto ok = rows.ensure(need_lo, need_hi); !ok) return Unexpected(ok.error());
+    for (std::size_t i = 0; i < nx; ++i) {
+      if (mode == ResampleMode::bilinear) {
+        out[j * nx + i] = bilinear(at_node, snx, sny, fi_at(j, i), fj_at(j, i), land_elevation_m);
+        continue;
+      }
+      const Footprint& f = footprints[i];
       double m = -std::numeric_limits<double>::infinity();
-      for (std::size_t b = j0; b <= j1; ++b) {
-        for (std::size_t a = i0; a <= i1; ++a) {
-          const double e = bathymetry.elevation_m[b * snx + a];
+      for (std::size_t b = f.j0; b <= f.j1; ++b) {
+        for (std::size_t a = f.i0; a <= f.i1; ++a) {
+          const double e = rows.at(a, b);
           m = std::max(m, std::isnan(e) ? land_elevation_m : e);
         }
       }
       out[j * nx + i] = m;
     }
   }
+  if (rows.streamed() && rows.finite_read() == 0) {
+    return fail(ErrorCode::invalid_data, "bathymetry holds no valid value in the rows that cover the region", source,
+                bathymetry.provenance.variable);
+  }
+  return out;
+}
+
+}  // namespace
+
+Expected<std::vector<double>> resample_bathymetry(const GeoBathymetry& bathymetry, const LocalFrame& frame,
+                                                  const RegionBox& region, std::size_t nx, std::size_t ny,
+                                                  ResampleMode mode, double land_elevation_m) {
+  const FpEnvironmentGuard guard;
+  const std::string source = source_of(bathymetry.provenance);
+  if (nx < 2 || ny < 2) return fail(ErrorCode::invalid_argument, "the height field needs nx, ny >= 2", source, "grid");
+  if (bathymetry.elevation_m.size() != bathymetry.grid.nx * bathymetry.grid.ny || bathymetry.elevation_m.empty()) {
+    return fail(ErrorCode::invalid_data, "bathymetry is empty or its size does not match its grid", source,
+                bathymetry.provenance.variable);
+  }
+  SourceRows rows(bathymetry.elevation_m, bathymetry.grid.nx);
+  auto out = resample_rows(bathymetry, rows, frame, region, nx, ny, mode, land_elevation_m);
+  if (!out) return out;
   std::size_t finite = 0;
   for (double e : bathymetry.elevation_m) finite += std::isfinite(e) ? 1 : 0;
   if (finite == 0) return fail(ErrorCode::invalid_data, "bathymetry holds no valid value", source, bathymetry.provenance.variable);
   return out;
+}
+
+Expected<HeightField> height_field_from_rows(const BathymetryRowSource& source, const LocalFrame& frame,
+                                             const RegionBox& region, std::size_t nx, std::size_t ny,
+                                             ResampleMode mode, double land_elevation_m) {
+  const FpEnvironmentGuard guard;
+  const GeoBathymetry& axes = source.axes;
+  const std::string name = source_of(axes.provenance);
+  const std::size_t snx = axes.grid.nx, sny = axes.grid.ny;
+  if (snx < 2 || sny < 2 || !source.read_rows) {
+    return fail(ErrorCode::invalid_data, "bathymetry is empty or its size does not match its grid", name,
+                axes.provenance.variable);
+  }
+  SourceRows::Reader read = [&](std::size_t first, std::size_t count) -> Expected<std::vector<double>> {
+    auto band = source.read_rows(first, count);
+    if (!band) return Unexpected(band.error());
+    if (band->grid.nx != snx || band->grid.ny != count || band->elevation_m.size() != snx * count) {
+      return fail(ErrorCode::invalid_data,
+                  "rows " + std::to_string(first) + " .. " + std::to_string(first + count) +
+                      " (exclusive) of the bathymetry do not match its grid",
+                  name, axes.provenance.variable);
+    }
+    return std::move(band->elevation_m);
+  };
+  SourceRows rows(std::move(read), snx, sny, source.band_bytes / (sizeof(double) * snx));
+  auto values = resample_rows(axes, rows, frame, region, nx, ny, mode, land_elevation_m);
+  if (!values) return Unexpected(values.error());
+  return HeightField::create(region.min_x_m, region.min_y_m, (region.max_x_m - region.min_x_m) / static_cast<double>(nx - 1),
+                             (region.max_y_m - region.min_y_m) / static_cast<double>(ny - 1), nx, ny, std::move(*values));
 }
 
 Expected<HeightField> height_field_from_geo(const GeoBathymetry& bathymetry, const LocalFrame& frame,
@@ -492,6 +641,11 @@ Expected<CurrentGrid> current_grid_from_levels(const CurrentLevelSource& source,
                   name, whole.provenance.variable);
     }
     LevelValues v;
+    if (w.i0 == 0 && w.j0 == 0 && w.i1 + 1 == snx && w.j1 + 1 == sny) {  // the whole grid: no copy
+      v.east_mps = std::move(slab->east_mps);
+      v.north_mps = std::move(slab->north_mps);
+      return v;
+    }
     cut_level_values(slab->east_mps, snx, sny, snt, first, count, first, count, w, v.east_mps);
     cut_level_values(slab->north_mps, snx, sny, snt, first, count, first, count, w, v.north_mps);
     return v;
@@ -950,7 +1104,12 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
     case BathymetrySourceKind::file:
     case BathymetrySourceKind::from_current_fill_mask: {
       GeoBathymetry bathymetry;
-      if (sc.bathymetry.kind == BathymetrySourceKind::file) {
+      std::optional<BathymetryRowSource> bands;  // a file read band by band (the NetCDF default)
+      if (sc.bathymetry.kind == BathymetrySourceKind::file && readers.open_bathymetry_by_rows) {
+        auto opened = readers.open_bathymetry_by_rows(sc.bathymetry);
+        if (!opened) return Unexpected(opened.error());
+        bands = std::move(*opened);
+      } else if (sc.bathymetry.kind == BathymetrySourceKind::file) {
         if (!readers.read_bathymetry) return fail(ErrorCode::internal, "no bathymetry reader configured", sc.source, "bathymetry");
         auto data = readers.read_bathymetry(sc.bathymetry);
         if (!data) return Unexpected(data.error());
@@ -970,12 +1129,15 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
           geo_currents.reset();
         }
       }
-      auto locator = detail::SourceGridLocator::create(bathymetry.grid, source_of(bathymetry.provenance));
+      const GeoBathymetry& axes = bands ? bands->axes : bathymetry;
+      auto locator = detail::SourceGridLocator::create(axes.grid, source_of(axes.provenance));
       if (!locator) return Unexpected(locator.error());
       const std::size_t nx = sc.bathymetry.nx ? sc.bathymetry.nx : default_count(*locator, *frame, env.region, true) + 1;
       const std::size_t ny = sc.bathymetry.ny ? sc.bathymetry.ny : default_count(*locator, *frame, env.region, false) + 1;
-      auto hf = height_field_from_geo(bathymetry, *frame, env.region, nx, ny, sc.bathymetry.resample,
-                                      sc.bathymetry.land_elevation_m);
+      auto hf = bands ? height_field_from_rows(*bands, *frame, env.region, nx, ny, sc.bathymetry.resample,
+                                               sc.bathymetry.land_elevation_m)
+                      : height_field_from_geo(bathymetry, *frame, env.region, nx, ny, sc.bathymetry.resample,
+                                              sc.bathymetry.land_elevation_m);
       if (!hf) return Unexpected(hf.error());
       env.seabed = std::move(*hf);
       break;

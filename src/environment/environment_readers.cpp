@@ -57,6 +57,23 @@ DataReaders default_data_readers() {
     spec.variable = source.variable;
     return read_bathymetry(spec);
   };
+  // Band by band: the axes once, then each band of rows (re-opening the file; the values are those
+  // of the whole read, BathymetrySource::rows).
+  readers.open_bathymetry_by_rows = [](const ScenarioBathymetry& source) -> Expected<BathymetryRowSource> {
+    BathymetrySource spec;
+    spec.path = source.file;
+    spec.variable = source.variable;
+    auto axes = read_bathymetry_axes(spec);
+    if (!axes) return Unexpected(axes.error());
+    BathymetryRowSource rows;
+    rows.axes = std::move(*axes);
+    rows.read_rows = [spec](std::size_t first, std::size_t count) -> Expected<GeoBathymetry> {
+      BathymetrySource band = spec;
+      band.rows = BathymetrySource::RowRange{first, count};
+      return read_bathymetry(band);
+    };
+    return rows;
+  };
   // Level by level: the axes once, then each slab of levels (re-opening the files; the values are
   // those of the whole read, CurrentSource::levels).
   readers.open_currents_by_level = [](const ScenarioCurrents& source) -> Expected<CurrentLevelSource> {

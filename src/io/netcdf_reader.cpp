@@ -351,6 +351,47 @@ Expected<GeoCurrentData> read_currents_impl(const CurrentSource& spec, bool with
   return out;
 }
 
+namespace {
+
+// Output rows [first, first + count) of an axis selection, as a selection of its own (output
+// index o of the cut is o + first of the whole; reversed runs stay reversed).
+AxisSelection rows_of(const AxisSelection& whole, std::size_t first, std::size_t count) {
+  AxisSelection cut;
+  cut.out_length = count;
+  for (const AxisRun& run : whole.runs) {
+    const std::size_t lo = std::max(first, run.out_start), hi = std::min(first + count, run.out_start + run.count);
+    if (lo >= hi) continue;
+    AxisRun piece;
+    piece.count = hi - lo;
+    piece.out_start = lo - first;
+    piece.reversed = run.reversed;
+    piece.source_start = run.reversed ? run.source_start + run.count - (hi - run.out_start)
+                                      : run.source_start + (lo - run.out_start);
+    cut.runs.push_back(piece);
+  }
+  return cut;
+}
+
+// The grid's y coordinates of rows [first, first + count).
+GeoHorizontalGrid grid_rows(const GeoHorizontalGrid& g, std::size_t first, std::size_t count) {
+  GeoHorizontalGrid out = g;
+  out.ny = count;
+  const auto from = static_cast<std::ptrdiff_t>(first), to = static_cast<std::ptrdiff_t>(first + count);
+  if (g.two_dimensional) {
+    if (g.lon_deg.size() == g.nx * g.ny) {
+      const auto nx = static_cast<std::ptrdiff_t>(g.nx);
+      out.lon_deg.assign(g.lon_deg.begin() + from * nx, g.lon_deg.begin() + to * nx);
+      out.lat_deg.assign(g.lat_deg.begin() + from * nx, g.lat_deg.begin() + to * nx);
+    }
+  } else if (g.lat_deg.size() == g.ny) {
+    out.lat_deg.assign(g.lat_deg.begin() + from, g.lat_deg.begin() + to);
+  }
+  if (g.native_y_m.size() == g.ny) out.native_y_m.assign(g.native_y_m.begin() + from, g.native_y_m.begin() + to);
+  return out;
+}
+
+}  // namespace
+
 Expected<GeoBathymetry> read_bathymetry_impl(const BathymetrySource& spec, bool with_values) {
   const FpEnvironmentGuard fp_guard;  // as read_currents_impl
   auto opened = NetcdfFile::open(spec.path);
@@ -373,6 +414,17 @@ Expected<GeoBathymetry> read_bathymetry_impl(const BathymetrySource& spec, bool 
   if (!layout) return Unexpected(layout.error());
   auto sel = io::detail::select_horizontal(file, *layout, spec.region);
   if (!sel) return Unexpected(sel.error());
+  if (spec.rows) {
+    const std::size_t first = spec.rows->first, count = spec.rows->count, ny = sel->grid.ny;
+    if (count == 0 || first >= ny || count > ny - first) {
+      return fail(ErrorCode::invalid_argument,
+                  "rows " + std::to_string(first) + " .. " + std::to_string(first + count) +
+                      " (exclusive) are outside the " + std::to_string(ny) + " rows of the grid",
+                  file.path(), "rows");
+    }
+    sel->y = rows_of(sel->y, first, count);
+    sel->grid = grid_rows(sel->grid, first, count);
+  }
   GeoBathymetry out;
   std::vector<std::string> notes = layout->notes;
   out.grid = sel->grid;
@@ -454,6 +506,9 @@ Expected<GeoBathymetry> read_bathymetry_impl(const BathymetrySource& spec, bool 
 }  // namespace io::detail
 
 Expected<GeoCurrentData> read_currents(const CurrentSource& spec) { return io::detail::read_currents_impl(spec, true); }
+Expected<GeoBathymetry> read_bathymetry_axes(const BathymetrySource& spec) {
+  return io::detail::read_bathymetry_impl(spec, false);
+}
 Expected<GeoCurrentData> read_current_axes(const CurrentSource& spec) {
   return io::detail::read_currents_impl(spec, false);
 }

@@ -335,4 +335,71 @@ TEST(NetcdfLayouts, MissingUnitsAreAssumedAndRecorded) {
   EXPECT_DOUBLE_EQ(c->east_mps[1], 1.0);
 }
 
+// Reading by slabs of levels and bands of rows (CurrentSource::levels, BathymetrySource::rows, as
+// build_environment reads files) on axes stored backwards: north-to-south latitude, bottom-first
+// depth, plus a land mask: every slab and band holds exactly the values of the whole read.
+TEST(NetcdfLayouts, SlabsAndBandsOfFlippedAxesHoldTheValuesOfTheWholeRead) {
+  ScratchDir dir("layouts");
+  SyntheticFile f = currents_in_order("tzyx");
+  f.variables[1].attributes = {text("units", "m"), text("positive", "up")};
+  f.variables[1].values = {-50.0, -10.0, 0.0};  // bottom level first
+  f.variables[2].values = iota(NY, 11.5, -0.5);  // north to south
+  const std::string currents = dir.file("flipped_currents.nc");
+  ASSERT_TRUE(write_synthetic(currents, f));
+  CurrentSource spec;
+  spec.paths = {currents};
+  const auto whole = read_currents(spec);
+  ASSERT_TRUE(whole) << whole.error().describe();
+  for (std::size_t first = 0; first < NZ; ++first) {
+    for (std::size_t count = 1; first + count <= NZ; ++count) {
+      CurrentSource slab_spec = spec;
+      slab_spec.levels = CurrentSource::LevelRange{first, count};
+      const auto slab = read_currents(slab_spec);
+      ASSERT_TRUE(slab) << slab.error().describe();
+      ASSERT_EQ(slab->depth_m.size(), count);
+      EXPECT_EQ(slab->depth_m.front(), whole->depth_m[first]);
+      for (std::size_t t = 0; t < NT; ++t)
+        for (std::size_t k = 0; k < count; ++k)
+          for (std::size_t c = 0; c < NY * NX; ++c) {
+            ASSERT_EQ(slab->east_mps[(t * count + k) * NY * NX + c], whole->east_mps[(t * NZ + first + k) * NY * NX + c])
+                << first << " " << count;
+            ASSERT_EQ(slab->north_mps[(t * count + k) * NY * NX + c], whole->north_mps[(t * NZ + first + k) * NY * NX + c]);
+          }
+    }
+  }
+  constexpr std::size_t kRows = 7, kCols = 5;
+  SyntheticFile b;
+  b.dims = {{"lat", kRows}, {"lon", kCols}};
+  b.variables.push_back({"lat", NC_DOUBLE, {"lat"}, {text("units", "degrees_north")}, iota(kRows, 3.0, -0.5)});
+  b.variables.push_back({"lon", NC_DOUBLE, {"lon"}, {text("units", "degrees_east")}, iota(kCols, 0.0, 0.5)});
+  std::vector<double> z(kRows * kCols), mask(kRows * kCols);
+  for (std::size_t n = 0; n < z.size(); ++n) {
+    z[n] = -10.0 * static_cast<double>(n + 1);
+    mask[n] = n % 4 == 0 ? 1.0 : 0.0;
+  }
+  b.variables.push_back({"elevation", NC_FLOAT, {"lat", "lon"}, {text("units", "m"), text("positive", "up")}, z});
+  b.variables.push_back({"lsm", NC_BYTE, {"lat", "lon"}, {text("standard_name", "land_binary_mask")}, mask});
+  const std::string bathymetry = dir.file("flipped_bathymetry.nc");
+  ASSERT_TRUE(write_synthetic(bathymetry, b));
+  BathymetrySource bspec;
+  bspec.path = bathymetry;
+  const auto all = read_bathymetry(bspec);
+  ASSERT_TRUE(all) << all.error().describe();
+  EXPECT_DOUBLE_EQ(all->grid.lat_deg.front(), 0.0);  // flipped to south first
+  for (std::size_t first = 0; first < kRows; ++first) {
+    for (std::size_t count = 1; first + count <= kRows; ++count) {
+      BathymetrySource band_spec = bspec;
+      band_spec.rows = BathymetrySource::RowRange{first, count};
+      const auto band = read_bathymetry(band_spec);
+      ASSERT_TRUE(band) << band.error().describe();
+      ASSERT_EQ(band->grid.ny, count);
+      EXPECT_EQ(band->grid.lat_deg.front(), all->grid.lat_deg[first]);
+      for (std::size_t n = 0; n < count * kCols; ++n) {
+        const double x = band->elevation_m[n], y = all->elevation_m[first * kCols + n];
+        ASSERT_TRUE(x == y || (std::isnan(x) && std::isnan(y))) << first << " " << count << " " << n;
+      }
+    }
+  }
+}
+
 }  // namespace

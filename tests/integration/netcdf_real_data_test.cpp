@@ -452,6 +452,55 @@ TEST(NetcdfRealData, ReadingSlabsOfLevelsGivesTheValuesOfTheWholeRead) {
   }
 }
 
+// BathymetrySource::rows: reading bands of rows (how build_environment reads a bathymetry file)
+// gives every value of the whole read, with the y coordinates of the band; read_bathymetry_axes
+// gives the grid alone. GEBCO (Paria), ETOPO20 whole and across the Greenwich seam (two x pieces),
+// and both GMT tiles. Rows outside the grid are an error.
+TEST(NetcdfRealData, ReadingBandsOfRowsGivesTheValuesOfTheWholeRead) {
+  const std::string gebco = kParia + "paria_gebco_bathymetry.nc";
+  REQUIRE_FILE(gebco);
+  REQUIRE_FILE(kEtopo20);
+  REQUIRE_FILE(kTut);
+  REQUIRE_FILE(kGuinea);
+  for (const BathymetrySource& spec : {bathymetry_of(gebco), bathymetry_of(kEtopo20),
+                                       bathymetry_of(kEtopo20, LonLatBox{-10.0, 10.0, -5.0, 5.0}), bathymetry_of(kTut),
+                                       bathymetry_of(kGuinea)}) {
+    const auto whole = read_bathymetry(spec);
+    ASSERT_TRUE(whole) << whole.error().describe();
+    const auto axes = read_bathymetry_axes(spec);
+    ASSERT_TRUE(axes) << axes.error().describe();
+    EXPECT_TRUE(axes->elevation_m.empty());
+    EXPECT_EQ(axes->grid.lat_deg, whole->grid.lat_deg);
+    EXPECT_EQ(axes->grid.lon_deg, whole->grid.lon_deg);
+    const std::size_t nx = whole->grid.nx, ny = whole->grid.ny;
+    for (const std::size_t per_band : {std::size_t{1}, std::size_t{17}}) {
+      std::size_t mismatches = 0;
+      for (std::size_t first = 0; first < ny; first += per_band) {
+        BathymetrySource band_spec = spec;
+        band_spec.rows = BathymetrySource::RowRange{first, std::min(per_band, ny - first)};
+        const auto band = read_bathymetry(band_spec);
+        ASSERT_TRUE(band) << band.error().describe();
+        const std::size_t count = band_spec.rows->count;
+        ASSERT_EQ(band->grid.ny, count);
+        ASSERT_EQ(band->grid.nx, nx);
+        ASSERT_EQ(band->elevation_m.size(), count * nx);
+        EXPECT_EQ(band->grid.lat_deg.front(), whole->grid.lat_deg[first]);
+        for (std::size_t n = 0; n < count * nx; ++n) {
+          const double a = band->elevation_m[n], b = whole->elevation_m[first * nx + n];
+          mismatches += (a == b || (std::isnan(a) && std::isnan(b))) ? 0 : 1;
+        }
+      }
+      EXPECT_EQ(mismatches, 0u) << spec.path << ", " << per_band << " rows per band";
+    }
+    BathymetrySource beyond = spec;
+    beyond.rows = BathymetrySource::RowRange{ny - 1, 2};
+    const auto bad = read_bathymetry(beyond);
+    ASSERT_FALSE(bad);
+    EXPECT_EQ(bad.error().code, ErrorCode::invalid_argument);
+    EXPECT_EQ(bad.error().field, "rows");
+  }
+}
+
 TEST(NetcdfRealData, Etopo20RegionCutsFindTheNamedNodes) {
   REQUIRE_FILE(kEtopo20);
   // Celebes Sea box of the paper's Map 1.

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -303,8 +304,12 @@ void expect_identical_grids(const CurrentGrid& a, const CurrentGrid& b, const st
 TEST(EnvironmentFromData, LevelByLevelBuildIsBitIdenticalToTheWholeBuild) {
   const GeoCurrentData data = small_currents(9.9, 19.9, 20, 3);
   const std::size_t level_bytes = 2 * sizeof(double) * 20 * 20 * 3;
+  for (const bool whole_window : {false, true})
   for (const CurrentTimeMode mode : {CurrentTimeMode::index, CurrentTimeMode::envelope, CurrentTimeMode::varying}) {
-    Scenario sc = file_scenario();  // fill-mask seabed; a region smaller than the data (a window cut)
+    // Fill-mask seabed; a region smaller than the data (a window cut), or one whose window is the
+    // whole grid (the slabs are used as read).
+    Scenario sc = file_scenario();
+    if (whole_window) sc.region = {10.05, 11.75, 20.05, 21.75};
     sc.currents.time_mode = mode;
     sc.currents.time_index = 1;
     auto whole = build_environment(sc, readers_for(data));
@@ -313,7 +318,8 @@ TEST(EnvironmentFromData, LevelByLevelBuildIsBitIdenticalToTheWholeBuild) {
       std::vector<std::pair<std::size_t, std::size_t>> reads;
       auto by_level = build_environment(sc, level_readers_for(data, levels_per_read * level_bytes, &reads));
       ASSERT_TRUE(by_level) << by_level.error().describe();
-      const std::string what = "mode " + std::to_string(static_cast<int>(mode)) + ", " +
+      const std::string what = std::string(whole_window ? "whole window, " : "cut window, ") + "mode " +
+                               std::to_string(static_cast<int>(mode)) + ", " +
                                std::to_string(levels_per_read) + " levels per read";
       expect_identical_grids(whole->currents, by_level->currents, what);
       ASSERT_TRUE(whole->seabed && by_level->seabed);
@@ -577,6 +583,112 @@ TEST(EnvironmentFromData, ConservativeResamplingNeverLiesBelowTheSourceSurface) 
     }
   }
   EXPECT_EQ(checked, 61u * 61u);
+}
+
+// The bathymetry read band by band (height_field_from_rows, what build_environment does with the
+// NetCDF readers) gives the same height field, bit for bit, as the whole grid in memory: both
+// resampling modes, bands of 1, 7 and all rows, and a wide high-latitude region whose local rows
+// cut across source rows (the frame's meridian convergence reaches about 9 degrees at its edges),
+// so the window of rows slides and drops rows; and a north-first source, walked backwards. Every
+// source row is read at most once.
+TEST(EnvironmentFromData, BandByBandSeabedIsBitIdenticalToTheWholeResampling) {
+  GeoBathymetry b;
+  b.grid.nx = 161;
+  b.grid.ny = 61;
+  for (std::size_t i = 0; i < b.grid.nx; ++i) b.grid.lon_deg.push_back(-1.0 + 0.25 * static_cast<double>(i));
+  for (std::size_t j = 0; j < b.grid.ny; ++j) b.grid.lat_deg.push_back(69.0 + 0.125 * static_cast<double>(j));
+  for (std::size_t j = 0; j < b.grid.ny; ++j) {
+    for (std::size_t i = 0; i < b.grid.nx; ++i) {
+      const double e = -800.0 + 600.0 * std::sin(0.37 * static_cast<double>(i)) * std::cos(0.41 * static_cast<double>(j));
+      b.elevation_m.push_back((i * 7 + j * 3) % 31 == 0 ? std::nan("") : e);  // some missing (land) nodes
+    }
+  }
+  b.provenance.path = "bands.nc";
+  auto frame = LocalFrame::create(19.0, 73.0);
+  ASSERT_TRUE(frame);
+  const RegionBox region = frame->inner_region({1.0, 37.0, 70.0, 76.0}, 0.0, 100.0);
+  // Also north-first rows (latitude decreasing): local rows then walk the source backwards, and the
+  // bands are read before the window.
+  GeoBathymetry flipped = b;
+  std::reverse(flipped.grid.lat_deg.begin(), flipped.grid.lat_deg.end());
+  for (std::size_t j = 0; j < b.grid.ny; ++j) {
+    std::copy_n(b.elevation_m.begin() + static_cast<std::ptrdiff_t>((b.grid.ny - 1 - j) * b.grid.nx), b.grid.nx,
+                flipped.elevation_m.begin() + static_cast<std::ptrdiff_t>(j * b.grid.nx));
+  }
+  for (const bool north_first : {false, true}) {
+  if (north_first) b = flipped;
+  for (const ResampleMode mode : {ResampleMode::conservative_max, ResampleMode::bilinear}) {
+    auto whole = height_field_from_geo(b, *frame, region, 90, 70, mode, 10.0);
+    ASSERT_TRUE(whole) << whole.error().describe();
+    for (const std::size_t band_rows : {std::size_t{1}, std::size_t{7}, b.grid.ny}) {
+      BathymetryRowSource source;
+      source.axes = b;
+      source.axes.elevation_m.clear();
+      source.band_bytes = band_rows * b.grid.nx * sizeof(double);
+      std::size_t rows_read = 0, backwards = 0, last_first = 0;
+      source.read_rows = [&](std::size_t first, std::size_t count) -> Expected<GeoBathymetry> {
+        GeoBathymetry band = b;
+        band.grid.ny = count;
+        band.grid.lat_deg.assign(b.grid.lat_deg.begin() + static_cast<std::ptrdiff_t>(first),
+                                 b.grid.lat_deg.begin() + static_cast<std::ptrdiff_t>(first + count));
+        band.elevation_m.assign(b.elevation_m.begin() + static_cast<std::ptrdiff_t>(first * b.grid.nx),
+                                b.elevation_m.begin() + static_cast<std::ptrdiff_t>((first + count) * b.grid.nx));
+        rows_read += count;
+        backwards += first < last_first ? 1 : 0;
+        last_first = first;
+        return band;
+      };
+      auto banded = height_field_from_rows(source, *frame, region, 90, 70, mode, 10.0);
+      ASSERT_TRUE(banded) << banded.error().describe();
+      EXPECT_EQ(banded->elevations_m(), whole->elevations_m()) << "mode " << static_cast<int>(mode) << ", bands of "
+                                                               << band_rows;
+      EXPECT_EQ(banded->spacing_x_m(), whole->spacing_x_m());
+      std::printf("[ bands    ] %s, mode %d, bands of %zu rows: %zu rows read for %zu source rows, %zu bands read "
+                  "backwards\n", north_first ? "north first" : "south first", static_cast<int>(mode), band_rows, rows_read,
+                  b.grid.ny, backwards);
+      EXPECT_LE(rows_read, b.grid.ny);
+      if (north_first && band_rows < b.grid.ny) {
+        EXPECT_GT(backwards, 0u);
+      }
+    }
+  }
+  }
+}
+
+TEST(EnvironmentFromData, BathymetryBandsThatDoNotMatchTheGridAreInvalidDataNamingTheSource) {
+  GeoBathymetry b;
+  b.grid.nx = 34;
+  b.grid.ny = 34;
+  for (std::size_t i = 0; i < 34; ++i) b.grid.lon_deg.push_back(9.95 + 0.05 * static_cast<double>(i));
+  for (std::size_t j = 0; j < 34; ++j) b.grid.lat_deg.push_back(19.95 + 0.05 * static_cast<double>(j));
+  b.provenance.path = "short.nc";
+  BathymetryRowSource source;
+  source.axes = b;
+  source.band_bytes = 1;
+  source.read_rows = [&](std::size_t, std::size_t count) -> Expected<GeoBathymetry> {
+    GeoBathymetry band = b;
+    band.grid.ny = count;
+    band.elevation_m.assign(count * 34 - 1, -100.0);  // one value short
+    return band;
+  };
+  auto frame = LocalFrame::create(10.75, 20.75);
+  ASSERT_TRUE(frame);
+  const RegionBox region = frame->inner_region({10.0, 11.5, 20.0, 21.5}, 0.0, 100.0);
+  auto hf = height_field_from_rows(source, *frame, region, 23, 19, ResampleMode::conservative_max, 10.0);
+  ASSERT_FALSE(hf);
+  EXPECT_EQ(hf.error().code, ErrorCode::invalid_data);
+  EXPECT_EQ(hf.error().source, "short.nc");
+  // All missing in the rows the region needs: invalid_data, as for a whole grid with no valid value.
+  source.read_rows = [&](std::size_t, std::size_t count) -> Expected<GeoBathymetry> {
+    GeoBathymetry band = b;
+    band.grid.ny = count;
+    band.elevation_m.assign(count * 34, std::nan(""));
+    return band;
+  };
+  auto none = height_field_from_rows(source, *frame, region, 23, 19, ResampleMode::bilinear, 10.0);
+  ASSERT_FALSE(none);
+  EXPECT_EQ(none.error().code, ErrorCode::invalid_data);
+  EXPECT_NE(none.error().message.find("no valid value"), std::string::npos);
 }
 
 }  // namespace

@@ -43,6 +43,26 @@ Expected<HeightField> height_field_from_geo(const GeoBathymetry& bathymetry, con
                                             const RegionBox& region, std::size_t nx, std::size_t ny,
                                             ResampleMode mode, double land_elevation_m);
 
+// A bathymetry read one band of rows at a time, so that the resampling never holds the whole
+// source beside the height field it builds (build_environment with the NetCDF readers). `axes` is
+// the grid without its values (elevation_m empty); read_rows(first, count) returns rows [first,
+// first + count) of it: the same nx, ny = count, elevation_m of count * nx values.
+struct BathymetryRowSource {
+  GeoBathymetry axes;
+  std::function<Expected<GeoBathymetry>(std::size_t first_row, std::size_t row_count)> read_rows;
+  // Source values per read (at least one row); rows no later local row needs are dropped.
+  std::size_t band_bytes = std::size_t{1} << 20;
+};
+
+// height_field_from_geo on a row source, with the same result as on the whole grid. Reads rows in
+// increasing order, a band at a time, as the local rows reach them (again from a row already
+// dropped only if the frame's rotation makes a later local row reach back, which costs time, not
+// correctness). A band that does not match the axes is an invalid_data error naming the source; a
+// source with no valid value in the rows the region needs is invalid_data.
+Expected<HeightField> height_field_from_rows(const BathymetryRowSource& source, const LocalFrame& frame,
+                                             const RegionBox& region, std::size_t nx, std::size_t ny,
+                                             ResampleMode mode, double land_elevation_m);
+
 // The seabed implied by a current file's fill mask (the paper's way): per column, the depth of the
 // deepest level that is valid at every snapshot together with all levels above it (the shallowest
 // seabed the mask allows, so conservative); NaN (land) where the top level is missing.
@@ -90,6 +110,9 @@ struct DataReaders {
   // build_environment never holds the whole source beside the grid it builds (the default NetCDF
   // readers set it; docs/performance-data.md). read_currents is then not used.
   std::function<Expected<CurrentLevelSource>(const ScenarioCurrents&)> open_currents_by_level;
+  // Optional, preferred when set: the bathymetry file one band of rows at a time (read_bathymetry
+  // is then not used for it).
+  std::function<Expected<BathymetryRowSource>(const ScenarioBathymetry&)> open_bathymetry_by_rows;
 };
 DataReaders default_data_readers();
 

@@ -73,6 +73,15 @@ struct BathymetrySource {
   // Overrides the detected sign convention: true = the values are heights (positive up), false =
   // depths (positive down). nullopt = detect from attributes (and record how in the provenance).
   std::optional<bool> values_positive_up;
+  // Read only the rows [first, first + count) of the grid (after the region cut; row j is
+  // elevation_m[j * nx ..]); grid.ny and the y coordinates then describe those rows. Reading a file
+  // row band by row band gives the same values as reading it whole (the band-by-band resampling of
+  // build_environment, docs/performance-data.md).
+  struct RowRange {
+    std::size_t first = 0;
+    std::size_t count = 0;
+  };
+  std::optional<RowRange> rows;
 };
 
 // Reads the currents; velocities in m/s east/north, NaN where the file has fill (land, seabed).
@@ -84,6 +93,9 @@ Expected<GeoCurrentData> read_current_axes(const CurrentSource& spec);
 
 // Reads a bathymetry / relief grid as elevation in metres positive up (NaN where missing).
 Expected<GeoBathymetry> read_bathymetry(const BathymetrySource& spec);
+
+// Everything read_bathymetry returns except the values (elevation_m empty).
+Expected<GeoBathymetry> read_bathymetry_axes(const BathymetrySource& spec);
 
 // The seabed as the paper derives it from a current file's fill mask: per column, the elevation
 // of the deepest level that holds a valid current at every time, with all levels above it valid
