@@ -1,7 +1,9 @@
 // Outward rounding of current boxes to binary32 (packed_current_cells.hpp).
 #include "auvplan/environment/packed_current_cells.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace auvplan {
@@ -72,10 +74,29 @@ void PackedCurrentCells::push_back(const CurrentCell& cell) {
   push_back(guard, cell);
 }
 
+double exact_double(float f) noexcept {
+  const auto b = std::bit_cast<std::uint32_t>(f);
+  const std::uint64_t sign = static_cast<std::uint64_t>(b >> 31) << 63;
+  const std::uint32_t exponent = (b >> 23) & 0xffu;
+  const std::uint32_t mantissa = b & 0x7fffffu;
+  std::uint64_t bits = sign;
+  if (exponent == 0xffu) {  // infinity, NaN (payload kept)
+    bits |= (std::uint64_t{0x7ff} << 52) | (static_cast<std::uint64_t>(mantissa) << 29);
+  } else if (exponent != 0) {  // normal
+    bits |= (static_cast<std::uint64_t>(exponent - 127 + 1023) << 52) | (static_cast<std::uint64_t>(mantissa) << 29);
+  } else if (mantissa != 0) {  // subnormal float, mantissa * 2^-149: a normal double
+    const int top = std::bit_width(mantissa) - 1;  // 0 .. 22
+    const std::uint64_t fraction = (static_cast<std::uint64_t>(mantissa) << (52 - top)) & ((std::uint64_t{1} << 52) - 1);
+    bits |= (static_cast<std::uint64_t>(top - 149 + 1023) << 52) | fraction;
+  }
+  return std::bit_cast<double>(bits);
+}
+
 const CurrentCell PackedCurrentCells::operator[](std::size_t n) const noexcept {
   const Packed& p = cells_[n];
-  return CurrentCell{p.east_mps, p.north_mps, Interval(p.speed_lo, p.speed_hi), Interval(p.direction_lo, p.direction_hi),
-                     valid_[n]};
+  return CurrentCell{exact_double(p.east_mps), exact_double(p.north_mps),
+                     Interval(exact_double(p.speed_lo), exact_double(p.speed_hi)),
+                     Interval(exact_double(p.direction_lo), exact_double(p.direction_hi)), valid_[n]};
 }
 
 std::size_t PackedCurrentCells::memory_bytes() const noexcept {

@@ -7,6 +7,7 @@
 // FTZ/DAZ without effect; and the bytes per cell.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cfenv>
 #include <cfloat>
 #include <cmath>
@@ -117,6 +118,9 @@ void expect_nearest_float(double x, double stored, const char* what, std::uint64
 }
 
 TEST(PackedCurrentCells, StoredBoxIsTheTightestFloatBoxContainingTheDoubleBox) {
+  // The checks (casts to float, nextafter, comparisons at the subnormal edge) need the default FP
+  // environment, also when the suite runs hostile (docs/testing.md); set() takes its own guard.
+  const FpEnvironmentGuard fixture_guard;
   RandomStream rs(testing::test_seed("PackedCurrentCells.StoredBoxIsTheTightestFloatBox"));
   const std::uint64_t cases = testing::scaled_cases(200000);
   PackedCurrentCells cells(1);
@@ -197,9 +201,56 @@ TEST(PackedCurrentCells, KnownRoundings) {
   EXPECT_TRUE(std::isnan(float_at_or_above(guard, std::nan(""))));
 }
 
+// Decoding builds the double from the float's bits: equal to the hardware conversion in the default
+// environment for every class of float (zeros, subnormals, normals, infinities, NaN payloads), and
+// unchanged by a caller's DAZ, which makes the hardware read a subnormal float as zero.
+TEST(PackedCurrentCells, DecodingIsExactForEveryFloatAndEveryEnvironment) {
+  const FpEnvironmentGuard fixture_guard;
+  RandomStream rs(testing::test_seed("PackedCurrentCells.DecodingIsExact"));
+  const std::uint64_t cases = testing::scaled_cases(200000);
+  std::vector<float> floats = {0.0f, -0.0f, 0x1p-149f, -0x1p-149f, 0x1.fffffcp-127f, FLT_MIN, FLT_MAX, -FLT_MAX,
+                               kInfF, -kInfF};
+  for (std::uint64_t n = 0; n < cases; ++n) {
+    auto bits = static_cast<std::uint32_t>(rs.next_u64());
+    if (n % 4 == 0) bits &= 0x807fffffu;  // a subnormal (or zero) of either sign
+    floats.push_back(std::bit_cast<float>(bits));
+  }
+  std::vector<double> reference(floats.size());
+  std::size_t subnormal = 0, nan = 0;
+  for (std::size_t n = 0; n < floats.size(); ++n) {
+    reference[n] = static_cast<double>(floats[n]);  // the hardware, in the default environment
+    subnormal += std::fpclassify(floats[n]) == FP_SUBNORMAL ? 1 : 0;
+    nan += std::isnan(floats[n]) ? 1 : 0;
+  }
+  auto same = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
+  for (std::size_t n = 0; n < floats.size(); ++n) {
+    if (std::isnan(floats[n])) {
+      ASSERT_TRUE(std::isnan(exact_double(floats[n]))) << n;
+      continue;  // the quiet bit of a signalling NaN may differ from the hardware's
+    }
+    ASSERT_TRUE(same(exact_double(floats[n]), reference[n])) << std::hexfloat << floats[n];
+  }
+  std::vector<double> under_daz(floats.size());
+#if AUVPLAN_TEST_X86
+  const unsigned int saved = _mm_getcsr();
+  _mm_setcsr(saved | (1u << 6) | (1u << 15));
+#endif
+  for (std::size_t n = 0; n < floats.size(); ++n) under_daz[n] = exact_double(floats[n]);
+#if AUVPLAN_TEST_X86
+  _mm_setcsr(saved);
+#endif
+  std::size_t differing = 0;
+  for (std::size_t n = 0; n < floats.size(); ++n) differing += std::isnan(floats[n]) || same(under_daz[n], reference[n]) ? 0 : 1;
+  EXPECT_EQ(differing, 0u);
+  std::printf("[ decode   ] %zu floats (%zu subnormal, %zu NaN) decoded exactly, also under DAZ\n", floats.size(),
+              subnormal, nan);
+  EXPECT_GT(subnormal, floats.size() / 5);
+}
+
 // A valid cell with a NaN bound stays NaN (validity lives in its own bit), so the evaluator's
 // set-up still rejects it naming the cell; an invalid cell may hold anything.
 TEST(PackedCurrentCells, NaNBoundsAreKeptAndRejectedByTheCurrentModel) {
+  const FpEnvironmentGuard fixture_guard;
   CurrentGrid g;
   g.x_edges_m = {0.0, 1.0, 2.0};
   g.y_edges_m = {0.0, 1.0};
@@ -227,6 +278,7 @@ TEST(PackedCurrentCells, NaNBoundsAreKeptAndRejectedByTheCurrentModel) {
 // The set() overloads without a guard open their own: a caller's directed rounding mode and
 // FTZ/DAZ (as a -ffast-math library leaves them) change nothing, and are handed back.
 TEST(PackedCurrentCells, CallerRoundingModeAndFlushToZeroDoNotChangeTheStoredCells) {
+  const FpEnvironmentGuard fixture_guard;  // the default environment around the hostile one set below
   RandomStream rs(testing::test_seed("PackedCurrentCells.CallerRoundingMode"));
   const std::size_t count = static_cast<std::size_t>(testing::scaled_cases(20000));
   std::vector<CurrentCell> input;

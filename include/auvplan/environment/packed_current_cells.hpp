@@ -13,8 +13,9 @@
 // (|v| > FLT_MAX becomes inf). Built-in fields build their box around the rounded nominal, so the
 // Monte Carlo sampler's perturbations of it stay inside (environment_builder.cpp).
 //
-// The conversion assumes the kernel's floating-point environment (round to nearest, no FTZ/DAZ):
-// set() takes an FpEnvironmentGuard as proof, or opens one (the overloads without a guard).
+// The conversion to float assumes the kernel's floating-point environment (round to nearest, no
+// FTZ/DAZ): set() takes an FpEnvironmentGuard as proof, or opens one (the overloads without a
+// guard). Reading a cell back is exact in any environment (exact_double).
 #pragma once
 
 #include <cstddef>
@@ -36,6 +37,10 @@ namespace auvplan {
 // (struct S { double e, n; }; c.e = static_cast<float>(s.e); c.n = static_cast<float>(s.n); is
 // compiled as a plain copy; -fno-tree-slp-vectorize keeps the casts), which an opaque call cannot.
 [[nodiscard]] float float_nearest(const FpEnvironmentGuard& guard, double x) noexcept;
+// The double equal to f, in any floating-point environment: built from f's bits, not by the
+// hardware conversion, which a caller's DAZ would make read a subnormal f as zero (an upper bound
+// 2^-149 would become 0). Used by every read of a packed cell.
+[[nodiscard]] double exact_double(float f) noexcept;
 
 class PackedCurrentCells {
  public:
@@ -61,8 +66,9 @@ class PackedCurrentCells {
   void push_back(const FpEnvironmentGuard& guard, const CurrentCell& cell);
   void push_back(const CurrentCell& cell);
 
-  // The decoded cell (exact: every float is a double). Returned const, so that `cells[n] = cell`
-  // (which would change a temporary, not the grid) does not compile: write with set().
+  // The decoded cell (exact: every float is a double; exact_double, so in any FP environment).
+  // Returned const, so that `cells[n] = cell` (which would change a temporary, not the grid) does
+  // not compile: write with set().
   [[nodiscard]] const CurrentCell operator[](std::size_t n) const noexcept;
   [[nodiscard]] bool valid(std::size_t n) const noexcept { return valid_[n]; }
   [[nodiscard]] const Packed& packed(std::size_t n) const noexcept { return cells_[n]; }
