@@ -85,7 +85,7 @@ double exact_double(float f) noexcept {
   } else if (exponent != 0) {  // normal
     bits |= (static_cast<std::uint64_t>(exponent - 127 + 1023) << 52) | (static_cast<std::uint64_t>(mantissa) << 29);
   } else if (mantissa != 0) {  // subnormal float, mantissa * 2^-149: a normal double
-    const int top = std::bit_width(mantissa) - 1;  // 0 .. 22
+    const int top = static_cast<int>(std::bit_width(mantissa)) - 1;  // 0 .. 22
     const std::uint64_t fraction = (static_cast<std::uint64_t>(mantissa) << (52 - top)) & ((std::uint64_t{1} << 52) - 1);
     bits |= (static_cast<std::uint64_t>(top - 149 + 1023) << 52) | fraction;
   }
