@@ -83,14 +83,15 @@ std::size_t default_count(const detail::SourceGridLocator& locator, const LocalF
   return std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(count)));
 }
 
-double bilinear(const std::vector<double>& v, std::size_t nx, std::size_t ny, double fi, double fj,
-                double missing_value) {
+// `at(i, j)` is the source value at node (i, j).
+template <class At>
+double bilinear(const At& at_node, std::size_t nx, std::size_t ny, double fi, double fj, double missing_value) {
   const std::size_t i0 = std::min(static_cast<std::size_t>(std::floor(fi)), nx - 2);
   const std::size_t j0 = std::min(static_cast<std::size_t>(std::floor(fj)), ny - 2);
   const double s = fi - static_cast<double>(i0);
   const double t = fj - static_cast<double>(j0);
   auto at = [&](std::size_t i, std::size_t j) {
-    const double x = v[j * nx + i];
+    const double x = at_node(i, j);
     return std::isnan(x) ? missing_value : x;
   };
   return (1 - s) * (1 - t) * at(i0, j0) + s * (1 - t) * at(i0 + 1, j0) + (1 - s) * t * at(i0, j0 + 1) +
@@ -144,16 +145,92 @@ struct NodeBox {
 
 // ---- bathymetry ------------------------------------------------------------------------------
 
-Expected<std::vector<double>> resample_bathymetry(const GeoBathymetry& bathymetry, const LocalFrame& frame,
-                                                  const RegionBox& region, std::size_t nx, std::size_t ny,
-                                                  ResampleMode mode, double land_elevation_m) {
-  const FpEnvironmentGuard guard;
+namespace {
+
+// The source rows a resampling can see: all of an in-memory grid, or a window of rows read band by
+// band (each band at most band_rows rows) and dropped once no later local row needs them.
+class SourceRows {
+ public:
+  using Reader = std::function<Expected<std::vector<double>>(std::size_t first, std::size_t count)>;
+  // The whole grid in memory.
+  SourceRows(const std::vector<double>& all, std::size_t nx) : nx_(nx), base_(all.data()), rows_(all.size() / nx) {}
+  // Rows read on demand.
+  SourceRows(Reader read, std::size_t nx, std::size_t ny, std::size_t band_rows)
+      : nx_(nx), ny_(ny), band_rows_(std::max<std::size_t>(1, band_rows)), read_(std::move(read)) {}
+
+  // Makes rows lo .. hi (inclusive, hi < ny) available. The window follows the local rows in
+  // either direction (north-first sources are walked backwards): rows beyond the side it moves
+  // away from are dropped, bands are read on the side it moves towards.
+  Expected<void> ensure(std::size_t lo, std::size_t hi) {
+    if (!read_) return {};
+    const std::size_t end = first_ + held_rows();
+    if (held_rows() == 0 || hi < first_ || lo >= end) {  // no overlap: a new window
+      const bool backwards = held_rows() != 0 && hi < first_;
+      window_.clear();
+      first_ = backwards ? (hi + 1 > band_rows_ ? std::min(lo, hi + 1 - band_rows_) : 0) : lo;
+      return append_until(hi);
+    }
+    if (hi >= end) {
+      if (lo > first_) drop_front(lo - first_);
+      if (auto ok = append_until(hi); !ok) return ok;
+    }
+    if (lo < first_) {
+      if (hi + 1 < first_ + held_rows()) drop_back(first_ + held_rows() - (hi + 1));
+      while (first_ > lo) {
+        const std::size_t from = first_ > band_rows_ ? first_ - band_rows_ : 0;
+        auto band = read_band(from, first_ - from);
+        if (!band) return Unexpected(band.error());
+        window_.insert(window_.begin(), band->begin(), band->end());
+        first_ = from;
+      }
+    }
+    base_ = window_.data();
+    return {};
+  }
+  [[nodiscard]] double at(std::size_t i, std::size_t j) const { return base_[(j - first_) * nx_ + i]; }
+  // Finite values among the rows read (a streamed source); an in-memory one is counted whole.
+  [[nodiscard]] std::size_t finite_read() const { return finite_; }
+  [[nodiscard]] bool streamed() const { return static_cast<bool>(read_); }
+
+ private:
+  [[nodiscard]] std::size_t held_rows() const { return window_.size() / nx_; }
+  Expected<std::vector<double>> read_band(std::size_t from, std::size_t count) {
+    auto band = read_(from, count);
+    if (band) {
+      for (double e : *band) finite_ += std::isfinite(e) ? 1 : 0;
+    }
+    return band;
+  }
+  // Reads bands after the window until it holds row hi.
+  Expected<void> append_until(std::size_t hi) {
+    while (first_ + held_rows() <= hi) {
+      const std::size_t from = first_ + held_rows();
+      auto band = read_band(from, std::min(band_rows_, ny_ - from));
+      if (!band) return Unexpected(band.error());
+      window_.insert(window_.end(), band->begin(), band->end());
+    }
+    base_ = window_.data();
+    return {};
+  }
+  void drop_front(std::size_t rows) {
+    window_.erase(window_.begin(), window_.begin() + static_cast<std::ptrdiff_t>(rows * nx_));
+    first_ += rows;
+  }
+  void drop_back(std::size_t rows) { window_.resize(window_.size() - rows * nx_); }
+  std::size_t nx_ = 0, ny_ = 0, band_rows_ = 1;
+  const double* base_ = nullptr;
+  std::size_t rows_ = 0;
+  std::size_t first_ = 0;
+  std::vector<double> window_;
+  Reader read_;
+  std::size_t finite_ = 0;
+};
+
+Expected<std::vector<double>> resample_rows(const GeoBathymetry& bathymetry, SourceRows& rows,
+                                            const LocalFrame& frame, const RegionBox& region, std::size_t nx,
+                                            std::size_t ny, ResampleMode mode, double land_elevation_m) {
   const std::string source = source_of(bathymetry.provenance);
   if (nx < 2 || ny < 2) return fail(ErrorCode::invalid_argument, "the height field needs nx, ny >= 2", source, "grid");
-  if (bathymetry.elevation_m.size() != bathymetry.grid.nx * bathymetry.grid.ny || bathymetry.elevation_m.empty()) {
-    return fail(ErrorCode::invalid_data, "bathymetry is empty or its size does not match its grid", source,
-                bathymetry.provenance.variable);
-  }
   auto locator = detail::SourceGridLocator::create(bathymetry.grid, source);
   if (!locator) return Unexpected(locator.error());
   const std::size_t snx = bathymetry.grid.nx;
@@ -177,14 +254,27 @@ Expected<std::vector<double>> resample_bathymetry(const GeoBathymetry& bathymetr
   };
   auto fi_at = [&](std::size_t b, std::size_t a) { return row_fi[(b % kRows) * nx + a]; };
   auto fj_at = [&](std::size_t b, std::size_t a) { return row_fj[(b % kRows) * nx + a]; };
+  const auto clampi = [](double v, std::size_t n) {
+    return static_cast<std::size_t>(std::clamp(v, 0.0, static_cast<double>(n - 1)));
+  };
+  // The source cells of node (i, j) of this row (conservative_max): its footprint box.
+  struct Footprint {
+    std::size_t i0, i1, j0, j1;
+  };
+  std::vector<Footprint> footprints(nx);
+  const auto at_node = [&](std::size_t a, std::size_t b) { return rows.at(a, b); };
   for (std::size_t j = 0; j < ny; ++j) {
     while (rows_located < std::min(j + 2, ny)) {
       if (auto ok = locate_row(rows_located); !ok) return Unexpected(ok.error());
       ++rows_located;
     }
+    // The source rows this local row needs, made available before it is resampled.
+    std::size_t need_lo = sny, need_hi = 0;
     for (std::size_t i = 0; i < nx; ++i) {
       if (mode == ResampleMode::bilinear) {
-        out[j * nx + i] = bilinear(bathymetry.elevation_m, snx, sny, fi_at(j, i), fj_at(j, i), land_elevation_m);
+        const std::size_t j0 = std::min(static_cast<std::size_t>(std::floor(fj_at(j, i))), sny - 2);
+        need_lo = std::min(need_lo, j0);
+        need_hi = std::max(need_hi, j0 + 1);
         continue;
       }
       // conservative_max: the local cells touching node (i, j) are covered by the lattice nodes
@@ -200,27 +290,86 @@ Expected<std::vector<double>> resample_bathymetry(const GeoBathymetry& bathymetr
           fj_hi = std::max(fj_hi, fj_at(b, a));
         }
       }
-      const auto clampi = [](double v, std::size_t n) {
-        return static_cast<std::size_t>(std::clamp(v, 0.0, static_cast<double>(n - 1)));
-      };
-      const std::size_t i0 = clampi(std::floor(fi_lo - kFootprintPad), snx);
-      const std::size_t i1 = clampi(std::ceil(fi_hi + kFootprintPad), snx);
-      const std::size_t j0 = clampi(std::floor(fj_lo - kFootprintPad), sny);
-      const std::size_t j1 = clampi(std::ceil(fj_hi + kFootprintPad), sny);
+      Footprint& f = footprints[i];
+      f.i0 = clampi(std::floor(fi_lo - kFootprintPad), snx);
+      f.i1 = clampi(std::ceil(fi_hi + kFootprintPad), snx);
+      f.j0 = clampi(std::floor(fj_lo - kFootprintPad), sny);
+      f.j1 = clampi(std::ceil(fj_hi + kFootprintPad), sny);
+      need_lo = std::min(need_lo, f.j0);
+      need_hi = std::max(need_hi, f.j1);
+    }
+    if (auto ok = rows.ensure(need_lo, need_hi); !ok) return Unexpected(ok.error());
+    for (std::size_t i = 0; i < nx; ++i) {
+      if (mode == ResampleMode::bilinear) {
+        out[j * nx + i] = bilinear(at_node, snx, sny, fi_at(j, i), fj_at(j, i), land_elevation_m);
+        continue;
+      }
+      const Footprint& f = footprints[i];
       double m = -std::numeric_limits<double>::infinity();
-      for (std::size_t b = j0; b <= j1; ++b) {
-        for (std::size_t a = i0; a <= i1; ++a) {
-          const double e = bathymetry.elevation_m[b * snx + a];
+      for (std::size_t b = f.j0; b <= f.j1; ++b) {
+        for (std::size_t a = f.i0; a <= f.i1; ++a) {
+          const double e = rows.at(a, b);
           m = std::max(m, std::isnan(e) ? land_elevation_m : e);
         }
       }
       out[j * nx + i] = m;
     }
   }
+  if (rows.streamed() && rows.finite_read() == 0) {
+    return fail(ErrorCode::invalid_data, "bathymetry holds no valid value in the rows that cover the region", source,
+                bathymetry.provenance.variable);
+  }
+  return out;
+}
+
+}  // namespace
+
+Expected<std::vector<double>> resample_bathymetry(const GeoBathymetry& bathymetry, const LocalFrame& frame,
+                                                  const RegionBox& region, std::size_t nx, std::size_t ny,
+                                                  ResampleMode mode, double land_elevation_m) {
+  const FpEnvironmentGuard guard;
+  const std::string source = source_of(bathymetry.provenance);
+  if (nx < 2 || ny < 2) return fail(ErrorCode::invalid_argument, "the height field needs nx, ny >= 2", source, "grid");
+  if (bathymetry.elevation_m.size() != bathymetry.grid.nx * bathymetry.grid.ny || bathymetry.elevation_m.empty()) {
+    return fail(ErrorCode::invalid_data, "bathymetry is empty or its size does not match its grid", source,
+                bathymetry.provenance.variable);
+  }
+  SourceRows rows(bathymetry.elevation_m, bathymetry.grid.nx);
+  auto out = resample_rows(bathymetry, rows, frame, region, nx, ny, mode, land_elevation_m);
+  if (!out) return out;
   std::size_t finite = 0;
   for (double e : bathymetry.elevation_m) finite += std::isfinite(e) ? 1 : 0;
   if (finite == 0) return fail(ErrorCode::invalid_data, "bathymetry holds no valid value", source, bathymetry.provenance.variable);
   return out;
+}
+
+Expected<HeightField> height_field_from_rows(const BathymetryRowSource& source, const LocalFrame& frame,
+                                             const RegionBox& region, std::size_t nx, std::size_t ny,
+                                             ResampleMode mode, double land_elevation_m) {
+  const FpEnvironmentGuard guard;
+  const GeoBathymetry& axes = source.axes;
+  const std::string name = source_of(axes.provenance);
+  const std::size_t snx = axes.grid.nx, sny = axes.grid.ny;
+  if (snx < 2 || sny < 2 || !source.read_rows) {
+    return fail(ErrorCode::invalid_data, "bathymetry is empty or its size does not match its grid", name,
+                axes.provenance.variable);
+  }
+  SourceRows::Reader read = [&](std::size_t first, std::size_t count) -> Expected<std::vector<double>> {
+    auto band = source.read_rows(first, count);
+    if (!band) return Unexpected(band.error());
+    if (band->grid.nx != snx || band->grid.ny != count || band->elevation_m.size() != snx * count) {
+      return fail(ErrorCode::invalid_data,
+                  "rows " + std::to_string(first) + " .. " + std::to_string(first + count) +
+                      " (exclusive) of the bathymetry do not match its grid",
+                  name, axes.provenance.variable);
+    }
+    return std::move(band->elevation_m);
+  };
+  SourceRows rows(std::move(read), snx, sny, source.band_bytes / (sizeof(double) * snx));
+  auto values = resample_rows(axes, rows, frame, region, nx, ny, mode, land_elevation_m);
+  if (!values) return Unexpected(values.error());
+  return HeightField::create(region.min_x_m, region.min_y_m, (region.max_x_m - region.min_x_m) / static_cast<double>(nx - 1),
+                             (region.max_y_m - region.min_y_m) / static_cast<double>(ny - 1), nx, ny, std::move(*values));
 }
 
 Expected<HeightField> height_field_from_geo(const GeoBathymetry& bathymetry, const LocalFrame& frame,
@@ -233,44 +382,82 @@ Expected<HeightField> height_field_from_geo(const GeoBathymetry& bathymetry, con
                              (region.max_y_m - region.min_y_m) / static_cast<double>(ny - 1), nx, ny, std::move(*values));
 }
 
+namespace {
+
+// The fill-mask seabed rule, fed slab by slab in increasing level order, so that the level-by-level
+// build (build_environment) and bathymetry_from_fill_mask share one implementation. Per column:
+// `deepest` is the deepest level so far that is valid at every time with every level above it.
+class FillMaskSeabed {
+ public:
+  FillMaskSeabed(std::size_t nx, std::size_t ny, std::size_t nz, std::size_t nt)
+      : nx_(nx), ny_(ny), nz_(nz), nt_(nt), deepest_(nx * ny, kNone), open_(nx * ny, true) {}
+
+  // Levels [first, first + count) at every time, laid out as GeoCurrentData with nz = count.
+  void add_levels(const std::vector<double>& east, const std::vector<double>& north, std::size_t first,
+                  std::size_t count) {
+    const std::size_t plane = nx_ * ny_;
+    for (std::size_t k = 0; k < count; ++k) {
+      for (std::size_t c = 0; c < plane; ++c) {
+        if (!open_[c]) continue;
+        bool valid = true;
+        for (std::size_t t = 0; t < nt_ && valid; ++t) {
+          const std::size_t idx = (t * count + k) * plane + c;
+          valid = std::isfinite(east[idx]) && std::isfinite(north[idx]);
+        }
+        if (valid) {
+          deepest_[c] = first + k;
+        } else {
+          open_[c] = false;
+        }
+      }
+    }
+    levels_seen_ = first + count;
+  }
+
+  Expected<GeoBathymetry> result(const GeoCurrentData& axes) const {
+    const std::string source = source_of(axes.provenance);
+    if (levels_seen_ != nz_) {
+      return fail(ErrorCode::internal, "the fill mask did not see every depth level", source, "currents");
+    }
+    GeoBathymetry out;
+    out.grid = axes.grid;
+    out.provenance = axes.provenance;
+    out.provenance.assumptions.push_back(
+        "seabed from the current fill mask: depth of the deepest level valid at every snapshot with all levels above "
+        "it (the shallowest seabed the mask allows)");
+    out.elevation_m.assign(nx_ * ny_, std::nan(""));
+    std::size_t water = 0;
+    for (std::size_t c = 0; c < nx_ * ny_; ++c) {
+      if (deepest_[c] == kNone) continue;
+      out.elevation_m[c] = -axes.depth_m[deepest_[c]];
+      ++water;
+    }
+    if (water == 0) return fail(ErrorCode::invalid_data, "the current data has no valid (water) column", source, "");
+    return out;
+  }
+
+ private:
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::size_t nx_, ny_, nz_, nt_;
+  std::size_t levels_seen_ = 0;
+  std::vector<std::size_t> deepest_;
+  std::vector<bool> open_;
+};
+
+}  // namespace
+
 Expected<GeoBathymetry> bathymetry_from_fill_mask(const GeoCurrentData& currents) {
   const FpEnvironmentGuard guard;
-  const std::string source = source_of(currents.provenance);
   const std::size_t nx = currents.grid.nx, ny = currents.grid.ny, nz = currents.depth_m.size();
   const std::size_t nt = currents.time_s.size();
   if (nx == 0 || ny == 0 || nz == 0 || nt == 0 || currents.east_mps.size() != nt * nz * ny * nx ||
       currents.north_mps.size() != currents.east_mps.size()) {
-    return fail(ErrorCode::invalid_data, "current data is empty or its size does not match its axes", source,
-                currents.provenance.variable);
+    return fail(ErrorCode::invalid_data, "current data is empty or its size does not match its axes",
+                source_of(currents.provenance), currents.provenance.variable);
   }
-  GeoBathymetry out;
-  out.grid = currents.grid;
-  out.provenance = currents.provenance;
-  out.provenance.assumptions.push_back(
-      "seabed from the current fill mask: depth of the deepest level valid at every snapshot with all levels above it "
-      "(the shallowest seabed the mask allows)");
-  out.elevation_m.assign(nx * ny, std::nan(""));
-  std::size_t water = 0;
-  for (std::size_t j = 0; j < ny; ++j) {
-    for (std::size_t i = 0; i < nx; ++i) {
-      std::size_t deepest = nz;  // none
-      for (std::size_t k = 0; k < nz; ++k) {
-        bool valid = true;
-        for (std::size_t t = 0; t < nt && valid; ++t) {
-          const std::size_t idx = ((t * nz + k) * ny + j) * nx + i;
-          valid = std::isfinite(currents.east_mps[idx]) && std::isfinite(currents.north_mps[idx]);
-        }
-        if (!valid) break;
-        deepest = k;
-      }
-      if (deepest < nz) {
-        out.elevation_m[j * nx + i] = -currents.depth_m[deepest];
-        ++water;
-      }
-    }
-  }
-  if (water == 0) return fail(ErrorCode::invalid_data, "the current data has no valid (water) column", source, "");
-  return out;
+  FillMaskSeabed mask(nx, ny, nz, nt);
+  mask.add_levels(currents.east_mps, currents.north_mps, 0, nz);
+  return mask.result(currents);
 }
 
 // ---- currents ----------------------------------------------------------------------------------
@@ -310,9 +497,10 @@ std::optional<IndexWindow> region_window(const detail::SourceGridLocator& locato
                      clampi(std::floor(fj_lo) - 2.0, locator.ny()), clampi(std::ceil(fj_hi) + 2.0, locator.ny())};
 }
 
-GeoCurrentData cut_currents(const GeoCurrentData& d, const IndexWindow& w) {
+// The axes of `d` (grid, depths, times, provenance; no values) cut to the index window.
+GeoCurrentData cut_axes(const GeoCurrentData& d, const IndexWindow& w) {
   GeoCurrentData out;
-  const std::size_t nx = d.grid.nx, ny = d.grid.ny, nz = d.depth_m.size(), nt = d.time_s.size();
+  const std::size_t nx = d.grid.nx, ny = d.grid.ny;
   const std::size_t cx = w.i1 - w.i0 + 1, cy = w.j1 - w.j0 + 1;
   out.grid = d.grid;
   out.grid.nx = cx;
@@ -345,23 +533,60 @@ GeoCurrentData cut_currents(const GeoCurrentData& d, const IndexWindow& w) {
   out.depth_m = d.depth_m;
   out.time_s = d.time_s;
   out.provenance = d.provenance;
-  out.east_mps.reserve(nt * nz * cy * cx);
-  out.north_mps.reserve(nt * nz * cy * cx);
-  for (std::size_t t = 0; t < nt; ++t)
-    for (std::size_t k = 0; k < nz; ++k)
-      for (std::size_t j = w.j0; j <= w.j1; ++j) {
-        const std::size_t row = ((t * nz + k) * ny + j) * nx;
-        out.east_mps.insert(out.east_mps.end(), d.east_mps.begin() + static_cast<std::ptrdiff_t>(row + w.i0),
-                            d.east_mps.begin() + static_cast<std::ptrdiff_t>(row + w.i1 + 1));
-        out.north_mps.insert(out.north_mps.end(), d.north_mps.begin() + static_cast<std::ptrdiff_t>(row + w.i0),
-                             d.north_mps.begin() + static_cast<std::ptrdiff_t>(row + w.i1 + 1));
-      }
   return out;
 }
 
-Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, const LocalFrame& frame,
-                                             const RegionBox& region, std::size_t nx, std::size_t ny,
-                                             const CurrentUncertainty& unc);
+// Values of levels [first, first + count) at every time (layout of GeoCurrentData with nz = count)
+// inside the index window, from `values` laid out on the whole (nx, ny) grid with `nz` levels, of
+// which `values` holds levels [values_first, values_first + values_levels).
+void cut_level_values(const std::vector<double>& values, std::size_t nx, std::size_t ny, std::size_t nt,
+                      std::size_t values_first, std::size_t values_levels, std::size_t first, std::size_t count,
+                      const IndexWindow& w, std::vector<double>& out) {
+  const std::size_t cx = w.i1 - w.i0 + 1, cy = w.j1 - w.j0 + 1;
+  out.clear();
+  out.reserve(nt * count * cy * cx);
+  for (std::size_t t = 0; t < nt; ++t)
+    for (std::size_t k = first; k < first + count; ++k)
+      for (std::size_t j = w.j0; j <= w.j1; ++j) {
+        const std::size_t row = ((t * values_levels + (k - values_first)) * ny + j) * nx;
+        out.insert(out.end(), values.begin() + static_cast<std::ptrdiff_t>(row + w.i0),
+                   values.begin() + static_cast<std::ptrdiff_t>(row + w.i1 + 1));
+      }
+}
+
+// Levels [first, first + count) at every time, in the layout of GeoCurrentData with nz = count.
+struct LevelValues {
+  std::vector<double> east_mps, north_mps;
+};
+using LevelReader = std::function<Expected<LevelValues>(std::size_t first, std::size_t count)>;
+
+// Levels per slab of at most slab_bytes of source values (both components, every time), at least one.
+std::size_t levels_per_slab(std::size_t slab_bytes, std::size_t nodes_per_level_all_times, std::size_t nz) {
+  const std::size_t level_bytes = std::max<std::size_t>(1, 2 * sizeof(double) * nodes_per_level_all_times);
+  return std::clamp<std::size_t>(slab_bytes / level_bytes, 1, std::max<std::size_t>(1, nz));
+}
+
+Expected<CurrentGrid> current_grid_in_window(const FpEnvironmentGuard& guard, const GeoCurrentData& axes,
+                                             const LevelReader& read_levels, std::size_t slab_levels,
+                                             const LocalFrame& frame, const RegionBox& region, std::size_t nx,
+                                             std::size_t ny, const CurrentUncertainty& unc);
+
+// The window of the source that holds the region (the whole grid if none is smaller).
+IndexWindow source_window(const GeoCurrentData& axes, const LocalFrame& frame, const RegionBox& region) {
+  IndexWindow whole{0, axes.grid.nx == 0 ? 0 : axes.grid.nx - 1, 0, axes.grid.ny == 0 ? 0 : axes.grid.ny - 1};
+  auto locator = detail::SourceGridLocator::create(axes.grid, source_of(axes.provenance));
+  if (!locator) return whole;  // reported by the build
+  if (auto w = region_window(*locator, frame, region)) {
+    if (w->i1 > w->i0 && w->j1 > w->j0 && (w->i1 - w->i0 + 1 < axes.grid.nx || w->j1 - w->j0 + 1 < axes.grid.ny)) {
+      return *w;
+    }
+  }
+  return whole;
+}
+
+bool axes_are_usable(const GeoCurrentData& axes) {
+  return axes.grid.nx > 0 && axes.grid.ny > 0 && !axes.depth_m.empty() && !axes.time_s.empty();
+}
 
 }  // namespace
 
@@ -369,35 +594,78 @@ Expected<CurrentGrid> current_grid_from_geo(const GeoCurrentData& currents, cons
                                             const RegionBox& region, std::size_t nx, std::size_t ny,
                                             const CurrentUncertainty& unc) {
   const FpEnvironmentGuard guard;
-  const std::string source = source_of(currents.provenance);
-  const std::size_t n = currents.grid.nx * currents.grid.ny * currents.depth_m.size() * currents.time_s.size();
-  if (n > 0 && currents.east_mps.size() == n && currents.north_mps.size() == n) {
-    // Work on the part of the source that holds the region: less time and memory for big files.
-    auto locator = detail::SourceGridLocator::create(currents.grid, source);
-    if (locator) {
-      if (auto w = region_window(*locator, frame, region)) {
-        if (w->i1 > w->i0 && w->j1 > w->j0 && (w->i1 - w->i0 + 1 < currents.grid.nx || w->j1 - w->j0 + 1 < currents.grid.ny)) {
-          return current_grid_in_window(cut_currents(currents, *w), frame, region, nx, ny, unc);
-        }
-      }
-    }
-  }
-  return current_grid_in_window(currents, frame, region, nx, ny, unc);
-}
-
-namespace {
-
-Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, const LocalFrame& frame,
-                                             const RegionBox& region, std::size_t nx, std::size_t ny,
-                                             const CurrentUncertainty& unc) {
-  const std::string source = source_of(currents.provenance);
   const std::size_t snx = currents.grid.nx, sny = currents.grid.ny, snz = currents.depth_m.size();
   const std::size_t snt = currents.time_s.size();
   if (snx == 0 || sny == 0 || snz == 0 || snt == 0 || currents.east_mps.size() != snt * snz * sny * snx ||
       currents.north_mps.size() != currents.east_mps.size()) {
-    return fail(ErrorCode::invalid_data, "current data is empty or its size does not match its axes", source,
-                currents.provenance.variable);
+    return fail(ErrorCode::invalid_data, "current data is empty or its size does not match its axes",
+                source_of(currents.provenance), currents.provenance.variable);
   }
+  // Work on the part of the source that holds the region (less time and memory for big files),
+  // copied one slab of levels at a time: the window is never copied whole.
+  const IndexWindow w = source_window(currents, frame, region);
+  const GeoCurrentData axes = cut_axes(currents, w);
+  const LevelReader read = [&](std::size_t first, std::size_t count) -> Expected<LevelValues> {
+    LevelValues v;
+    cut_level_values(currents.east_mps, snx, sny, snt, 0, snz, first, count, w, v.east_mps);
+    cut_level_values(currents.north_mps, snx, sny, snt, 0, snz, first, count, w, v.north_mps);
+    return v;
+  };
+  return current_grid_in_window(guard, axes, read,
+                                levels_per_slab(CurrentLevelSource{}.slab_bytes, axes.grid.nx * axes.grid.ny * snt, snz),
+                                frame, region, nx, ny, unc);
+}
+
+Expected<CurrentGrid> current_grid_from_levels(const CurrentLevelSource& source, const LocalFrame& frame,
+                                               const RegionBox& region, std::size_t nx, std::size_t ny,
+                                               const CurrentUncertainty& unc) {
+  const FpEnvironmentGuard guard;
+  const GeoCurrentData& whole = source.axes;
+  const std::string name = source_of(whole.provenance);
+  if (!axes_are_usable(whole) || !source.read_levels) {
+    return fail(ErrorCode::invalid_data, "current data is empty or its size does not match its axes", name,
+                whole.provenance.variable);
+  }
+  const std::size_t snx = whole.grid.nx, sny = whole.grid.ny, snz = whole.depth_m.size(), snt = whole.time_s.size();
+  const IndexWindow w = source_window(whole, frame, region);
+  const GeoCurrentData axes = cut_axes(whole, w);
+  const LevelReader read = [&](std::size_t first, std::size_t count) -> Expected<LevelValues> {
+    auto slab = source.read_levels(first, count);
+    if (!slab) return Unexpected(slab.error());
+    const std::size_t n = snt * count * sny * snx;
+    if (slab->grid.nx != snx || slab->grid.ny != sny || slab->time_s.size() != snt ||
+        slab->depth_m.size() != count || slab->east_mps.size() != n || slab->north_mps.size() != n) {
+      return fail(ErrorCode::invalid_data,
+                  "levels " + std::to_string(first) + " .. " + std::to_string(first + count) +
+                      " (exclusive) of the currents do not match the grid, levels and times of the data",
+                  name, whole.provenance.variable);
+    }
+    LevelValues v;
+    if (w.i0 == 0 && w.j0 == 0 && w.i1 + 1 == snx && w.j1 + 1 == sny) {  // the whole grid: no copy
+      v.east_mps = std::move(slab->east_mps);
+      v.north_mps = std::move(slab->north_mps);
+      return v;
+    }
+    cut_level_values(slab->east_mps, snx, sny, snt, first, count, first, count, w, v.east_mps);
+    cut_level_values(slab->north_mps, snx, sny, snt, first, count, first, count, w, v.north_mps);
+    return v;
+  };
+  // Slabs sized on the source's whole level: that is what each read holds.
+  return current_grid_in_window(guard, axes, read, levels_per_slab(source.slab_bytes, snx * sny * snt, snz), frame,
+                                region, nx, ny, unc);
+}
+
+namespace {
+
+// `currents` holds the axes (no values) of the source window; read_levels gives its values, slab by
+// slab (every level once, in increasing order, `slab_levels` at a time).
+Expected<CurrentGrid> current_grid_in_window(const FpEnvironmentGuard& guard, const GeoCurrentData& currents,
+                                             const LevelReader& read_levels, std::size_t slab_levels,
+                                             const LocalFrame& frame, const RegionBox& region, std::size_t nx,
+                                             std::size_t ny, const CurrentUncertainty& unc) {
+  const std::string source = source_of(currents.provenance);
+  const std::size_t snx = currents.grid.nx, sny = currents.grid.ny, snz = currents.depth_m.size();
+  const std::size_t snt = currents.time_s.size();
   for (std::size_t k = 0; k < snz; ++k) {
     if (!std::isfinite(currents.depth_m[k]) || currents.depth_m[k] < 0.0 ||
         (k > 0 && !(currents.depth_m[k] > currents.depth_m[k - 1]))) {
@@ -460,17 +728,20 @@ Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, con
     }
   }
   const std::size_t out_nt = varying ? snt : 1;
-  // The boxes of depth level k; in mode varying those of output snapshot `snapshot` (the paper's box
-  // at that time).
-  auto level_boxes = [&](std::size_t k, std::size_t snapshot) -> Expected<GeoCurrentEnvelope> {
+  // The boxes of the level in `level`; in mode varying those of output snapshot `snapshot` (the
+  // paper's box at that time).
+  // Copies level k (index `in_slab` of the slab) into `level`.
+  auto load_level = [&](const LevelValues& slab, std::size_t slab_count, std::size_t in_slab, std::size_t k) {
     level.depth_m[0] = currents.depth_m[k];
     for (std::size_t t = 0; t < snt; ++t) {
-      const std::size_t from = (t * snz + k) * level_size;
-      std::copy_n(currents.east_mps.begin() + static_cast<std::ptrdiff_t>(from), level_size,
+      const std::size_t from = (t * slab_count + in_slab) * level_size;
+      std::copy_n(slab.east_mps.begin() + static_cast<std::ptrdiff_t>(from), level_size,
                   level.east_mps.begin() + static_cast<std::ptrdiff_t>(t * level_size));
-      std::copy_n(currents.north_mps.begin() + static_cast<std::ptrdiff_t>(from), level_size,
+      std::copy_n(slab.north_mps.begin() + static_cast<std::ptrdiff_t>(from), level_size,
                   level.north_mps.begin() + static_cast<std::ptrdiff_t>(t * level_size));
     }
+  };
+  auto level_boxes = [&](std::size_t snapshot) -> Expected<GeoCurrentEnvelope> {
     if (varying) {
       return current_box_at_time(level, snapshot, CurrentBoxOptions{unc.phi_mps, theta_rad, unc.calm_speed_mps});
     }
@@ -548,12 +819,12 @@ Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, con
   } else {
     grid.times_s = {currents.time_s[unc.mode == CurrentTimeMode::index ? unc.time_index : 0]};
   }
-  grid.cells.resize(out_nt * snz * ny * nx);
+  grid.cells.resize(out_nt * snz * ny * nx);  // exactly: one allocation of 24 B and a bit per cell
   std::size_t valid_cells = 0;
   detail::DirectionHull dirs;
-  for (std::size_t t = 0; t < out_nt; ++t) {
-  for (std::size_t k = 0; k < snz; ++k) {
-    Expected<GeoCurrentEnvelope> boxes = level_boxes(k, t);
+  // The local cells of level k at output snapshot t, from the boxes of that level in `level`.
+  auto build_level = [&](std::size_t k, std::size_t t) -> Expected<void> {
+    Expected<GeoCurrentEnvelope> boxes = level_boxes(t);
     if (!boxes) return Unexpected(boxes.error());
     source_boxes = &*boxes;
     for (std::size_t j = 0; j < ny; ++j) {
@@ -587,10 +858,23 @@ Expected<CurrentGrid> current_grid_in_window(const GeoCurrentData& currents, con
           }
         }
         // Local layer index runs from the deepest (0) to the surface.
-        grid.cells[grid.index(t, snz - 1 - k, j, i)] = cell;
+        grid.cells.set(guard, grid.index(t, snz - 1 - k, j, i), cell);
       }
     }
-  }
+    return {};
+  };
+  // Slab by slab, level by level: the source's values are held one slab at a time (read_levels may
+  // read them from the file), the boxes of its nodes one level at a time.
+  for (std::size_t k0 = 0; k0 < snz; k0 += slab_levels) {
+    const std::size_t slab_count = std::min(slab_levels, snz - k0);
+    const Expected<LevelValues> slab = read_levels(k0, slab_count);
+    if (!slab) return Unexpected(slab.error());
+    for (std::size_t k = k0; k < k0 + slab_count; ++k) {
+      load_level(*slab, slab_count, k - k0, k);
+      for (std::size_t t = 0; t < out_nt; ++t) {
+        if (auto ok = build_level(k, t); !ok) return Unexpected(ok.error());
+      }
+    }
   }
   if (valid_cells == 0) {
     return fail(ErrorCode::invalid_data, "the current data has no valid (water) value in the region", source, "region");
@@ -618,8 +902,9 @@ Expected<HeightField> builtin_seabed(const std::string& name, const RegionBox& r
 
 // seabed(xi, eta): elevation under a cell centre; the analytic field when the seabed is the same
 // built-in, else the environment's height field (so real bathymetry masks the synthetic flow).
-CurrentGrid builtin_currents(const std::string& name, const RegionBox& region, std::size_t nx, std::size_t ny,
-                             double phi_mps, double theta_rad, const std::function<double(double, double)>& seabed_at) {
+CurrentGrid builtin_currents(const FpEnvironmentGuard& guard, const std::string& name, const RegionBox& region,
+                             std::size_t nx, std::size_t ny, double phi_mps, double theta_rad,
+                             const std::function<double(double, double)>& seabed_at) {
   const std::vector<double>& levels = builtin_depth_levels_m();
   const std::size_t nz = levels.size();
   CurrentGrid grid;
@@ -641,23 +926,28 @@ CurrentGrid builtin_currents(const std::string& name, const RegionBox& region, s
         // The node is water when it lies above the seabed (the reanalysis' NaN masking).
         if (-depth > seabed) {
           const SyntheticCurrent c = synthetic_current(name, xi, eta, depth, seabed);
-          const double s = std::hypot(c.east_mps, c.north_mps);
-          const double d = std::atan2(c.north_mps, c.east_mps);
+          // The box is built around the nominal as the grid stores it (binary32, nearest), so that
+          // the Monte Carlo sampler's perturbations of the stored nominal by at most phi and theta
+          // stay inside the (outward-rounded) stored box (robustness/monte_carlo.cpp). Through
+          // float_nearest, not a cast: g++ 12.2 -O2 drops a pair of double -> float -> double
+          // casts here (its SLP vectorizer; reduced case in packed_current_cells.hpp).
+          cell.east_mps = float_nearest(guard, c.east_mps);
+          cell.north_mps = float_nearest(guard, c.north_mps);
+          const double s = std::hypot(cell.east_mps, cell.north_mps);
+          const double d = std::atan2(cell.north_mps, cell.east_mps);
           cell.valid = true;
-          cell.east_mps = c.east_mps;
-          cell.north_mps = c.north_mps;
           cell.speed_mps = Interval(std::max(0.0, round_down(s - phi_mps)), round_up(s + phi_mps));
           cell.direction_rad = Interval(round_down(d - theta_rad), round_up(d + theta_rad));
         }
-        grid.cells[grid.index(0, nz - 1 - k, j, i)] = cell;
+        grid.cells.set(guard, grid.index(0, nz - 1 - k, j, i), cell);
       }
     }
   }
   return grid;
 }
 
-// The cell of the current grid containing p, or nullptr outside.
-const CurrentCell* cell_at(const CurrentGrid& g, const Vec3& p) {
+// The cell of the current grid containing p, or nothing outside.
+std::optional<CurrentCell> cell_at(const CurrentGrid& g, const Vec3& p) {
   auto find = [](const std::vector<double>& e, double v) -> std::optional<std::size_t> {
     if (e.size() < 2 || v < e.front() || v > e.back()) return std::nullopt;
     auto it = std::upper_bound(e.begin(), e.end(), v);
@@ -667,8 +957,8 @@ const CurrentCell* cell_at(const CurrentGrid& g, const Vec3& p) {
     return k - 1;
   };
   const auto i = find(g.x_edges_m, p.x), j = find(g.y_edges_m, p.y), k = find(g.z_edges_m, p.z);
-  if (!i || !j || !k) return nullptr;
-  return &g.cell(0, *k, *j, *i);
+  if (!i || !j || !k) return std::nullopt;
+  return g.cell(0, *k, *j, *i);
 }
 
 // Checks of one endpoint; returns an error description or nothing.
@@ -681,8 +971,8 @@ std::optional<Error> check_endpoint(const Environment& env, const Vec3& p, const
                       where + " is outside the planning box (the largest local rectangle inside the region)", "scenario",
                       field);
   }
-  const CurrentCell* cell = cell_at(env.currents, p);
-  if (cell == nullptr) {
+  const std::optional<CurrentCell> cell = cell_at(env.currents, p);
+  if (!cell) {
     return make_error(ErrorCode::position_outside_data, where + " is outside the current data", "scenario", field);
   }
   if (env.seabed) {
@@ -701,8 +991,8 @@ std::optional<Error> check_endpoint(const Environment& env, const Vec3& p, const
     if (auto problem = detail::mesh_endpoint_problem(*env.seabed_mesh, p, where, field)) return problem;
   }
   if (!cell->valid) {
-    const CurrentCell* top = cell_at(env.currents, {p.x, p.y, 0.0});
-    const bool land = top == nullptr || !top->valid;
+    const std::optional<CurrentCell> top = cell_at(env.currents, {p.x, p.y, 0.0});
+    const bool land = !top || !top->valid;
     return make_error(ErrorCode::position_on_land,
                       where + (land ? " is on land in the current data (no valid current at the surface)"
                                     : " is in a cell the current data marks as under the seabed"),
@@ -734,16 +1024,31 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
   const double phi = uncertain ? sc.uncertainty.phi_mps : 0.0;
   const double theta_deg = uncertain ? sc.uncertainty.theta_deg : 0.0;
 
-  // Currents (read once; the fill-mask seabed reuses them).
+  // Currents. With a level-by-level reader (the NetCDF default) the source is read one slab of
+  // depth levels at a time and never held whole, and a fill-mask seabed is taken from the same
+  // slabs; otherwise it is read once, whole (the fill-mask seabed then reuses it), and released as
+  // soon as it is consumed (docs/performance-data.md).
   std::optional<GeoCurrentData> geo_currents;
+  std::optional<GeoBathymetry> fill_mask_seabed;
   if (sc.currents.kind == CurrentSourceKind::builtin) {
     // Built after the seabed (below), which masks it.
   } else {
-    if (!readers.read_currents) return fail(ErrorCode::internal, "no current reader configured", sc.source, "currents");
-    auto data = readers.read_currents(sc.currents);
-    if (!data) return Unexpected(data.error());
-    geo_currents = std::move(*data);
-    auto locator = detail::SourceGridLocator::create(geo_currents->grid, source_of(geo_currents->provenance));
+    const bool by_level = static_cast<bool>(readers.open_currents_by_level);
+    if (!by_level && !readers.read_currents) {
+      return fail(ErrorCode::internal, "no current reader configured", sc.source, "currents");
+    }
+    std::optional<CurrentLevelSource> levels;
+    if (by_level) {
+      auto opened = readers.open_currents_by_level(sc.currents);
+      if (!opened) return Unexpected(opened.error());
+      levels = std::move(*opened);
+    } else {
+      auto data = readers.read_currents(sc.currents);
+      if (!data) return Unexpected(data.error());
+      geo_currents = std::move(*data);
+    }
+    const GeoCurrentData& axes = by_level ? levels->axes : *geo_currents;
+    auto locator = detail::SourceGridLocator::create(axes.grid, source_of(axes.provenance));
     if (!locator) return Unexpected(locator.error());
     const std::size_t nx = sc.currents.nx ? sc.currents.nx : default_count(*locator, *frame, env.region, true);
     const std::size_t ny = sc.currents.ny ? sc.currents.ny : default_count(*locator, *frame, env.region, false);
@@ -751,11 +1056,33 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
     // beyond an exactly zero vector.
     CurrentUncertainty unc{phi, theta_deg, sc.currents.time_mode, sc.currents.time_index, uncertain ? 1e-3 : 0.0};
     if (!uncertain && unc.mode == CurrentTimeMode::envelope) unc.mode = CurrentTimeMode::index;
-    auto grid = current_grid_from_geo(*geo_currents, *frame, env.region, nx, ny, unc);
+    Expected<CurrentGrid> grid = Unexpected(make_error(ErrorCode::internal, "not built", sc.source, "currents"));
+    if (by_level) {
+      const bool fill_mask = sc.bathymetry.kind == BathymetrySourceKind::from_current_fill_mask;
+      std::optional<FillMaskSeabed> mask;
+      if (fill_mask) mask.emplace(axes.grid.nx, axes.grid.ny, axes.depth_m.size(), axes.time_s.size());
+      CurrentLevelSource observed{axes, nullptr, levels->slab_bytes};
+      observed.read_levels = [&](std::size_t first, std::size_t count) -> Expected<GeoCurrentData> {
+        auto slab = levels->read_levels(first, count);
+        if (slab && mask && slab->east_mps.size() == slab->north_mps.size() &&
+            slab->east_mps.size() == axes.grid.nx * axes.grid.ny * count * axes.time_s.size()) {
+          mask->add_levels(slab->east_mps, slab->north_mps, first, count);
+        }
+        return slab;
+      };
+      grid = current_grid_from_levels(observed, *frame, env.region, nx, ny, unc);
+      if (grid && mask) {
+        auto seabed = mask->result(axes);
+        if (!seabed) return Unexpected(seabed.error());
+        fill_mask_seabed = std::move(*seabed);
+      }
+    } else {
+      grid = current_grid_from_geo(*geo_currents, *frame, env.region, nx, ny, unc);
+    }
     if (!grid) return Unexpected(grid.error());
     env.currents = std::move(*grid);
     // The source is consumed: release it before the bathymetry is read, unless the seabed comes from
-    // its fill mask (docs/performance-data.md).
+    // its fill mask.
     if (sc.bathymetry.kind != BathymetrySourceKind::from_current_fill_mask) geo_currents.reset();
   }
   if (sc.currents.kind == CurrentSourceKind::files && env.region.min_z_m < env.currents.z_edges_m.front()) {
@@ -777,27 +1104,40 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
     case BathymetrySourceKind::file:
     case BathymetrySourceKind::from_current_fill_mask: {
       GeoBathymetry bathymetry;
-      if (sc.bathymetry.kind == BathymetrySourceKind::file) {
+      std::optional<BathymetryRowSource> bands;  // a file read band by band (the NetCDF default)
+      if (sc.bathymetry.kind == BathymetrySourceKind::file && readers.open_bathymetry_by_rows) {
+        auto opened = readers.open_bathymetry_by_rows(sc.bathymetry);
+        if (!opened) return Unexpected(opened.error());
+        bands = std::move(*opened);
+      } else if (sc.bathymetry.kind == BathymetrySourceKind::file) {
         if (!readers.read_bathymetry) return fail(ErrorCode::internal, "no bathymetry reader configured", sc.source, "bathymetry");
         auto data = readers.read_bathymetry(sc.bathymetry);
         if (!data) return Unexpected(data.error());
         bathymetry = std::move(*data);
       } else {
-        if (!geo_currents) {
-          return fail(ErrorCode::invalid_scenario, "from_current_fill_mask needs currents from files", sc.source,
-                      "bathymetry.source");
+        if (fill_mask_seabed) {
+          bathymetry = std::move(*fill_mask_seabed);
+          fill_mask_seabed.reset();
+        } else {
+          if (!geo_currents) {
+            return fail(ErrorCode::invalid_scenario, "from_current_fill_mask needs currents from files", sc.source,
+                        "bathymetry.source");
+          }
+          auto data = bathymetry_from_fill_mask(*geo_currents);
+          if (!data) return Unexpected(data.error());
+          bathymetry = std::move(*data);
+          geo_currents.reset();
         }
-        auto data = bathymetry_from_fill_mask(*geo_currents);
-        if (!data) return Unexpected(data.error());
-        bathymetry = std::move(*data);
-        geo_currents.reset();
       }
-      auto locator = detail::SourceGridLocator::create(bathymetry.grid, source_of(bathymetry.provenance));
+      const GeoBathymetry& axes = bands ? bands->axes : bathymetry;
+      auto locator = detail::SourceGridLocator::create(axes.grid, source_of(axes.provenance));
       if (!locator) return Unexpected(locator.error());
       const std::size_t nx = sc.bathymetry.nx ? sc.bathymetry.nx : default_count(*locator, *frame, env.region, true) + 1;
       const std::size_t ny = sc.bathymetry.ny ? sc.bathymetry.ny : default_count(*locator, *frame, env.region, false) + 1;
-      auto hf = height_field_from_geo(bathymetry, *frame, env.region, nx, ny, sc.bathymetry.resample,
-                                      sc.bathymetry.land_elevation_m);
+      auto hf = bands ? height_field_from_rows(*bands, *frame, env.region, nx, ny, sc.bathymetry.resample,
+                                               sc.bathymetry.land_elevation_m)
+                      : height_field_from_geo(bathymetry, *frame, env.region, nx, ny, sc.bathymetry.resample,
+                                              sc.bathymetry.land_elevation_m);
       if (!hf) return Unexpected(hf.error());
       env.seabed = std::move(*hf);
       break;
@@ -835,7 +1175,7 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
                                       env.region.min_y_m + eta * (env.region.max_y_m - env.region.min_y_m));
       };
     }
-    env.currents = builtin_currents(sc.currents.builtin, env.region, sc.currents.nx ? sc.currents.nx : 40,
+    env.currents = builtin_currents(guard, sc.currents.builtin, env.region, sc.currents.nx ? sc.currents.nx : 40,
                                     sc.currents.ny ? sc.currents.ny : 40, phi, theta_deg * kDegToRad, seabed_at);
     if (env.region.min_z_m < env.currents.z_edges_m.front()) {
       return fail(ErrorCode::position_outside_data,

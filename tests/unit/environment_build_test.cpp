@@ -6,12 +6,22 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "auvplan/environment/builtin_scenarios.hpp"
 
 namespace auvplan {
 namespace {
+
+// What the grid's binary32 storage may add to a box (packed_current_cells.hpp): each bound moves
+// outwards by less than one float ulp, at most 2^-23 of its magnitude.
+double float_slack(double bound) { return 0x1p-23 * std::fabs(bound); }
+double float_slack(const Interval& box) { return float_slack(box.lo()) + float_slack(box.hi()); }
 
 double distance_point_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 ab = b - a;
@@ -119,8 +129,8 @@ TEST_P(BuiltinMaps, CurrentsWeakenWithDepthAndReverseNearTheSeabed) {
   // Boxes: phi and theta around the nominal value.
   const CurrentCell& c = g.cell(0, top, g.ny() / 2, g.nx() / 2);
   ASSERT_TRUE(c.valid);
-  EXPECT_NEAR(c.speed_mps.hi() - std::hypot(c.east_mps, c.north_mps), 0.05, 1e-9);
-  EXPECT_NEAR(c.direction_rad.width(), 20.0 * M_PI / 180.0, 1e-9);
+  EXPECT_NEAR(c.speed_mps.hi() - std::hypot(c.east_mps, c.north_mps), 0.05, 1e-9 + float_slack(c.speed_mps.hi()));
+  EXPECT_NEAR(c.direction_rad.width(), 20.0 * M_PI / 180.0, 1e-9 + float_slack(c.direction_rad));
 }
 
 TEST_P(BuiltinMaps, SeabedHasShelfDeepWaterSeamountsAndAnIsland) {
@@ -182,9 +192,9 @@ TEST(BuiltinScenarios, MosboaVariantHasPointHazardsAndPointCurrents) {
   const CurrentGrid& g = env->currents;
   const CurrentCell& c = g.cell(0, g.nz() - 1, g.ny() / 2, g.nx() / 2);
   ASSERT_TRUE(c.valid);
-  // Outward rounding leaves at most a few ulps.
-  EXPECT_LT(c.speed_mps.width(), 1e-12);
-  EXPECT_LT(c.direction_rad.width(), 1e-12);
+  // Outward rounding (in double, then to binary32) leaves at most a few float ulps.
+  EXPECT_LT(c.speed_mps.width(), 1e-12 + float_slack(c.speed_mps));
+  EXPECT_LT(c.direction_rad.width(), 1e-12 + float_slack(c.direction_rad));
 }
 
 // ---- synthetic geographic data through DataReaders ---------------------------------------------
@@ -240,6 +250,114 @@ DataReaders readers_for(GeoCurrentData data) {
   return r;
 }
 
+// The level-by-level path of build_environment (DataReaders::open_currents_by_level) over the same
+// in-memory data, in slabs of `slab_bytes` (every read recorded as (first, count)).
+DataReaders level_readers_for(const GeoCurrentData& data, std::size_t slab_bytes,
+                              std::vector<std::pair<std::size_t, std::size_t>>* reads) {
+  DataReaders r = readers_for(data);
+  r.read_currents = nullptr;  // must not be used
+  r.open_currents_by_level = [data, slab_bytes, reads](const ScenarioCurrents&) -> Expected<CurrentLevelSource> {
+    CurrentLevelSource source;
+    source.axes = data;
+    source.axes.east_mps.clear();
+    source.axes.north_mps.clear();
+    source.slab_bytes = slab_bytes;
+    source.read_levels = [data, reads](std::size_t first, std::size_t count) -> Expected<GeoCurrentData> {
+      if (reads != nullptr) reads->emplace_back(first, count);
+      GeoCurrentData slab = data;
+      const std::size_t plane = data.grid.nx * data.grid.ny, nz = data.depth_m.size();
+      slab.depth_m.assign(data.depth_m.begin() + static_cast<std::ptrdiff_t>(first),
+                          data.depth_m.begin() + static_cast<std::ptrdiff_t>(first + count));
+      slab.east_mps.clear();
+      slab.north_mps.clear();
+      for (std::size_t t = 0; t < data.time_s.size(); ++t) {
+        const auto from = static_cast<std::ptrdiff_t>((t * nz + first) * plane);
+        const auto to = static_cast<std::ptrdiff_t>((t * nz + first + count) * plane);
+        slab.east_mps.insert(slab.east_mps.end(), data.east_mps.begin() + from, data.east_mps.begin() + to);
+        slab.north_mps.insert(slab.north_mps.end(), data.north_mps.begin() + from, data.north_mps.begin() + to);
+      }
+      return slab;
+    };
+    return source;
+  };
+  return r;
+}
+
+// Same axes and the same stored bytes in every cell.
+void expect_identical_grids(const CurrentGrid& a, const CurrentGrid& b, const std::string& what) {
+  EXPECT_EQ(a.x_edges_m, b.x_edges_m) << what;
+  EXPECT_EQ(a.y_edges_m, b.y_edges_m) << what;
+  EXPECT_EQ(a.z_edges_m, b.z_edges_m) << what;
+  EXPECT_EQ(a.times_s, b.times_s) << what;
+  ASSERT_EQ(a.cells.size(), b.cells.size()) << what;
+  std::size_t differing = 0;
+  for (std::size_t n = 0; n < a.cells.size(); ++n) {
+    differing += a.cells.valid(n) != b.cells.valid(n) ||
+                 std::memcmp(&a.cells.packed(n), &b.cells.packed(n), sizeof(PackedCurrentCells::Packed)) != 0;
+  }
+  EXPECT_EQ(differing, 0u) << what;
+}
+
+// Reading the source one slab of levels at a time (so that the whole source is never in memory)
+// gives the same environment, bit for bit, as reading it whole: in every time mode, with the
+// fill-mask seabed taken from the same slabs, and for any slab size.
+TEST(EnvironmentFromData, LevelByLevelBuildIsBitIdenticalToTheWholeBuild) {
+  const GeoCurrentData data = small_currents(9.9, 19.9, 20, 3);
+  const std::size_t level_bytes = 2 * sizeof(double) * 20 * 20 * 3;
+  for (const bool whole_window : {false, true})
+  for (const CurrentTimeMode mode : {CurrentTimeMode::index, CurrentTimeMode::envelope, CurrentTimeMode::varying}) {
+    // Fill-mask seabed; a region smaller than the data (a window cut), or one whose window is the
+    // whole grid (the slabs are used as read).
+    Scenario sc = file_scenario();
+    if (whole_window) sc.region = {10.05, 11.75, 20.05, 21.75};
+    sc.currents.time_mode = mode;
+    sc.currents.time_index = 1;
+    auto whole = build_environment(sc, readers_for(data));
+    ASSERT_TRUE(whole) << whole.error().describe();
+    for (const std::size_t levels_per_read : {std::size_t{1}, std::size_t{3}, std::size_t{4}}) {
+      std::vector<std::pair<std::size_t, std::size_t>> reads;
+      auto by_level = build_environment(sc, level_readers_for(data, levels_per_read * level_bytes, &reads));
+      ASSERT_TRUE(by_level) << by_level.error().describe();
+      const std::string what = std::string(whole_window ? "whole window, " : "cut window, ") + "mode " +
+                               std::to_string(static_cast<int>(mode)) + ", " +
+                               std::to_string(levels_per_read) + " levels per read";
+      expect_identical_grids(whole->currents, by_level->currents, what);
+      ASSERT_TRUE(whole->seabed && by_level->seabed);
+      EXPECT_EQ(whole->seabed->elevations_m(), by_level->seabed->elevations_m()) << what;
+      // Every level read once, in order, in slabs of the size asked for.
+      std::size_t next = 0;
+      for (const auto& [first, count] : reads) {
+        EXPECT_EQ(first, next) << what;
+        EXPECT_EQ(count, std::min(levels_per_read, 4 - first)) << what;
+        next = first + count;
+      }
+      EXPECT_EQ(next, 4u) << what;
+    }
+  }
+}
+
+TEST(EnvironmentFromData, LevelSlabsThatDoNotMatchTheAxesAreInvalidDataNamingTheSource) {
+  const GeoCurrentData data = small_currents(9.9, 19.9, 20, 1);
+  DataReaders r = level_readers_for(data, 1, nullptr);
+  const auto open = r.open_currents_by_level;
+  r.open_currents_by_level = [open](const ScenarioCurrents& c) -> Expected<CurrentLevelSource> {
+    auto source = open(c);
+    if (!source) return source;
+    const auto read = source->read_levels;
+    source->read_levels = [read](std::size_t first, std::size_t count) -> Expected<GeoCurrentData> {
+      auto slab = read(first, count);
+      if (slab && first == 2) slab->north_mps.pop_back();  // a short read at the third level
+      return slab;
+    };
+    return source;
+  };
+  auto env = build_environment(file_scenario(), r);
+  ASSERT_FALSE(env);
+  EXPECT_EQ(env.error().code, ErrorCode::invalid_data) << env.error().describe();
+  EXPECT_EQ(env.error().source, "synthetic.nc");  // the data file
+  EXPECT_NE(env.error().message.find("levels 2 .. 3"), std::string::npos) << env.error().message;
+}
+
 TEST(EnvironmentFromData, FillMaskSeabedAndCurrentsBuildInTheLocalFrame) {
   auto env = build_environment(file_scenario(), readers_for(small_currents(9.9, 19.9, 20, 1)));
   ASSERT_TRUE(env) << env.error().describe();
@@ -268,7 +386,7 @@ TEST(EnvironmentFromData, EnvelopeCoversEveryDayAndIndexModeOnlyOne) {
   // Days: (0.3, 0), (0.3, 0.1), (0.3, 0.2): speeds 0.3 .. 0.3606, directions 0 .. atan2(0.2, 0.3).
   EXPECT_LE(c.speed_mps.lo(), 0.3);
   EXPECT_GE(c.speed_mps.hi(), std::hypot(0.3, 0.2));
-  EXPECT_LT(c.speed_mps.hi(), std::hypot(0.3, 0.2) + 1e-9);
+  EXPECT_LT(c.speed_mps.hi(), std::hypot(0.3, 0.2) + 1e-9 + float_slack(c.speed_mps.hi()));
   const double gamma = 0.02;  // the convergence here is below about 0.3 deg; allow it
   EXPECT_LE(c.direction_rad.lo(), 0.0 + gamma);
   EXPECT_GE(c.direction_rad.hi(), std::atan2(0.2, 0.3) - gamma);
@@ -278,7 +396,7 @@ TEST(EnvironmentFromData, EnvelopeCoversEveryDayAndIndexModeOnlyOne) {
   auto one = build_environment(sc, readers_for(small_currents(9.9, 19.9, 20, 3)));
   ASSERT_TRUE(one);
   const CurrentCell& d = one->currents.cell(0, g.nz() - 1, g.ny() / 2, g.nx() / 2);
-  EXPECT_NEAR(d.speed_mps.lo(), std::hypot(0.3, 0.2), 1e-9);
+  EXPECT_NEAR(d.speed_mps.lo(), std::hypot(0.3, 0.2), 1e-9 + float_slack(d.speed_mps.lo()));
   sc.currents.time_index = 3;
   auto beyond = build_environment(sc, readers_for(small_currents(9.9, 19.9, 20, 3)));
   ASSERT_FALSE(beyond);
@@ -294,7 +412,7 @@ TEST(EnvironmentFromData, UncertaintyOffGivesPointCurrentsOfOneSnapshotEvenInEnv
   const CurrentGrid& g = env->currents;
   const CurrentCell& c = g.cell(0, g.nz() - 1, g.ny() / 2, g.nx() / 2);
   ASSERT_TRUE(c.valid);
-  EXPECT_LT(c.speed_mps.width(), 1e-12);
+  EXPECT_LT(c.speed_mps.width(), 1e-12 + float_slack(c.speed_mps));
   // Not a point in direction: the cell hulls the nodes of its footprint, each rotated by its own
   // meridian convergence (0.1 deg of longitude at 21 N: 0.036 deg = 6.2e-4 rad apart).
   EXPECT_LT(c.direction_rad.width(), 1e-3);
@@ -465,6 +583,112 @@ TEST(EnvironmentFromData, ConservativeResamplingNeverLiesBelowTheSourceSurface) 
     }
   }
   EXPECT_EQ(checked, 61u * 61u);
+}
+
+// The bathymetry read band by band (height_field_from_rows, what build_environment does with the
+// NetCDF readers) gives the same height field, bit for bit, as the whole grid in memory: both
+// resampling modes, bands of 1, 7 and all rows, and a wide high-latitude region whose local rows
+// cut across source rows (the frame's meridian convergence reaches about 9 degrees at its edges),
+// so the window of rows slides and drops rows; and a north-first source, walked backwards. Every
+// source row is read at most once.
+TEST(EnvironmentFromData, BandByBandSeabedIsBitIdenticalToTheWholeResampling) {
+  GeoBathymetry b;
+  b.grid.nx = 161;
+  b.grid.ny = 61;
+  for (std::size_t i = 0; i < b.grid.nx; ++i) b.grid.lon_deg.push_back(-1.0 + 0.25 * static_cast<double>(i));
+  for (std::size_t j = 0; j < b.grid.ny; ++j) b.grid.lat_deg.push_back(69.0 + 0.125 * static_cast<double>(j));
+  for (std::size_t j = 0; j < b.grid.ny; ++j) {
+    for (std::size_t i = 0; i < b.grid.nx; ++i) {
+      const double e = -800.0 + 600.0 * std::sin(0.37 * static_cast<double>(i)) * std::cos(0.41 * static_cast<double>(j));
+      b.elevation_m.push_back((i * 7 + j * 3) % 31 == 0 ? std::nan("") : e);  // some missing (land) nodes
+    }
+  }
+  b.provenance.path = "bands.nc";
+  auto frame = LocalFrame::create(19.0, 73.0);
+  ASSERT_TRUE(frame);
+  const RegionBox region = frame->inner_region({1.0, 37.0, 70.0, 76.0}, 0.0, 100.0);
+  // Also north-first rows (latitude decreasing): local rows then walk the source backwards, and the
+  // bands are read before the window.
+  GeoBathymetry flipped = b;
+  std::reverse(flipped.grid.lat_deg.begin(), flipped.grid.lat_deg.end());
+  for (std::size_t j = 0; j < b.grid.ny; ++j) {
+    std::copy_n(b.elevation_m.begin() + static_cast<std::ptrdiff_t>((b.grid.ny - 1 - j) * b.grid.nx), b.grid.nx,
+                flipped.elevation_m.begin() + static_cast<std::ptrdiff_t>(j * b.grid.nx));
+  }
+  for (const bool north_first : {false, true}) {
+  if (north_first) b = flipped;
+  for (const ResampleMode mode : {ResampleMode::conservative_max, ResampleMode::bilinear}) {
+    auto whole = height_field_from_geo(b, *frame, region, 90, 70, mode, 10.0);
+    ASSERT_TRUE(whole) << whole.error().describe();
+    for (const std::size_t band_rows : {std::size_t{1}, std::size_t{7}, b.grid.ny}) {
+      BathymetryRowSource source;
+      source.axes = b;
+      source.axes.elevation_m.clear();
+      source.band_bytes = band_rows * b.grid.nx * sizeof(double);
+      std::size_t rows_read = 0, backwards = 0, last_first = 0;
+      source.read_rows = [&](std::size_t first, std::size_t count) -> Expected<GeoBathymetry> {
+        GeoBathymetry band = b;
+        band.grid.ny = count;
+        band.grid.lat_deg.assign(b.grid.lat_deg.begin() + static_cast<std::ptrdiff_t>(first),
+                                 b.grid.lat_deg.begin() + static_cast<std::ptrdiff_t>(first + count));
+        band.elevation_m.assign(b.elevation_m.begin() + static_cast<std::ptrdiff_t>(first * b.grid.nx),
+                                b.elevation_m.begin() + static_cast<std::ptrdiff_t>((first + count) * b.grid.nx));
+        rows_read += count;
+        backwards += first < last_first ? 1 : 0;
+        last_first = first;
+        return band;
+      };
+      auto banded = height_field_from_rows(source, *frame, region, 90, 70, mode, 10.0);
+      ASSERT_TRUE(banded) << banded.error().describe();
+      EXPECT_EQ(banded->elevations_m(), whole->elevations_m()) << "mode " << static_cast<int>(mode) << ", bands of "
+                                                               << band_rows;
+      EXPECT_EQ(banded->spacing_x_m(), whole->spacing_x_m());
+      std::printf("[ bands    ] %s, mode %d, bands of %zu rows: %zu rows read for %zu source rows, %zu bands read "
+                  "backwards\n", north_first ? "north first" : "south first", static_cast<int>(mode), band_rows, rows_read,
+                  b.grid.ny, backwards);
+      EXPECT_LE(rows_read, b.grid.ny);
+      if (north_first && band_rows < b.grid.ny) {
+        EXPECT_GT(backwards, 0u);
+      }
+    }
+  }
+  }
+}
+
+TEST(EnvironmentFromData, BathymetryBandsThatDoNotMatchTheGridAreInvalidDataNamingTheSource) {
+  GeoBathymetry b;
+  b.grid.nx = 34;
+  b.grid.ny = 34;
+  for (std::size_t i = 0; i < 34; ++i) b.grid.lon_deg.push_back(9.95 + 0.05 * static_cast<double>(i));
+  for (std::size_t j = 0; j < 34; ++j) b.grid.lat_deg.push_back(19.95 + 0.05 * static_cast<double>(j));
+  b.provenance.path = "short.nc";
+  BathymetryRowSource source;
+  source.axes = b;
+  source.band_bytes = 1;
+  source.read_rows = [&](std::size_t, std::size_t count) -> Expected<GeoBathymetry> {
+    GeoBathymetry band = b;
+    band.grid.ny = count;
+    band.elevation_m.assign(count * 34 - 1, -100.0);  // one value short
+    return band;
+  };
+  auto frame = LocalFrame::create(10.75, 20.75);
+  ASSERT_TRUE(frame);
+  const RegionBox region = frame->inner_region({10.0, 11.5, 20.0, 21.5}, 0.0, 100.0);
+  auto hf = height_field_from_rows(source, *frame, region, 23, 19, ResampleMode::conservative_max, 10.0);
+  ASSERT_FALSE(hf);
+  EXPECT_EQ(hf.error().code, ErrorCode::invalid_data);
+  EXPECT_EQ(hf.error().source, "short.nc");
+  // All missing in the rows the region needs: invalid_data, as for a whole grid with no valid value.
+  source.read_rows = [&](std::size_t, std::size_t count) -> Expected<GeoBathymetry> {
+    GeoBathymetry band = b;
+    band.grid.ny = count;
+    band.elevation_m.assign(count * 34, std::nan(""));
+    return band;
+  };
+  auto none = height_field_from_rows(source, *frame, region, 23, 19, ResampleMode::bilinear, 10.0);
+  ASSERT_FALSE(none);
+  EXPECT_EQ(none.error().code, ErrorCode::invalid_data);
+  EXPECT_NE(none.error().message.find("no valid value"), std::string::npos);
 }
 
 }  // namespace
