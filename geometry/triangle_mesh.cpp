@@ -10,7 +10,6 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
-#include <sstream>
 #include <limits>
 #include <string>
 #include <sys/stat.h>
@@ -21,6 +20,7 @@
 #include <CGAL/IO/polygon_soup_io.h>
 
 #include "off_file_check.hpp"
+#include "ply_header_check.hpp"
 #include "triangle_mesh_data.hpp"
 
 namespace auvplan {
@@ -231,41 +231,6 @@ bool file_exists(const std::string& path) {
   return ::stat(path.c_str(), &info) == 0;
 }
 
-// Two PLY headers on which CGAL 5.5's PLY reader has undefined behaviour (found by
-// fuzz/triangle_mesh_fuzz.cpp; regressions in fuzz/regressions/triangle_mesh/): a "property" line
-// before any "element" line (added to the last element of an empty list), and a vertex coordinate
-// x, y or z of a type other than float/double (CGAL casts it to a float property without checking
-// and dereferences the null result). Both are malformed for a mesh anyway, so they are rejected
-// before CGAL sees them. Returns the problem, or an empty string.
-std::string ply_header_problem(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  std::string element;
-  bool element_seen = false;
-  while (std::getline(in, line)) {
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    if (keyword == "end_header") return {};
-    if (keyword == "element") {
-      element_seen = true;
-      words >> element;
-    }
-    if (keyword != "property") continue;
-    if (!element_seen) return "PLY header has a property line before any element line";
-    if (element != "vertex" && element != "vertices") continue;
-    std::string type, name;
-    words >> type >> name;
-    if (type == "list") name.clear();  // "property list <count type> <item type> <name>"
-    if (name == "x" || name == "y" || name == "z") {
-      if (type != "float" && type != "float32" && type != "double" && type != "float64") {
-        return "PLY vertex coordinate " + name + " must be float or double, not '" + type + "'";
-      }
-    }
-  }
-  return {};
-}
-
 Error with_source(Error error, const std::string& path) {
   if (!error.source.empty() && error.source != path) error.message = error.message + " (" + error.source + ")";
   error.source = path;
@@ -350,16 +315,12 @@ Expected<TriangleMesh> TriangleMesh::read_file(const std::string& path) {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) return fail(ErrorCode::file_unreadable, "mesh file exists but cannot be opened for reading", path);
   }
-  if (extension == "ply") {
-    if (const std::string problem = ply_header_problem(path); !problem.empty()) {
-      return fail(ErrorCode::file_format, problem, path, "header");
-    }
-  }
-  if (extension == "off") {
-    if (auto problem = mesh_detail::off_file_problem(path)) {
-      return fail(ErrorCode::file_format, problem->message, path, problem->field);
-    }
-  }
+  // Pre-scans for what CGAL 5.5's PLY and OFF readers would mishandle (undefined behaviour or a
+  // misread mesh; ply_header_check.hpp, off_file_check.hpp, docs/fuzzing.md M1-M4).
+  const auto problem = extension == "ply"   ? mesh_detail::ply_header_problem(path)
+                       : extension == "off" ? mesh_detail::off_file_problem(path)
+                                            : std::nullopt;
+  if (problem) return fail(ErrorCode::file_format, problem->message, path, problem->field);
   std::vector<Epick::Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
   try {

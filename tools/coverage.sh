@@ -9,6 +9,8 @@
 #                 start of every test process); its result goes to build-coverage/hostile-fp.log.
 #   --no-build    reuse the existing build (only rerun the tests and the reports).
 # -O1 keeps the suite's run time near the Release one; line attribution stays reliable at -O1.
+# -fprofile-update=atomic: the optimiser and the Monte Carlo sampler count from several threads;
+# plain counter updates race and gcov then reports negative counts, which gcovr 5.2 cannot parse.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$here/build-coverage"
@@ -38,7 +40,8 @@ fi
 if ((rebuild)); then
   cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Coverage \
     -DCMAKE_C_COMPILER=gcc -DCMAKE_CXX_COMPILER=g++ \
-    -DCMAKE_CXX_FLAGS_COVERAGE="-O1 --coverage -DNDEBUG" -DCMAKE_C_FLAGS_COVERAGE="-O1 --coverage -DNDEBUG" \
+    -DCMAKE_CXX_FLAGS_COVERAGE="-O1 --coverage -fprofile-update=atomic -DNDEBUG" \
+    -DCMAKE_C_FLAGS_COVERAGE="-O1 --coverage -fprofile-update=atomic -DNDEBUG" \
     -DCMAKE_EXE_LINKER_FLAGS="--coverage" -DCMAKE_SHARED_LINKER_FLAGS="--coverage" \
     -DCMAKE_CXX_STANDARD_LIBRARIES="$extra_libraries" \
     -DAUVPLAN_BUILD_BENCHMARKS=OFF -DAUVPLAN_SHARED_DATA_DIR="${AUVPLAN_SHARED_DATA_DIR:-$here/../shared/data}" \

@@ -1,7 +1,7 @@
-// OFF mesh files through TriangleMesh::read_file: the variants CGAL 5.5 reads correctly are
-// accepted and give the mesh written; what CGAL would mishandle (undefined behaviour or a silently
-// misread mesh: geometry/off_file_check.hpp, docs/fuzzing.md M3) is a file_format error naming the
-// file, the line and what was expected.
+// OFF and PLY mesh files through TriangleMesh::read_file: the variants CGAL 5.5 reads correctly
+// are accepted and give the mesh written; what CGAL would mishandle (undefined behaviour or a
+// silently misread mesh: geometry/off_file_check.hpp, geometry/ply_header_check.hpp,
+// docs/fuzzing.md M1-M4) is a file_format error naming the file, the line and what was expected.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -176,5 +176,91 @@ TEST(OffFileIsRefused, BinaryOffNamingTheReason) {
   EXPECT_EQ(mesh.error().field, "header");
   EXPECT_NE(mesh.error().message.find("binary OFF is not supported"), std::string::npos) << mesh.error().describe();
 }
+
+// ---- PLY -----------------------------------------------------------------------------------------
+
+const std::string kPlyBody = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+const std::string kPlyFaces = "element face 4\nproperty list uchar int vertex_indices\nend_header\n";
+const std::string kPlyFaceLines = "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+
+std::string ascii_ply(const std::string& vertex_properties, const std::string& vertex_lines,
+                      const std::string& face_header = kPlyFaces, const std::string& face_lines = kPlyFaceLines) {
+  return "ply\nformat ascii 1.0\nelement vertex 4\n" + vertex_properties + face_header + vertex_lines + face_lines;
+}
+
+const std::string kXyz = "property float x\nproperty float y\nproperty float z\n";
+
+TEST(PlyFileIsRead, WithUcharColoursOnVerticesAndFaces) {
+  const std::string text =
+      ascii_ply(kXyz + "property uchar red\nproperty uchar green\nproperty uchar blue\n",
+                "0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n0 0 1 9 9 9\n",
+                "element face 4\nproperty list uchar int vertex_indices\nproperty uchar r\nproperty uchar g\n"
+                "property uchar b\nend_header\n",
+                "3 0 2 1 1 2 3\n3 0 1 3 1 2 3\n3 0 3 2 1 2 3\n3 1 2 3 1 2 3\n");
+  auto mesh = TriangleMesh::read_file(write_file("ply_colours.ply", text));
+  ASSERT_TRUE(mesh) << mesh.error().describe();
+  EXPECT_EQ(mesh->triangle_count(), 4u);
+  EXPECT_EQ(mesh->vertices()[3], (Vec3{0, 0, 1}));
+}
+
+// Colours of another type are not colours to CGAL (it reads them only when all three are uchar):
+// such a file is read, its colours ignored.
+TEST(PlyFileIsRead, WithFloatColoursThatCgalIgnores) {
+  const std::string text = ascii_ply(kXyz + "property float red\nproperty float green\nproperty float blue\n",
+                                     "0 0 0 1 0 0\n1 0 0 0 1 0\n0 1 0 0 0 1\n0 0 1 0.5 0.5 0.5\n");
+  auto mesh = TriangleMesh::read_file(write_file("ply_float_colours.ply", text));
+  ASSERT_TRUE(mesh) << mesh.error().describe();
+  EXPECT_EQ(mesh->triangle_count(), 4u);
+}
+
+class PlyFileIsRefused : public ::testing::TestWithParam<BadOff> {};
+
+TEST_P(PlyFileIsRefused, WithTheLineAndWhatWasExpected) {
+  const BadOff& bad = GetParam();
+  const std::string path = write_file(std::string(bad.name) + ".ply", bad.text);
+  auto mesh = TriangleMesh::read_file(path);
+  ASSERT_FALSE(mesh) << bad.name << " was accepted";
+  EXPECT_EQ(mesh.error().code, ErrorCode::file_format) << mesh.error().describe();
+  EXPECT_EQ(mesh.error().source, path);
+  EXPECT_EQ(mesh.error().message.rfind(bad.line, 0), 0u) << mesh.error().describe();
+  EXPECT_NE(mesh.error().message.find(bad.expected), std::string::npos) << mesh.error().describe();
+  EXPECT_EQ(mesh.error().field, bad.field);
+  std::printf("[ info     ] %s -> %s\n", bad.name, mesh.error().describe().c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    CgalWouldDereferenceANullProperty, PlyFileIsRefused,
+    ::testing::Values(
+        // M1: a property before any element.
+        BadOff{"property_before_element", "ply\nformat ascii 1.0\nproperty float x\nelement vertex 4\n" + kXyz +
+                                              kPlyFaces + kPlyBody + kPlyFaceLines,
+               "line 3:", "expected an element first", "header"},
+        // M2: a coordinate of an integer type.
+        BadOff{"integer_coordinate",
+               ascii_ply("property float x\nproperty short y\nproperty float z\n", kPlyBody), "line 5:",
+               "y is 'short' (expected a float or double scalar)", "header"},
+        // M4 (fuzz/regressions/triangle_mesh/ply_vertex_coordinate_list): a coordinate as a list.
+        BadOff{"list_coordinate", ascii_ply("property float x\nproperty list uchar char y\nproperty float z\n",
+                                            "0 1 0 0\n1 1 0 0\n0 1 1 0\n0 1 0 1\n"),
+               "line 5:", "y is a list of char (expected a float or double scalar)", "header"},
+        // M4: red is uchar, so CGAL reads green as uchar although green is a float (g is uchar).
+        BadOff{"colour_of_mixed_types",
+               ascii_ply(kXyz + "property uchar red\nproperty float green\nproperty uchar g\nproperty uchar blue\n",
+                         "0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n0 1 0 1 1 1 1\n0 0 1 1 1 1 1\n"),
+               "line 3:", "vertex colour green is 'float' (expected uchar", "header"},
+        BadOff{"face_colour_of_mixed_types",
+               ascii_ply(kXyz, kPlyBody,
+                         "element face 4\nproperty list uchar int vertex_indices\nproperty uchar r\n"
+                         "property uchar g\nproperty uchar blue\nproperty int b\nend_header\n",
+                         "3 0 2 1 1 1 1 1\n3 0 1 3 1 1 1 1\n3 0 3 2 1 1 1 1\n3 1 2 3 1 1 1 1\n"),
+               "line 7:", "face colour b is 'int' (expected uchar", "header"},
+        // M4: CGAL reads a halfedge's source and target as uint.
+        BadOff{"halfedge_source_not_uint",
+               ascii_ply(kXyz, kPlyBody,
+                         "element face 4\nproperty list uchar int vertex_indices\nelement halfedge 1\n"
+                         "property float source\nproperty uint target\nend_header\n",
+                         kPlyFaceLines + "0 1\n"),
+               "line 9:", "halfedge source is 'float' (expected a uint scalar)", "header"}),
+    [](const ::testing::TestParamInfo<BadOff>& param_info) { return std::string(param_info.param.name); });
 
 }  // namespace

@@ -1,0 +1,24 @@
+// Pre-scan of PLY headers before CGAL 5.5's polygon-soup reader sees them (internal to the kernel;
+// used by TriangleMesh::read_file, docs/numerics-mesh.md "Mesh files").
+//
+// Why: CGAL 5.5's PLY reader (IO/PLY/PLY_reader.h, IO/PLY.h) looks a property up by name and
+// dynamic_casts it to the type it expects without checking the result, so a header that names a
+// property with another type makes it dereference a null pointer (found by
+// fuzz/triangle_mesh_fuzz.cpp, docs/fuzzing.md M1, M2, M4): a property before any element, a
+// vertex coordinate x, y or z that is not a float/double scalar (a list included), a colour that
+// CGAL decides to read (red/green/blue or r/g/b) declared with a type other than uchar, and a
+// halfedge source/target that is not a uint.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "off_file_check.hpp"  // MeshFileProblem
+
+namespace auvplan::mesh_detail {
+
+// The first problem of the header, or nothing (also nothing for a file CGAL will reject anyway,
+// such as a missing "ply" line: CGAL reports it).
+std::optional<MeshFileProblem> ply_header_problem(const std::string& path);
+
+}  // namespace auvplan::mesh_detail
