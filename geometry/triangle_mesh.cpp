@@ -20,7 +20,7 @@
 #include <CGAL/IO/polygon_soup_io.h>
 
 #include "off_file_check.hpp"
-#include "ply_header_check.hpp"
+#include "ply_file_check.hpp"
 #include "triangle_mesh_data.hpp"
 
 namespace auvplan {
@@ -315,9 +315,10 @@ Expected<TriangleMesh> TriangleMesh::read_file(const std::string& path) {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) return fail(ErrorCode::file_unreadable, "mesh file exists but cannot be opened for reading", path);
   }
-  // Pre-scans for what CGAL 5.5's PLY and OFF readers would mishandle (undefined behaviour or a
-  // misread mesh; ply_header_check.hpp, off_file_check.hpp, docs/fuzzing.md M1-M4).
-  const auto problem = extension == "ply"   ? mesh_detail::ply_header_problem(path)
+  // Pre-scans for what CGAL 5.5's PLY and OFF readers would mishandle (undefined behaviour, a
+  // misread mesh or gigabytes for a corrupt count; ply_file_check.hpp, off_file_check.hpp,
+  // docs/fuzzing.md M1-M5).
+  const auto problem = extension == "ply"   ? mesh_detail::ply_file_problem(path)
                        : extension == "off" ? mesh_detail::off_file_problem(path)
                                             : std::nullopt;
   if (problem) return fail(ErrorCode::file_format, problem->message, path, problem->field);

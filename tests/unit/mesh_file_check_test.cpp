@@ -4,6 +4,7 @@
 // docs/fuzzing.md M1-M4) is a file_format error naming the file, the line and what was expected.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
@@ -255,6 +256,8 @@ INSTANTIATE_TEST_SUITE_P(
                          "3 0 2 1 1 1 1 1\n3 0 1 3 1 1 1 1\n3 0 3 2 1 1 1 1\n3 1 2 3 1 1 1 1\n"),
                "line 7:", "face colour b is 'int' (expected uchar", "header"},
         // M4: CGAL reads a halfedge's source and target as uint.
+        BadOff{"no_end_header", "ply\nformat binary_little_endian 1.0\nelement vertex 4\n" + kXyz, "line 6:",
+               "no end_header line", "header"},
         BadOff{"halfedge_source_not_uint",
                ascii_ply(kXyz, kPlyBody,
                          "element face 4\nproperty list uchar int vertex_indices\nelement halfedge 1\n"
@@ -262,5 +265,59 @@ INSTANTIATE_TEST_SUITE_P(
                          kPlyFaceLines + "0 1\n"),
                "line 9:", "halfedge source is 'float' (expected a uint scalar)", "header"}),
     [](const ::testing::TestParamInfo<BadOff>& param_info) { return std::string(param_info.param.name); });
+
+// M5: CGAL sizes a list from its count before reading it (4 GB for a corrupt count in a 1 KB
+// file); a count the rest of the file cannot hold is refused before CGAL allocates.
+TEST(PlyFileIsRefused, BinaryListCountBeyondTheFile) {
+  std::string text =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n";
+  const auto put = [&](std::uint32_t v) {
+    for (int shift = 0; shift < 32; shift += 8) text += static_cast<char>((v >> shift) & 0xffu);
+  };
+  for (const std::uint32_t v : {0u, 0u, 0u, 0x3f800000u, 0u, 0u, 0u, 0x3f800000u, 0u}) put(v);  // 3 vertices
+  put(1000000000u);  // the face's count: 4 GB of int indices
+  for (const std::uint32_t v : {0u, 1u, 2u}) put(v);
+  const std::string path = write_file("ply_huge_list.ply", text);
+  auto mesh = TriangleMesh::read_file(path);
+  ASSERT_FALSE(mesh);
+  EXPECT_EQ(mesh.error().code, ErrorCode::file_format);
+  EXPECT_EQ(mesh.error().field, "face[0].vertex_indices");
+  EXPECT_NE(mesh.error().message.find("declares 1000000000 items, but the 12 bytes left in the file hold at most 3"),
+            std::string::npos)
+      << mesh.error().describe();
+  // Cut inside the face's list count: CGAL would resize the list to an uninitialised count.
+  const std::string cut = write_file("ply_cut_list.ply", text.substr(0, text.size() - 14));
+  auto truncated = TriangleMesh::read_file(cut);
+  ASSERT_FALSE(truncated);
+  EXPECT_NE(truncated.error().message.find("PLY data end inside face 0, property vertex_indices"), std::string::npos)
+      << truncated.error().describe();
+  // The same file with the right count is read.
+  text.replace(text.size() - 16, 4, std::string("\x03\0\0\0", 4));
+  auto good = TriangleMesh::read_file(write_file("ply_right_list.ply", text));
+  ASSERT_TRUE(good) << good.error().describe();
+  EXPECT_EQ(good->triangle_count(), 1u);
+  EXPECT_EQ(good->vertices()[2], (Vec3{0, 1, 0}));
+}
+
+TEST(PlyFileIsRefused, AsciiListCountBeyondTheFileAndNegativeCounts) {
+  const std::string huge = ascii_ply(kXyz, kPlyBody, "element face 4\nproperty list int int vertex_indices\nend_header\n",
+                                     "3 0 2 1\n3 0 1 3\n3 0 3 2\n100000 1 2 3\n");
+  auto mesh = TriangleMesh::read_file(write_file("ply_ascii_huge_list.ply", huge));
+  ASSERT_FALSE(mesh);
+  EXPECT_EQ(mesh.error().field, "face[3].vertex_indices") << mesh.error().describe();
+  EXPECT_NE(mesh.error().message.find("declares 100000 items"), std::string::npos) << mesh.error().describe();
+  const std::string negative = ascii_ply(kXyz, kPlyBody, "element face 4\nproperty list char int vertex_indices\n"
+                                                         "end_header\n", "3 0 2 1\n-3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  auto refused = TriangleMesh::read_file(write_file("ply_negative_list.ply", negative));
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().field, "face[1].vertex_indices") << refused.error().describe();
+  EXPECT_NE(refused.error().message.find("declares -3 items"), std::string::npos) << refused.error().describe();
+  // A uchar count is read through unsigned short and narrowed, as CGAL does: 300 counts as 44.
+  const std::string narrowed = ascii_ply(kXyz, kPlyBody, kPlyFaces, "3 0 2 1\n300 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  auto narrow = TriangleMesh::read_file(write_file("ply_narrowed_list.ply", narrowed));
+  ASSERT_FALSE(narrow);
+  EXPECT_NE(narrow.error().message.find("declares 44 items"), std::string::npos) << narrow.error().describe();
+}
 
 }  // namespace
