@@ -153,7 +153,6 @@ std::optional<MeshFileProblem> data_problem(std::istream& in, PlyFormat format, 
   for (const PlyElement& e : elements) {
     for (std::size_t item = 0; item < e.count; ++item) {
       for (const PlyProperty& p : e.properties) {
-        if (!p.created) continue;  // CGAL skips the properties it did not create
         double value = 0.0;
         // A read past the end leaves CGAL's buffer uninitialised, and a list is resized to that
         // count before the failure is checked: the data must hold everything the header declares.
@@ -243,6 +242,15 @@ std::optional<MeshFileProblem> ply_file_problem(const std::string& path) {
     } else {
       p.created = known_scalar(p.type);
     }
+    if (!p.created) {
+      // CGAL skips a property of a type it does not know and then reads the following data as if
+      // the property were absent: every later number shifted, a silently different mesh.
+      return at_line(number, "PLY property " + p.name + " has type " +
+                                 (p.list ? "list " + p.size_type + " " + p.type : "'" + p.type + "'") +
+                                 ", which CGAL 5.5 cannot read (expected char/int8, uchar/uint8, short/int16, "
+                                 "ushort/uint16, int/int32, uint/uint32, float/float32, double/float64, or a list of "
+                                 "them with an integer count)");
+    }
     PlyElement& e = elements.back();
     // Vertex coordinates are read as double or float (M2); any other declaration of x, y or z on a
     // vertex element is refused, lists (M4) and unknown types included.
@@ -254,6 +262,12 @@ std::optional<MeshFileProblem> ply_file_problem(const std::string& path) {
     e.properties.push_back(p);
   }
   for (const PlyElement& e : elements) {
+    if (e.properties.empty() && e.count > 0) {
+      // CGAL loops over the items reading nothing: 6e13 empty iterations from one header line
+      // (M6; an optimising compiler may or may not remove the loop).
+      return at_line(e.line, "PLY element " + e.name + " declares " + std::to_string(e.count) +
+                                 " items but no properties (expected property lines after the element line)");
+    }
     if (e.name == "vertex" || e.name == "vertices" || e.name == "face" || e.name == "faces") {
       if (auto problem = colour_problem(e)) return problem;
     }

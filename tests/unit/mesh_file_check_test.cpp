@@ -256,6 +256,16 @@ INSTANTIATE_TEST_SUITE_P(
                          "3 0 2 1 1 1 1 1\n3 0 1 3 1 1 1 1\n3 0 3 2 1 1 1 1\n3 1 2 3 1 1 1 1\n"),
                "line 7:", "face colour b is 'int' (expected uchar", "header"},
         // M4: CGAL reads a halfedge's source and target as uint.
+        // M6: CGAL skips a property of a type it does not know and reads the rest shifted.
+        BadOff{"unknown_property_type", ascii_ply(kXyz + "property int64 id\n", "0 0 0 7\n1 0 0 7\n0 1 0 7\n0 0 1 7\n"),
+               "line 7:", "has type 'int64', which CGAL 5.5 cannot read", "header"},
+        BadOff{"unknown_list_count_type", ascii_ply(kXyz, kPlyBody, "element face 4\nproperty list float int "
+                                                                    "vertex_indices\nend_header\n"),
+               "line 8:", "has type list float int, which CGAL 5.5 cannot read", "header"},
+        // M6: an element without properties and a huge count: CGAL loops over the items reading nothing.
+        BadOff{"element_without_properties", "ply\nformat ascii 1.0\nelement vertex 4\n" + kXyz +
+                                                 "element frame 59999999999999\n" + kPlyFaces + kPlyBody + kPlyFaceLines,
+               "line 7:", "declares 59999999999999 items but no properties", "header"},
         BadOff{"no_end_header", "ply\nformat binary_little_endian 1.0\nelement vertex 4\n" + kXyz, "line 6:",
                "no end_header line", "header"},
         BadOff{"halfedge_source_not_uint",
