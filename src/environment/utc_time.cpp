@@ -95,6 +95,14 @@ Expected<double> parse_utc_time(std::string_view text, std::string_view field) {
 std::string format_utc_time(double seconds_since_1970) {
   const FpEnvironmentGuard guard;
   if (!std::isfinite(seconds_since_1970)) return "invalid";
+  // Beyond about 3 million years the conversion to int64 below is undefined behaviour and the year
+  // loops take as many steps as years (a time read from a file can be any double, docs/fuzzing.md
+  // N6): such a time is written as a number of seconds.
+  if (std::fabs(seconds_since_1970) > 1e14) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.6g s from 1970-01-01T00:00:00Z", seconds_since_1970);
+    return text;
+  }
   const double whole = std::floor(seconds_since_1970);
   const auto millis = static_cast<int>(std::lround((seconds_since_1970 - whole) * 1000.0));
   std::int64_t total = static_cast<std::int64_t>(whole) + (millis == 1000 ? 1 : 0);

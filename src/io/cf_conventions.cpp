@@ -118,6 +118,14 @@ double unix_seconds(long year, unsigned month, unsigned day, int hour, int minut
 
 std::string iso8601_utc(double seconds_since_1970) {
   if (!std::isfinite(seconds_since_1970)) return "invalid";
+  // A time decoded from a file can be any double; beyond about 3 million years the day count
+  // below would overflow its conversion to long (undefined behaviour; found by
+  // fuzz/netcdf_reader_fuzz.cpp, docs/fuzzing.md N6), so such a time is written as a number.
+  if (std::fabs(seconds_since_1970) > kMaxCalendarSeconds) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.6g s from 1970-01-01T00:00:00Z", seconds_since_1970);
+    return text;
+  }
   const double rounded = std::floor(seconds_since_1970 + 0.5);
   long days = static_cast<long>(std::floor(rounded / 86400.0));
   long secs = static_cast<long>(rounded - static_cast<double>(days) * 86400.0);

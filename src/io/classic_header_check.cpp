@@ -92,6 +92,16 @@ std::uint64_t type_size(std::uint64_t nc_type) {
   }
 }
 
+// The external types a netCDF-3 file of this version can hold (CDF-1/2: byte..double; CDF-5 also
+// ubyte..uint64). netCDF-C 4.9 gives any other type a size of 0 and then divides by it
+// (NC_check_vlen: SIGFPE inside nc_open, docs/fuzzing.md N7).
+bool valid_type(std::uint64_t nc_type, int version) { return nc_type >= 1 && nc_type <= (version == 5 ? 11u : 6u); }
+
+const char* expected_types(int version) {
+  return version == 5 ? "1-11: byte, char, short, int, float, double, ubyte, ushort, uint, int64, uint64"
+                      : "1-6: byte, char, short, int, float, double";
+}
+
 }  // namespace
 
 namespace {
@@ -118,12 +128,18 @@ Expected<void> check_header(const std::vector<unsigned char>& bytes, int version
     if (tag != expected_tag) return std::nullopt;
     return n;
   };
+  std::string type_problem;  // set by skip_attributes for an attribute of an impossible type
   auto skip_attributes = [&]() -> bool {
     const auto n = list(kTagAttribute);
     if (!n) return false;
     for (std::uint64_t a = 0; a < *n && c.ok(); ++a) {
-      c.skip_name();
+      const std::string attribute = c.name();
       const std::uint64_t type = c.u32();
+      if (c.ok() && !valid_type(type, version)) {
+        type_problem = "attribute " + attribute + " has type " + std::to_string(type) +
+                       ", which a netCDF-3 file cannot hold (expected " + expected_types(version) + ")";
+        return false;
+      }
       const std::uint64_t count = c.count();
       c.skip(count * type_size(type));
     }
@@ -137,7 +153,8 @@ Expected<void> check_header(const std::vector<unsigned char>& bytes, int version
     if (len == 0) record_dim = static_cast<std::size_t>(d);
     dim_length.push_back(len);
   }
-  if (!c.ok() || !skip_attributes()) return truncated_header();
+  const auto bad_type = [&] { return fail(ErrorCode::file_format, type_problem, path, "type"); };
+  if (!c.ok() || !skip_attributes()) return type_problem.empty() ? truncated_header() : bad_type();
 
   struct Var {
     std::string name;
@@ -162,8 +179,14 @@ Expected<void> check_header(const std::vector<unsigned char>& bytes, int version
         elements *= dim_length[static_cast<std::size_t>(id)];
       }
     }
-    if (!skip_attributes()) return truncated_header();
+    if (!skip_attributes()) return type_problem.empty() ? truncated_header() : bad_type();
     const std::uint64_t type = c.u32();
+    if (c.ok() && !valid_type(type, version)) {
+      return fail(ErrorCode::file_format,
+                  "variable " + var.name + " has type " + std::to_string(type) +
+                      ", which a netCDF-3 file cannot hold (expected " + expected_types(version) + ")",
+                  path, var.name);
+    }
     (void)c.count();  // vsize (may be clipped for huge variables: recomputed below)
     var.begin = c.offset();
     var.one_record_bytes = elements * type_size(type);

@@ -146,6 +146,22 @@ TEST(NetcdfBadInput, TruncatedClassicFileIsFileFormatNamingFileAndVariable) {
   EXPECT_EQ(e2.source, short_path);
 }
 
+// docs/fuzzing.md N7: a classic (64-bit offset) file whose variable "depth" has type 12 (a
+// netCDF-4 string): netCDF-C 4.9 sizes it 0 and divides by that inside nc_open (SIGFPE). The
+// header check refuses it before nc_open, for the reader and for describe.
+TEST(NetcdfBadInput, VariableOfATypeClassicFilesCannotHoldIsRefusedBeforeNetcdfOpensIt) {
+  const std::string path = std::string(AUVPLAN_SOURCE_DIR) + "/fuzz/regressions/netcdf_reader/variable_type_not_classic.nc";
+  const Error e = currents_error(path);
+  EXPECT_EQ(e.code, ErrorCode::file_format) << e.describe();
+  EXPECT_EQ(e.source, path);
+  EXPECT_EQ(e.field, "depth") << e.describe();
+  EXPECT_NE(e.message.find("has type 12, which a netCDF-3 file cannot hold (expected 1-6"), std::string::npos)
+      << e.describe();
+  auto summary = describe_netcdf_file(path);
+  ASSERT_FALSE(summary);
+  EXPECT_EQ(summary.error().field, "depth") << summary.error().describe();
+}
+
 TEST(NetcdfBadInput, TruncatedNetcdf4FileIsFileFormatNamingThePath) {
   const std::string real = kData + "/currents_cmems_glo12_paria_4x4deg/Sea_Med_slice_20170422_Paria.nc";
   if (!std::filesystem::exists(real)) GTEST_SKIP() << "real data file absent (skipped): " << real;

@@ -73,6 +73,16 @@ TEST(CfConventions, CivilDatesRoundTrip) {
   EXPECT_EQ(unix_seconds(1969, 12, 31, 23, 59, 59.0), -1.0);
 }
 
+// A time decoded from a file can be any double (docs/fuzzing.md N6: 2.99e198 s made the day count's
+// conversion to long undefined): beyond about 3 million years it is written as a number.
+TEST(CfConventions, TimesBeyondTheCalendarRangeAreWrittenAsNumbers) {
+  EXPECT_EQ(iso8601_utc(2.99004e198), "2.99004e+198 s from 1970-01-01T00:00:00Z");
+  EXPECT_EQ(iso8601_utc(-1e15), "-1e+15 s from 1970-01-01T00:00:00Z");
+  EXPECT_EQ(iso8601_utc(-1e300), "-1e+300 s from 1970-01-01T00:00:00Z");
+  // At the limit it is still a date: 1e14 s is 3 170 843 years after 1970.
+  EXPECT_EQ(iso8601_utc(kMaxCalendarSeconds).rfind("3170843-", 0), 0u) << iso8601_utc(kMaxCalendarSeconds);
+}
+
 TEST(CfConventions, DecoderUnpacksAndMasks) {
   NcVariable v;
   v.type = 3;  // NC_SHORT

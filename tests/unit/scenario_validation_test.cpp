@@ -308,6 +308,9 @@ TEST(UtcTime, ParsesIso8601UtcAndFormatsItBack) {
   EXPECT_EQ(format_utc_time(1492819200.0), "2017-04-22T00:00:00Z");
   EXPECT_EQ(format_utc_time(951827415.5), "2000-02-29T12:30:15.500Z");
   EXPECT_EQ(format_utc_time(-1.0), "1969-12-31T23:59:59Z");
+  // Beyond about 3 million years (int64 overflow, year loops as long as the years): a number.
+  EXPECT_EQ(format_utc_time(2.99004e198), "2.99004e+198 s from 1970-01-01T00:00:00Z");
+  EXPECT_EQ(format_utc_time(-1e18), "-1e+18 s from 1970-01-01T00:00:00Z");
   // Round trip over 400 years of whole seconds at random.
   std::uint64_t x = 12345;
   for (int n = 0; n < 2000; ++n) {
