@@ -9,8 +9,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
-#include <utility>
 #include <string_view>
+#include <utility>
+
+#include "auvplan/geometry/fp_environment.hpp"
 
 namespace auvplan::io::detail {
 
@@ -117,6 +119,7 @@ double unix_seconds(long year, unsigned month, unsigned day, int hour, int minut
 }
 
 std::string iso8601_utc(double seconds_since_1970) {
+  const FpEnvironmentGuard guard;  // the division by 86400 and printf's rounding: the caller's mode must not matter
   if (!std::isfinite(seconds_since_1970)) return "invalid";
   // A time decoded from a file can be any double; beyond about 3 million years the day count
   // below would overflow its conversion to long (undefined behaviour; found by
