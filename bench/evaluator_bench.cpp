@@ -24,30 +24,18 @@ namespace {
 
 using namespace auvplan;
 
-// Delegates to `inner` and keeps a copy of every n-th decision it is asked to evaluate (one thread).
-class RecordingProblem final : public optimise::Problem {
+// Keeps a copy of every n-th decision it is asked to evaluate (one thread).
+class RecordingProblem final : public bench::DelegatingProblem {
  public:
-  RecordingProblem(const optimise::Problem& inner, std::size_t every) : inner_(&inner), every_(every) {}
-  [[nodiscard]] std::size_t dimension() const noexcept override { return inner_->dimension(); }
-  [[nodiscard]] std::size_t objective_count() const noexcept override { return inner_->objective_count(); }
-  [[nodiscard]] std::span<const double> lower_bounds() const noexcept override { return inner_->lower_bounds(); }
-  [[nodiscard]] std::span<const double> upper_bounds() const noexcept override { return inner_->upper_bounds(); }
-  [[nodiscard]] std::unique_ptr<optimise::EvaluationWorkspace> make_workspace() const override {
-    return inner_->make_workspace();
-  }
+  RecordingProblem(const optimise::Problem& inner, std::size_t every) : DelegatingProblem(inner), every_(every) {}
   [[nodiscard]] Expected<optimise::IntervalFitness> evaluate(std::span<const double> decision,
                                                              optimise::EvaluationWorkspace& workspace) const override {
     if (calls_++ % every_ == 0) recorded_.emplace_back(decision.begin(), decision.end());
     return inner_->evaluate(decision, workspace);
   }
-  [[nodiscard]] const optimise::DecisionEncoding* encoding() const noexcept override { return inner_->encoding(); }
-  bool initial_decision(std::size_t index, RandomStream& rng, std::span<double> decision) const override {
-    return inner_->initial_decision(index, rng, decision);
-  }
   [[nodiscard]] const std::vector<std::vector<double>>& recorded() const noexcept { return recorded_; }
 
  private:
-  const optimise::Problem* inner_;
   std::size_t every_;
   mutable std::size_t calls_ = 0;
   mutable std::vector<std::vector<double>> recorded_;

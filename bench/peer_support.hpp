@@ -68,11 +68,10 @@ inline Expected<BenchProblemSetup> make_setup(const std::string& name) {
   return s;
 }
 
-// Delegates everything to `inner`; counts evaluations and feasible ones, and (optionally) adds up
-// the wall time inside inner.evaluate() (steady_clock, ~20 ns per read via the vDSO).
-class CountingProblem final : public optimise::Problem {
+// A Problem that forwards everything to `inner`; the wrappers below override evaluate().
+class DelegatingProblem : public optimise::Problem {
  public:
-  CountingProblem(const optimise::Problem& inner, bool time_evaluations) : inner_(&inner), timed_(time_evaluations) {}
+  explicit DelegatingProblem(const optimise::Problem& inner) : inner_(&inner) {}
 
   [[nodiscard]] std::size_t dimension() const noexcept override { return inner_->dimension(); }
   [[nodiscard]] std::size_t objective_count() const noexcept override { return inner_->objective_count(); }
@@ -81,6 +80,29 @@ class CountingProblem final : public optimise::Problem {
   [[nodiscard]] std::unique_ptr<optimise::EvaluationWorkspace> make_workspace() const override {
     return inner_->make_workspace();
   }
+  [[nodiscard]] Expected<optimise::IntervalFitness> evaluate(std::span<const double> decision,
+                                                             optimise::EvaluationWorkspace& workspace) const override {
+    return inner_->evaluate(decision, workspace);
+  }
+  [[nodiscard]] double smoothness(std::span<const double> decision, const optimise::IntervalFitness& fitness) const override {
+    return inner_->smoothness(decision, fitness);
+  }
+  [[nodiscard]] const optimise::DecisionEncoding* encoding() const noexcept override { return inner_->encoding(); }
+  bool initial_decision(std::size_t index, RandomStream& rng, std::span<double> decision) const override {
+    return inner_->initial_decision(index, rng, decision);
+  }
+  [[nodiscard]] std::vector<double> hypervolume_reference() const override { return inner_->hypervolume_reference(); }
+
+ protected:
+  const optimise::Problem* inner_;
+};
+
+// Counts evaluations and feasible ones, and (optionally) adds up the wall time inside
+// inner.evaluate() (steady_clock, ~20 ns per read via the vDSO).
+class CountingProblem final : public DelegatingProblem {
+ public:
+  CountingProblem(const optimise::Problem& inner, bool time_evaluations) : DelegatingProblem(inner), timed_(time_evaluations) {}
+
   [[nodiscard]] Expected<optimise::IntervalFitness> evaluate(std::span<const double> decision,
                                                              optimise::EvaluationWorkspace& workspace) const override {
     std::chrono::steady_clock::time_point t0;
@@ -95,15 +117,6 @@ class CountingProblem final : public optimise::Problem {
     if (r && r->feasible) feasible_.fetch_add(1, std::memory_order_relaxed);
     return r;
   }
-  [[nodiscard]] double smoothness(std::span<const double> decision, const optimise::IntervalFitness& fitness) const override {
-    return inner_->smoothness(decision, fitness);
-  }
-  [[nodiscard]] const optimise::DecisionEncoding* encoding() const noexcept override { return inner_->encoding(); }
-  bool initial_decision(std::size_t index, RandomStream& rng, std::span<double> decision) const override {
-    return inner_->initial_decision(index, rng, decision);
-  }
-  [[nodiscard]] std::vector<double> hypervolume_reference() const override { return inner_->hypervolume_reference(); }
-
   void reset() const noexcept {
     evaluations_ = 0;
     feasible_ = 0;
@@ -124,7 +137,6 @@ class CountingProblem final : public optimise::Problem {
   }
 
  private:
-  const optimise::Problem* inner_;
   bool timed_;
   mutable std::atomic<std::uint64_t> evaluations_{0};
   mutable std::atomic<std::uint64_t> feasible_{0};
