@@ -12,6 +12,7 @@
 #include "auvplan/geometry/height_field.hpp"
 #include "auvplan/geometry/interval_math.hpp"
 #include "evaluation/evaluator_detail.hpp"
+#include "evaluation/ground_speed_fast.hpp"
 #include "evaluation/mesh_clearance.hpp"
 #include "evaluation/shape_checks.hpp"
 
@@ -351,6 +352,10 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   const double max_pitch_rad = options_.max_pitch_deg * std::numbers::pi / 180.0;
 
   const bool time_varying = currents_.time_varying();
+  const double v_sq = V * V;  // as ground_speed_bounds squares it (its fast path)
+  // Scratch box of the time-varying look-up (trig_over); set up once, not per leg (a 128-byte
+  // initialisation per leg was 2 % of an evaluation).
+  CurrentBoxTrig scratch;
   std::ptrdiff_t hint[3] = {0, 0, 0};
   for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
     const Vec3& p = pts[leg];
@@ -411,7 +416,6 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       bool impassable = false;
       bool invalid = false;
       SnapshotSpan span{0, 0};
-      CurrentBoxTrig scratch;
       // Bounds over the box of cells [lo3, hi3], added for the parameter ranges: the shrunk range
       // for T- (the piece certainly lies in the box) and the extended one for T+ (covers the
       // slivers of uncertain crossing parameters on both sides).
@@ -421,25 +425,29 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
         double g_min = kInf;
         bool all_passable = true;
         bool any_valid = false;
-        for (std::ptrdiff_t k = lo3[2]; k <= hi3[2]; ++k) {
-          for (std::ptrdiff_t j = lo3[1]; j <= hi3[1]; ++j) {
-            for (std::ptrdiff_t i = lo3[0]; i <= hi3[0]; ++i) {
-              const std::size_t at = currents_.index(static_cast<std::size_t>(i), static_cast<std::size_t>(j),
-                                                     static_cast<std::size_t>(k));
-              const CurrentBoxTrig& cell =
-                  time_varying ? currents_.trig_over(at, span, scratch) : currents_.trig(at);
-              if (!cell.valid) {
-                invalid = true;
-                continue;
-              }
-              any_valid = true;
-              const GroundSpeedBounds g = ground_speed_bounds(lf, cell, V);
-              g_max = std::max(g_max, g.max_upper_mps);
-              if (g.all_passable) {
-                g_min = std::min(g_min, g.min_lower_mps);
-              } else {
-                all_passable = false;
-              }
+        auto add_cell = [&](std::ptrdiff_t i, std::ptrdiff_t j, std::ptrdiff_t k) {
+          const std::size_t at = currents_.index(static_cast<std::size_t>(i), static_cast<std::size_t>(j),
+                                                 static_cast<std::size_t>(k));
+          const CurrentBoxTrig& cell = time_varying ? currents_.trig_over(at, span, scratch) : currents_.trig(at);
+          if (!cell.valid) {
+            invalid = true;
+            return;
+          }
+          any_valid = true;
+          const GroundSpeedBounds g = evaluation_detail::ground_speed_bounds_fast_first(lf, cell, V, v_sq);
+          g_max = std::max(g_max, g.max_upper_mps);
+          if (g.all_passable) {
+            g_min = std::min(g_min, g.min_lower_mps);
+          } else {
+            all_passable = false;
+          }
+        };
+        if (lo3[0] == hi3[0] && lo3[1] == hi3[1] && lo3[2] == hi3[2]) {
+          add_cell(lo3[0], lo3[1], lo3[2]);  // the usual piece: one cell
+        } else {
+          for (std::ptrdiff_t k = lo3[2]; k <= hi3[2]; ++k) {
+            for (std::ptrdiff_t j = lo3[1]; j <= hi3[1]; ++j) {
+              for (std::ptrdiff_t i = lo3[0]; i <= hi3[0]; ++i) add_cell(i, j, k);
             }
           }
         }

@@ -227,73 +227,6 @@ void general_lower(double c_dn, double m_lo, double m_hi, const Interval& v_sq, 
   out.min_lower_mps = out.all_passable ? low : 0.0;
 }
 
-// The same two bounds in plain doubles with a-priori error bounds (ground_speed_fast.hpp and
-// docs/evaluator.md "Fast path"); false when a discriminant is too close to zero for the bound,
-// and the caller then uses the interval versions above. Every comparison that selects a case is
-// made with a relative margin of 2^-50 (8u) on each side, which exceeds the rounding of its
-// operands (at most 3u), so a case is only taken when it is certain; the undecided case takes the
-// global maximum V / sin(psi), valid for every m.
-bool fast_upper(double c_up, double m_lo, double m_hi, double auv_speed_mps, double v_sq, double& upper) noexcept {
-  using evaluation_detail::fast_ground_speed;
-  double up = 0.0;
-  if (c_up <= 0.0) {
-    const auto g = fast_ground_speed(m_lo, c_up, auv_speed_mps, v_sq);
-    if (!g.ok) return false;
-    up = g.hi;
-  } else {
-    // m c + V >= g; computed within 2u (relative, all terms positive), raised by 4u.
-    const double sum = m_hi * c_up + auv_speed_mps;
-    const double crude = sum + sum * 0x1p-51;
-    // 1 - c^2 is within 1.01u of s2; +-4u (rounding of the shift included) encloses it.
-    const double s2 = 1.0 - c_up * c_up;
-    const double sin2_lo = s2 - 0x1p-51;
-    if (sin2_lo <= 0.0) {
-      up = crude;
-    } else {
-      // m* = V c / sin(psi) against [m-, m+], compared squared (all sides >= 0 as c > 0), so no
-      // square root: (V c)^2 is computed within 3u, m^2 sin^2 within 2.01u of m^2 times the
-      // enclosing sin^2 bound.
-      const double sin2_hi = s2 + 0x1p-51;
-      const double vc = auv_speed_mps * c_up;
-      const double vc_sq = vc * vc;
-      const double lo_side = m_lo * m_lo * sin2_lo;
-      const double hi_side = m_hi * m_hi * sin2_hi;
-      const bool below = vc_sq + vc_sq * 0x1p-50 < lo_side - lo_side * 0x1p-50;  // m* < m- certainly
-      const bool above = vc_sq - vc_sq * 0x1p-50 > hi_side + hi_side * 0x1p-50;  // m* > m+ certainly
-      if (below || above) {
-        const auto g = fast_ground_speed(below ? m_lo : m_hi, c_up, auv_speed_mps, v_sq);
-        if (!g.ok) return false;
-        up = g.hi;
-      } else {
-        // The global maximum V / sin(psi): sin_lo <= sin(psi)(1 + 0.01u), the quotient within
-        // 2.01u of V / sin_lo.
-        const double global = auv_speed_mps / std::sqrt(sin2_lo);
-        up = global + global * 0x1p-50;
-      }
-      up = std::min(up, crude);
-    }
-  }
-  upper = up > 0.0 ? up : 0.0;
-  return true;
-}
-
-bool fast_lower(double c_dn, double m_lo, double m_hi, double auv_speed_mps, double v_sq,
-                GroundSpeedBounds& out) noexcept {
-  using evaluation_detail::fast_ground_speed;
-  const auto g_hi = fast_ground_speed(m_hi, c_dn, auv_speed_mps, v_sq);
-  if (!g_hi.ok) return false;
-  double low = g_hi.lo;
-  if (c_dn > 0.0 && m_lo < m_hi) {  // as general_lower: both ends of the m-range count
-    const auto g_lo = fast_ground_speed(m_lo, c_dn, auv_speed_mps, v_sq);
-    if (!g_lo.ok) return false;
-    low = std::min(low, g_lo.lo);
-  }
-  // ok: every discriminant over the box is proven > 0 (at m+, and at m- where it matters).
-  out.all_passable = low > kMinimumGroundSpeed_mps;
-  out.min_lower_mps = out.all_passable ? low : 0.0;
-  return true;
-}
-
 }  // namespace
 
 GroundSpeedBounds ground_speed_bounds(const LegFrame& leg, const CurrentBoxTrig& box, double auv_speed_mps) noexcept {
@@ -305,29 +238,7 @@ GroundSpeedBounds ground_speed_bounds(const LegFrame& leg, const CurrentBoxTrig&
   double c_up = 0.0;
   double c_dn = 0.0;
   if (box.narrow_trig && leg.narrow_direction) {
-    // Fast path: the trigonometric inputs are known to within 1e-15, the direction components to
-    // within 1e-14, all bounded by 1 (+1e-14) in magnitude, so each two-term sum below is within
-    // leg.fast_margin of its exact value (docs/evaluator.md, "Fast path").
-    const double kMargin = leg.fast_margin;
-    const double c_at_lo = box.cos_lo_mid * leg.ex_mid + box.sin_lo_mid * leg.ey_mid;
-    const double c_at_hi = box.cos_hi_mid * leg.ex_mid + box.sin_hi_mid * leg.ey_mid;
-    if (box.arc != DirectionArc::full) {
-      const double cross_lo = box.cos_lo_mid * leg.ey_mid - box.sin_lo_mid * leg.ex_mid;  // cross(a-, e) / k
-      const double cross_hi = leg.ex_mid * box.sin_hi_mid - leg.ey_mid * box.cos_hi_mid;  // cross(e, a+) / k
-      const bool lo_may_be_nonneg = cross_lo + kMargin >= 0.0;
-      const bool hi_may_be_nonneg = cross_hi + kMargin >= 0.0;
-      const bool lo_may_be_nonpos = cross_lo - kMargin <= 0.0;
-      const bool hi_may_be_nonpos = cross_hi - kMargin <= 0.0;
-      if (box.arc == DirectionArc::narrow) {
-        along = lo_may_be_nonneg && hi_may_be_nonneg;
-        against = lo_may_be_nonpos && hi_may_be_nonpos;
-      } else {
-        along = lo_may_be_nonneg || hi_may_be_nonneg;
-        against = lo_may_be_nonpos || hi_may_be_nonpos;
-      }
-    }
-    c_up = along ? k_hi : std::max(c_at_lo, c_at_hi) + kMargin;
-    c_dn = against ? -k_hi : std::min(c_at_lo, c_at_hi) - kMargin;
+    evaluation_detail::fast_cos_range(leg, box, c_up, c_dn);
   } else {
     // cos(psi) at the two direction bounds (the corners of the box in direction).
     const Interval c_at_lo = box.cos_lo * leg.ex + box.sin_lo * leg.ey;
@@ -348,21 +259,17 @@ GroundSpeedBounds ground_speed_bounds(const LegFrame& leg, const CurrentBoxTrig&
     c_up = along ? k_hi : std::max(c_at_lo.hi(), c_at_hi.hi());
     c_dn = against ? -k_hi : std::min(c_at_lo.lo(), c_at_hi.lo());
   }
-  c_up = std::min(c_up, 1.0);
-  c_dn = std::max(c_dn, -1.0);
-  if (c_dn > c_up) c_dn = c_up;  // only possible through rounding of unrelated enclosures
+  evaluation_detail::clamp_cos_range(c_up, c_dn);
 
   const double m_lo = box.speed_lo_mps;
   const double m_hi = box.speed_hi_mps;
-  const bool fast_domain = auv_speed_mps >= evaluation_detail::kFastSpeedMin_mps &&
-                           auv_speed_mps <= evaluation_detail::kFastSpeedMax_mps &&
-                           m_hi <= evaluation_detail::kFastSpeedMax_mps;
+  const bool fast_domain = evaluation_detail::in_fast_domain(auv_speed_mps, m_hi);
   const double v_sq = auv_speed_mps * auv_speed_mps;
   bool upper_done = false;
   bool lower_done = false;
   if (fast_domain) {
-    upper_done = fast_upper(c_up, m_lo, m_hi, auv_speed_mps, v_sq, out.max_upper_mps);
-    lower_done = fast_lower(c_dn, m_lo, m_hi, auv_speed_mps, v_sq, out);
+    upper_done = evaluation_detail::fast_upper(c_up, m_lo, m_hi, auv_speed_mps, v_sq, out.max_upper_mps);
+    lower_done = evaluation_detail::fast_lower(c_dn, m_lo, m_hi, auv_speed_mps, v_sq, out);
   }
   if (!upper_done || !lower_done) {
     const Interval v_sq_enclosed = square(Interval(auv_speed_mps));

@@ -4,7 +4,10 @@
 // test tests/property/ground_speed_fast_test.cpp checks it against MPFR.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+
+#include "auvplan/evaluation/ground_speed.hpp"
 
 namespace auvplan::evaluation_detail {
 
@@ -45,6 +48,200 @@ inline FastGroundSpeed fast_ground_speed(double m, double c, double auv_speed_mp
   out.hi = g + err;
   out.ok = true;
   return out;
+}
+
+// fast_ground_speed without the early return: the same lo, hi (and ok) whenever ok; when not ok the
+// values are meaningless (the square root of a clamped discriminant) and must not be used.
+inline FastGroundSpeed fast_ground_speed_branch_free(double m, double c, double auv_speed_mps, double v_sq) noexcept {
+  const double s2 = 1.0 - c * c;
+  const double m2 = m * m;
+  const double d = v_sq - m2 * s2;
+  FastGroundSpeed out;
+  out.ok = d >= 0x1p-6 * (v_sq + m2);
+  const double g = m * c + std::sqrt(d > 0.0 ? d : 0.0);
+  const double err = 0x1p-47 * (auv_speed_mps + m);
+  out.lo = g - err;
+  out.hi = g + err;
+  return out;
+}
+
+inline bool in_fast_domain(double auv_speed_mps, double speed_hi_mps) noexcept {
+  return auv_speed_mps >= kFastSpeedMin_mps && auv_speed_mps <= kFastSpeedMax_mps && speed_hi_mps <= kFastSpeedMax_mps;
+}
+
+// The range [c_dn, c_up] of cos(psi) over the box's direction arc when the trigonometric inputs are
+// known to within 1e-15 (box.narrow_trig) and the direction components to within 1e-14
+// (leg.narrow_direction), all bounded by 1 (+1e-14) in magnitude: each two-term sum below is then
+// within leg.fast_margin of its exact value (docs/evaluator.md, "Fast path").
+inline void fast_cos_range(const LegFrame& leg, const CurrentBoxTrig& box, double& c_up, double& c_dn) noexcept {
+  const double k_hi = leg.horizontal_fraction.hi();
+  bool along = true;
+  bool against = true;
+  const double kMargin = leg.fast_margin;
+  const double c_at_lo = box.cos_lo_mid * leg.ex_mid + box.sin_lo_mid * leg.ey_mid;
+  const double c_at_hi = box.cos_hi_mid * leg.ex_mid + box.sin_hi_mid * leg.ey_mid;
+  if (box.arc != DirectionArc::full) {
+    const double cross_lo = box.cos_lo_mid * leg.ey_mid - box.sin_lo_mid * leg.ex_mid;  // cross(a-, e) / k
+    const double cross_hi = leg.ex_mid * box.sin_hi_mid - leg.ey_mid * box.cos_hi_mid;  // cross(e, a+) / k
+    const bool lo_may_be_nonneg = cross_lo + kMargin >= 0.0;
+    const bool hi_may_be_nonneg = cross_hi + kMargin >= 0.0;
+    const bool lo_may_be_nonpos = cross_lo - kMargin <= 0.0;
+    const bool hi_may_be_nonpos = cross_hi - kMargin <= 0.0;
+    if (box.arc == DirectionArc::narrow) {
+      along = lo_may_be_nonneg && hi_may_be_nonneg;
+      against = lo_may_be_nonpos && hi_may_be_nonpos;
+    } else {
+      along = lo_may_be_nonneg || hi_may_be_nonneg;
+      against = lo_may_be_nonpos || hi_may_be_nonpos;
+    }
+  }
+  c_up = along ? k_hi : std::max(c_at_lo, c_at_hi) + kMargin;
+  c_dn = against ? -k_hi : std::min(c_at_lo, c_at_hi) - kMargin;
+}
+
+// cos(psi) lies in [-1, 1]; c_dn > c_up is only possible through rounding of unrelated enclosures.
+inline void clamp_cos_range(double& c_up, double& c_dn) noexcept {
+  c_up = std::min(c_up, 1.0);
+  c_dn = std::max(c_dn, -1.0);
+  if (c_dn > c_up) c_dn = c_up;
+}
+
+// The upper bound on the maximum and the lower bound on the minimum of g over the box (Lemmas 1
+// and 2, the same case analysis as general_upper / general_lower in ground_speed.cpp) in plain
+// doubles with a-priori error bounds (docs/evaluator.md "Fast path"); false when a discriminant is
+// too close to zero for the bound, and the caller then uses the interval versions. Every comparison that selects a case is
+// made with a relative margin of 2^-50 (8u) on each side, which exceeds the rounding of its
+// operands (at most 3u), so a case is only taken when it is certain; the undecided case takes the
+// global maximum V / sin(psi), valid for every m.
+inline bool fast_upper(double c_up, double m_lo, double m_hi, double auv_speed_mps, double v_sq, double& upper) noexcept {
+  double up = 0.0;
+  if (c_up <= 0.0) {
+    const auto g = fast_ground_speed(m_lo, c_up, auv_speed_mps, v_sq);
+    if (!g.ok) return false;
+    up = g.hi;
+  } else {
+    // m c + V >= g; computed within 2u (relative, all terms positive), raised by 4u.
+    const double sum = m_hi * c_up + auv_speed_mps;
+    const double crude = sum + sum * 0x1p-51;
+    // 1 - c^2 is within 1.01u of s2; +-4u (rounding of the shift included) encloses it.
+    const double s2 = 1.0 - c_up * c_up;
+    const double sin2_lo = s2 - 0x1p-51;
+    if (sin2_lo <= 0.0) {
+      up = crude;
+    } else {
+      // m* = V c / sin(psi) against [m-, m+], compared squared (all sides >= 0 as c > 0), so no
+      // square root: (V c)^2 is computed within 3u, m^2 sin^2 within 2.01u of m^2 times the
+      // enclosing sin^2 bound.
+      const double sin2_hi = s2 + 0x1p-51;
+      const double vc = auv_speed_mps * c_up;
+      const double vc_sq = vc * vc;
+      const double lo_side = m_lo * m_lo * sin2_lo;
+      const double hi_side = m_hi * m_hi * sin2_hi;
+      const bool below = vc_sq + vc_sq * 0x1p-50 < lo_side - lo_side * 0x1p-50;  // m* < m- certainly
+      const bool above = vc_sq - vc_sq * 0x1p-50 > hi_side + hi_side * 0x1p-50;  // m* > m+ certainly
+      if (below || above) {
+        const auto g = fast_ground_speed(below ? m_lo : m_hi, c_up, auv_speed_mps, v_sq);
+        if (!g.ok) return false;
+        up = g.hi;
+      } else {
+        // The global maximum V / sin(psi): sin_lo <= sin(psi)(1 + 0.01u), the quotient within
+        // 2.01u of V / sin_lo.
+        const double global = auv_speed_mps / std::sqrt(sin2_lo);
+        up = global + global * 0x1p-50;
+      }
+      up = std::min(up, crude);
+    }
+  }
+  upper = up > 0.0 ? up : 0.0;
+  return true;
+}
+
+inline bool fast_lower(double c_dn, double m_lo, double m_hi, double auv_speed_mps, double v_sq,
+                GroundSpeedBounds& out) noexcept {
+  const auto g_hi = fast_ground_speed(m_hi, c_dn, auv_speed_mps, v_sq);
+  if (!g_hi.ok) return false;
+  double low = g_hi.lo;
+  if (c_dn > 0.0 && m_lo < m_hi) {  // as general_lower: both ends of the m-range count
+    const auto g_lo = fast_ground_speed(m_lo, c_dn, auv_speed_mps, v_sq);
+    if (!g_lo.ok) return false;
+    low = std::min(low, g_lo.lo);
+  }
+  // ok: every discriminant over the box is proven > 0 (at m+, and at m- where it matters).
+  out.all_passable = low > kMinimumGroundSpeed_mps;
+  out.min_lower_mps = out.all_passable ? low : 0.0;
+  return true;
+}
+
+
+// ground_speed_bounds (ground_speed.cpp) for its common case, written without data-dependent
+// branches: a valid box and a leg that both allow the fast path, with both fast bounds
+// succeeding. The values are those of fast_cos_range, fast_upper and fast_lower (the same
+// operations on the same operands, so bit-identical to ground_speed_bounds); every case is
+// computed and the right one selected, which lets the evaluator's per-piece loop overlap
+// consecutive pieces instead of waiting on mispredicted branches (docs/evaluator.md section 10).
+// Every other case (a fast bound that fails its precondition, a box or leg outside the fast path)
+// calls ground_speed_bounds.
+inline GroundSpeedBounds ground_speed_bounds_fast_first(const LegFrame& leg, const CurrentBoxTrig& box,
+                                                        double auv_speed_mps, double v_sq) noexcept {
+  const double V = auv_speed_mps;
+  const double m_lo = box.speed_lo_mps;
+  const double m_hi = box.speed_hi_mps;
+  if (box.valid & box.narrow_trig & leg.narrow_direction & in_fast_domain(V, m_hi)) {
+    // fast_cos_range
+    const double k_hi = leg.horizontal_fraction.hi();
+    const double margin = leg.fast_margin;
+    const double c_at_lo = box.cos_lo_mid * leg.ex_mid + box.sin_lo_mid * leg.ey_mid;
+    const double c_at_hi = box.cos_hi_mid * leg.ex_mid + box.sin_hi_mid * leg.ey_mid;
+    const double cross_lo = box.cos_lo_mid * leg.ey_mid - box.sin_lo_mid * leg.ex_mid;
+    const double cross_hi = leg.ex_mid * box.sin_hi_mid - leg.ey_mid * box.cos_hi_mid;
+    const bool lo_nonneg = cross_lo + margin >= 0.0;
+    const bool hi_nonneg = cross_hi + margin >= 0.0;
+    const bool lo_nonpos = cross_lo - margin <= 0.0;
+    const bool hi_nonpos = cross_hi - margin <= 0.0;
+    const bool full = box.arc == DirectionArc::full;
+    const bool narrow = box.arc == DirectionArc::narrow;
+    const bool along = full | (narrow ? (lo_nonneg & hi_nonneg) : (lo_nonneg | hi_nonneg));
+    const bool against = full | (narrow ? (lo_nonpos & hi_nonpos) : (lo_nonpos | hi_nonpos));
+    double c_up = along ? k_hi : std::max(c_at_lo, c_at_hi) + margin;
+    double c_dn = against ? -k_hi : std::min(c_at_lo, c_at_hi) - margin;
+    clamp_cos_range(c_up, c_dn);
+
+    // fast_upper: the candidate at m- (c <= 0 or m* < m-), at m+ (m* > m+), the global maximum
+    // V / sin(psi) and the crude bound m c + V, all computed, one selected.
+    const double sum = m_hi * c_up + V;
+    const double crude = sum + sum * 0x1p-51;
+    const double s2 = 1.0 - c_up * c_up;
+    const double sin2_lo = s2 - 0x1p-51;
+    const double sin2_hi = s2 + 0x1p-51;
+    const double vc = V * c_up;
+    const double vc_sq = vc * vc;
+    const double lo_side = m_lo * m_lo * sin2_lo;
+    const double hi_side = m_hi * m_hi * sin2_hi;
+    const bool below = vc_sq + vc_sq * 0x1p-50 < lo_side - lo_side * 0x1p-50;
+    const bool above = vc_sq - vc_sq * 0x1p-50 > hi_side + hi_side * 0x1p-50;
+    const bool decreasing = c_up <= 0.0;
+    const FastGroundSpeed g_end = fast_ground_speed_branch_free((decreasing | below) ? m_lo : m_hi, c_up, V, v_sq);
+    const double global = V / std::sqrt(sin2_lo > 0.0 ? sin2_lo : 1.0);
+    const double global_up = global + global * 0x1p-50;
+    const bool at_end = below | above;
+    const double up = decreasing ? g_end.hi
+                                 : (sin2_lo <= 0.0 ? crude : std::min(at_end ? g_end.hi : global_up, crude));
+    const bool upper_ok = (decreasing | ((sin2_lo > 0.0) & at_end)) ? g_end.ok : true;
+
+    // fast_lower: both ends of the m-range when c > 0, m+ alone otherwise.
+    const FastGroundSpeed g_hi = fast_ground_speed_branch_free(m_hi, c_dn, V, v_sq);
+    const FastGroundSpeed g_lo = fast_ground_speed_branch_free(m_lo, c_dn, V, v_sq);
+    const bool both_ends = (c_dn > 0.0) & (m_lo < m_hi);
+    const double low = both_ends ? std::min(g_hi.lo, g_lo.lo) : g_hi.lo;
+    if (upper_ok & g_hi.ok & (!both_ends | g_lo.ok)) {
+      GroundSpeedBounds out;
+      out.max_upper_mps = up > 0.0 ? up : 0.0;
+      out.all_passable = low > kMinimumGroundSpeed_mps;
+      out.min_lower_mps = out.all_passable ? low : 0.0;
+      return out;
+    }
+  }
+  return ground_speed_bounds(leg, box, auv_speed_mps);
 }
 
 }  // namespace auvplan::evaluation_detail

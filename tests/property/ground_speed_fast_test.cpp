@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "auvplan/evaluation/ground_speed.hpp"
 #include "auvplan/geometry/fp_environment.hpp"
@@ -178,6 +179,58 @@ TEST(GroundSpeedFast, LegFrameEnclosesTheExactDirectionLengthAndClimb) {
     EXPECT_TRUE(leg.ex.contains(leg.ex_mid) && leg.ey.contains(leg.ey_mid)) << n;
   }
   EXPECT_GT(narrow, cases / 2);  // the fast path is the common one
+}
+
+// The evaluator's inlined, branch-free ground_speed_bounds_fast_first must return exactly what
+// ground_speed_bounds returns (bit for bit: the evaluator's results and the golden archives rely
+// on it), over boxes and legs that take every case: the fast path with each branch of the upper
+// bound (c <= 0, m* below / above the m-range, the global maximum, the crude bound near c = 1),
+// declined fast bounds (currents nearly as fast as the vehicle), invalid boxes, wide and full
+// arcs, and legs or boxes outside the fast path (vertical legs, wide trigonometric enclosures).
+TEST(GroundSpeedFast, InlinedBoundsAreBitIdenticalToGroundSpeedBounds) {
+  const FpEnvironmentGuard guard;
+  RandomStream rs(auvplan::testing::test_seed("GroundSpeedFast.Inlined"));
+  const std::uint64_t cases = auvplan::testing::scaled_cases(300000);
+  std::uint64_t passable = 0, impassable = 0;
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  for (std::uint64_t n = 0; n < cases; ++n) {
+    double V = rs.uniform01() < 0.8 ? 0.9 : std::ldexp(rs.uniform(1.0, 2.0), static_cast<int>(rs.uniform_index(240)) - 120);
+    const double speed_kind = rs.uniform01();
+    double m_lo = 0.0;
+    if (speed_kind < 0.4) {
+      m_lo = V * rs.uniform(0.0, 0.8);
+    } else if (speed_kind < 0.6) {
+      m_lo = V * (1.0 + rs.uniform(-1e-3, 1e-3));  // nearly as fast as the vehicle
+    } else if (speed_kind < 0.8) {
+      m_lo = V * rs.uniform(0.8, 3.0);
+    } else {
+      m_lo = V * std::ldexp(rs.uniform01(), -static_cast<int>(rs.uniform_index(60)));
+    }
+    const double m_hi = m_lo + V * (rs.uniform01() < 0.2 ? 0.0 : rs.uniform(0.0, 0.3));
+    const double centre = rs.uniform(-8.0, 8.0);
+    const double arc_kind = rs.uniform01();
+    const double half = arc_kind < 0.6 ? rs.uniform(0.0, 0.5) : (arc_kind < 0.85 ? rs.uniform(1.4, 3.2) : rs.uniform(3.1, 4.0));
+    CurrentBoxTrig box = make_current_box_trig(Interval(m_lo, m_hi), Interval(centre - half, centre + half), true);
+    if (rs.uniform01() < 0.03) box.valid = false;
+    Vec3 d{rs.uniform(-1.0, 1.0), rs.uniform(-1.0, 1.0), rs.uniform(-1.0, 1.0)};
+    const double leg_kind = rs.uniform01();
+    if (leg_kind < 0.05) d = {0.0, 0.0, 1.0};                     // vertical
+    else if (leg_kind < 0.1) d.z = 0.0;                           // level
+    else if (leg_kind < 0.2) d = {std::cos(centre), std::sin(centre), 0.0};  // along the arc's centre
+    else if (leg_kind < 0.25) d = {std::ldexp(d.x, -1060), std::ldexp(d.y, -1060), d.z};  // below the fast floor
+    if (d.x == 0.0 && d.y == 0.0 && d.z == 0.0) continue;
+    const Vec3 p{rs.uniform(-1e5, 1e5), rs.uniform(-1e5, 1e5), rs.uniform(-1e3, 0.0)};
+    const LegFrame leg = make_leg_frame(p, p + rs.uniform(1.0, 5000.0) * d);
+    const GroundSpeedBounds expected = ground_speed_bounds(leg, box, V);
+    const GroundSpeedBounds inlined = evaluation_detail::ground_speed_bounds_fast_first(leg, box, V, V * V);
+    ASSERT_TRUE(same(expected.max_upper_mps, inlined.max_upper_mps)) << "case " << n << " " << expected.max_upper_mps
+                                                                     << " vs " << inlined.max_upper_mps;
+    ASSERT_TRUE(same(expected.min_lower_mps, inlined.min_lower_mps)) << "case " << n;
+    ASSERT_EQ(expected.all_passable, inlined.all_passable) << "case " << n;
+    (expected.all_passable ? passable : impassable) += 1;
+  }
+  EXPECT_GT(passable, cases / 4);
+  EXPECT_GT(impassable, cases / 20);
 }
 
 }  // namespace
