@@ -178,6 +178,7 @@ EvaluatorWorkspace Evaluator::make_workspace() const {
   ws.leg_distance_.resize(ns - 1);
   ws.leg_vector_.resize(ns - 1);
   ws.needs_exact_clearance_.resize(ns - 1);
+  ws.point_cells_.resize(3 * ns);
   ws.leg_inverse_squared_length_.resize(ns - 1);
   const std::size_t danger_blocks = (ns - 1 + kDangerBlockLegs - 1) / kDangerBlockLegs;
   ws.danger_block_box_.resize(6 * danger_blocks);
@@ -356,7 +357,18 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   // Scratch box of the time-varying look-up (trig_over); set up once, not per leg (a 128-byte
   // initialisation per leg was 2 % of an evaluation).
   CurrentBoxTrig scratch;
-  std::ptrdiff_t hint[3] = {0, 0, 0};
+  // Each sample point's cell on each axis (last edge at or below it), walked from the previous
+  // point's: consecutive points are a cell or two apart.
+  std::ptrdiff_t* const point_cells = ws.point_cells_.data();
+  for (int a = 0; a < 3; ++a) {
+    const std::vector<double>& e = *edges[a];
+    std::ptrdiff_t hint = 0;
+    for (std::size_t s = 0; s < ns; ++s) {
+      const double v = a == 0 ? pts[s].x : (a == 1 ? pts[s].y : pts[s].z);
+      hint = evaluation_detail::last_at_or_below(e, v, hint);
+      point_cells[3 * s + static_cast<std::size_t>(a)] = hint;
+    }
+  }
   for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
     const Vec3& p = pts[leg];
     const Vec3& q = pts[leg + 1];
@@ -375,8 +387,14 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
 
     // Pitch |dz| <= tan(max) |d_h|: a violation unless proven within the limit.
     if (pitch_limited) {
-      const Interval excess = abs(lf.dz) - tan_max_pitch_ * lf.horizontal_m;
-      if (excess.hi() > 0.0) {
+      // The upper end of abs(dz) - tan * horizontal as the interval operators compute it: with
+      // both factors >= 0 the product's lower end is round_down(tan- h-) (tan_max_pitch_ > 0 by
+      // construction, horizontal_m >= 0), so the decision is the interval expression's.
+      const double excess_hi =
+          tan_max_pitch_.lo() >= 0.0
+              ? round_up(std::max(-lf.dz.lo(), lf.dz.hi()) - round_down(tan_max_pitch_.lo() * lf.horizontal_m.lo()))
+              : (abs(lf.dz) - tan_max_pitch_ * lf.horizontal_m).hi();
+      if (excess_hi > 0.0) {
         const double pitch = std::atan2(std::fabs(q.z - p.z), lf.horizontal_m.midpoint());
         record(r, ConstraintKind::pitch_limit, leg, std::max(0.0, pitch - max_pitch_rad));
       }
@@ -385,8 +403,11 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
     // ---- navigation time: split at the cell boundaries (docs/evaluator.md "Cell coverage") ----
     double leg_lo = 0.0;
     double leg_hi = 0.0;
-    const AxisCells axes[3] = {locate_axis(xe, p.x, q.x, hint[0]), locate_axis(ye, p.y, q.y, hint[1]),
-                               locate_axis(ze, p.z, q.z, hint[2])};
+    const std::ptrdiff_t* cells_p = point_cells + 3 * leg;
+    const AxisCells axes[3] = {
+        evaluation_detail::locate_axis_from_points(xe, p.x, q.x, cells_p[0], cells_p[3]),
+        evaluation_detail::locate_axis_from_points(ye, p.y, q.y, cells_p[1], cells_p[4]),
+        evaluation_detail::locate_axis_from_points(ze, p.z, q.z, cells_p[2], cells_p[5])};
     if (!axes[0].inside || !axes[1].inside || !axes[2].inside) {
       record(r, ConstraintKind::outside_current_grid, leg, 1.0);
       leg_hi = kInf;

@@ -70,6 +70,42 @@ inline AxisCells locate_axis(const std::vector<double>& edges, double pa, double
   return out;
 }
 
+// locate_axis from the two end points' cells, looked up once per sample point instead of twice per
+// leg: at_or_below_p / at_or_below_q = last_at_or_below(edges, pa / qa, .) (a pure function of the
+// value; the hint only shortens the walk). last_below differs from it only for a value exactly on
+// an edge. The same result as locate_axis (test EvaluatorDetail.LocateFromPointCellsEqualsLocateAxis).
+inline std::ptrdiff_t below_from_at_or_below(const std::vector<double>& edges, double v,
+                                             std::ptrdiff_t at_or_below) noexcept {
+  return at_or_below >= 0 && edges[static_cast<std::size_t>(at_or_below)] == v ? at_or_below - 1 : at_or_below;
+}
+inline AxisCells locate_axis_from_points(const std::vector<double>& edges, double pa, double qa,
+                                         std::ptrdiff_t at_or_below_p, std::ptrdiff_t at_or_below_q) noexcept {
+  AxisCells out;
+  const double first = edges.front();
+  const double last = edges.back();
+  const auto n = static_cast<std::ptrdiff_t>(edges.size()) - 1;  // number of cells
+  if (qa > pa) {
+    if (pa < first || qa > last) { out.inside = false; return out; }
+    out.start = at_or_below_p;
+    out.end = below_from_at_or_below(edges, qa, at_or_below_q);
+  } else if (qa < pa) {
+    if (qa < first || pa > last) { out.inside = false; return out; }
+    out.start = below_from_at_or_below(edges, pa, at_or_below_p);
+    out.end = at_or_below_q;
+  } else {
+    if (pa < first || pa > last) { out.inside = false; return out; }
+    std::ptrdiff_t i = at_or_below_p;
+    if (i >= n) i = n - 1;  // on the last edge
+    if (edges[static_cast<std::size_t>(i)] == pa && i > 0) {
+      out.start = out.end = i - 1;
+      out.both_sides = true;
+    } else {
+      out.start = out.end = i;
+    }
+  }
+  return out;
+}
+
 // A view of a gridded seabed (node elevations, z up): used to decide rigorously whether a leg
 // lies over the grid before asking the kernel for its clearance. node_x_m / node_y_m hold the
 // enclosures [lo, hi] of the node coordinates origin + i * spacing (interleaved lo, hi), tabulated

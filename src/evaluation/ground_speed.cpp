@@ -61,56 +61,12 @@ CurrentBoxTrig make_current_box_trig(const Interval& speed_mps, const Interval& 
 
 namespace {
 
-// The fast path of make_leg_frame: plain doubles with a-priori relative error bounds
-// (docs/evaluator.md, "Leg frame"). With u = 2^-53: each difference d = fl(q - p) is within u|d_e|
-// of the exact one (a correctly rounded subtraction; exact when it is 0 or subnormal). If every
-// non-zero |d| >= 2^-500, no square underflows and all sums are of non-negative terms, so
-//   h2 = fl(dx^2 + dy^2) has relative error <= 4.01u and L2 = fl(h2 + dz^2) <= 5.01u;
-//   h = fl(sqrt(h2)) <= 3.01u, L = fl(sqrt(L2)) <= 3.51u; 1/L <= 4.52u;
-//   ex = fl(dx / L) and ey: <= 6.53u relative, so (|ex| <= 1) within 6.6u absolute;
-//   k = fl(h (1/L)) <= 8.54u.
-// Enclosures: L (1 -+ 2^-50) rounded (8u > 3.51u + the rounding u of the shift), h likewise,
-// ex +- 2^-50 (8u > 6.6u + u), k (1 -+ 2^-49) (16u > 8.54u + u).
-bool fast_leg_frame(const Vec3& p, const Vec3& q, LegFrame& leg) noexcept {
-  const double dx = q.x - p.x;
-  const double dy = q.y - p.y;
-  const double dz = q.z - p.z;
-  constexpr double kTiny = 0x1p-500;
-  const auto representable = [](double d) { return d == 0.0 || std::fabs(d) >= kTiny; };
-  if (!representable(dx) || !representable(dy) || !representable(dz)) return false;
-  const double h2 = dx * dx + dy * dy;
-  const double l2 = h2 + dz * dz;
-  if (!(l2 > 0.0)) return false;
-  const double h = std::sqrt(h2);
-  const double l = std::sqrt(l2);
-  const double inverse = 1.0 / l;
-  const double ex = dx * inverse;
-  const double ey = dy * inverse;
-  const double k = h * inverse;
-  leg.length_m = Interval(l - l * 0x1p-50, l + l * 0x1p-50);
-  leg.horizontal_m = Interval(h - h * 0x1p-50, h + h * 0x1p-50);
-  leg.ex = Interval(ex - 0x1p-50, ex + 0x1p-50);
-  leg.ey = Interval(ey - 0x1p-50, ey + 0x1p-50);
-  leg.horizontal_fraction = Interval(std::max(0.0, k - k * 0x1p-49), std::min(1.0, k + k * 0x1p-49));
-  leg.ex_mid = ex;
-  leg.ey_mid = ey;
-  return true;
-}
-
-}  // namespace
-
-LegFrame make_leg_frame(const Vec3& p, const Vec3& q) noexcept {
+// The general path of make_leg_frame: outward-rounded interval steps.
+LegFrame interval_leg_frame(const Vec3& p, const Vec3& q) noexcept {
   LegFrame leg;
   leg.dx = Interval(q.x) - Interval(p.x);
   leg.dy = Interval(q.y) - Interval(p.y);
   leg.dz = Interval(q.z) - Interval(p.z);
-  if (fast_leg_frame(p, q, leg)) {
-    // ex, ey have half-width 2^-50 around ex_mid, ey_mid; the fast ground-speed margin below.
-    constexpr double kHalfWidth = 0x1p-50;
-    leg.narrow_direction = true;
-    leg.fast_margin = round_up(2.0 * (2.0 * kHalfWidth) + 3e-15);
-    return leg;
-  }
   const Interval horizontal_sq = (square(leg.dx) + square(leg.dy)).nonnegative_by_construction();
   const Interval length_sq = (horizontal_sq + square(leg.dz)).nonnegative_by_construction();
   double l_lo = 0.0, l_hi = 0.0, h_lo = 0.0, h_hi = 0.0;
@@ -139,6 +95,52 @@ LegFrame make_leg_frame(const Vec3& p, const Vec3& q) noexcept {
   // w_trig <= 1e-15 (narrow_trig) and w_e = we: 2 we + 3e-15 bounds it (docs/evaluator.md).
   leg.fast_margin = round_up(2.0 * we + 3e-15);
   return leg;
+}
+
+}  // namespace
+
+// The fast path of make_leg_frame: plain doubles with a-priori relative error bounds
+// (docs/evaluator.md, "Leg frame"). With u = 2^-53: each difference d = fl(q - p) is within u|d_e|
+// of the exact one (a correctly rounded subtraction; exact when it is 0 or subnormal). If every
+// non-zero |d| >= 2^-500, no square underflows and all sums are of non-negative terms, so
+//   h2 = fl(dx^2 + dy^2) has relative error <= 4.01u and L2 = fl(h2 + dz^2) <= 5.01u;
+//   h = fl(sqrt(h2)) <= 3.01u, L = fl(sqrt(L2)) <= 3.51u; 1/L <= 4.52u;
+//   ex = fl(dx / L) and ey: <= 6.53u relative, so (|ex| <= 1) within 6.6u absolute;
+//   k = fl(h (1/L)) <= 8.54u.
+// Enclosures: L (1 -+ 2^-50) rounded (8u > 3.51u + the rounding u of the shift), h likewise,
+// ex +- 2^-50 (8u > 6.6u + u), k (1 -+ 2^-49) (16u > 8.54u + u).
+LegFrame make_leg_frame(const Vec3& p, const Vec3& q) noexcept {
+  const double dx = q.x - p.x;
+  const double dy = q.y - p.y;
+  const double dz = q.z - p.z;
+  constexpr double kTiny = 0x1p-500;
+  const auto representable = [](double d) { return d == 0.0 || std::fabs(d) >= kTiny; };
+  const double h2 = dx * dx + dy * dy;
+  const double l2 = h2 + dz * dz;
+  if (!representable(dx) || !representable(dy) || !representable(dz) || !(l2 > 0.0)) return interval_leg_frame(p, q);
+  const double h = std::sqrt(h2);
+  const double l = std::sqrt(l2);
+  const double inverse = 1.0 / l;
+  const double ex = dx * inverse;
+  const double ey = dy * inverse;
+  const double k = h * inverse;
+  // ex, ey have half-width 2^-50 around ex_mid, ey_mid; the fast ground-speed margin from it.
+  constexpr double kHalfWidth = 0x1p-50;
+  // One aggregate initialisation (a default-constructed LegFrame would first zero its 176 bytes).
+  // The differences are enclosed exactly as Interval(q) - Interval(p) encloses them: for finite
+  // operands that operator is round_down / round_up of fl(q - p).
+  return LegFrame{Interval(round_down(dx), round_up(dx)),
+                  Interval(round_down(dy), round_up(dy)),
+                  Interval(round_down(dz), round_up(dz)),
+                  Interval(l - l * 0x1p-50, l + l * 0x1p-50),
+                  Interval(h - h * 0x1p-50, h + h * 0x1p-50),
+                  Interval(ex - 0x1p-50, ex + 0x1p-50),
+                  Interval(ey - 0x1p-50, ey + 0x1p-50),
+                  Interval(std::max(0.0, k - k * 0x1p-49), std::min(1.0, k + k * 0x1p-49)),
+                  ex,
+                  ey,
+                  true,
+                  round_up(2.0 * (2.0 * kHalfWidth) + 3e-15)};
 }
 
 namespace {

@@ -100,6 +100,7 @@ class EvaluatorWorkspace {
   std::vector<double> leg_distance_;  // per-leg plain squared distance to one hazard (danger pruning)
   std::vector<Vec3> leg_vector_;
   std::vector<unsigned char> needs_exact_clearance_;
+  std::vector<std::ptrdiff_t> point_cells_;  // per sample point and axis: the last edge at or below it
   std::vector<double> leg_inverse_squared_length_;
   std::vector<double> danger_block_box_;  // min xyz, max xyz of blocks of legs (danger pruning)
   std::vector<double> danger_block_distance_;
