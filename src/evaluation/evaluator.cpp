@@ -163,7 +163,9 @@ double Evaluator::departure_s(std::span<const double> decision) const noexcept {
   return departure_earliest_s_ + clamped;
 }
 
-EvaluatorWorkspace Evaluator::make_workspace() const {
+EvaluatorWorkspace Evaluator::make_workspace() const { return make_workspace(256); }
+
+EvaluatorWorkspace Evaluator::make_workspace(std::size_t queued_cells) const {
   EvaluatorWorkspace ws;
   const std::size_t ns = route_.sample_count();
   ws.free_points_.resize(route_.free_point_count());
@@ -179,6 +181,13 @@ EvaluatorWorkspace Evaluator::make_workspace() const {
   ws.leg_vector_.resize(ns - 1);
   ws.needs_exact_clearance_.resize(ns - 1);
   ws.point_cells_.resize(3 * ns);
+  // Room for one leg's pieces (a leg has crossings + 1 pieces, and a box piece per group of
+  // crossings that cannot be ordered; the queue is emptied at the end of each leg's walk); a leg
+  // with more is bounded in parts, so the size only affects speed.
+  const std::size_t cells = std::max<std::size_t>(queued_cells, 1);
+  ws.queued_pieces_.resize(std::max<std::size_t>(cells / 4, 1));
+  ws.queued_cells_.resize(cells);
+  ws.queued_bounds_.resize(cells);
   ws.leg_inverse_squared_length_.resize(ns - 1);
   const std::size_t danger_blocks = (ns - 1 + kDangerBlockLegs - 1) / kDangerBlockLegs;
   ws.danger_block_box_.resize(6 * danger_blocks);
@@ -440,54 +449,123 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       // Bounds over the box of cells [lo3, hi3], added for the parameter ranges: the shrunk range
       // for T- (the piece certainly lies in the box) and the extended one for T+ (covers the
       // slivers of uncertain crossing parameters on both sides).
-      auto add_piece = [&](const std::ptrdiff_t* lo3, const std::ptrdiff_t* hi3, double shrunk_a, double shrunk_b,
-                           double ext_a, double ext_b, bool lower_too) {
+      // The leg's pieces are queued and their cells' ground-speed bounds computed in one loop
+      // (flush), then reduced piece by piece in the walk's order: the same operations in the same
+      // order as bounding each piece when the walk reaches it, so bit-identical, but the bounds of
+      // consecutive cells no longer wait on the walk's branches and the time sums in between, and
+      // the processor overlaps them (docs/evaluator.md section 10).
+      // Bounds over the box of cells [lo3, hi3], added for the parameter ranges: the shrunk range
+      // for T- (the piece certainly lies in the box) and the extended one for T+ (covers the
+      // slivers of uncertain crossing parameters on both sides).
+      auto* const queued = ws.queued_pieces_.data();
+      auto* const cells = ws.queued_cells_.data();
+      auto* const bounds = ws.queued_bounds_.data();
+      const std::size_t cell_capacity = ws.queued_cells_.size();
+      std::size_t queued_count = 0;
+      std::size_t cell_count = 0;
+      // The bounds of cells[0, count).
+      auto bound_cells = [&](std::size_t count) {
+        for (std::size_t n = 0; n < count; ++n) {
+          const CurrentBoxTrig& cell = time_varying ? currents_.trig_over(cells[n], span, scratch) : currents_.trig(cells[n]);
+          bounds[n].valid = cell.valid;
+          if (cell.valid) bounds[n].speed = evaluation_detail::ground_speed_bounds_fast_first(lf, cell, V, v_sq);
+        }
+      };
+      // The extremes over a piece's cells, folded in the cells' order (k, j, i).
+      struct PieceExtremes {
         double g_max = 0.0;
         double g_min = kInf;
         bool all_passable = true;
         bool any_valid = false;
-        auto add_cell = [&](std::ptrdiff_t i, std::ptrdiff_t j, std::ptrdiff_t k) {
-          const std::size_t at = currents_.index(static_cast<std::size_t>(i), static_cast<std::size_t>(j),
-                                                 static_cast<std::size_t>(k));
-          const CurrentBoxTrig& cell = time_varying ? currents_.trig_over(at, span, scratch) : currents_.trig(at);
-          if (!cell.valid) {
+      };
+      auto fold_cells = [&](std::size_t first, std::size_t count, PieceExtremes& x) {
+        for (std::size_t c = first; c < first + count; ++c) {
+          if (!bounds[c].valid) {
             invalid = true;
-            return;
+            continue;
           }
-          any_valid = true;
-          const GroundSpeedBounds g = evaluation_detail::ground_speed_bounds_fast_first(lf, cell, V, v_sq);
-          g_max = std::max(g_max, g.max_upper_mps);
+          x.any_valid = true;
+          const GroundSpeedBounds& g = bounds[c].speed;
+          x.g_max = std::max(x.g_max, g.max_upper_mps);
           if (g.all_passable) {
-            g_min = std::min(g_min, g.min_lower_mps);
+            x.g_min = std::min(x.g_min, g.min_lower_mps);
           } else {
-            all_passable = false;
-          }
-        };
-        if (lo3[0] == hi3[0] && lo3[1] == hi3[1] && lo3[2] == hi3[2]) {
-          add_cell(lo3[0], lo3[1], lo3[2]);  // the usual piece: one cell
-        } else {
-          for (std::ptrdiff_t k = lo3[2]; k <= hi3[2]; ++k) {
-            for (std::ptrdiff_t j = lo3[1]; j <= hi3[1]; ++j) {
-              for (std::ptrdiff_t i = lo3[0]; i <= hi3[0]; ++i) add_cell(i, j, k);
-            }
+            x.all_passable = false;
           }
         }
+      };
+      // The piece's share of the leg's time bounds.
+      auto finish_piece = [&](const EvaluatorWorkspace::QueuedPiece& piece, const PieceExtremes& x) {
         ++rec.pieces;
-        if (lower_too && any_valid) {
-          const double len = (Interval(shrunk_b) - Interval(shrunk_a)).lo();
+        if (piece.lower_too && x.any_valid) {
+          const double len = (Interval(piece.shrunk_b) - Interval(piece.shrunk_a)).lo();
           if (len > 0.0) {
-            leg_lo = g_max <= kMinimumGroundSpeed_mps
+            leg_lo = x.g_max <= kMinimumGroundSpeed_mps
                          ? kInf
-                         : round_down(leg_lo + round_down(round_down(len * lf.length_m.lo()) / g_max));
+                         : round_down(leg_lo + round_down(round_down(len * lf.length_m.lo()) / x.g_max));
           }
         }
-        if (!all_passable) impassable = true;
-        if (!all_passable || !any_valid) {
+        if (!x.all_passable) impassable = true;
+        if (!x.all_passable || !x.any_valid) {
           leg_hi = kInf;
         } else {
-          const double len = (Interval(ext_b) - Interval(ext_a)).hi();
+          const double len = (Interval(piece.ext_b) - Interval(piece.ext_a)).hi();
           // All factors are positive: (len L+) / g-, each step rounded up.
-          leg_hi = round_up(leg_hi + round_up(round_up(len * lf.length_m.hi()) / g_min));
+          leg_hi = round_up(leg_hi + round_up(round_up(len * lf.length_m.hi()) / x.g_min));
+        }
+      };
+      auto flush = [&]() {
+        bound_cells(cell_count);
+        for (std::size_t n = 0; n < queued_count; ++n) {
+          PieceExtremes x;
+          fold_cells(queued[n].first_cell, queued[n].cell_count, x);
+          finish_piece(queued[n], x);
+        }
+        queued_count = 0;
+        cell_count = 0;
+      };
+      auto add_piece = [&](const std::ptrdiff_t* lo3, const std::ptrdiff_t* hi3, double shrunk_a, double shrunk_b,
+                           double ext_a, double ext_b, bool lower_too) {
+        const auto extent = [&](int a) { return static_cast<std::size_t>(hi3[a] - lo3[a] + 1); };
+        const std::size_t volume = extent(0) * extent(1) * extent(2);
+        const EvaluatorWorkspace::QueuedPiece piece{shrunk_a, shrunk_b, ext_a, ext_b, cell_count, volume, lower_too};
+        if (volume > cell_capacity) {
+          // A box of more cells than the buffer holds (crossings of many edges whose parameters
+          // cannot be ordered): after the queued pieces, its cells in buffer-sized parts.
+          flush();
+          PieceExtremes x;
+          std::size_t filled = 0;
+          for (std::ptrdiff_t k = lo3[2]; k <= hi3[2]; ++k) {
+            for (std::ptrdiff_t j = lo3[1]; j <= hi3[1]; ++j) {
+              for (std::ptrdiff_t i = lo3[0]; i <= hi3[0]; ++i) {
+                cells[filled++] = currents_.index(static_cast<std::size_t>(i), static_cast<std::size_t>(j),
+                                                  static_cast<std::size_t>(k));
+                if (filled == cell_capacity) {
+                  bound_cells(filled);
+                  fold_cells(0, filled, x);
+                  filled = 0;
+                }
+              }
+            }
+          }
+          bound_cells(filled);
+          fold_cells(0, filled, x);
+          finish_piece(piece, x);
+          return;
+        }
+        if (queued_count == ws.queued_pieces_.size() || cell_count + volume > cell_capacity) {
+          flush();
+          queued[queued_count++] = {shrunk_a, shrunk_b, ext_a, ext_b, 0, volume, lower_too};
+        } else {
+          queued[queued_count++] = piece;
+        }
+        for (std::ptrdiff_t k = lo3[2]; k <= hi3[2]; ++k) {
+          for (std::ptrdiff_t j = lo3[1]; j <= hi3[1]; ++j) {
+            for (std::ptrdiff_t i = lo3[0]; i <= hi3[0]; ++i) {
+              cells[cell_count++] = currents_.index(static_cast<std::size_t>(i), static_cast<std::size_t>(j),
+                                                    static_cast<std::size_t>(k));
+            }
+          }
         }
       };
 
@@ -536,6 +614,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
         }
         const std::ptrdiff_t hi3[3] = {cell[0] + side[0], cell[1] + side[1], cell[2] + side[2]};
         add_piece(cell, hi3, prev_hi, 1.0, prev_lo, 1.0, true);
+        flush();
       };
       if (!time_varying) {
         walk();

@@ -451,6 +451,110 @@ TEST(Evaluator, LegAlongACellFaceUsesBothCells) {
   EXPECT_TRUE(r.time_s.contains(3800.0 / 0.4));  // in row 1
 }
 
+// The time pass queues a leg's cell pieces and bounds their cells in one loop; a full queue is
+// emptied early and a box of more cells than it holds is bounded in parts. None of that may change
+// a bit of any result: a queue of one cell (every piece flushed alone, every multi-cell box in
+// parts) against the default, on the synthetic map (steady and time-varying) and on a grid whose
+// edges crowd so closely that a diagonal leg's crossings cannot be ordered (one box of
+// thousands of cells, more than the default queue holds).
+TEST(Evaluator, QueueSizeDoesNotChangeAnyResult) {
+  auto crowded = small_environment(2, 2, 1, 0.3, 0.4, 0.05, 0.1);
+  {
+    // 60 extra edges within 1e-11 m of x = 1000 and of y = 1000: the diagonal leg meets them all
+    // within parameter differences far below the crossings' +-1e-15 enclosures.
+    CurrentGrid& g = crowded->currents;
+    std::vector<double> xe = {0.0, 1000.0};
+    for (int k = 1; k <= 60; ++k) xe.push_back(std::nextafter(xe.back(), 2000.0));
+    xe.push_back(2000.0);
+    std::vector<double> ye = xe;
+    const std::size_t nx = xe.size() - 1, ny = ye.size() - 1;
+    g.x_edges_m = xe;
+    g.y_edges_m = ye;
+    // Currents that differ from cell to cell, so that the box's bounds depend on every cell.
+    CurrentCell c = g.cell(0, 0, 0, 0);
+    g.cells = {};
+    for (std::size_t n = 0; n < nx * ny; ++n) {
+      const double m = 0.1 + 0.4 * static_cast<double>((n * 7919) % 101) / 100.0;
+      const double a = 0.06 * static_cast<double>((n * 104729) % 103);
+      c.east_mps = m * std::cos(a);
+      c.north_mps = m * std::sin(a);
+      c.speed_mps = Interval(m - 0.05, m + 0.05);
+      c.direction_rad = Interval(a - 0.1, a + 0.1);
+      g.cells.push_back(c);
+    }
+    // The last cell of the corner box in the walk's order (k, j, i), which is also the cell of
+    // the leg's second half, has the strongest current (a head current): the box's bounds depend
+    // on it, so a part of the box left out would show.
+    c.east_mps = -0.55;
+    c.north_mps = -0.55;
+    c.speed_mps = Interval(0.75, 0.8);
+    c.direction_rad = Interval(-0.75 * kPi - 0.05, -0.75 * kPi + 0.05);
+    g.cells.set(g.index(0, 0, 61, 61), c);
+    crowded->start = {10.0, 10.0, -50.0};
+    crowded->end = {1990.0, 1990.0, -50.0};
+  }
+  auto same_results = [](const EvaluationResult& a, const EvaluatorWorkspace& wa, const EvaluationResult& b,
+                          const EvaluatorWorkspace& wb) {
+    ASSERT_EQ(a.time_s.lo(), b.time_s.lo());
+    ASSERT_EQ(a.time_s.hi(), b.time_s.hi());
+    ASSERT_EQ(a.constraint_violation, b.constraint_violation);
+    ASSERT_EQ(a.violation_count, b.violation_count);
+    ASSERT_EQ(a.violations.size(), b.violations.size());
+    for (std::size_t v = 0; v < a.violations.size(); ++v) {
+      EXPECT_EQ(a.violations[v].kind, b.violations[v].kind);
+      EXPECT_EQ(a.violations[v].leg, b.violations[v].leg);
+      EXPECT_EQ(a.violations[v].amount, b.violations[v].amount);
+    }
+    ASSERT_EQ(wa.legs().size(), wb.legs().size());
+    for (std::size_t leg = 0; leg < wa.legs().size(); ++leg) {
+      const LegRecord& x = wa.legs()[leg];
+      const LegRecord& y = wb.legs()[leg];
+      ASSERT_EQ(x.time_s.lo(), y.time_s.lo()) << "leg " << leg;
+      ASSERT_EQ(x.time_s.hi(), y.time_s.hi()) << "leg " << leg;
+      ASSERT_EQ(x.arrival_s.lo(), y.arrival_s.lo()) << "leg " << leg;
+      ASSERT_EQ(x.arrival_s.hi(), y.arrival_s.hi()) << "leg " << leg;
+      ASSERT_EQ(x.pieces, y.pieces) << "leg " << leg;
+    }
+  };
+  testing::SyntheticOptions so;
+  const std::shared_ptr<Environment> maps[2] = {
+      testing::make_synthetic_environment(so), testing::make_time_varying_environment(so, 12, 10.0 * 3600.0, 0.0, 0.7)};
+  RandomStream rs(auvplan::testing::test_seed("Evaluator.QueueSize"));
+  for (const auto& env : maps) {
+    auto ev = Evaluator::create(env, {});
+    ASSERT_TRUE(ev);
+    auto queued = ev->make_workspace();
+    auto single = ev->make_workspace(1);
+    const auto ub = ev->decision_upper_bounds();
+    const std::uint64_t cases = auvplan::testing::scaled_cases(200);
+    for (std::uint64_t n = 0; n < cases; ++n) {
+      std::vector<double> d(ub.size());
+      for (std::size_t i = 0; i < d.size(); ++i) d[i] = rs.uniform(0.0, ub[i]);
+      for (const EvaluationPurpose purpose : {EvaluationPurpose::report, EvaluationPurpose::search}) {
+        const EvaluationResult a = ev->evaluate(d, queued, purpose);
+        const EvaluationResult& b = ev->evaluate(d, single, purpose);
+        SCOPED_TRACE("case " + std::to_string(n));
+        same_results(a, queued, b, single);
+      }
+    }
+  }
+  // The corner leg: its unordered crossings make one box of 61 x 61 cells or more.
+  auto ev = Evaluator::create(crowded, straight_leg_options());
+  ASSERT_TRUE(ev);
+  auto queued = ev->make_workspace();
+  auto single = ev->make_workspace(1);
+  const std::vector<Vec3> free = {{1000.0, 1000.0, -50.0}};
+  const EvaluationResult a = ev->evaluate_free_points(free, queued);
+  const EvaluationResult& b = ev->evaluate_free_points(free, single);
+  same_results(a, queued, b, single);
+  EXPECT_TRUE(a.feasible());
+  // The cell before the corner, the box of the crossings there (62 x 62 cells: more than the
+  // default queue holds, so it is bounded in parts), the cell after.
+  EXPECT_EQ(queued.legs()[0].pieces, 3u);
+  const RealisedValues nominal = ev->evaluate_realisation_free_points(free, nominal_realisation(*ev), single);
+  EXPECT_TRUE(a.time_s.contains(nominal.time_s)) << a.time_s.lo() << " " << a.time_s.hi() << " " << nominal.time_s;
+}
+
 TEST(Evaluator, ReportsPitchRegionDepthAndOutsideGridWithAmounts) {
   auto env = small_environment(4, 4, 4, 0.1, 0.0, 0.0, 0.0);
   env->start = {100, 100, -10};

@@ -89,6 +89,19 @@ class EvaluatorWorkspace {
     std::int8_t axis = 0;
     std::int8_t step = 0;
   };
+  // One leg's pieces queued by the time pass, their cells and the cells' ground-speed bounds.
+  struct QueuedPiece {
+    double shrunk_a = 0.0, shrunk_b = 0.0, ext_a = 0.0, ext_b = 0.0;
+    std::size_t first_cell = 0, cell_count = 0;
+    bool lower_too = false;
+  };
+  struct QueuedBounds {
+    GroundSpeedBounds speed;
+    bool valid = false;
+  };
+  std::vector<QueuedPiece> queued_pieces_;
+  std::vector<std::size_t> queued_cells_;
+  std::vector<QueuedBounds> queued_bounds_;
   std::vector<Vec3> free_points_;
   std::vector<Vec3> control_;
   std::vector<Vec3> points_;
@@ -135,6 +148,10 @@ class Evaluator {
   static Expected<Evaluator> create(std::shared_ptr<const Environment> environment, const EvaluatorOptions& options);
 
   [[nodiscard]] EvaluatorWorkspace make_workspace() const;
+  // The same with room for `queued_cells` cells (>= 1) in the time pass's queue of cell pieces
+  // (make_workspace: 256). The results do not depend on it (bit for bit; test
+  // Evaluator.QueueSizeDoesNotChangeAnyResult); only the speed does.
+  [[nodiscard]] EvaluatorWorkspace make_workspace(std::size_t queued_cells) const;
 
   // Evaluates the route of a decision vector in the D-frame (decision_size() entries). A wrong
   // size or a non-finite entry gives an Infeasible result with reason invalid_decision.
