@@ -14,6 +14,7 @@
 #include "evaluation/evaluator_detail.hpp"
 #include "evaluation/ground_speed_fast.hpp"
 #include "evaluation/mesh_clearance.hpp"
+#include "evaluation/seabed_bound.hpp"
 #include "evaluation/shape_checks.hpp"
 
 namespace auvplan {
@@ -599,6 +600,20 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
         const Interval z_low(std::min(p.z, q.z));
         rec.clearance_m = Interval((z_low - Interval(highest)).lo(), (z_low - Interval(lowest)).hi());
         ws.needs_exact_clearance_[leg] = 1;
+        // The search only needs the margin decided: a leg that the node bound leaves undecided gets
+        // the bound of the triangles' planes (seabed_bound.hpp), widened by a slack ten times the
+        // kernel's own tightness target so that it also holds the enclosure the kernel's walk would
+        // give (docs/evaluator.md §5, "the plane bound"). It decides most near-seabed legs without
+        // the walk and replaces the end-point check of pass 2 (mark 3).
+        const double margin = options_.clearance_margin_m;
+        if (purpose == EvaluationPurpose::search && rec.clearance_m.lo() < margin && !(rec.clearance_m.hi() < margin)) {
+          const evaluation_detail::PlaneClearanceBound planes = evaluation_detail::plane_clearance_bound(
+              seabed, env.seabed->exact_node_differences(), p, q, i0, i1, j0, j1);
+          const double slack = evaluation_detail::plane_bound_slack_m(p.z, q.z, planes.lo);
+          rec.clearance_m = Interval(std::max(rec.clearance_m.lo(), round_down(planes.lo - slack)),
+                                     std::min(rec.clearance_m.hi(), round_up(planes.hi + slack)));
+          ws.needs_exact_clearance_[leg] = 3;
+        }
         cheap_upper = std::min(cheap_upper, rec.clearance_m.hi());
       }
     }
@@ -649,10 +664,10 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       const unsigned char need = ws.needs_exact_clearance_[leg];
       if (need == 0) continue;
       ws.needs_exact_clearance_[leg] = 0;
-      if (need == 1) {
+      if (need == 1 || need == 3) {
         const double skip_above = search ? margin : std::max(margin, known_hi);
         bool certainly_short = search && rec.clearance_m.hi() < margin;
-        if (search && !certainly_short && rec.clearance_m.lo() < margin) {
+        if (search && need == 1 && !certainly_short && rec.clearance_m.lo() < margin) {
           // The clearance at any point of the leg bounds its minimum from above: at the leg's lower
           // end point (one rigorous surface evaluation, far cheaper than the walk) it usually
           // decides a leg that runs into the seabed. The point lies over the grid (pass 1).

@@ -273,6 +273,115 @@ TEST(Evaluator, SearchPurposeChangesOnlyTheSmoothnessTheClearanceWidthAndSeabedA
   EXPECT_GT(compared_minima, 0u);
 }
 
+// Routes that hug a height-field seabed (free points from 60 m under it to 100 m over it, or 20 to
+// 300 m over it), where
+// most legs are left undecided by the node bound and the search decides them by the plane bound
+// (docs/evaluator.md §5): the search and a report agree on feasibility, on the violations' kinds
+// and legs and on CV = 0; a search seabed amount is >= the report's; and the report is what the
+// kernel's walk of every leg gives (each seabed violation's amount is margin - the walk's lower
+// bound, the minimum clearance is the minimum over all walks), for a grid with exact and one with
+// inexact node differences and for margins 0 and 15 m.
+TEST(Evaluator, SearchAndReportAgreeOnRoutesHuggingAHeightFieldSeabed) {
+  testing::SyntheticOptions so;
+  auto env = testing::make_synthetic_environment(so);
+  RandomStream rs(auvplan::testing::test_seed("Evaluator.SearchAndReportAgreeHuggingTheSeabed"));
+  std::size_t walks_saved = 0, infeasible = 0, feasible = 0, compared_amounts = 0;
+  for (const bool integer_nodes : {true, false}) {
+    const std::size_t nodes = 61;
+    const double sx = env->region.max_x_m / static_cast<double>(nodes - 1);
+    const double sy = env->region.max_y_m / static_cast<double>(nodes - 1);
+    std::vector<double> z(nodes * nodes);
+    for (std::size_t j = 0; j < nodes; ++j) {
+      for (std::size_t i = 0; i < nodes; ++i) {
+        const double x = static_cast<double>(i) * sx, y = static_cast<double>(j) * sy;
+        const double h = testing::synthetic_seabed_m(x, y, so) + 60.0 * std::sin(x / 7000.0) * std::cos(y / 5000.0);
+        z[j * nodes + i] = integer_nodes ? std::round(h) : h + 0.1234567;
+      }
+    }
+    auto field = HeightField::create(0.0, 0.0, sx, sy, nodes, nodes, std::move(z));
+    ASSERT_TRUE(field.has_value());
+    EXPECT_EQ(field->exact_node_differences(), integer_nodes);
+    auto with_field = std::make_shared<Environment>(*env);
+    with_field->seabed = *field;
+    for (const double margin : {0.0, 15.0}) {
+      EvaluatorOptions options;
+      options.clearance_margin_m = margin;
+      auto ev = Evaluator::create(with_field, options);
+      ASSERT_TRUE(ev);
+      auto report_ws = ev->make_workspace();
+      auto search_ws = ev->make_workspace();
+      const RegionBox& box = with_field->region;
+      const std::uint64_t cases = auvplan::testing::scaled_cases(150);
+      for (std::uint64_t n = 0; n < cases; ++n) {
+        std::vector<Vec3> free(ev->route().free_point_count());
+        for (Vec3& p : free) {
+          p.x = rs.uniform(box.min_x_m, box.max_x_m);
+          p.y = rs.uniform(box.min_y_m, box.max_y_m);
+          const auto ground = seabed_elevation(*field, p.x, p.y);
+          ASSERT_TRUE(ground.has_value());
+          const double offset = n % 2 == 0 ? rs.uniform(-60.0, 100.0) : rs.uniform(20.0, 300.0);
+          p.z = std::clamp(ground->midpoint() + offset, box.min_z_m, box.max_z_m);
+        }
+        const EvaluationResult& full = ev->evaluate_free_points(free, report_ws);
+        const EvaluationResult& fast = ev->evaluate_free_points(free, search_ws, EvaluationPurpose::search);
+        (full.feasible() ? feasible : infeasible) += 1;
+        EXPECT_EQ(fast.feasibility, full.feasibility) << n;
+        EXPECT_EQ(fast.constraint_violation == 0.0, full.constraint_violation == 0.0) << n;
+        EXPECT_GE(fast.constraint_violation, full.constraint_violation) << n;
+        EXPECT_EQ(fast.violation_count, full.violation_count) << n;
+        ASSERT_EQ(fast.violations.size(), full.violations.size()) << n;
+        for (std::size_t v = 0; v < fast.violations.size(); ++v) {
+          EXPECT_EQ(fast.violations[v].kind, full.violations[v].kind) << n;
+          EXPECT_EQ(fast.violations[v].leg, full.violations[v].leg) << n;
+          if (fast.violations[v].kind == ConstraintKind::seabed_clearance) {
+            EXPECT_GE(fast.violations[v].amount, full.violations[v].amount) << n;
+          } else {
+            EXPECT_EQ(fast.violations[v].amount, full.violations[v].amount) << n;
+          }
+        }
+        EXPECT_LE(fast.min_clearance_m.lo(), full.min_clearance_m.lo()) << n;
+        EXPECT_GE(fast.min_clearance_m.hi(), full.min_clearance_m.hi()) << n;
+        // The report against the kernel's walk of every leg.
+        const auto pts = report_ws.points();
+        std::vector<std::pair<std::size_t, double>> expected_seabed;
+        double all_lo = std::numeric_limits<double>::infinity(), all_hi = all_lo;
+        for (std::size_t leg = 0; leg + 1 < pts.size(); ++leg) {
+          if (pts[leg] == pts[leg + 1]) continue;
+          const auto vc = vertical_clearance(*field, Segment3{pts[leg], pts[leg + 1]});
+          ASSERT_TRUE(vc.has_value()) << n;
+          all_lo = std::min(all_lo, vc->min_clearance_m.lo());
+          all_hi = std::min(all_hi, vc->min_clearance_m.hi());
+          if (vc->min_clearance_m.lo() < margin) expected_seabed.push_back({leg, margin - vc->min_clearance_m.lo()});
+        }
+        EXPECT_EQ(full.min_clearance_m.lo(), all_lo) << n;
+        EXPECT_EQ(full.min_clearance_m.hi(), all_hi) << n;
+        if (full.violation_count == full.violations.size()) {  // nothing dropped from the list
+          std::vector<std::pair<std::size_t, double>> got;
+          for (const auto& v : full.violations) {
+            if (v.kind == ConstraintKind::seabed_clearance) got.push_back({v.leg, v.amount});
+          }
+          EXPECT_EQ(got, expected_seabed) << n;
+          ++compared_amounts;
+        }
+        for (std::size_t leg = 0; leg < search_ws.legs().size(); ++leg) {
+          const LegRecord& a = search_ws.legs()[leg];
+          const LegRecord& b = report_ws.legs()[leg];
+          EXPECT_LE(a.clearance_m.lo(), b.clearance_m.lo()) << n;
+          EXPECT_GE(a.clearance_m.hi(), b.clearance_m.hi()) << n;
+          walks_saved += (b.clearance_exact && !a.clearance_exact) ? 1 : 0;
+        }
+      }
+    }
+  }
+  std::printf("[ hugging  ] %zu feasible, %zu infeasible routes; %zu exact walks of the report not made by "
+              "the search; report amounts compared on %zu routes\n",
+              feasible, infeasible, walks_saved, compared_amounts);
+  EXPECT_GT(feasible, 0u);
+  EXPECT_GT(infeasible, 0u);
+  EXPECT_GT(walks_saved, 0u);
+  EXPECT_GT(compared_amounts, 0u);
+}
+
 TEST(Evaluator, StraightLegTimeIsLengthOverGroundSpeedWithoutCurrent) {
   auto env = small_environment(4, 1, 1, 0.0, 0.0, 0.0, 0.0);
   env->start = {100, 500, -50};
