@@ -600,20 +600,6 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
         const Interval z_low(std::min(p.z, q.z));
         rec.clearance_m = Interval((z_low - Interval(highest)).lo(), (z_low - Interval(lowest)).hi());
         ws.needs_exact_clearance_[leg] = 1;
-        // The search only needs the margin decided: a leg that the node bound leaves undecided gets
-        // the bound of the triangles' planes (seabed_bound.hpp), widened by a slack ten times the
-        // kernel's own tightness target so that it also holds the enclosure the kernel's walk would
-        // give (docs/evaluator.md §5, "the plane bound"). It decides most near-seabed legs without
-        // the walk and replaces the end-point check of pass 2 (mark 3).
-        const double margin = options_.clearance_margin_m;
-        if (purpose == EvaluationPurpose::search && rec.clearance_m.lo() < margin && !(rec.clearance_m.hi() < margin)) {
-          const evaluation_detail::PlaneClearanceBound planes = evaluation_detail::plane_clearance_bound(
-              seabed, env.seabed->exact_node_differences(), p, q, i0, i1, j0, j1);
-          const double slack = evaluation_detail::plane_bound_slack_m(p.z, q.z, planes.lo);
-          rec.clearance_m = Interval(std::max(rec.clearance_m.lo(), round_down(planes.lo - slack)),
-                                     std::min(rec.clearance_m.hi(), round_up(planes.hi + slack)));
-          ws.needs_exact_clearance_[leg] = 3;
-        }
         cheap_upper = std::min(cheap_upper, rec.clearance_m.hi());
       }
     }
@@ -664,17 +650,29 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       const unsigned char need = ws.needs_exact_clearance_[leg];
       if (need == 0) continue;
       ws.needs_exact_clearance_[leg] = 0;
-      if (need == 1 || need == 3) {
+      if (need == 1) {
         const double skip_above = search ? margin : std::max(margin, known_hi);
-        bool certainly_short = search && rec.clearance_m.hi() < margin;
-        if (search && need == 1 && !certainly_short && rec.clearance_m.lo() < margin) {
-          // The clearance at any point of the leg bounds its minimum from above: at the leg's lower
-          // end point (one rigorous surface evaluation, far cheaper than the walk) it usually
-          // decides a leg that runs into the seabed. The point lies over the grid (pass 1).
-          const Vec3& low_end = pts[leg].z <= pts[leg + 1].z ? pts[leg] : pts[leg + 1];
-          const Expected<Interval> ground = seabed_elevation(guard, *env.seabed, low_end.x, low_end.y);
-          certainly_short = ground && (Interval(low_end.z) - *ground).hi() < margin;
+        if (search && rec.clearance_m.lo() < margin && !(rec.clearance_m.hi() < margin)) {
+          // Left undecided by the node bound: the bound from the triangles' planes
+          // (seabed_bound.hpp; docs/evaluator.md §5, "the plane bound"), whose upper bound is the
+          // clearance at the leg's lower end point. It is widened by a slack ten times the kernel's
+          // own tightness target, so that it also holds the enclosure the kernel's walk gives and
+          // the search decides the margin as a report does. The leg lies over the grid (pass 1).
+          const Vec3& p = pts[leg];
+          const Vec3& q = pts[leg + 1];
+          std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
+          if (evaluation_detail::cell_range(seabed.origin_x_m, seabed.inverse_spacing_x, seabed.nx, seabed.node_x_m,
+                                            std::min(p.x, q.x), std::max(p.x, q.x), i0, i1) &&
+              evaluation_detail::cell_range(seabed.origin_y_m, seabed.inverse_spacing_y, seabed.ny, seabed.node_y_m,
+                                            std::min(p.y, q.y), std::max(p.y, q.y), j0, j1)) {
+            const evaluation_detail::PlaneClearanceBound planes = evaluation_detail::plane_clearance_bound(
+                seabed, env.seabed->exact_node_differences(), p, q, i0, i1, j0, j1);
+            const double slack = evaluation_detail::plane_bound_slack_m(p.z, q.z, planes.lo);
+            rec.clearance_m = Interval(std::max(rec.clearance_m.lo(), round_down(planes.lo - slack)),
+                                       std::min(rec.clearance_m.hi(), round_up(planes.hi + slack)));
+          }
         }
+        const bool certainly_short = search && rec.clearance_m.hi() < margin;
         if (rec.clearance_m.lo() < skip_above && !certainly_short && !walk(leg)) {
           record(r, ConstraintKind::outside_bathymetry, leg, 1.0);
           rec.clearance_m = Interval(-kInf, kInf);
