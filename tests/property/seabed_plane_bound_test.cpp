@@ -6,6 +6,7 @@
 // and to nodes, tiny, vertical).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -138,6 +139,38 @@ TEST(SeabedPlaneBound, IsTightInsideOneTriangleAndBoundsARidgeFromBelow) {
   EXPECT_NEAR(b.lo, -20.0, 1e-12);
   EXPECT_LE(b.lo, 5.0);
   EXPECT_GE(b.hi, 5.0);
+}
+
+// Known answer for a long diagonal leg (a box of 100 cells, so the strip path): a ridge along
+// x = 500 m (elevation -50 - 10 |i - 5| at node column i, spacing 100 m) under a level leg at -40 m
+// from (50, 50) to (950, 950). The planes of each column are evaluated where the leg enters and
+// leaves the column, so the bound is the exact minimum, 10 m over the ridge; the box path would
+// extrapolate column 4's plane to x = 950 m and give -35 m.
+TEST(SeabedPlaneBound, CutsALongLegIntoStripsAndIsExactOverARidge) {
+  const FpEnvironmentGuard guard;
+  std::vector<double> z(11 * 11);
+  for (std::size_t j = 0; j < 11; ++j) {
+    for (std::size_t i = 0; i < 11; ++i) {
+      z[j * 11 + i] = -50.0 - 10.0 * std::fabs(static_cast<double>(i) - 5.0);
+    }
+  }
+  auto field = HeightField::create(0.0, 0.0, 100.0, 100.0, 11, 11, std::move(z));
+  ASSERT_TRUE(field.has_value());
+  const GridTables tables(*field);
+  const Segment3 leg{{50.0, 50.0, -40.0}, {950.0, 950.0, -40.0}};
+  std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
+  ASSERT_TRUE(tables.cells(leg, i0, i1, j0, j1));
+  ASSERT_GT((i1 - i0 + 1) * (j1 - j0 + 1), 4u);
+  const auto b = evaluation_detail::plane_clearance_bound(tables.view, field->exact_node_differences(), leg.a, leg.b,
+                                                          i0, i1, j0, j1);
+  EXPECT_LE(b.lo, 10.0);
+  EXPECT_NEAR(b.lo, 10.0, 1e-9);
+  // Upper bound: the clearance at the end point (50, 50), over -50 - 10 * 4.5 = -95 m: 55 m.
+  EXPECT_GE(b.hi, 55.0);
+  EXPECT_NEAR(b.hi, 55.0, 1e-9);
+  const auto exact = vertical_clearance(guard, *field, leg);
+  ASSERT_TRUE(exact.has_value());
+  EXPECT_TRUE(exact->min_clearance_m.contains(10.0));
 }
 
 }  // namespace
