@@ -615,10 +615,12 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   // upper bound and min_clearance_m is the same enclosure as with every leg walked.
   // For the search, only the margin counts: a leg that cannot violate it changes neither
   // feasibility nor the CV, and min(lo), min(hi) over the legs' enclosures still enclose the
-  // minimum clearance. A leg whose cheap UPPER bound is already below the margin violates it for
-  // certain, so the search skips its walk too and measures the violation by the cheap lower bound:
-  // the same violations (kinds and legs) and feasibility as a report, with amounts that are upper
-  // bounds of the exact shortfalls (docs/evaluator.md "Seabed clearance", the search CV).
+  // minimum clearance. A leg that the node bound leaves undecided first gets the bound of the
+  // triangles' planes (seabed_bound.hpp), which usually decides it. A leg whose cheap UPPER bound is
+  // below the margin violates it for certain, so the search skips its walk too and measures the
+  // violation by the cheap lower bound: the same violations (kinds and legs) and feasibility as a
+  // report, with amounts that are upper bounds of the exact shortfalls (docs/evaluator.md "Seabed
+  // clearance", the search CV and the plane bound).
   if (have_seabed) {
     const bool search = purpose == EvaluationPurpose::search;
     const double margin = options_.clearance_margin_m;
