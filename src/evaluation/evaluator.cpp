@@ -97,6 +97,14 @@ Evaluator::Evaluator(std::shared_ptr<const Environment> environment, const Evalu
     seabed_node_x_m_ = evaluation_detail::node_coordinate_table(f.origin_x_m(), f.spacing_x_m(), f.nx());
     seabed_node_y_m_ = evaluation_detail::node_coordinate_table(f.origin_y_m(), f.spacing_y_m(), f.ny());
   }
+  const std::vector<double>* axis_edges[3] = {&currents_.x_edges_m(), &currents_.y_edges_m(), &currents_.z_edges_m()};
+  for (int a = 0; a < 3; ++a) {
+    const std::vector<double>& e = *axis_edges[a];
+    const double mean = (e.back() - e.front()) / static_cast<double>(e.size() - 1);
+    bool even = mean > 0.0 && std::isfinite(mean);
+    for (std::size_t k = 1; even && k < e.size(); ++k) even = std::fabs((e[k] - e[k - 1]) / mean - 1.0) < 1e-6;
+    axis_guess_scale_[a] = even ? 1.0 / mean : 0.0;
+  }
   if (options_.max_pitch_deg >= 90.0) {
     tan_max_pitch_ = Interval::entire();
   } else {
@@ -367,14 +375,23 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   // Scratch box of the time-varying look-up (trig_over); set up once, not per leg (a 128-byte
   // initialisation per leg was 2 % of an evaluation).
   CurrentBoxTrig scratch;
-  // Each sample point's cell on each axis (last edge at or below it), walked from the previous
-  // point's: consecutive points are a cell or two apart.
+  // Each sample point's cell on each axis (last edge at or below it): walked from a first guess,
+  // the point's offset over the cell width on an evenly spaced axis (right or one off, so the
+  // walk's branches are predictable), else the previous point's cell (a cell or two apart). The
+  // walk's comparisons decide; the guess only shortens it.
   std::ptrdiff_t* const point_cells = ws.point_cells_.data();
   for (int a = 0; a < 3; ++a) {
     const std::vector<double>& e = *edges[a];
+    const double scale = axis_guess_scale_[a];
+    const double origin = e.front();
+    const auto last_edge = static_cast<std::ptrdiff_t>(e.size()) - 1;
     std::ptrdiff_t hint = 0;
     for (std::size_t s = 0; s < ns; ++s) {
       const double v = a == 0 ? pts[s].x : (a == 1 ? pts[s].y : pts[s].z);
+      if (scale > 0.0) {
+        const double g = (v - origin) * scale;
+        hint = !(g >= 0.0) ? -1 : (g >= static_cast<double>(last_edge) ? last_edge : static_cast<std::ptrdiff_t>(g));
+      }
       hint = evaluation_detail::last_at_or_below(e, v, hint);
       point_cells[3 * s + static_cast<std::size_t>(a)] = hint;
     }
@@ -559,6 +576,11 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
           queued[queued_count++] = {shrunk_a, shrunk_b, ext_a, ext_b, 0, volume, lower_too};
         } else {
           queued[queued_count++] = piece;
+        }
+        if (volume == 1) {  // the usual piece
+          cells[cell_count++] = currents_.index(static_cast<std::size_t>(lo3[0]), static_cast<std::size_t>(lo3[1]),
+                                                static_cast<std::size_t>(lo3[2]));
+          return;
         }
         for (std::ptrdiff_t k = lo3[2]; k <= hi3[2]; ++k) {
           for (std::ptrdiff_t j = lo3[1]; j <= hi3[1]; ++j) {

@@ -213,6 +213,9 @@ class Evaluator {
   DecisionFrame frame_;
   CurrentModel currents_;
   Interval tan_max_pitch_;
+  // Per axis of the current grid: 1 / cell width when the edges are evenly spaced (a first guess
+  // of a point's cell, corrected exactly by the edge comparisons), 0 otherwise.
+  double axis_guess_scale_[3] = {0.0, 0.0, 0.0};
   // Enclosures of the seabed's node coordinates, lo and hi interleaved (empty without a height
   // field): the seabed pass's rigorous "over the grid" test reads them instead of recomputing.
   std::vector<double> seabed_node_x_m_, seabed_node_y_m_;
