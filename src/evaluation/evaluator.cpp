@@ -24,7 +24,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Legs per block of the danger pass's coarse pruning (a block box is ~8 legs long on Map 1).
 constexpr std::size_t kDangerBlockLegs = 8;
 using evaluation_detail::AxisCells;
-using evaluation_detail::locate_axis;
 
 bool finite_all(std::span<const double> v) noexcept {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });

@@ -25,8 +25,8 @@ struct AxisCells {
   bool inside = true;
 };
 
-// Largest i with edges[i] <= v (-1 if none), and largest i with edges[i] < v, found by walking
-// from a hint (consecutive legs share end points, so the walk is a step or two).
+// Largest i with edges[i] <= v (-1 if none), found by walking from a hint (consecutive sample
+// points are a cell or two apart, so the walk is a step or two).
 inline std::ptrdiff_t last_at_or_below(const std::vector<double>& edges, double v, std::ptrdiff_t hint) noexcept {
   const auto size = static_cast<std::ptrdiff_t>(edges.size());
   std::ptrdiff_t i = std::clamp<std::ptrdiff_t>(hint, -1, size - 1);
@@ -34,46 +34,11 @@ inline std::ptrdiff_t last_at_or_below(const std::vector<double>& edges, double 
   while (i >= 0 && edges[static_cast<std::size_t>(i)] > v) --i;
   return i;
 }
-inline std::ptrdiff_t last_below(const std::vector<double>& edges, double v, std::ptrdiff_t hint) noexcept {
-  const auto size = static_cast<std::ptrdiff_t>(edges.size());
-  std::ptrdiff_t i = std::clamp<std::ptrdiff_t>(hint, -1, size - 1);
-  while (i + 1 < size && edges[static_cast<std::size_t>(i + 1)] < v) ++i;
-  while (i >= 0 && edges[static_cast<std::size_t>(i)] >= v) --i;
-  return i;
-}
-
-inline AxisCells locate_axis(const std::vector<double>& edges, double pa, double qa, std::ptrdiff_t& hint) noexcept {
-  AxisCells out;
-  const double first = edges.front();
-  const double last = edges.back();
-  const auto n = static_cast<std::ptrdiff_t>(edges.size()) - 1;  // number of cells
-  if (qa > pa) {
-    if (pa < first || qa > last) { out.inside = false; return out; }
-    out.start = last_at_or_below(edges, pa, hint);  // edges[i] <= pa < edges[i+1]
-    out.end = last_below(edges, qa, out.start);      // edges[i] < qa <= edges[i+1]
-  } else if (qa < pa) {
-    if (qa < first || pa > last) { out.inside = false; return out; }
-    out.start = last_below(edges, pa, hint);          // edges[i] < pa <= edges[i+1]
-    out.end = last_at_or_below(edges, qa, out.start);  // edges[i] <= qa < edges[i+1]
-  } else {
-    if (pa < first || pa > last) { out.inside = false; return out; }
-    std::ptrdiff_t i = last_at_or_below(edges, pa, hint);
-    if (i >= n) i = n - 1;  // on the last edge
-    if (edges[static_cast<std::size_t>(i)] == pa && i > 0) {
-      out.start = out.end = i - 1;
-      out.both_sides = true;
-    } else {
-      out.start = out.end = i;
-    }
-  }
-  hint = out.end;
-  return out;
-}
-
-// locate_axis from the two end points' cells, looked up once per sample point instead of twice per
-// leg: at_or_below_p / at_or_below_q = last_at_or_below(edges, pa / qa, .) (a pure function of the
-// value; the hint only shortens the walk). last_below differs from it only for a value exactly on
-// an edge. The same result as locate_axis (test EvaluatorDetail.LocateFromPointCellsEqualsLocateAxis).
+// The cells of one axis that a leg from pa to qa occupies, from its end points' cells, looked up
+// once per sample point: at_or_below_p / at_or_below_q = last_at_or_below(edges, pa / qa, .) (a
+// pure function of the value; the hint only shortens the walk). The largest i with edges[i] < v
+// differs from it only for a value exactly on an edge (below_from_at_or_below). Tested against a
+// linear-scan oracle of these rules (EvaluatorDetail.LocateFromPointCellsFollowsTheCellRules).
 inline std::ptrdiff_t below_from_at_or_below(const std::vector<double>& edges, double v,
                                              std::ptrdiff_t at_or_below) noexcept {
   return at_or_below >= 0 && edges[static_cast<std::size_t>(at_or_below)] == v ? at_or_below - 1 : at_or_below;

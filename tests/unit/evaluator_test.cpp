@@ -70,6 +70,52 @@ bool has_reason(const EvaluationResult& r, ConstraintKind kind) {
   return false;
 }
 
+// The synthetic map's seabed as a height field of nodes x nodes over the region, with ripples
+// amplitude_m sin(x / wave_x_m) cos(y / wave_y_m) and each node passed through `node`.
+template <class NodeTransform>
+Expected<HeightField> rippled_synthetic_seabed(const Environment& env, const testing::SyntheticOptions& so,
+                                               std::size_t nodes, double amplitude_m, double wave_x_m,
+                                               double wave_y_m, NodeTransform&& node) {
+  const double sx = env.region.max_x_m / static_cast<double>(nodes - 1);
+  const double sy = env.region.max_y_m / static_cast<double>(nodes - 1);
+  std::vector<double> z(nodes * nodes);
+  for (std::size_t j = 0; j < nodes; ++j) {
+    for (std::size_t i = 0; i < nodes; ++i) {
+      const double x = static_cast<double>(i) * sx, y = static_cast<double>(j) * sy;
+      z[j * nodes + i] = node(testing::synthetic_seabed_m(x, y, so) +
+                              amplitude_m * std::sin(x / wave_x_m) * std::cos(y / wave_y_m));
+    }
+  }
+  return HeightField::create(0.0, 0.0, sx, sy, nodes, nodes, std::move(z));
+}
+
+// A search evaluation against the report of the same route (docs/evaluator.md §5, the search
+// CV): the same feasibility, violation kinds and legs, CV 0 iff 0 and never smaller; seabed
+// amounts at least the report's, every other amount equal. Returns how many seabed amounts are
+// strictly larger.
+std::size_t expect_search_agrees_with_report(const EvaluationResult& search, const EvaluationResult& report) {
+  EXPECT_EQ(search.feasibility, report.feasibility);
+  EXPECT_EQ(search.constraint_violation == 0.0, report.constraint_violation == 0.0);
+  EXPECT_GE(search.constraint_violation, report.constraint_violation);
+  EXPECT_EQ(search.violation_count, report.violation_count);
+  std::size_t larger = 0;
+  if (search.violations.size() != report.violations.size()) {
+    ADD_FAILURE() << "violations listed: " << search.violations.size() << " vs " << report.violations.size();
+    return larger;
+  }
+  for (std::size_t v = 0; v < search.violations.size(); ++v) {
+    EXPECT_EQ(search.violations[v].kind, report.violations[v].kind);
+    EXPECT_EQ(search.violations[v].leg, report.violations[v].leg);
+    if (search.violations[v].kind == ConstraintKind::seabed_clearance) {
+      EXPECT_GE(search.violations[v].amount, report.violations[v].amount);
+      larger += search.violations[v].amount > report.violations[v].amount ? 1 : 0;
+    } else {
+      EXPECT_EQ(search.violations[v].amount, report.violations[v].amount);
+    }
+  }
+  return larger;
+}
+
 TEST(Evaluator, DeterministicLimitCollapsesToTheNominalTimeAndDanger) {
   testing::SyntheticOptions so;
   so.speed_halfwidth_mps = 0.0;
@@ -182,17 +228,7 @@ TEST(Evaluator, SearchPurposeChangesOnlyTheSmoothnessTheClearanceWidthAndSeabedA
   // (where the clearance pass 2 differs between the purposes).
   testing::SyntheticOptions so;
   auto env = testing::make_synthetic_environment(so);
-  const std::size_t nodes = 81;
-  const double sx = env->region.max_x_m / static_cast<double>(nodes - 1);
-  const double sy = env->region.max_y_m / static_cast<double>(nodes - 1);
-  std::vector<double> z(nodes * nodes);
-  for (std::size_t j = 0; j < nodes; ++j) {
-    for (std::size_t i = 0; i < nodes; ++i) {
-      const double x = static_cast<double>(i) * sx, y = static_cast<double>(j) * sy;
-      z[j * nodes + i] = testing::synthetic_seabed_m(x, y, so) + 40.0 * std::sin(x / 3000.0) * std::cos(y / 3000.0);
-    }
-  }
-  auto field = HeightField::create(0.0, 0.0, sx, sy, nodes, nodes, std::move(z));
+  auto field = rippled_synthetic_seabed(*env, so, 81, 40.0, 3000.0, 3000.0, [](double h) { return h; });
   ASSERT_TRUE(field.has_value());
   auto with_field = std::make_shared<Environment>(*env);
   with_field->seabed = std::move(*field);
@@ -222,20 +258,9 @@ TEST(Evaluator, SearchPurposeChangesOnlyTheSmoothnessTheClearanceWidthAndSeabedA
       EXPECT_LE(skip.min_clearance_m.lo(), full.min_clearance_m.lo()) << n;
       EXPECT_GE(skip.min_clearance_m.hi(), full.min_clearance_m.hi()) << n;
       EXPECT_EQ(skip.length_m, full.length_m) << n;
-      EXPECT_GE(skip.constraint_violation, full.constraint_violation) << n;
-      EXPECT_EQ(skip.constraint_violation == 0.0, full.constraint_violation == 0.0) << n;
-      EXPECT_EQ(skip.feasibility, full.feasibility) << n;
-      EXPECT_EQ(skip.violation_count, full.violation_count) << n;
-      ASSERT_EQ(skip.violations.size(), full.violations.size()) << n;
-      for (std::size_t v = 0; v < skip.violations.size(); ++v) {
-        EXPECT_EQ(skip.violations[v].kind, full.violations[v].kind) << n;
-        EXPECT_EQ(skip.violations[v].leg, full.violations[v].leg) << n;
-        if (skip.violations[v].kind == ConstraintKind::seabed_clearance) {
-          EXPECT_GE(skip.violations[v].amount, full.violations[v].amount) << n;
-          larger_amounts += skip.violations[v].amount > full.violations[v].amount ? 1 : 0;
-        } else {
-          EXPECT_EQ(skip.violations[v].amount, full.violations[v].amount) << n;
-        }
+      {
+        SCOPED_TRACE("case " + std::to_string(n));
+        larger_amounts += expect_search_agrees_with_report(skip, full);
       }
       if (environment->seabed && full.min_clearance_m.lo() > -std::numeric_limits<double>::infinity()) {
         // The report walks only the legs that can matter, lowest cheap bound first; its minimum
@@ -287,18 +312,9 @@ TEST(Evaluator, SearchAndReportAgreeOnRoutesHuggingAHeightFieldSeabed) {
   RandomStream rs(auvplan::testing::test_seed("Evaluator.SearchAndReportAgreeHuggingTheSeabed"));
   std::size_t walks_saved = 0, infeasible = 0, feasible = 0, compared_amounts = 0;
   for (const bool integer_nodes : {true, false}) {
-    const std::size_t nodes = 61;
-    const double sx = env->region.max_x_m / static_cast<double>(nodes - 1);
-    const double sy = env->region.max_y_m / static_cast<double>(nodes - 1);
-    std::vector<double> z(nodes * nodes);
-    for (std::size_t j = 0; j < nodes; ++j) {
-      for (std::size_t i = 0; i < nodes; ++i) {
-        const double x = static_cast<double>(i) * sx, y = static_cast<double>(j) * sy;
-        const double h = testing::synthetic_seabed_m(x, y, so) + 60.0 * std::sin(x / 7000.0) * std::cos(y / 5000.0);
-        z[j * nodes + i] = integer_nodes ? std::round(h) : h + 0.1234567;
-      }
-    }
-    auto field = HeightField::create(0.0, 0.0, sx, sy, nodes, nodes, std::move(z));
+    auto field = rippled_synthetic_seabed(*env, so, 61, 60.0, 7000.0, 5000.0, [&](double h) {
+      return integer_nodes ? std::round(h) : h + 0.1234567;  // exact node differences, or not
+    });
     ASSERT_TRUE(field.has_value());
     EXPECT_EQ(field->exact_node_differences(), integer_nodes);
     auto with_field = std::make_shared<Environment>(*env);
@@ -325,19 +341,9 @@ TEST(Evaluator, SearchAndReportAgreeOnRoutesHuggingAHeightFieldSeabed) {
         const EvaluationResult& full = ev->evaluate_free_points(free, report_ws);
         const EvaluationResult& fast = ev->evaluate_free_points(free, search_ws, EvaluationPurpose::search);
         (full.feasible() ? feasible : infeasible) += 1;
-        EXPECT_EQ(fast.feasibility, full.feasibility) << n;
-        EXPECT_EQ(fast.constraint_violation == 0.0, full.constraint_violation == 0.0) << n;
-        EXPECT_GE(fast.constraint_violation, full.constraint_violation) << n;
-        EXPECT_EQ(fast.violation_count, full.violation_count) << n;
-        ASSERT_EQ(fast.violations.size(), full.violations.size()) << n;
-        for (std::size_t v = 0; v < fast.violations.size(); ++v) {
-          EXPECT_EQ(fast.violations[v].kind, full.violations[v].kind) << n;
-          EXPECT_EQ(fast.violations[v].leg, full.violations[v].leg) << n;
-          if (fast.violations[v].kind == ConstraintKind::seabed_clearance) {
-            EXPECT_GE(fast.violations[v].amount, full.violations[v].amount) << n;
-          } else {
-            EXPECT_EQ(fast.violations[v].amount, full.violations[v].amount) << n;
-          }
+        {
+          SCOPED_TRACE("case " + std::to_string(n));
+          expect_search_agrees_with_report(fast, full);
         }
         EXPECT_LE(fast.min_clearance_m.lo(), full.min_clearance_m.lo()) << n;
         EXPECT_GE(fast.min_clearance_m.hi(), full.min_clearance_m.hi()) << n;
