@@ -190,6 +190,15 @@ Expected<TimeUnits> parse_time_units(const std::string& units, const std::string
     return fail(ErrorCode::unsupported_units, "time reference date '" + date + "' is not an ISO date YYYY-MM-DD",
                 path, field + ":units");
   }
+  // A year this far out would overflow the day count of unix_seconds (signed overflow: undefined
+  // behaviour) long before it is a useful reference; 10^6 years keeps every offset the file's
+  // doubles can express (about 3e13 s) inside the calendar range of iso8601_utc (1e14 s).
+  if (year < -kMaxReferenceYear || year > kMaxReferenceYear) {
+    return fail(ErrorCode::unsupported_units,
+                "time reference year " + std::to_string(year) + " is outside -" + std::to_string(kMaxReferenceYear) +
+                    ".." + std::to_string(kMaxReferenceYear),
+                path, field + ":units");
+  }
   std::string rest = date.substr(static_cast<std::size_t>(consumed));
   if (!rest.empty() && (rest[0] == 't' || rest[0] == ' ')) rest = trim(rest.substr(1));
   double tz_hours = 0.0;

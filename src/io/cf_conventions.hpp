@@ -32,6 +32,8 @@ Expected<TimeUnits> parse_time_units(const std::string& units, const std::string
 double unix_seconds(long year, unsigned month, unsigned day, int hour, int minute, double second);
 // |t| beyond this (about 3.17 million years) is written as a number of seconds, not a date.
 inline constexpr double kMaxCalendarSeconds = 1e14;
+// The largest |year| accepted in the reference date of time units ("days since 1000000-01-01").
+inline constexpr long kMaxReferenceYear = 1000000;
 // ISO 8601 "YYYY-MM-DDThh:mm:ssZ" of seconds since 1970 (rounded to the second).
 std::string iso8601_utc(double seconds_since_1970);
 

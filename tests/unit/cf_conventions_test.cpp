@@ -66,6 +66,28 @@ TEST(CfConventions, UnsupportedTimeUnitsAndCalendarsAreErrorsNamingTheAttribute)
   }
 }
 
+// A reference year far outside any calendar (as a fuzzer or a corrupt file writes it) is an error
+// naming the attribute, not an overflow of the day count (found by review, not by a crash: the
+// sanitizers would flag the signed overflow).
+TEST(CfConventions, AbsurdReferenceYearsAreErrorsNamingTheAttribute) {
+  for (const char* u : {"days since 99999999999999999999-01-01", "hours since -9223372036854775807-01-01",
+                        "seconds since 1000001-01-01", "days since -1000001-12-31"}) {
+    auto t = parse_time_units(u, "gregorian", "f.nc", "time");
+    ASSERT_FALSE(t.has_value()) << u;
+    EXPECT_EQ(t.error().code, ErrorCode::unsupported_units) << u;
+    EXPECT_EQ(t.error().field, "time:units") << u;
+    EXPECT_NE(t.error().message.find("year"), std::string::npos) << t.error().message;
+  }
+  // The ends of the accepted range still decode, at 365.2425 days a year (the Gregorian cycle)
+  // from 1970 to within two days.
+  auto far = parse_time_units("days since 1000000-01-01", "proleptic_gregorian", "f.nc", "time");
+  ASSERT_TRUE(far.has_value());
+  EXPECT_NEAR(far->epoch_offset_s, (1e6 - 1970.0) * 365.2425 * 86400.0, 2.0 * 86400.0);
+  auto early = parse_time_units("days since -1000000-01-01", "proleptic_gregorian", "f.nc", "time");
+  ASSERT_TRUE(early.has_value());
+  EXPECT_NEAR(early->epoch_offset_s, (-1e6 - 1970.0) * 365.2425 * 86400.0, 2.0 * 86400.0);
+}
+
 TEST(CfConventions, CivilDatesRoundTrip) {
   EXPECT_EQ(unix_seconds(2016, 2, 29, 12, 0, 0.0), 1456747200.0);  // date -u -d 2016-02-29T12:00:00Z +%s
   EXPECT_EQ(iso8601_utc(1456747200.0), "2016-02-29T12:00:00Z");
