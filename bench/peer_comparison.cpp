@@ -77,6 +77,10 @@ struct Config {
   std::size_t iterations = 600;
   std::size_t mc = 200;
   std::size_t archive = 7;         // archive capacity of our strategies (the paper's 7)
+  // Interval dominance of our strategies (algorithms.md §2.2, Z2): the default possibility
+  // dominance (midpoints), or Limbourg & Aponte's bounds order, which also orders the worst cases
+  // that the hypervolume here measures.
+  optimise::DominanceRule dominance = optimise::DominanceRule::pareto_possibility;
   std::string algorithms;          // comma-separated subset; empty: all seven
   std::string out;
   bool quick = false;
@@ -174,6 +178,7 @@ class Bench {
     options.threads = 1;
     options.mutation.block_size = 3;  // as plan_routes_in does
     options.archive_capacity = config_.archive;
+    options.dominance = config_.dominance;
     options.record_history = false;
     counting_.reset();
     const double c0 = process_cpu_s();
@@ -319,6 +324,18 @@ bool parse(int argc, char** argv, Config& c) {
       c.mc = std::stoul(value("--mc"));
     } else if (a == "--archive") {
       c.archive = std::stoul(value("--archive"));
+    } else if (a == "--dominance") {
+      const std::string d = value("--dominance");
+      if (d == "pareto") {
+        c.dominance = optimise::DominanceRule::pareto_possibility;
+      } else if (d == "bounds") {
+        c.dominance = optimise::DominanceRule::bounds;
+      } else if (d == "strict_both") {
+        c.dominance = optimise::DominanceRule::strict_both;
+      } else {
+        std::fprintf(stderr, "--dominance: expected pareto, bounds or strict_both, got '%s'\n", d.c_str());
+        return false;
+      }
     } else if (a == "--algorithms") {
       c.algorithms = value("--algorithms");
     } else if (a == "--out") {
@@ -326,7 +343,8 @@ bool parse(int argc, char** argv, Config& c) {
     } else {
       std::fprintf(stderr,
                    "usage: bench_peer_comparison [--quick] [--scenario map1|paria] [--seeds N] [--iterations T] "
-                   "[--mc N] [--archive N] [--algorithms sboa,nsga2,...] [--out file.json]\n");
+                   "[--mc N] [--archive N] [--dominance pareto|bounds|strict_both] [--algorithms sboa,nsga2,...] "
+                   "[--out file.json]\n");
       return false;
     }
   }
@@ -367,9 +385,14 @@ int main(int argc, char** argv) {
     }
   }
   std::printf(
-      "scenario=%s seeds=%zu population=%zu budget_evaluations=%zu (SBOA iterations %zu) mc=%zu archive=%zu quick=%d\n",
+      "scenario=%s seeds=%zu population=%zu budget_evaluations=%zu (SBOA iterations %zu) mc=%zu archive=%zu "
+      "dominance=%s quick=%d\n",
       config.scenario.c_str(), config.seeds, kPopulation, bench.budget_evaluations(), config.iterations, config.mc,
-      config.archive, config.quick ? 1 : 0);
+      config.archive,
+      config.dominance == optimise::DominanceRule::bounds
+          ? "bounds"
+          : (config.dominance == optimise::DominanceRule::strict_both ? "strict_both" : "pareto"),
+      config.quick ? 1 : 0);
   std::printf("hypervolume reference: T+ = %.6g s, H+ = %.6g\n", bench.reference().empty() ? 0.0 : bench.reference()[0],
               bench.reference().size() > 1 ? bench.reference()[1] : 0.0);
   std::vector<RunResult> runs;
