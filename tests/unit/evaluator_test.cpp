@@ -357,7 +357,12 @@ TEST(Evaluator, SearchAndReportAgreeOnRoutesHuggingAHeightFieldSeabed) {
           ASSERT_TRUE(vc.has_value()) << n;
           all_lo = std::min(all_lo, vc->min_clearance_m.lo());
           all_hi = std::min(all_hi, vc->min_clearance_m.hi());
-          if (vc->min_clearance_m.lo() < margin) expected_seabed.push_back({leg, margin - vc->min_clearance_m.lo()});
+          if (vc->min_clearance_m.lo() < margin) {
+            // The amount as the evaluator computes it: under its guard (round to nearest), not in
+            // the test process's environment (the hostile-FP run rounds upward here).
+            const FpEnvironmentGuard guard;
+            expected_seabed.push_back({leg, margin - vc->min_clearance_m.lo()});
+          }
         }
         EXPECT_EQ(full.min_clearance_m.lo(), all_lo) << n;
         EXPECT_EQ(full.min_clearance_m.hi(), all_hi) << n;
