@@ -84,9 +84,10 @@ struct BadOff {
 
 class OffFileIsRefused : public ::testing::TestWithParam<BadOff> {};
 
-TEST_P(OffFileIsRefused, WithTheFileLineAndWhatWasExpected) {
-  const BadOff& bad = GetParam();
-  const std::string path = write_file(std::string(bad.name) + ".off", bad.text);
+// The bad file, written with `extension`, is refused as file_format with the file as source, the
+// line first in the message, what was expected in it, and the field.
+void expect_refused(const BadOff& bad, const char* extension) {
+  const std::string path = write_file(std::string(bad.name) + extension, bad.text);
   auto mesh = TriangleMesh::read_file(path);
   ASSERT_FALSE(mesh) << bad.name << " was accepted";
   EXPECT_EQ(mesh.error().code, ErrorCode::file_format) << mesh.error().describe();
@@ -96,6 +97,8 @@ TEST_P(OffFileIsRefused, WithTheFileLineAndWhatWasExpected) {
   EXPECT_EQ(mesh.error().field, bad.field) << mesh.error().describe();
   std::printf("[ info     ] %s -> %s\n", bad.name, mesh.error().describe().c_str());
 }
+
+TEST_P(OffFileIsRefused, WithTheFileLineAndWhatWasExpected) { expect_refused(GetParam(), ".off"); }
 
 const std::string kVertices = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
 
@@ -216,18 +219,7 @@ TEST(PlyFileIsRead, WithFloatColoursThatCgalIgnores) {
 
 class PlyFileIsRefused : public ::testing::TestWithParam<BadOff> {};
 
-TEST_P(PlyFileIsRefused, WithTheLineAndWhatWasExpected) {
-  const BadOff& bad = GetParam();
-  const std::string path = write_file(std::string(bad.name) + ".ply", bad.text);
-  auto mesh = TriangleMesh::read_file(path);
-  ASSERT_FALSE(mesh) << bad.name << " was accepted";
-  EXPECT_EQ(mesh.error().code, ErrorCode::file_format) << mesh.error().describe();
-  EXPECT_EQ(mesh.error().source, path);
-  EXPECT_EQ(mesh.error().message.rfind(bad.line, 0), 0u) << mesh.error().describe();
-  EXPECT_NE(mesh.error().message.find(bad.expected), std::string::npos) << mesh.error().describe();
-  EXPECT_EQ(mesh.error().field, bad.field);
-  std::printf("[ info     ] %s -> %s\n", bad.name, mesh.error().describe().c_str());
-}
+TEST_P(PlyFileIsRefused, WithTheLineAndWhatWasExpected) { expect_refused(GetParam(), ".ply"); }
 
 INSTANTIATE_TEST_SUITE_P(
     CgalWouldDereferenceANullProperty, PlyFileIsRefused,
