@@ -104,6 +104,20 @@ Evaluator::Evaluator(std::shared_ptr<const Environment> environment, const Evalu
     for (std::size_t k = 1; even && k < e.size(); ++k) even = std::fabs((e[k] - e[k - 1]) / mean - 1.0) < 1e-6;
     axis_guess_scale_[a] = even ? 1.0 / mean : 0.0;
   }
+  // Quiet cells (docs/evaluator.md "Infeasible routes in the search"): for a current of magnitude
+  // m <= V / 2 every ground speed is >= V - m >= V / 2 (algorithms.md 5.1: g(m, c) >= g(m, -1) =
+  // V - m), and the bounds' rounding is far below V / 2 once V / 2 >= 1e-6 > 1000 times the
+  // passability threshold, so the computed bounds prove every leg through the cell passable (test
+  // GroundSpeedFast.QuietCellsAreProvenPassableForEveryLeg). Only for fields constant in time: a
+  // time-varying walk depends on the arrival window, which a skipped leg would widen.
+  if (!currents_.time_varying()) {
+    const double half_speed = 0.5 * environment_->auv_speed_mps;
+    quiet_cells_.assign(currents_.cell_count(), 0);
+    for (std::size_t c = 0; c < currents_.cell_count(); ++c) {
+      const CurrentBoxTrig& cell = currents_.trig(c);
+      quiet_cells_[c] = cell.valid && half_speed >= 1e-6 && cell.speed_hi_mps <= half_speed ? 1 : 0;
+    }
+  }
   if (options_.max_pitch_deg >= 90.0) {
     tan_max_pitch_ = Interval::entire();
   } else {
@@ -188,6 +202,10 @@ EvaluatorWorkspace Evaluator::make_workspace(std::size_t queued_cells) const {
   ws.leg_distance_.resize(ns - 1);
   ws.leg_vector_.resize(ns - 1);
   ws.needs_exact_clearance_.resize(ns - 1);
+  ws.leg_outside_bathymetry_.resize(ns - 1);
+  // Deferred violations of a search: at most one seabed violation per leg and two turning
+  // violations per sample (check_turning), so 3 ns always suffice.
+  ws.deferred_.resize(3 * ns);
   ws.point_cells_.resize(3 * ns);
   // Room for one leg's pieces (a leg has crossings + 1 pieces, and a box piece per group of
   // crossings that cannot be ordered; the queue is emptied at the end of each leg's walk); a leg
@@ -395,15 +413,203 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       point_cells[3 * s + static_cast<std::size_t>(a)] = hint;
     }
   }
+  // ---- seabed clearance, pass 1: a cheap rigorous bound per leg ----
+  // Before the time pass, which does not depend on it, so that a search knows the margin's
+  // verdict early (below); a leg not over the grid is recorded in the leg loop, in leg order.
+  for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+    const Vec3& p = pts[leg];
+    const Vec3& q = pts[leg + 1];
+    LegRecord& rec = ws.legs_[leg];
+    rec.clearance_m = Interval(kInf, kInf);
+    rec.clearance_exact = false;
+    ws.needs_exact_clearance_[leg] = 0;
+    ws.leg_outside_bathymetry_[leg] = 0;
+    // The kernel reports a leg outside the grid as an error (an Error with a message, which
+    // allocates); decide "provably over the grid" first so that the common infeasible case stays
+    // allocation-free. Over the grid, the surface under the leg's bounding box lies between the
+    // lowest and highest node of the cells there and the leg's lowest point is an end point, so
+    // [min z - highest node, min z - lowest node] encloses the leg's minimum clearance.
+    if (have_seabed && !(p == q)) {
+      std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
+      const bool over_grid =
+          evaluation_detail::cell_range(seabed.origin_x_m, seabed.inverse_spacing_x, seabed.nx, seabed.node_x_m,
+                                        std::min(p.x, q.x), std::max(p.x, q.x), i0, i1) &&
+          evaluation_detail::cell_range(seabed.origin_y_m, seabed.inverse_spacing_y, seabed.ny, seabed.node_y_m,
+                                        std::min(p.y, q.y), std::max(p.y, q.y), j0, j1);
+      if (!over_grid) {
+        ws.leg_outside_bathymetry_[leg] = 1;
+        rec.clearance_m = Interval(-kInf, kInf);
+        clear_lo = -kInf;
+      } else {
+        double highest = -kInf;
+        double lowest = kInf;
+        for (std::size_t j = j0; j <= j1 + 1; ++j) {
+          for (std::size_t i = i0; i <= i1 + 1; ++i) {
+            const double h = seabed.node(i, j);
+            highest = std::max(highest, h);
+            lowest = std::min(lowest, h);
+          }
+        }
+        const Interval z_low(std::min(p.z, q.z));
+        rec.clearance_m = Interval((z_low - Interval(highest)).lo(), (z_low - Interval(lowest)).hi());
+        ws.needs_exact_clearance_[leg] = 1;
+        cheap_upper = std::min(cheap_upper, rec.clearance_m.hi());
+      }
+    }
+  }
+  // ---- seabed clearance, pass 2: the kernel's exact walk where it can matter ----
+  // A leg whose cheap lower bound is at least the margin and at least the smallest upper bound
+  // known for any leg's clearance can neither violate the margin nor be the leg of minimum
+  // clearance: its cheap enclosure is kept. Every other leg gets the kernel's exact
+  // vertical_clearance. A report first walks the leg of the lowest cheap lower bound (the likeliest
+  // minimum): its exact upper bound usually lowers the threshold far below the cheap ones, and every
+  // walk lowers it further, so the legs skipped still satisfy lo >= threshold >= the exact minimum's
+  // upper bound and min_clearance_m is the same enclosure as with every leg walked.
+  // For the search, only the margin counts: a leg that cannot violate it changes neither
+  // feasibility nor the CV, and min(lo), min(hi) over the legs' enclosures still enclose the
+  // minimum clearance. A leg that the node bound leaves undecided first gets the bound of the
+  // triangles' planes (seabed_bound.hpp), which usually decides it. A leg whose cheap UPPER bound is
+  // below the margin violates it for certain, so the search skips its walk too and measures the
+  // violation by the cheap lower bound: the same violations (kinds and legs) and feasibility as a
+  // report, with amounts that are upper bounds of the exact shortfalls (docs/evaluator.md "Seabed
+  // clearance", the search CV and the plane bound).
+  // `emit(kind, leg, amount)` receives its violations: record() for a report, the deferred list for
+  // a search, which runs this pass before the leg loop.
+  auto seabed_margin_pass = [&](auto&& emit) {
+    if (!have_seabed) return;
+    const bool search = purpose == EvaluationPurpose::search;
+    const double margin = options_.clearance_margin_m;
+    double known_hi = cheap_upper;  // smallest upper bound of some leg's minimum clearance so far
+    // Returns false when the kernel refuses the leg (recorded by the caller as outside_bathymetry).
+    auto walk = [&](std::size_t leg) {
+      LegRecord& rec = ws.legs_[leg];
+      const Expected<VerticalClearance> vc = vertical_clearance(guard, *env.seabed, Segment3{pts[leg], pts[leg + 1]});
+      if (!vc) return false;
+      rec.clearance_m = vc->min_clearance_m;
+      rec.clearance_exact = true;
+      known_hi = std::min(known_hi, rec.clearance_m.hi());
+      return true;
+    };
+    if (!search) {
+      std::size_t lowest = ns;
+      for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+        if (ws.needs_exact_clearance_[leg] != 0 && (lowest == ns || ws.legs_[leg].clearance_m.lo() < ws.legs_[lowest].clearance_m.lo())) {
+          lowest = leg;
+        }
+      }
+      if (lowest != ns && ws.legs_[lowest].clearance_m.lo() < std::max(margin, known_hi)) {
+        // walked already; a refused walk is retried (and recorded) in leg order below
+        if (walk(lowest)) ws.needs_exact_clearance_[lowest] = 2;
+      }
+    }
+    for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+      LegRecord& rec = ws.legs_[leg];
+      const unsigned char need = ws.needs_exact_clearance_[leg];
+      if (need == 0) continue;
+      ws.needs_exact_clearance_[leg] = 0;
+      if (need == 1) {
+        const double skip_above = search ? margin : std::max(margin, known_hi);
+        if (search && rec.clearance_m.lo() < margin && !(rec.clearance_m.hi() < margin)) {
+          // Left undecided by the node bound: the bound from the triangles' planes
+          // (seabed_bound.hpp; docs/evaluator.md §5, "the plane bound"), whose upper bound is the
+          // clearance at the leg's lower end point. It is widened by a slack ten times the kernel's
+          // own tightness target, so that it also holds the enclosure the kernel's walk gives and
+          // the search decides the margin as a report does. The leg lies over the grid (pass 1).
+          const Vec3& p = pts[leg];
+          const Vec3& q = pts[leg + 1];
+          std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
+          if (evaluation_detail::cell_range(seabed.origin_x_m, seabed.inverse_spacing_x, seabed.nx, seabed.node_x_m,
+                                            std::min(p.x, q.x), std::max(p.x, q.x), i0, i1) &&
+              evaluation_detail::cell_range(seabed.origin_y_m, seabed.inverse_spacing_y, seabed.ny, seabed.node_y_m,
+                                            std::min(p.y, q.y), std::max(p.y, q.y), j0, j1)) {
+            const evaluation_detail::PlaneClearanceBound planes = evaluation_detail::plane_clearance_bound(
+                seabed, env.seabed->exact_node_differences(), p, q, i0, i1, j0, j1);
+            const double slack = evaluation_detail::plane_bound_slack_m(p.z, q.z, planes.lo);
+            rec.clearance_m = Interval(std::max(rec.clearance_m.lo(), round_down(planes.lo - slack)),
+                                       std::min(rec.clearance_m.hi(), round_up(planes.hi + slack)));
+          }
+        }
+        const bool certainly_short = search && rec.clearance_m.hi() < margin;
+        if (rec.clearance_m.lo() < skip_above && !certainly_short && !walk(leg)) {
+          emit(ConstraintKind::outside_bathymetry, leg, 1.0);
+          rec.clearance_m = Interval(-kInf, kInf);
+          clear_lo = -kInf;
+          continue;
+        }
+      }
+      clear_lo = std::min(clear_lo, rec.clearance_m.lo());
+      clear_hi = std::min(clear_hi, rec.clearance_m.hi());
+      if (rec.clearance_m.lo() < margin) {
+        emit(ConstraintKind::seabed_clearance, leg, margin - rec.clearance_m.lo());
+      }
+    }
+  };
+  // ---- a search's early verdict: is the route already proven infeasible by a measured violation? ----
+  // A search runs the seabed margin pass and the turning check before the time pass, their
+  // violations deferred and replayed at their usual places (after the leg loop, and last), so that
+  // the violation list and the CV (a rounded sum in record order) are bit for bit those of the
+  // usual order. A point constraint, a margin or turning shortfall of positive finite amount, or
+  // (from its leg on) a pitch excess then proves the route infeasible with a CV that varies
+  // continuously with the route, so constrained domination never needs its objectives (they would
+  // matter only for bitwise-equal CVs): the danger pass is skipped, and so are the time bounds of
+  // each leg whose cells are all quiet (valid, current at most V / 2: passable in every realisation,
+  // so the leg adds no record). docs/evaluator.md "Infeasible routes in the search".
+  const bool search = purpose == EvaluationPurpose::search;
+  const bool may_skip = search && options_.search_skips_infeasible_objectives;
+  std::size_t deferred = 0;
+  std::size_t deferred_seabed = 0;
+  auto defer = [&](ConstraintKind kind, std::size_t leg, double amount) {
+    if (deferred < ws.deferred_.size()) ws.deferred_[deferred++] = {kind, leg, amount};
+  };
+  auto measured = [](double amount) { return amount > 0.0 && amount < kInf; };
+  bool skip_objectives = may_skip && r.violation_count > 0;  // point constraints: always measured
+  evaluation_detail::ShapeSummary shape;
+  if (search) {
+    seabed_margin_pass(defer);
+    deferred_seabed = deferred;
+    route_.sample_first_derivative(ws.control_, ws.first_derivative_);
+    route_.sample_second_derivative(ws.control_, ws.second_derivative_);
+    shape = evaluation_detail::shape_pass(pts, ws.first_derivative_, ws.second_derivative_, options_, purpose,
+                                          [&](std::size_t s, double amount) { defer(ConstraintKind::turning_radius, s, amount); });
+    for (std::size_t n = 0; may_skip && n < deferred; ++n) {
+      const ConstraintViolation& v = ws.deferred_[n];
+      if ((v.kind == ConstraintKind::seabed_clearance || v.kind == ConstraintKind::turning_radius) && measured(v.amount)) {
+        skip_objectives = true;
+      }
+    }
+  }
+  const bool may_skip_time = may_skip && !quiet_cells_.empty();
+  // Whether every cell a leg's walk can visit is quiet: the walk stays in the index box between the
+  // end points' cells on each axis (plus the neighbour of a leg lying on an edge). Larger boxes are
+  // walked as usual.
+  auto quiet_leg_cells = [&](const AxisCells* axes) {
+    std::ptrdiff_t lo[3];
+    std::ptrdiff_t hi[3];
+    std::size_t volume = 1;
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(axes[a].start, axes[a].end);
+      hi[a] = std::max(axes[a].start, axes[a].end) + (axes[a].both_sides ? 1 : 0);
+      volume *= static_cast<std::size_t>(hi[a] - lo[a] + 1);
+    }
+    if (volume > 64) return false;
+    for (std::ptrdiff_t k = lo[2]; k <= hi[2]; ++k) {
+      for (std::ptrdiff_t j = lo[1]; j <= hi[1]; ++j) {
+        for (std::ptrdiff_t i = lo[0]; i <= hi[0]; ++i) {
+          if (quiet_cells_[currents_.index(static_cast<std::size_t>(i), static_cast<std::size_t>(j),
+                                           static_cast<std::size_t>(k))] == 0) {
+            return false;
+          }
+        }
+      }
+    }
+    return true;
+  };
   for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
     const Vec3& p = pts[leg];
     const Vec3& q = pts[leg + 1];
     LegRecord& rec = ws.legs_[leg];
     rec.arrival_s = Interval(time_lo, time_hi);
     rec.pieces = 0;
-    rec.clearance_m = Interval(kInf, kInf);
-    rec.clearance_exact = false;
-    ws.needs_exact_clearance_[leg] = 0;
     if (p == q) {
       rec.time_s = Interval(0.0);
       continue;
@@ -422,7 +628,9 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
               : (abs(lf.dz) - tan_max_pitch_ * lf.horizontal_m).hi();
       if (excess_hi > 0.0) {
         const double pitch = std::atan2(std::fabs(q.z - p.z), lf.horizontal_m.midpoint());
-        record(r, ConstraintKind::pitch_limit, leg, std::max(0.0, pitch - max_pitch_rad));
+        const double excess = std::max(0.0, pitch - max_pitch_rad);
+        record(r, ConstraintKind::pitch_limit, leg, excess);
+        if (may_skip && measured(excess)) skip_objectives = true;
       }
     }
 
@@ -437,6 +645,8 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
     if (!axes[0].inside || !axes[1].inside || !axes[2].inside) {
       record(r, ConstraintKind::outside_current_grid, leg, 1.0);
       leg_hi = kInf;
+    } else if (skip_objectives && may_skip_time && quiet_leg_cells(axes)) {
+      leg_hi = kInf;  // not bounded: the route is infeasible already and this leg adds no record
     } else {
       const double pa[3] = {p.x, p.y, p.z};
       const double qa[3] = {q.x, q.y, q.z};
@@ -670,125 +880,17 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
     time_lo = round_down(time_lo + leg_lo);
     time_hi = round_up(time_hi + leg_hi);
 
-    // ---- seabed clearance, pass 1: a cheap rigorous bound per leg ----
-    // The kernel reports a leg outside the grid as an error (an Error with a message, which
-    // allocates); decide "provably over the grid" first so that the common infeasible case stays
-    // allocation-free. Over the grid, the surface under the leg's bounding box lies between the
-    // lowest and highest node of the cells there and the leg's lowest point is an end point, so
-    // [min z - highest node, min z - lowest node] encloses the leg's minimum clearance.
-    if (have_seabed) {
-      std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
-      const bool over_grid =
-          evaluation_detail::cell_range(seabed.origin_x_m, seabed.inverse_spacing_x, seabed.nx, seabed.node_x_m,
-                                        std::min(p.x, q.x), std::max(p.x, q.x), i0, i1) &&
-          evaluation_detail::cell_range(seabed.origin_y_m, seabed.inverse_spacing_y, seabed.ny, seabed.node_y_m,
-                                        std::min(p.y, q.y), std::max(p.y, q.y), j0, j1);
-      if (!over_grid) {
-        record(r, ConstraintKind::outside_bathymetry, leg, 1.0);
-        rec.clearance_m = Interval(-kInf, kInf);
-        clear_lo = -kInf;
-      } else {
-        double highest = -kInf;
-        double lowest = kInf;
-        for (std::size_t j = j0; j <= j1 + 1; ++j) {
-          for (std::size_t i = i0; i <= i1 + 1; ++i) {
-            const double h = seabed.node(i, j);
-            highest = std::max(highest, h);
-            lowest = std::min(lowest, h);
-          }
-        }
-        const Interval z_low(std::min(p.z, q.z));
-        rec.clearance_m = Interval((z_low - Interval(highest)).lo(), (z_low - Interval(lowest)).hi());
-        ws.needs_exact_clearance_[leg] = 1;
-        cheap_upper = std::min(cheap_upper, rec.clearance_m.hi());
-      }
-    }
+    // Pass 1 of the seabed clearance ran before this loop; its verdict "not over the grid" is
+    // recorded here, in the leg order of the other records.
+    if (ws.leg_outside_bathymetry_[leg] != 0) record(r, ConstraintKind::outside_bathymetry, leg, 1.0);
   }
 
-  // ---- seabed clearance, pass 2: the kernel's exact walk where it can matter ----
-  // A leg whose cheap lower bound is at least the margin and at least the smallest upper bound
-  // known for any leg's clearance can neither violate the margin nor be the leg of minimum
-  // clearance: its cheap enclosure is kept. Every other leg gets the kernel's exact
-  // vertical_clearance. A report first walks the leg of the lowest cheap lower bound (the likeliest
-  // minimum): its exact upper bound usually lowers the threshold far below the cheap ones, and every
-  // walk lowers it further, so the legs skipped still satisfy lo >= threshold >= the exact minimum's
-  // upper bound and min_clearance_m is the same enclosure as with every leg walked.
-  // For the search, only the margin counts: a leg that cannot violate it changes neither
-  // feasibility nor the CV, and min(lo), min(hi) over the legs' enclosures still enclose the
-  // minimum clearance. A leg that the node bound leaves undecided first gets the bound of the
-  // triangles' planes (seabed_bound.hpp), which usually decides it. A leg whose cheap UPPER bound is
-  // below the margin violates it for certain, so the search skips its walk too and measures the
-  // violation by the cheap lower bound: the same violations (kinds and legs) and feasibility as a
-  // report, with amounts that are upper bounds of the exact shortfalls (docs/evaluator.md "Seabed
-  // clearance", the search CV and the plane bound).
-  if (have_seabed) {
-    const bool search = purpose == EvaluationPurpose::search;
-    const double margin = options_.clearance_margin_m;
-    double known_hi = cheap_upper;  // smallest upper bound of some leg's minimum clearance so far
-    // Returns false when the kernel refuses the leg (recorded by the caller as outside_bathymetry).
-    auto walk = [&](std::size_t leg) {
-      LegRecord& rec = ws.legs_[leg];
-      const Expected<VerticalClearance> vc = vertical_clearance(guard, *env.seabed, Segment3{pts[leg], pts[leg + 1]});
-      if (!vc) return false;
-      rec.clearance_m = vc->min_clearance_m;
-      rec.clearance_exact = true;
-      known_hi = std::min(known_hi, rec.clearance_m.hi());
-      return true;
-    };
-    if (!search) {
-      std::size_t lowest = ns;
-      for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
-        if (ws.needs_exact_clearance_[leg] != 0 && (lowest == ns || ws.legs_[leg].clearance_m.lo() < ws.legs_[lowest].clearance_m.lo())) {
-          lowest = leg;
-        }
-      }
-      if (lowest != ns && ws.legs_[lowest].clearance_m.lo() < std::max(margin, known_hi)) {
-        // walked already; a refused walk is retried (and recorded) in leg order below
-        if (walk(lowest)) ws.needs_exact_clearance_[lowest] = 2;
-      }
-    }
-    for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
-      LegRecord& rec = ws.legs_[leg];
-      const unsigned char need = ws.needs_exact_clearance_[leg];
-      if (need == 0) continue;
-      ws.needs_exact_clearance_[leg] = 0;
-      if (need == 1) {
-        const double skip_above = search ? margin : std::max(margin, known_hi);
-        if (search && rec.clearance_m.lo() < margin && !(rec.clearance_m.hi() < margin)) {
-          // Left undecided by the node bound: the bound from the triangles' planes
-          // (seabed_bound.hpp; docs/evaluator.md §5, "the plane bound"), whose upper bound is the
-          // clearance at the leg's lower end point. It is widened by a slack ten times the kernel's
-          // own tightness target, so that it also holds the enclosure the kernel's walk gives and
-          // the search decides the margin as a report does. The leg lies over the grid (pass 1).
-          const Vec3& p = pts[leg];
-          const Vec3& q = pts[leg + 1];
-          std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
-          if (evaluation_detail::cell_range(seabed.origin_x_m, seabed.inverse_spacing_x, seabed.nx, seabed.node_x_m,
-                                            std::min(p.x, q.x), std::max(p.x, q.x), i0, i1) &&
-              evaluation_detail::cell_range(seabed.origin_y_m, seabed.inverse_spacing_y, seabed.ny, seabed.node_y_m,
-                                            std::min(p.y, q.y), std::max(p.y, q.y), j0, j1)) {
-            const evaluation_detail::PlaneClearanceBound planes = evaluation_detail::plane_clearance_bound(
-                seabed, env.seabed->exact_node_differences(), p, q, i0, i1, j0, j1);
-            const double slack = evaluation_detail::plane_bound_slack_m(p.z, q.z, planes.lo);
-            rec.clearance_m = Interval(std::max(rec.clearance_m.lo(), round_down(planes.lo - slack)),
-                                       std::min(rec.clearance_m.hi(), round_up(planes.hi + slack)));
-          }
-        }
-        const bool certainly_short = search && rec.clearance_m.hi() < margin;
-        if (rec.clearance_m.lo() < skip_above && !certainly_short && !walk(leg)) {
-          record(r, ConstraintKind::outside_bathymetry, leg, 1.0);
-          rec.clearance_m = Interval(-kInf, kInf);
-          clear_lo = -kInf;
-          continue;
-        }
-      }
-      clear_lo = std::min(clear_lo, rec.clearance_m.lo());
-      clear_hi = std::min(clear_hi, rec.clearance_m.hi());
-      if (rec.clearance_m.lo() < margin) {
-        record(r, ConstraintKind::seabed_clearance, leg, margin - rec.clearance_m.lo());
-      }
-    }
+  if (search) {
+    for (std::size_t n = 0; n < deferred_seabed; ++n) record(r, ws.deferred_[n].kind, ws.deferred_[n].leg, ws.deferred_[n].amount);
+  } else {
+    seabed_margin_pass([&](ConstraintKind kind, std::size_t leg, double amount) { record(r, kind, leg, amount); });
   }
+
   // ---- mesh seabed / structures: the kernel's certified distance (mesh_clearance.hpp) ----
   if (env.seabed_mesh) {
     evaluation_detail::mesh_clearance_pass(
@@ -816,7 +918,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   double danger_lo = 0.0;
   double danger_hi = 0.0;
   bool legs_prepared = false;
-  for (const Hazard& hz : env.hazards) {
+  for (const Hazard& hz : skip_objectives ? std::span<const Hazard>() : std::span<const Hazard>(env.hazards)) {
     const Vec3& o = hz.centre;
     const double reach = hz.l_max_m + hz.uncertainty_radius_m;
     // Pruning tolerance: far above the rounding error of the plain distances (docs/evaluator.md).
@@ -905,14 +1007,20 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
     danger_hi = std::max(danger_hi, evaluation_detail::danger_upper(near_lo, hz.l_min_m, hz.l_max_m));
     danger_lo = std::max(danger_lo, evaluation_detail::danger_lower(near_hi, hz.l_min_m, hz.l_max_m));
   }
-  r.danger = Interval(danger_lo, danger_hi);
+  r.danger = skip_objectives ? Interval(0.0, 1.0) : Interval(danger_lo, danger_hi);
+  if (skip_objectives) r.time_s = Interval(0.0, kInf);
+  r.objectives_computed = !skip_objectives;
 
   // ---- vehicle turning limit and smoothness (plain doubles; docs/evaluator.md) ----
-  route_.sample_first_derivative(ws.control_, ws.first_derivative_);
-  route_.sample_second_derivative(ws.control_, ws.second_derivative_);
-  const evaluation_detail::ShapeSummary shape = evaluation_detail::shape_pass(
-      pts, ws.first_derivative_, ws.second_derivative_, options_, purpose,
-      [&](std::size_t s, double amount) { record(r, ConstraintKind::turning_radius, s, amount); });
+  if (search) {
+    // Checked before the leg loop (above); its violations recorded here, in their usual place.
+    for (std::size_t n = deferred_seabed; n < deferred; ++n) record(r, ws.deferred_[n].kind, ws.deferred_[n].leg, ws.deferred_[n].amount);
+  } else {
+    route_.sample_first_derivative(ws.control_, ws.first_derivative_);
+    route_.sample_second_derivative(ws.control_, ws.second_derivative_);
+    shape = evaluation_detail::shape_pass(pts, ws.first_derivative_, ws.second_derivative_, options_, purpose,
+                                          [&](std::size_t s, double amount) { record(r, ConstraintKind::turning_radius, s, amount); });
+  }
   r.p1_rad = shape.p1_rad;
   r.p2_rad = shape.p2_rad;
   r.smoothness = shape.smoothness;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
 
 #include "auvplan/evaluation/evaluator.hpp"
 #include "auvplan/geometry/fp_environment.hpp"
@@ -92,9 +93,33 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
     if (depth > opt.max_operating_depth_m) violate((depth - opt.max_operating_depth_m) / 1000.0);
     if (depth < opt.min_depth_m) violate((opt.min_depth_m - depth) / 1000.0);
   }
+  // The rigorous evaluator's skip of infeasible routes' objectives in a search (docs/evaluator.md
+  // "Infeasible routes in the search"), mirrored so that the two twins do the same work: a measured
+  // violation of the points, the turning limit or the seabed margin, known before the time pass,
+  // leaves out the danger and the time of legs whose cells are all quiet.
+  const bool have_seabed = env.seabed.has_value();
+  const bool may_skip = purpose == EvaluationPurpose::search && opt.search_skips_infeasible_objectives;
+  bool skip_objectives = may_skip && violations > 0;
+  evaluation_detail::ShapeSummary shape;
+  bool shape_done = false;
+  double* const leg_clearance = ws.leg_distance_.data();  // scratch: the plain clearance per leg
+  if (may_skip) {
+    ev.route_.sample_first_derivative(ws.control_, ws.first_derivative_);
+    ev.route_.sample_second_derivative(ws.control_, ws.second_derivative_);
+    shape = evaluation_detail::shape_pass(pts, ws.first_derivative_, ws.second_derivative_, opt, purpose,
+                                          [&](std::size_t, double amount) {
+                                            violate(amount * opt.min_turning_radius_m);
+                                            skip_objectives = skip_objectives || (amount > 0.0 && amount < kInf);
+                                          });
+    shape_done = true;
+    for (std::size_t leg = 0; have_seabed && leg + 1 < ns; ++leg) {
+      leg_clearance[leg] = plain_vertical_clearance(*env.seabed, pts[leg], pts[leg + 1]);
+      if (leg_clearance[leg] < opt.clearance_margin_m) skip_objectives = true;
+    }
+  }
+  const bool skip_time = skip_objectives && !ev.quiet_cells_.empty();
   const std::vector<double>* edges[3] = {&cm.x_edges_m(), &cm.y_edges_m(), &cm.z_edges_m()};
   const double tan_pitch = opt.max_pitch_deg >= 90.0 ? kInf : std::tan(opt.max_pitch_deg * std::numbers::pi / 180.0);
-  const bool have_seabed = env.seabed.has_value();
   double time_lo = 0.0;
   double time_hi = 0.0;
   double length = 0.0;
@@ -109,7 +134,11 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
     const double horizontal = std::sqrt(d.x * d.x + d.y * d.y);
     const double len = std::sqrt(horizontal * horizontal + d.z * d.z);
     length += len;
-    if (std::fabs(d.z) > tan_pitch * horizontal) violate(std::atan2(std::fabs(d.z), horizontal) - std::atan(tan_pitch));
+    if (std::fabs(d.z) > tan_pitch * horizontal) {
+      const double excess = std::atan2(std::fabs(d.z), horizontal) - std::atan(tan_pitch);
+      violate(excess);
+      skip_objectives = skip_objectives || (may_skip && excess > 0.0);
+    }
     const double ex = d.x / len;
     const double ey = d.y / len;
     const double k = horizontal / len;
@@ -140,37 +169,67 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
       continue;
     }
     bp[nb++] = 1.0;
-    std::sort(bp, bp + nb);
-    bool invalid = false;
-    bool impassable = false;
-    for (std::size_t n = 0; n + 1 < nb; ++n) {
-      const double t0 = bp[n];
-      const double t1 = bp[n + 1];
-      if (!(t1 > t0)) continue;
-      const double tm = 0.5 * (t0 + t1);
-      const std::size_t cell = cm.index(plain_cell(*edges[0], p.x + tm * d.x, cell_hint[0]),
-                                        plain_cell(*edges[1], p.y + tm * d.y, cell_hint[1]),
-                                        plain_cell(*edges[2], p.z + tm * d.z, cell_hint[2]));
-      const PlainCurrentBox& b = cm.plain(cell);
-      if (!b.valid) {
-        invalid = true;
-        continue;
+    auto time_pieces = [&](double* bp_, std::size_t nb_) {
+      std::sort(bp_, bp_ + nb_);
+      bool invalid = false;
+      bool impassable = false;
+      for (std::size_t n = 0; n + 1 < nb_; ++n) {
+        const double t0 = bp_[n];
+        const double t1 = bp_[n + 1];
+        if (!(t1 > t0)) continue;
+        const double tm = 0.5 * (t0 + t1);
+        const std::size_t cell = cm.index(plain_cell(*edges[0], p.x + tm * d.x, cell_hint[0]),
+                                          plain_cell(*edges[1], p.y + tm * d.y, cell_hint[1]),
+                                          plain_cell(*edges[2], p.z + tm * d.z, cell_hint[2]));
+        const PlainCurrentBox& b = cm.plain(cell);
+        if (!b.valid) {
+          invalid = true;
+          continue;
+        }
+        const PlainGroundSpeed g = plain_ground_speed_extremes(ex, ey, k, b, V);
+        const double piece = (t1 - t0) * len;
+        time_lo += g.max_mps > kMinimumGroundSpeed_mps ? piece / g.max_mps : kInf;
+        if (g.all_passable) {
+          time_hi += piece / g.min_mps;
+        } else {
+          impassable = true;
+          time_hi = kInf;
+        }
       }
-      const PlainGroundSpeed g = plain_ground_speed_extremes(ex, ey, k, b, V);
-      const double piece = (t1 - t0) * len;
-      time_lo += g.max_mps > kMinimumGroundSpeed_mps ? piece / g.max_mps : kInf;
-      if (g.all_passable) {
-        time_hi += piece / g.min_mps;
-      } else {
-        impassable = true;
+      if (invalid) {
+        violate(0.0);
         time_hi = kInf;
       }
+      if (impassable) violate(0.0);
+    };
+    bool quiet_leg = false;  // left unbounded by the skip
+    if (skip_time) {
+      // The end points' cells and those between them on each axis (plain cells, as below).
+      std::ptrdiff_t lo3[3];
+      std::ptrdiff_t hi3[3];
+      for (int a = 0; a < 3; ++a) {
+        std::ptrdiff_t h0 = hint[a];
+        std::ptrdiff_t h1 = hint[a];
+        const auto c0 = static_cast<std::ptrdiff_t>(plain_cell(*edges[a], pa[a], h0));
+        const auto c1 = static_cast<std::ptrdiff_t>(plain_cell(*edges[a], qa[a], h1));
+        lo3[a] = std::min(c0, c1);
+        hi3[a] = std::max(c0, c1);
+      }
+      bool quiet = true;
+      for (std::ptrdiff_t kk = lo3[2]; quiet && kk <= hi3[2]; ++kk) {
+        for (std::ptrdiff_t jj = lo3[1]; quiet && jj <= hi3[1]; ++jj) {
+          for (std::ptrdiff_t ii = lo3[0]; quiet && ii <= hi3[0]; ++ii) {
+            quiet = ev.quiet_cells_[cm.index(static_cast<std::size_t>(ii), static_cast<std::size_t>(jj),
+                                             static_cast<std::size_t>(kk))] != 0;
+          }
+        }
+      }
+      if (quiet) {
+        time_hi = kInf;
+        quiet_leg = true;
+      }
     }
-    if (invalid) {
-      violate(0.0);
-      time_hi = kInf;
-    }
-    if (impassable) violate(0.0);
+    if (!quiet_leg) time_pieces(bp, nb);
     if (have_seabed) {
       const HeightField& hf = *env.seabed;
       const double xmin = std::min(p.x, q.x), xmax = std::max(p.x, q.x);
@@ -181,7 +240,7 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
         violate(0.0);
         clearance = -kInf;
       } else {
-        const double c = plain_vertical_clearance(hf, p, q);
+        const double c = may_skip ? leg_clearance[leg] : plain_vertical_clearance(hf, p, q);
         clearance = std::min(clearance, c);
         if (c < opt.clearance_margin_m) violate((opt.clearance_margin_m - c) / 1000.0);
       }
@@ -193,13 +252,13 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
   out.min_clearance_m = clearance;
   double danger_lo = 0.0;
   double danger_hi = 0.0;
-  for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+  for (std::size_t leg = 0; !skip_objectives && leg + 1 < ns; ++leg) {
     const Vec3 v = pts[leg + 1] - pts[leg];
     const double vv = dot(v, v);
     ws.leg_vector_[leg] = v;
     ws.leg_inverse_squared_length_[leg] = vv > 0.0 ? 1.0 / vv : 0.0;
   }
-  for (const Hazard& hz : env.hazards) {
+  for (const Hazard& hz : skip_objectives ? std::span<const Hazard>() : std::span<const Hazard>(env.hazards)) {
     double best_sq = kInf;
     for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
       best_sq = std::min(best_sq, evaluation_detail::plain_squared_distance(hz.centre, pts[leg], ws.leg_vector_[leg],
@@ -212,11 +271,18 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
   }
   out.danger_lo = danger_lo;
   out.danger_hi = danger_hi;
-  ev.route_.sample_first_derivative(ws.control_, ws.first_derivative_);
-  ev.route_.sample_second_derivative(ws.control_, ws.second_derivative_);
-  const evaluation_detail::ShapeSummary shape = evaluation_detail::shape_pass(
-      pts, ws.first_derivative_, ws.second_derivative_, opt, purpose,
-      [&](std::size_t, double amount) { violate(amount * opt.min_turning_radius_m); });
+  if (!shape_done) {
+    ev.route_.sample_first_derivative(ws.control_, ws.first_derivative_);
+    ev.route_.sample_second_derivative(ws.control_, ws.second_derivative_);
+    shape = evaluation_detail::shape_pass(pts, ws.first_derivative_, ws.second_derivative_, opt, purpose,
+                                          [&](std::size_t, double amount) { violate(amount * opt.min_turning_radius_m); });
+  }
+  if (skip_objectives) {
+    out.time_lo_s = 0.0;
+    out.time_hi_s = kInf;
+    out.danger_lo = 0.0;
+    out.danger_hi = 1.0;
+  }
   out.p1_rad = shape.p1_rad;
   out.p2_rad = shape.p2_rad;
   out.smoothness = shape.smoothness;

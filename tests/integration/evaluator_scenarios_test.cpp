@@ -12,6 +12,7 @@
 #include "auvplan/environment/environment_builder.hpp"
 #include "auvplan/evaluation/scenario_options.hpp"
 #include "support/evaluator_enclosure.hpp"
+#include "support/search_skip_check.hpp"
 
 namespace auvplan {
 namespace {
@@ -78,6 +79,32 @@ TEST(EvaluatorScenarios, EnclosureHoldsOnTheRealPariaScenario) {
   ASSERT_TRUE(env) << env.error().describe();
   testing::run_enclosure(std::make_shared<Environment>(std::move(*env)), "EvaluatorScenarios.Paria",
                          testing::scaled_cases(500), 200, evaluator_options_for(*sc));
+}
+
+// The search's skip of infeasible routes' objectives keeps the constraint side bit for bit on the
+// real data too (tests/property/search_skip_test.cpp), with its cells fixed in time and varying.
+TEST(EvaluatorScenarios, SearchSkipKeepsTheConstraintsOnTheRealPariaScenario) {
+  std::string why;
+  for (const bool varying : {false, true}) {
+    std::optional<Scenario> sc = paria_scenario(why);
+    if (!sc && why.rfind("Paria data absent", 0) == 0) GTEST_SKIP() << why;
+    ASSERT_TRUE(sc) << why;
+    if (varying) sc->currents.time_mode = CurrentTimeMode::varying;
+    auto env = build_environment(*sc);
+    if (!env && env.error().message.find("not available in this build yet") != std::string::npos) {
+      GTEST_SKIP() << "NetCDF readers not in this build: " << env.error().describe();
+    }
+    ASSERT_TRUE(env) << env.error().describe();
+    const auto counts = testing::expect_search_skip_keeps_the_constraints(
+        std::make_shared<const Environment>(std::move(*env)), evaluator_options_for(*sc),
+        varying ? "EvaluatorScenarios.SearchSkipPariaVarying" : "EvaluatorScenarios.SearchSkipParia",
+        testing::scaled_cases(1000));
+    EXPECT_GT(counts.skipped, 0u);
+    // Time-varying fields never leave a leg unbounded (the arrival windows would change).
+    if (varying) {
+      EXPECT_EQ(counts.legs_skipped, 0u);
+    }
+  }
 }
 
 }  // namespace

@@ -233,5 +233,40 @@ TEST(GroundSpeedFast, InlinedBoundsAreBitIdenticalToGroundSpeedBounds) {
   EXPECT_GT(impassable, cases / 20);
 }
 
+// The premise of the search's quiet cells (docs/evaluator.md "Infeasible routes in the search";
+// Evaluator's constructor): a valid box whose speed bound is at most half the vehicle's speed, with
+// V / 2 >= 1e-6, is proven passable for every leg by both the general and the inlined bounds, whatever
+// the direction arc and the leg (vertical, level, tiny, far from the origin). A quiet cell then adds
+// no impassable_leg record, so the search may leave its time bounds out.
+TEST(GroundSpeedFast, QuietCellsAreProvenPassableForEveryLeg) {
+  const FpEnvironmentGuard guard;
+  RandomStream rs(auvplan::testing::test_seed("GroundSpeedFast.QuietCells"));
+  const std::uint64_t cases = auvplan::testing::scaled_cases(300000);
+  for (std::uint64_t n = 0; n < cases; ++n) {
+    // V / 2 from the smallest quiet threshold (1e-6) to 1e6 m/s, log-uniform, often the usual 0.9.
+    const double V = rs.uniform01() < 0.3 ? 0.9 : (rs.uniform01() < 0.1 ? 2e-6 : 2e-6 * std::pow(1e12, rs.uniform01()));
+    const double half = 0.5 * V;
+    const double m_hi = rs.uniform01() < 0.3 ? half : half * rs.uniform01();
+    const double m_lo = rs.uniform01() < 0.2 ? m_hi : (rs.uniform01() < 0.2 ? 0.0 : m_hi * rs.uniform01());
+    const double centre = rs.uniform(-8.0, 8.0);
+    const double arc_kind = rs.uniform01();
+    const double width = arc_kind < 0.5 ? rs.uniform(0.0, 0.5) : (arc_kind < 0.8 ? rs.uniform(1.4, 3.2) : rs.uniform(3.1, 4.0));
+    const CurrentBoxTrig box = make_current_box_trig(Interval(m_lo, m_hi), Interval(centre - width, centre + width), true);
+    Vec3 d{rs.uniform(-1.0, 1.0), rs.uniform(-1.0, 1.0), rs.uniform(-1.0, 1.0)};
+    const double leg_kind = rs.uniform01();
+    if (leg_kind < 0.1) d = {0.0, 0.0, rs.uniform01() < 0.5 ? 1.0 : -1.0};   // vertical
+    else if (leg_kind < 0.2) d.z = 0.0;                                     // level
+    else if (leg_kind < 0.3) d = {-std::cos(centre), -std::sin(centre), 0.0};  // straight against the current
+    else if (leg_kind < 0.35) d = {std::ldexp(d.x, -1060), std::ldexp(d.y, -1060), d.z};  // nearly vertical
+    if (d.x == 0.0 && d.y == 0.0 && d.z == 0.0) continue;
+    const double scale = rs.uniform01() < 0.5 ? 1e5 : 1e7;
+    const Vec3 p{rs.uniform(-scale, scale), rs.uniform(-scale, scale), rs.uniform(-6e3, 0.0)};
+    const double length = rs.uniform01() < 0.2 ? rs.uniform(1e-3, 1.0) : rs.uniform(1.0, 20000.0);
+    const LegFrame leg = make_leg_frame(p, p + length * d);
+    ASSERT_TRUE(ground_speed_bounds(leg, box, V).all_passable) << "case " << n << " V " << V << " m " << m_hi;
+    ASSERT_TRUE(evaluation_detail::ground_speed_bounds_fast_first(leg, box, V, V * V).all_passable) << "case " << n;
+  }
+}
+
 }  // namespace
 }  // namespace auvplan

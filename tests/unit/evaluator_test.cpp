@@ -234,8 +234,12 @@ TEST(Evaluator, SearchPurposeChangesOnlyTheSmoothnessTheClearanceWidthAndSeabedA
   with_field->seabed = std::move(*field);
   RandomStream rs(auvplan::testing::test_seed("Evaluator.SearchPurpose"));
   std::size_t infeasible = 0, walks_saved = 0, larger_amounts = 0, compared_minima = 0;
+  // The search here computes the objectives of infeasible routes too, so that they can be compared
+  // with the report's; that skipping them changes nothing else is SearchSkip's test.
+  EvaluatorOptions options;
+  options.search_skips_infeasible_objectives = false;
   for (const auto& environment : {env, with_field}) {
-    auto ev = Evaluator::create(environment, {});
+    auto ev = Evaluator::create(environment, options);
     ASSERT_TRUE(ev);
     auto full_ws = ev->make_workspace();
     auto skip_ws = ev->make_workspace();

@@ -39,6 +39,12 @@ enum class VerticalSmoothness : std::uint8_t {
 // (its node bound or its lower end point) is not walked either: its seabed_clearance amount is the
 // cheap shortfall, an upper bound of the exact one. So the search CV is >= the report CV and is 0
 // exactly when the report's is (docs/evaluator.md "Seabed clearance").
+// A search evaluation also leaves out the objectives of a route that a measured violation (a
+// region, depth, pitch, turning or seabed-clearance shortfall of positive, finite amount) already
+// proves infeasible: constrained domination compares infeasible routes by CV alone, so the
+// optimisers read their objectives only for bitwise-equal CVs. The violations, their amounts and
+// the CV stay bit-identical to a search evaluation that computes the objectives; the result then
+// has objectives_computed == false (docs/evaluator.md "Infeasible routes in the search").
 enum class EvaluationPurpose : std::uint8_t {
   report = 0,  // default: everything, exact minimum clearance
   search = 1,
@@ -55,6 +61,9 @@ struct EvaluatorOptions {
   double w1 = 1.0;                        // S = w1 P1 + w2 P2 (algorithms.md section 7)
   double w2 = 1.0;
   std::size_t max_recorded_violations = 32;
+  // A search evaluation of a route proven infeasible by a measured violation leaves the objectives
+  // out (see EvaluationPurpose). false: it computes them as a report does (tests compare the two).
+  bool search_skips_infeasible_objectives = true;
   // Departure time, seconds since 1970-01-01T00:00:00Z (docs/evaluator.md "Departure time").
   // Absent earliest: the current grid's first snapshot time. latest > earliest makes the departure a
   // decision variable: the decision vector gets one more, last, entry, the departure offset in
@@ -118,6 +127,11 @@ class EvaluatorWorkspace {
   std::vector<double> danger_block_box_;  // min xyz, max xyz of blocks of legs (danger pruning)
   std::vector<double> danger_block_distance_;
   std::vector<std::size_t> danger_block_order_;
+  // Violations a search finds before their place in the record order (the seabed margin and the
+  // turning limit, checked first so that an infeasible route can skip the objectives), replayed
+  // there so that the list and the CV are those of the usual order.
+  std::vector<ConstraintViolation> deferred_;
+  std::vector<unsigned char> leg_outside_bathymetry_;  // pass 1's verdict, recorded in leg order
   EvaluationResult result_;
 };
 
@@ -216,6 +230,11 @@ class Evaluator {
   // Per axis of the current grid: 1 / cell width when the edges are evenly spaced (a first guess
   // of a point's cell, corrected exactly by the edge comparisons), 0 otherwise.
   double axis_guess_scale_[3] = {0.0, 0.0, 0.0};
+  // Per current cell: 1 when it is valid in every snapshot and its speed bound is at most half the
+  // vehicle's speed, so that every leg through it is proven passable (docs/evaluator.md
+  // "Infeasible routes in the search"); a search of an infeasible route skips the time bounds of
+  // legs whose cells are all quiet.
+  std::vector<unsigned char> quiet_cells_;
   // Enclosures of the seabed's node coordinates, lo and hi interleaved (empty without a height
   // field): the seabed pass's rigorous "over the grid" test reads them instead of recomputing.
   std::vector<double> seabed_node_x_m_, seabed_node_y_m_;
