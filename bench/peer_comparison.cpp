@@ -84,6 +84,7 @@ struct Config {
   std::string algorithms;          // comma-separated subset; empty: all seven
   std::string out;
   bool quick = false;
+  bool search_skip = true;  // EvaluatorOptions::search_skips_infeasible_objectives
 };
 
 struct RunResult {
@@ -324,6 +325,13 @@ bool parse(int argc, char** argv, Config& c) {
       c.mc = std::stoul(value("--mc"));
     } else if (a == "--archive") {
       c.archive = std::stoul(value("--archive"));
+    } else if (a == "--search-skip") {
+      const std::string v = value("--search-skip");
+      if (v != "on" && v != "off") {
+        std::fprintf(stderr, "--search-skip: expected on or off, got '%s'\n", v.c_str());
+        return false;
+      }
+      c.search_skip = v == "on";
     } else if (a == "--dominance") {
       const std::string d = value("--dominance");
       if (d == "pareto") {
@@ -343,7 +351,7 @@ bool parse(int argc, char** argv, Config& c) {
     } else {
       std::fprintf(stderr,
                    "usage: bench_peer_comparison [--quick] [--scenario map1|paria] [--seeds N] [--iterations T] "
-                   "[--mc N] [--archive N] [--dominance pareto|bounds|strict_both] [--algorithms sboa,nsga2,...] "
+                   "[--mc N] [--archive N] [--dominance pareto|bounds|strict_both] [--search-skip on|off] [--algorithms sboa,nsga2,...] "
                    "[--out file.json]\n");
       return false;
     }
@@ -363,7 +371,7 @@ int main(int argc, char** argv) {
     }
   }
   if (!parse(argc, argv, config)) return 2;
-  auto setup = bench::make_setup(config.scenario);
+  auto setup = bench::make_setup(config.scenario, config.search_skip);
   if (!setup) {
     std::fprintf(stderr, "%s\n", setup.error().describe().c_str());
     return 1;
@@ -386,13 +394,13 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "scenario=%s seeds=%zu population=%zu budget_evaluations=%zu (SBOA iterations %zu) mc=%zu archive=%zu "
-      "dominance=%s quick=%d\n",
+      "dominance=%s search_skip=%s quick=%d\n",
       config.scenario.c_str(), config.seeds, kPopulation, bench.budget_evaluations(), config.iterations, config.mc,
       config.archive,
       config.dominance == optimise::DominanceRule::bounds
           ? "bounds"
           : (config.dominance == optimise::DominanceRule::strict_both ? "strict_both" : "pareto"),
-      config.quick ? 1 : 0);
+      config.search_skip ? "on" : "off", config.quick ? 1 : 0);
   std::printf("hypervolume reference: T+ = %.6g s, H+ = %.6g\n", bench.reference().empty() ? 0.0 : bench.reference()[0],
               bench.reference().size() > 1 ? bench.reference()[1] : 0.0);
   std::vector<RunResult> runs;
@@ -473,6 +481,7 @@ int main(int argc, char** argv) {
     j["budget_evaluations"] = bench.budget_evaluations();
     j["iterations"] = config.iterations;
     j["archive_capacity"] = config.archive;
+    j["search_skip"] = config.search_skip;
     j["mc_realisations"] = config.mc;
     j["hypervolume_reference"] = bench.reference();
     j["constraint_handling_pagmo"] = "graded death penalty: feasible (T+/T_ref, H+), infeasible (1000 + CV, 1000 + CV)";

@@ -53,7 +53,9 @@ struct BenchProblemSetup {
   std::shared_ptr<const PathProblem> problem;
 };
 
-inline Expected<BenchProblemSetup> make_setup(const std::string& name) {
+// search_skip: EvaluatorOptions::search_skips_infeasible_objectives (off: the search computes the
+// objectives of every route, as before that skip existed; for same-binary comparisons).
+inline Expected<BenchProblemSetup> make_setup(const std::string& name, bool search_skip = true) {
   auto sc = load_bench_scenario(name);
   if (!sc) return Unexpected(sc.error());
   auto env = build_environment(*sc);
@@ -61,7 +63,9 @@ inline Expected<BenchProblemSetup> make_setup(const std::string& name) {
   BenchProblemSetup s;
   s.scenario = *sc;
   s.environment = std::make_shared<const Environment>(std::move(*env));
-  auto ev = Evaluator::create(s.environment, evaluator_options_for(*sc));
+  EvaluatorOptions options = evaluator_options_for(*sc);
+  options.search_skips_infeasible_objectives = search_skip;
+  auto ev = Evaluator::create(s.environment, options);
   if (!ev) return Unexpected(ev.error());
   s.evaluator = std::make_shared<const Evaluator>(std::move(*ev));
   s.problem = std::make_shared<const PathProblem>(s.evaluator);

@@ -544,16 +544,15 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       }
     }
   };
-  // ---- a search's early verdict: is the route already proven infeasible by a measured violation? ----
-  // A search runs the seabed margin pass and the turning check before the time pass, their
-  // violations deferred and replayed at their usual places (after the leg loop, and last), so that
+  // ---- a search's early verdict: is the route already infeasible? ----
+  // The optimisers never read the objectives of an infeasible route (docs/optimiser.md,
+  // "Infeasible individuals"), so a search leaves them out once it knows of a violation: the danger
+  // pass is skipped, and so are the time bounds of each later leg whose cells are all quiet (valid,
+  // current at most V / 2: passable in every realisation, so the leg adds no record). To know
+  // early, a search runs the seabed margin pass and the turning check before the time pass, keeps
+  // their violations aside and records them at their usual places (after the leg loop, and last):
   // the violation list and the CV (a rounded sum in record order) are bit for bit those of the
-  // usual order. A point constraint, a margin or turning shortfall of positive finite amount, or
-  // (from its leg on) a pitch excess then proves the route infeasible with a CV that varies
-  // continuously with the route, so constrained domination never needs its objectives (they would
-  // matter only for bitwise-equal CVs): the danger pass is skipped, and so are the time bounds of
-  // each leg whose cells are all quiet (valid, current at most V / 2: passable in every realisation,
-  // so the leg adds no record). docs/evaluator.md "Infeasible routes in the search".
+  // usual order. docs/evaluator.md §5, "Infeasible routes in the search".
   const bool search = purpose == EvaluationPurpose::search;
   const bool may_skip = search && options_.search_skips_infeasible_objectives;
   std::size_t deferred = 0;
@@ -561,8 +560,6 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   auto defer = [&](ConstraintKind kind, std::size_t leg, double amount) {
     if (deferred < ws.deferred_.size()) ws.deferred_[deferred++] = {kind, leg, amount};
   };
-  auto measured = [](double amount) { return amount > 0.0 && amount < kInf; };
-  bool skip_objectives = may_skip && r.violation_count > 0;  // point constraints: always measured
   evaluation_detail::ShapeSummary shape;
   if (search) {
     seabed_margin_pass(defer);
@@ -571,13 +568,10 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
     route_.sample_second_derivative(ws.control_, ws.second_derivative_);
     shape = evaluation_detail::shape_pass(pts, ws.first_derivative_, ws.second_derivative_, options_, purpose,
                                           [&](std::size_t s, double amount) { defer(ConstraintKind::turning_radius, s, amount); });
-    for (std::size_t n = 0; may_skip && n < deferred; ++n) {
-      const ConstraintViolation& v = ws.deferred_[n];
-      if ((v.kind == ConstraintKind::seabed_clearance || v.kind == ConstraintKind::turning_radius) && measured(v.amount)) {
-        skip_objectives = true;
-      }
-    }
   }
+  // Point constraints recorded, pass 1 finding a leg off the bathymetry (clear_lo = -inf), or a
+  // deferred violation; the leg loop adds its own records as it goes.
+  bool skip_objectives = may_skip && (r.violation_count > 0 || clear_lo == -kInf || deferred > 0);
   const bool may_skip_time = may_skip && !quiet_cells_.empty();
   // Whether every cell a leg's walk can visit is quiet: the walk stays in the index box between the
   // end points' cells on each axis (plus the neighbour of a leg lying on an edge). Larger boxes are
@@ -630,11 +624,11 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
         const double pitch = std::atan2(std::fabs(q.z - p.z), lf.horizontal_m.midpoint());
         const double excess = std::max(0.0, pitch - max_pitch_rad);
         record(r, ConstraintKind::pitch_limit, leg, excess);
-        if (may_skip && measured(excess)) skip_objectives = true;
       }
     }
 
     // ---- navigation time: split at the cell boundaries (docs/evaluator.md "Cell coverage") ----
+    skip_objectives = skip_objectives || (may_skip && r.violation_count > 0);  // this or an earlier leg's records
     double leg_lo = 0.0;
     double leg_hi = 0.0;
     const std::ptrdiff_t* cells_p = point_cells + 3 * leg;
@@ -903,6 +897,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   r.length_m = length;
   r.min_clearance_m = Interval(clear_lo, clear_hi);
 
+  skip_objectives = skip_objectives || (may_skip && r.violation_count > 0);  // the mesh pass's records
   // ---- danger (algorithms.md section 6): per hazard, the closest leg, rigorously ----
   double bmin[3] = {kInf, kInf, kInf};
   double bmax[3] = {-kInf, -kInf, -kInf};

@@ -94,30 +94,27 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
     if (depth < opt.min_depth_m) violate((opt.min_depth_m - depth) / 1000.0);
   }
   // The rigorous evaluator's skip of infeasible routes' objectives in a search (docs/evaluator.md
-  // "Infeasible routes in the search"), mirrored so that the two twins do the same work: a measured
+  // §5, "Infeasible routes in the search"), mirrored so that the two twins do the same work: a
   // violation of the points, the turning limit or the seabed margin, known before the time pass,
-  // leaves out the danger and the time of legs whose cells are all quiet.
+  // or of an earlier leg leaves out the danger and the time of legs whose cells are all quiet.
   const bool have_seabed = env.seabed.has_value();
   const bool may_skip = purpose == EvaluationPurpose::search && opt.search_skips_infeasible_objectives;
-  bool skip_objectives = may_skip && violations > 0;
   evaluation_detail::ShapeSummary shape;
   bool shape_done = false;
   double* const leg_clearance = ws.leg_distance_.data();  // scratch: the plain clearance per leg
+  bool seabed_short = false;
   if (may_skip) {
     ev.route_.sample_first_derivative(ws.control_, ws.first_derivative_);
     ev.route_.sample_second_derivative(ws.control_, ws.second_derivative_);
     shape = evaluation_detail::shape_pass(pts, ws.first_derivative_, ws.second_derivative_, opt, purpose,
-                                          [&](std::size_t, double amount) {
-                                            violate(amount * opt.min_turning_radius_m);
-                                            skip_objectives = skip_objectives || (amount > 0.0 && amount < kInf);
-                                          });
+                                          [&](std::size_t, double amount) { violate(amount * opt.min_turning_radius_m); });
     shape_done = true;
     for (std::size_t leg = 0; have_seabed && leg + 1 < ns; ++leg) {
       leg_clearance[leg] = plain_vertical_clearance(*env.seabed, pts[leg], pts[leg + 1]);
-      if (leg_clearance[leg] < opt.clearance_margin_m) skip_objectives = true;
+      seabed_short = seabed_short || leg_clearance[leg] < opt.clearance_margin_m;
     }
   }
-  const bool skip_time = skip_objectives && !ev.quiet_cells_.empty();
+  bool skip_objectives = may_skip && (violations > 0 || seabed_short);
   const std::vector<double>* edges[3] = {&cm.x_edges_m(), &cm.y_edges_m(), &cm.z_edges_m()};
   const double tan_pitch = opt.max_pitch_deg >= 90.0 ? kInf : std::tan(opt.max_pitch_deg * std::numbers::pi / 180.0);
   double time_lo = 0.0;
@@ -137,7 +134,6 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
     if (std::fabs(d.z) > tan_pitch * horizontal) {
       const double excess = std::atan2(std::fabs(d.z), horizontal) - std::atan(tan_pitch);
       violate(excess);
-      skip_objectives = skip_objectives || (may_skip && excess > 0.0);
     }
     const double ex = d.x / len;
     const double ey = d.y / len;
@@ -203,7 +199,8 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
       if (impassable) violate(0.0);
     };
     bool quiet_leg = false;  // left unbounded by the skip
-    if (skip_time) {
+    skip_objectives = skip_objectives || (may_skip && violations > 0);
+    if (skip_objectives && !ev.quiet_cells_.empty()) {
       // The end points' cells and those between them on each axis (plain cells, as below).
       std::ptrdiff_t lo3[3];
       std::ptrdiff_t hi3[3];
@@ -252,6 +249,7 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
   out.min_clearance_m = clearance;
   double danger_lo = 0.0;
   double danger_hi = 0.0;
+  skip_objectives = skip_objectives || (may_skip && violations > 0);
   for (std::size_t leg = 0; !skip_objectives && leg + 1 < ns; ++leg) {
     const Vec3 v = pts[leg + 1] - pts[leg];
     const double vv = dot(v, v);

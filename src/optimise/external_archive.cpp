@@ -176,9 +176,12 @@ void ExternalArchive::update(const CandidateRows& candidates) {
     if (any_feasible && !pool[i].fitness->feasible) continue;
     bool duplicate = false;
     for (std::size_t j : kept) {
+      // Infeasible members (kept only while nothing is feasible) are duplicates only by position:
+      // their objectives are never read (docs/optimiser.md, "Infeasible individuals").
       if (std::equal(pool[i].decision.begin(), pool[i].decision.end(), pool[j].decision.begin(),
                      pool[j].decision.end()) ||
-          same_objectives(*pool[i].fitness, *pool[j].fitness, duplicate_tolerance_)) {
+          (pool[i].fitness->feasible && pool[j].fitness->feasible &&
+           same_objectives(*pool[i].fitness, *pool[j].fitness, duplicate_tolerance_))) {
         duplicate = true;
         break;
       }

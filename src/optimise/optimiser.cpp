@@ -63,7 +63,10 @@ Expected<void> check_fitness(const IntervalFitness& f, std::size_t objectives) {
 }
 
 bool identical_evaluations(const IntervalFitness& a, const IntervalFitness& b) noexcept {
-  return a.feasible == b.feasible && a.constraint_violation == b.constraint_violation && same_objectives(a, b, 0.0);
+  if (a.feasible != b.feasible || a.constraint_violation != b.constraint_violation) return false;
+  // The objectives of an infeasible individual are never read (docs/optimiser.md, "Infeasible
+  // individuals"): two infeasible evaluations of equal CV are identical.
+  return !a.feasible || same_objectives(a, b, 0.0);
 }
 
 class Run {

@@ -92,6 +92,16 @@ void front_crowding(std::span<const IntervalFitness> fitness, std::span<const st
   if (n == 0) return;
   const std::size_t k_count = fitness[front[0]].objective_count;
   std::fill(crowding_out.begin(), crowding_out.begin() + static_cast<std::ptrdiff_t>(n), 0.0);
+  if (!fitness[front[0]].feasible) {
+    // A front of infeasible members (they share one CV: constrained domination orders them by CV
+    // alone, and feasible members dominate them). Their objectives are never read (docs/optimiser.md,
+    // "Infeasible individuals"), so none of them is more crowded or wider than another.
+    for (std::size_t m = 0; m < n; ++m) {
+      crowding_out[m] = infinity;
+      width_out[m] = 0.0;
+    }
+    return;
+  }
   // Normalised total width: sum_k w_k / range_k over the midpoint spread of the front.
   std::vector<double> raw_width(n, 0.0);
   for (std::size_t k = 0; k < k_count; ++k) {

@@ -1,5 +1,5 @@
-// The search leaves out the objectives of routes that a measured violation already proves
-// infeasible (docs/evaluator.md "Infeasible routes in the search"). Property: over random routes
+// The search leaves out the objectives of infeasible routes (docs/evaluator.md §5, "Infeasible
+// routes in the search"). Property: over random routes
 // on the synthetic map (its jet faster than the vehicle, so some cells are not quiet), the same map
 // with a clearance margin, and the built-in Map 1, the constraint side of the result is bit for bit
 // that of a search that computes everything; the objectives are too whenever they are computed.
@@ -19,11 +19,9 @@ TEST(SearchSkip, KeepsTheConstraintsBitForBitOnTheSyntheticMap) {
   const auto env = testing::make_synthetic_environment();
   const auto counts = testing::expect_search_skip_keeps_the_constraints(env, {}, "SearchSkip.Synthetic",
                                                                         testing::scaled_cases(3000));
-  // The check must have met every branch: skipped routes, legs left unbounded, infeasible routes
-  // whose objectives were still computed (no measured violation, e.g. only the jet).
+  // The check must have met both branches: skipped routes and legs left unbounded.
   EXPECT_GT(counts.skipped, 0u);
   EXPECT_GT(counts.legs_skipped, 0u);
-  EXPECT_LT(counts.skipped, counts.infeasible);
 }
 
 TEST(SearchSkip, KeepsTheConstraintsBitForBitWithAClearanceMarginAndTightLimits) {

@@ -50,6 +50,7 @@ inline SearchSkipCounts expect_search_skip_keeps_the_constraints(const std::shar
     ++counts.routes;
     counts.infeasible += b.feasible() ? 0 : 1;
     EXPECT_TRUE(b.objectives_computed);
+    EXPECT_EQ(a.objectives_computed, b.feasible());  // a search computes the objectives of feasible routes only
     EXPECT_EQ(a.feasibility, b.feasibility);
     EXPECT_EQ(bits(a.constraint_violation), bits(b.constraint_violation));
     EXPECT_EQ(a.violation_count, b.violation_count);

@@ -48,10 +48,10 @@ struct EvaluationResult {
   // violation_count counts all of them, recorded or not.
   std::vector<ConstraintViolation> violations;
   std::size_t violation_count = 0;
-  // False when a search evaluation left the objectives out because the route is already proven
-  // infeasible by a measured violation (EvaluationPurpose::search, docs/evaluator.md "Infeasible
-  // routes in the search"): time_s is then [0, +inf] and danger [0, 1], true but uninformative
-  // enclosures. Always true for a report evaluation and for every feasible route.
+  // False when a search evaluation left the objectives out because the route is infeasible
+  // (EvaluationPurpose::search, docs/evaluator.md §5 "Infeasible routes in the search"): time_s is
+  // then [0, +inf] and danger [0, 1], true but uninformative enclosures. Always true for a report
+  // evaluation and for every feasible route.
   bool objectives_computed = true;
 
   [[nodiscard]] bool feasible() const noexcept { return feasibility == Feasibility::Feasible; }

@@ -39,12 +39,10 @@ enum class VerticalSmoothness : std::uint8_t {
 // (its node bound or its lower end point) is not walked either: its seabed_clearance amount is the
 // cheap shortfall, an upper bound of the exact one. So the search CV is >= the report CV and is 0
 // exactly when the report's is (docs/evaluator.md "Seabed clearance").
-// A search evaluation also leaves out the objectives of a route that a measured violation (a
-// region, depth, pitch, turning or seabed-clearance shortfall of positive, finite amount) already
-// proves infeasible: constrained domination compares infeasible routes by CV alone, so the
-// optimisers read their objectives only for bitwise-equal CVs. The violations, their amounts and
-// the CV stay bit-identical to a search evaluation that computes the objectives; the result then
-// has objectives_computed == false (docs/evaluator.md "Infeasible routes in the search").
+// A search evaluation also leaves out the objectives of an infeasible route (the optimisers never
+// read them: docs/optimiser.md "Infeasible individuals"). The violations, their amounts and the CV
+// stay bit-identical to a search evaluation that computes the objectives; the result then has
+// objectives_computed == false (docs/evaluator.md §5, "Infeasible routes in the search").
 enum class EvaluationPurpose : std::uint8_t {
   report = 0,  // default: everything, exact minimum clearance
   search = 1,
@@ -61,8 +59,8 @@ struct EvaluatorOptions {
   double w1 = 1.0;                        // S = w1 P1 + w2 P2 (algorithms.md section 7)
   double w2 = 1.0;
   std::size_t max_recorded_violations = 32;
-  // A search evaluation of a route proven infeasible by a measured violation leaves the objectives
-  // out (see EvaluationPurpose). false: it computes them as a report does (tests compare the two).
+  // A search evaluation of an infeasible route leaves the objectives out (see EvaluationPurpose).
+  // false: it computes them as a report does (tests compare the two).
   bool search_skips_infeasible_objectives = true;
   // Departure time, seconds since 1970-01-01T00:00:00Z (docs/evaluator.md "Departure time").
   // Absent earliest: the current grid's first snapshot time. latest > earliest makes the departure a
