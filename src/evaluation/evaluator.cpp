@@ -414,9 +414,11 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
     }
   }
   // ---- seabed clearance, pass 1: a cheap rigorous bound per leg ----
-  // Before the time pass, which does not depend on it, so that a search knows the margin's
-  // verdict early (below); a leg not over the grid is recorded in the leg loop, in leg order.
-  for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+  // A search runs it before the time pass, which does not depend on it, so that it knows the
+  // margin's verdict early (below); a report runs it in the leg loop, while the leg's points are at
+  // hand. A leg not over the grid is recorded in the leg loop, in leg order, either way.
+  const bool search = purpose == EvaluationPurpose::search;
+  auto seabed_pass1 = [&](std::size_t leg) {
     const Vec3& p = pts[leg];
     const Vec3& q = pts[leg + 1];
     LegRecord& rec = ws.legs_[leg];
@@ -456,6 +458,9 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
         cheap_upper = std::min(cheap_upper, rec.clearance_m.hi());
       }
     }
+  };
+  if (search) {
+    for (std::size_t leg = 0; leg + 1 < ns; ++leg) seabed_pass1(leg);
   }
   // ---- seabed clearance, pass 2: the kernel's exact walk where it can matter ----
   // A leg whose cheap lower bound is at least the margin and at least the smallest upper bound
@@ -477,7 +482,6 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   // a search, which runs this pass before the leg loop.
   auto seabed_margin_pass = [&](auto&& emit) {
     if (!have_seabed) return;
-    const bool search = purpose == EvaluationPurpose::search;
     const double margin = options_.clearance_margin_m;
     double known_hi = cheap_upper;  // smallest upper bound of some leg's minimum clearance so far
     // Returns false when the kernel refuses the leg (recorded by the caller as outside_bathymetry).
@@ -553,7 +557,6 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   // their violations aside and records them at their usual places (after the leg loop, and last):
   // the violation list and the CV (a rounded sum in record order) are bit for bit those of the
   // usual order. docs/evaluator.md §5, "Infeasible routes in the search".
-  const bool search = purpose == EvaluationPurpose::search;
   const bool may_skip = search && options_.search_skips_infeasible_objectives;
   std::size_t deferred = 0;
   std::size_t deferred_seabed = 0;
@@ -606,6 +609,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
     rec.pieces = 0;
     if (p == q) {
       rec.time_s = Interval(0.0);
+      if (!search) seabed_pass1(leg);
       continue;
     }
     const LegFrame lf = make_leg_frame(p, q);
@@ -874,8 +878,9 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
     time_lo = round_down(time_lo + leg_lo);
     time_hi = round_up(time_hi + leg_hi);
 
-    // Pass 1 of the seabed clearance ran before this loop; its verdict "not over the grid" is
-    // recorded here, in the leg order of the other records.
+    // Pass 1 of the seabed clearance (before this loop for a search); its verdict "not over the
+    // grid" is recorded here, in the leg order of the other records.
+    if (!search) seabed_pass1(leg);
     if (ws.leg_outside_bathymetry_[leg] != 0) record(r, ConstraintKind::outside_bathymetry, leg, 1.0);
   }
 
