@@ -48,6 +48,7 @@ struct Fixture {
   std::shared_ptr<Environment> env;
   Evaluator evaluator;
   std::vector<std::vector<double>> decisions;
+  std::vector<std::vector<double>> feasible_decisions;  // the feasible ones (mode 2), filled on first use
 };
 
 // The fixture, or nullptr with the reason printed once (only the real-data one can be missing).
@@ -90,7 +91,7 @@ Fixture* fixture(std::size_t hazards) {
     std::fprintf(stderr, "%s\n", ev.error().describe().c_str());
     std::abort();
   }
-  auto* f = new Fixture{env, std::move(*ev), {}};
+  auto* f = new Fixture{env, std::move(*ev), {}, {}};
   RandomStream rs(2026);
   const auto ub = f->evaluator.decision_upper_bounds();
   if (hazards == kRealParia) {
@@ -136,9 +137,27 @@ Fixture* fixture_or_skip(benchmark::State& state) {
 }
 
 // Second argument: 0 = full evaluation (with the smoothness P1, P2), 1 = as the optimiser's
-// PathProblem evaluates during the search (EvaluationPurpose::search).
+// PathProblem evaluates during the search (EvaluationPurpose::search), 2 = the search over the
+// feasible routes of the set only (a search skips most of an infeasible route's work,
+// docs/evaluator.md §5, so modes 1 and 2 differ by the set's infeasible share).
 EvaluationPurpose evaluation_purpose(const benchmark::State& state) {
   return state.range(1) == 0 ? EvaluationPurpose::report : EvaluationPurpose::search;
+}
+
+// The route set of the benchmark's mode, or nullptr (skipped) when mode 2 finds no feasible route.
+const std::vector<std::vector<double>>* route_set(benchmark::State& state, Fixture& f) {
+  if (state.range(1) != 2) return &f.decisions;
+  if (f.feasible_decisions.empty()) {
+    auto ws = f.evaluator.make_workspace();
+    for (const auto& d : f.decisions) {
+      if (f.evaluator.evaluate(d, ws).feasible()) f.feasible_decisions.push_back(d);
+    }
+  }
+  if (f.feasible_decisions.empty()) {
+    state.SkipWithError("no feasible route in the set");
+    return nullptr;
+  }
+  return &f.feasible_decisions;
 }
 
 void BM_RigorousEvaluation(benchmark::State& state) {
@@ -147,10 +166,12 @@ void BM_RigorousEvaluation(benchmark::State& state) {
   Fixture& f = *fp;
   auto ws = f.evaluator.make_workspace();
   const EvaluationPurpose mode = evaluation_purpose(state);
+  const std::vector<std::vector<double>>* routes = route_set(state, f);
+  if (routes == nullptr) return;
   std::size_t n = 0;
   std::size_t feasible = 0;
   for (auto _ : state) {
-    const EvaluationResult& r = f.evaluator.evaluate(f.decisions[n++ % f.decisions.size()], ws, mode);
+    const EvaluationResult& r = f.evaluator.evaluate((*routes)[n++ % routes->size()], ws, mode);
     feasible += r.feasible();
     benchmark::DoNotOptimize(r.time_s);
   }
@@ -160,11 +181,11 @@ void BM_RigorousEvaluation(benchmark::State& state) {
   // Mean number of legs per evaluation that took the kernel's exact clearance walk (outside the
   // timed loop: one pass over the route set).
   std::size_t walks = 0;
-  for (const auto& d : f.decisions) {
+  for (const auto& d : *routes) {
     static_cast<void>(f.evaluator.evaluate(d, ws, mode));
     for (const LegRecord& leg : ws.legs()) walks += leg.clearance_exact ? 1 : 0;
   }
-  state.counters["exact_walks"] = static_cast<double>(walks) / static_cast<double>(f.decisions.size());
+  state.counters["exact_walks"] = static_cast<double>(walks) / static_cast<double>(routes->size());
   state.counters["evals_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["feasible_share"] = static_cast<double>(feasible) / static_cast<double>(state.iterations());
 }
@@ -176,9 +197,11 @@ void BM_PlainEvaluation(benchmark::State& state) {
   auto ws = f.evaluator.make_workspace();
   const PlainEvaluator plain(f.evaluator);
   const EvaluationPurpose mode = evaluation_purpose(state);
+  const std::vector<std::vector<double>>* routes = route_set(state, f);
+  if (routes == nullptr) return;
   std::size_t n = 0;
   for (auto _ : state) {
-    const PlainEvaluationResult r = plain.evaluate(f.decisions[n++ % f.decisions.size()], ws, mode);
+    const PlainEvaluationResult r = plain.evaluate((*routes)[n++ % routes->size()], ws, mode);
     benchmark::DoNotOptimize(r.time_hi_s);
   }
   state.counters["evals_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -202,8 +225,8 @@ void BM_RealisationEvaluation(benchmark::State& state) {
 // Arg: hazards on the synthetic 40 x 40 map (fill-mask seabed); 0 = the built-in Map 1 (height
 // field); 2 = the real Paria scenario (needs AUVPLAN_SHARED_DATA_DIR; aborts with the loader's
 // message when the data is absent).
-BENCHMARK(BM_RigorousEvaluation)->ArgsProduct({{5, 10, 0, 2}, {0, 1}})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PlainEvaluation)->ArgsProduct({{5, 10, 0, 2}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RigorousEvaluation)->ArgsProduct({{5, 10, 0, 2}, {0, 1, 2}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlainEvaluation)->ArgsProduct({{5, 10, 0, 2}, {0, 1, 2}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RealisationEvaluation)->Arg(10)->Unit(benchmark::kMicrosecond);
 // Arg 1000 + h: the synthetic map with 5 hazards and time-varying currents, snapshots every h hours
 // (24: daily files as in Paria; 6: 6-hourly). Compared with Arg 5 (the same map, one snapshot).
@@ -220,7 +243,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
   }
   void print_ratios() const {
-    for (const char* mode : {"0", "1"}) {
+    for (const char* mode : {"0", "1", "2"}) {
       for (const char* arg : {"5", "10", "0", "2"}) {
         const std::string key = std::string(arg) + "/" + mode;
         const auto r = times_.find("BM_RigorousEvaluation/" + key);
@@ -229,7 +252,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
           const std::string a(arg);
           const std::string name = a == "0" ? "builtin-map1" : a == "2" ? "real-paria" : "synthetic-hazards=" + a;
           std::printf("%s %s rigorous_cpu_us=%.3f plain_cpu_us=%.3f ratio=%.3f\n", name.c_str(),
-                      std::string(mode) == "0" ? "full  " : "search", r->second, p->second, r->second / p->second);
+                      std::string(mode) == "0" ? "full  " : (std::string(mode) == "1" ? "search" : "search-feasible"),
+                      r->second, p->second, r->second / p->second);
         }
       }
     }
