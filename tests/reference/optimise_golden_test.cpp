@@ -16,18 +16,9 @@ namespace {
 std::uint64_t run_hash(std::string_view name, std::size_t threads, UpdateMode update = UpdateMode::synchronous) {
   // Constrained interval ZDT1 (x1 >= 0.1) so that Deb's rules and infeasible members take part.
   const testing::IntervalZdtProblem problem(testing::ZdtKind::zdt1, 12, 0.02, 0.03, 0.1);
-  auto strategy = make_strategy(name);
-  EXPECT_TRUE(strategy.has_value());
-  OptimiserOptions options;
-  options.seed = 20260613;
-  options.population_size = 30;
-  options.budget.max_iterations = 60;
-  options.threads = threads;
-  options.update = update;
-  options.mutation.block_size = 3;
-  auto result = optimise(problem, **strategy, options);
-  EXPECT_TRUE(result.has_value());
-  return result ? archive_hash(*result) : 0;
+  const std::uint64_t hash = testing::archive_hash_of_run(problem, name, {20260613, 30, 60, threads, update});
+  EXPECT_NE(hash, 0u) << name;
+  return hash;
 }
 
 class GoldenEveryStrategy : public ::testing::TestWithParam<const char*> {};

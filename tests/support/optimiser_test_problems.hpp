@@ -7,11 +7,15 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <string_view>
 #include <limits>
 #include <span>
 #include <vector>
 
+#include "auvplan/optimise/optimiser.hpp"
 #include "auvplan/optimise/problem.hpp"
+#include "auvplan/optimise/strategy_factory.hpp"
 
 namespace auvplan::testing {
 
@@ -127,5 +131,28 @@ class CostlyProblem final : public optimise::Problem {
   std::vector<double> lower_, upper_;
   std::size_t work_;
 };
+
+// The archive hash of one run of strategy `name` (block size 3, one control point of the path
+// problem), 0 when the strategy or the run fails (the callers' EXPECTs then fail).
+struct HashedRun {
+  std::uint64_t seed = 0;
+  std::size_t population = 30;
+  std::size_t iterations = 60;
+  std::size_t threads = 1;
+  optimise::UpdateMode update = optimise::UpdateMode::synchronous;
+};
+inline std::uint64_t archive_hash_of_run(const optimise::Problem& problem, std::string_view name, const HashedRun& run) {
+  auto strategy = optimise::make_strategy(name);
+  if (!strategy) return 0;
+  optimise::OptimiserOptions options;
+  options.seed = run.seed;
+  options.population_size = run.population;
+  options.budget.max_iterations = run.iterations;
+  options.threads = run.threads;
+  options.update = run.update;
+  options.mutation.block_size = 3;
+  auto result = optimise::optimise(problem, **strategy, options);
+  return result ? optimise::archive_hash(*result) : 0;
+}
 
 }  // namespace auvplan::testing

@@ -53,18 +53,9 @@ class SteppedConstraintProblem final : public Problem {
 };
 
 std::uint64_t run_hash(const Problem& problem, const std::string& name, UpdateMode update) {
-  auto strategy = make_strategy(name);
-  EXPECT_TRUE(strategy.has_value());
-  OptimiserOptions options;
-  options.seed = 20261213;
-  options.population_size = 24;
-  options.budget.max_iterations = 40;
-  options.threads = 1;
-  options.update = update;
-  options.mutation.block_size = 3;
-  auto result = optimise(problem, **strategy, options);
-  EXPECT_TRUE(result.has_value());
-  return result ? archive_hash(*result) : 0;
+  const std::uint64_t hash = testing::archive_hash_of_run(problem, name, {20261213, 24, 40, 1, update});
+  EXPECT_NE(hash, 0u) << name;
+  return hash;
 }
 
 class InfeasibleObjectivesEveryStrategy : public ::testing::TestWithParam<const char*> {};
