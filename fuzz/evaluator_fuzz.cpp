@@ -5,7 +5,8 @@
 // (docs/evaluator.md), with the caller's floating-point environment chosen by the last byte
 // (FTZ/DAZ, any rounding mode): no crash, no UB; every interval well-formed (lo <= hi, no NaN); danger in
 // [0, 1]; CV >= 0 and CV == 0 iff feasible; feasible => finite T+; a non-finite decision is
-// infeasible; and for one realisation sampled from the input (alternately uniform and extreme),
+// infeasible; the search purpose gives the report's verdict and, for a feasible route, its
+// objectives (an infeasible one's left out: docs/evaluator.md section 5); and for one realisation sampled from the input (alternately uniform and extreme),
 // the realised time and danger lie inside the reported intervals (the rigour contract, design.md
 // section 3; tolerances as tests/support/evaluator_enclosure.hpp: the plain-double oracle's own
 // rounding).
@@ -71,6 +72,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   AUVPLAN_FUZZ_CHECK(r.constraint_violation >= 0.0);
   AUVPLAN_FUZZ_CHECK(r.feasible() == (r.constraint_violation == 0.0));
   if (r.feasible()) AUVPLAN_FUZZ_CHECK(std::isfinite(r.time_s.hi()) && std::isfinite(r.smoothness));
+  AUVPLAN_FUZZ_CHECK(r.objectives_computed || !r.feasible());
+  {
+    // The search (what every plan evaluates): the report's verdict; for a feasible route the
+    // report's objectives; for an infeasible one the trivial enclosures, which contain the
+    // report's (docs/evaluator.md §5, "Infeasible routes in the search").
+    static auto search_workspace = ev.make_workspace();
+    const EvaluationResult& s = [&]() -> const EvaluationResult& {
+      const fuzzing::HostileFpScope hostile(fuzzing::last_byte(data, size));
+      return ev.evaluate(decision, search_workspace, EvaluationPurpose::search);
+    }();
+    AUVPLAN_FUZZ_CHECK(s.feasible() == r.feasible());
+    AUVPLAN_FUZZ_CHECK(s.constraint_violation >= 0.0 && (s.constraint_violation == 0.0) == s.feasible());
+    AUVPLAN_FUZZ_CHECK(s.objectives_computed == s.feasible());
+    if (s.objectives_computed) {
+      AUVPLAN_FUZZ_CHECK(s.time_s == r.time_s && s.danger == r.danger);
+    } else {
+      AUVPLAN_FUZZ_CHECK(s.time_s.contains(r.time_s) && s.danger.contains(r.danger));
+    }
+  }
   if (!finite) {
     AUVPLAN_FUZZ_CHECK(!r.feasible());
     return 0;

@@ -293,6 +293,7 @@ const EvaluationResult& Evaluator::evaluate(std::span<const double> decision, Ev
     r.min_clearance_m = Interval::entire();
     r.length_m = Interval(0.0, kInf);
     r.p1_rad = r.p2_rad = r.smoothness = 0.0;
+    r.objectives_computed = false;  // only the trivial enclosures, for either purpose
     record(r, ConstraintKind::invalid_decision, 0, 0.0);
     r.constraint_violation = 1e9;
     return r;

@@ -48,10 +48,10 @@ struct EvaluationResult {
   // violation_count counts all of them, recorded or not.
   std::vector<ConstraintViolation> violations;
   std::size_t violation_count = 0;
-  // False when a search evaluation left the objectives out because the route is infeasible
-  // (EvaluationPurpose::search, docs/evaluator.md §5 "Infeasible routes in the search"): time_s is
-  // then [0, +inf] and danger [0, 1], true but uninformative enclosures. Always true for a report
-  // evaluation and for every feasible route.
+  // False when the objectives are only the trivial enclosures time_s = [0, +inf], danger = [0, 1]
+  // (true but uninformative): a search evaluation of an infeasible route, which leaves them out
+  // (EvaluationPurpose::search, docs/evaluator.md §5 "Infeasible routes in the search"), and an
+  // invalid decision. True for every feasible route and for a report of a valid decision.
   bool objectives_computed = true;
 
   [[nodiscard]] bool feasible() const noexcept { return feasibility == Feasibility::Feasible; }
