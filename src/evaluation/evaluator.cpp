@@ -627,8 +627,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
               : (abs(lf.dz) - tan_max_pitch_ * lf.horizontal_m).hi();
       if (excess_hi > 0.0) {
         const double pitch = std::atan2(std::fabs(q.z - p.z), lf.horizontal_m.midpoint());
-        const double excess = std::max(0.0, pitch - max_pitch_rad);
-        record(r, ConstraintKind::pitch_limit, leg, excess);
+        record(r, ConstraintKind::pitch_limit, leg, std::max(0.0, pitch - max_pitch_rad));
       }
     }
 

@@ -131,10 +131,7 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
     const double horizontal = std::sqrt(d.x * d.x + d.y * d.y);
     const double len = std::sqrt(horizontal * horizontal + d.z * d.z);
     length += len;
-    if (std::fabs(d.z) > tan_pitch * horizontal) {
-      const double excess = std::atan2(std::fabs(d.z), horizontal) - std::atan(tan_pitch);
-      violate(excess);
-    }
+    if (std::fabs(d.z) > tan_pitch * horizontal) violate(std::atan2(std::fabs(d.z), horizontal) - std::atan(tan_pitch));
     const double ex = d.x / len;
     const double ey = d.y / len;
     const double k = horizontal / len;
