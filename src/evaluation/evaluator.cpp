@@ -535,6 +535,14 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
           }
         }
         const bool certainly_short = search && rec.clearance_m.hi() < margin;
+        if (certainly_short) {
+          // Not walked: the amount comes from this cheap lower bound, which the kernel's lower bound
+          // (what a report walks) may undercut by a few ulps of its own rounding (seen on Paria). The
+          // same slack as the plane bound's, ten times the kernel's tightness target, keeps the
+          // search's amount at least the report's (docs/evaluator.md §5, "the plane bound").
+          const double slack = evaluation_detail::plane_bound_slack_m(pts[leg].z, pts[leg + 1].z, rec.clearance_m.lo());
+          rec.clearance_m = Interval(round_down(rec.clearance_m.lo() - slack), rec.clearance_m.hi());
+        }
         if (rec.clearance_m.lo() < skip_above && !certainly_short && !walk(leg)) {
           emit(ConstraintKind::outside_bathymetry, leg, 1.0);
           rec.clearance_m = Interval(-kInf, kInf);

@@ -9,6 +9,7 @@
 #include "auvplan/environment/builtin_scenarios.hpp"
 #include "auvplan/environment/environment_builder.hpp"
 #include "auvplan/evaluation/scenario_options.hpp"
+#include "auvplan/geometry/fp_environment.hpp"
 #include "support/search_skip_check.hpp"
 #include "support/synthetic_environment.hpp"
 
@@ -46,6 +47,39 @@ TEST(SearchSkip, KeepsTheConstraintsBitForBitOnTheBuiltinMap1) {
       testing::scaled_cases(3000));
   EXPECT_GT(counts.skipped, 0u);
   EXPECT_GT(counts.legs_skipped, 0u);
+}
+
+// The quiet-cell threshold matters where it excludes cells: every valid cell's current is set to
+// `factor` times the vehicle's speed (the synthetic cells' directions kept), and a turning radius
+// that every route violates makes every search skip from its first leg. Above the speed (factor
+// 1.02-1.05) many legs are impassable and must still be walked and recorded (a threshold that
+// let such cells count as quiet would drop those records and fail here); below half of it (factor
+// 0.2-0.45) every leg is quiet and is left unbounded.
+std::shared_ptr<const Environment> synthetic_with_uniform_speed(double lo_factor, double hi_factor) {
+  const FpEnvironmentGuard guard;  // the fixture's cells in the default FP environment
+  auto env = testing::make_synthetic_environment();
+  const double v = env->auv_speed_mps;
+  for (std::size_t n = 0; n < env->currents.cells.size(); ++n) {
+    CurrentCell cell = env->currents.cells[n];
+    if (!cell.valid) continue;
+    cell.speed_mps = Interval(lo_factor * v, hi_factor * v);
+    env->currents.cells.set(n, cell);
+  }
+  return env;
+}
+
+TEST(SearchSkip, WalksAndRecordsLegsThroughCellsFasterThanHalfTheVehicle) {
+  EvaluatorOptions options;
+  options.min_turning_radius_m = 1e7;  // every route violates it: every search skips from leg 0
+  const auto fast = testing::expect_search_skip_keeps_the_constraints(
+      synthetic_with_uniform_speed(1.02, 1.05), options, "SearchSkip.FastCells", testing::scaled_cases(1000));
+  EXPECT_EQ(fast.skipped, fast.infeasible);
+  EXPECT_EQ(fast.infeasible, fast.routes);
+  EXPECT_EQ(fast.legs_skipped, 0u);  // no cell is quiet
+  const auto slow = testing::expect_search_skip_keeps_the_constraints(
+      synthetic_with_uniform_speed(0.2, 0.45), options, "SearchSkip.SlowCells", testing::scaled_cases(1000));
+  EXPECT_EQ(slow.skipped, slow.routes);
+  EXPECT_GT(slow.legs_skipped, 50u * slow.routes);  // most of each route's 100 legs
 }
 
 }  // namespace

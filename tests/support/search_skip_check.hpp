@@ -1,7 +1,9 @@
-// Shared check of the search's skip of infeasible routes' objectives (docs/evaluator.md
-// "Infeasible routes in the search"): over random routes, a search evaluation that may skip gives
-// bit for bit the constraint side (feasibility, CV, violation list and count, clearance, length) of
-// one that computes everything, and the objectives of the latter whenever it computed them.
+// Shared checks of the search (docs/evaluator.md §5): a search against the report of the same
+// route; and the search's skip of infeasible routes' objectives ("Infeasible routes in the
+// search"): over random routes, a search evaluation that may skip gives bit for bit the constraint
+// side (feasibility, CV, violation list and count, clearance, length) of one that computes
+// everything, the objectives of the latter whenever it computed them, and the report's violations
+// in the report's order.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -18,6 +20,33 @@
 #include "support/test_seed.hpp"
 
 namespace auvplan::testing {
+
+// A search evaluation against the report of the same route (docs/evaluator.md §5, the search
+// CV): the same feasibility, violation kinds and legs, CV 0 iff 0 and never smaller; seabed
+// amounts at least the report's, every other amount equal. Returns how many seabed amounts are
+// strictly larger.
+inline std::size_t expect_search_agrees_with_report(const EvaluationResult& search, const EvaluationResult& report) {
+  EXPECT_EQ(search.feasibility, report.feasibility);
+  EXPECT_EQ(search.constraint_violation == 0.0, report.constraint_violation == 0.0);
+  EXPECT_GE(search.constraint_violation, report.constraint_violation);
+  EXPECT_EQ(search.violation_count, report.violation_count);
+  std::size_t larger = 0;
+  if (search.violations.size() != report.violations.size()) {
+    ADD_FAILURE() << "violations listed: " << search.violations.size() << " vs " << report.violations.size();
+    return larger;
+  }
+  for (std::size_t v = 0; v < search.violations.size(); ++v) {
+    EXPECT_EQ(search.violations[v].kind, report.violations[v].kind);
+    EXPECT_EQ(search.violations[v].leg, report.violations[v].leg);
+    if (search.violations[v].kind == ConstraintKind::seabed_clearance) {
+      EXPECT_GE(search.violations[v].amount, report.violations[v].amount);
+      larger += search.violations[v].amount > report.violations[v].amount ? 1 : 0;
+    } else {
+      EXPECT_EQ(search.violations[v].amount, report.violations[v].amount);
+    }
+  }
+  return larger;
+}
 
 struct SearchSkipCounts {
   std::uint64_t routes = 0;
@@ -87,8 +116,13 @@ inline SearchSkipCounts expect_search_skip_keeps_the_constraints(const std::shar
         }
       }
     }
-    // A report never skips.
-    EXPECT_TRUE(skipping->evaluate(d, ws_report).objectives_computed);
+    // A report never skips, and the skipping search records what the report records, in the
+    // report's order (the deferred seabed and turning violations replayed at their places).
+    {
+      const EvaluationResult& report = skipping->evaluate(d, ws_report);
+      EXPECT_TRUE(report.objectives_computed);
+      static_cast<void>(expect_search_agrees_with_report(a, report));
+    }
     // The plain twin mirrors the skip (the same work for the benchmark); its CV is a plain sum in
     // another order, so only equal up to rounding.
     const PlainEvaluationResult plain_skip = PlainEvaluator(*skipping).evaluate(d, ws_report, EvaluationPurpose::search);

@@ -15,6 +15,7 @@
 #include "evaluation/shape_checks.hpp"
 #include "support/evaluator_enclosure.hpp"
 #include "support/hostile_fp.hpp"
+#include "support/search_skip_check.hpp"
 #include "support/synthetic_environment.hpp"
 #include "support/test_seed.hpp"
 
@@ -87,33 +88,6 @@ Expected<HeightField> rippled_synthetic_seabed(const Environment& env, const tes
     }
   }
   return HeightField::create(0.0, 0.0, sx, sy, nodes, nodes, std::move(z));
-}
-
-// A search evaluation against the report of the same route (docs/evaluator.md §5, the search
-// CV): the same feasibility, violation kinds and legs, CV 0 iff 0 and never smaller; seabed
-// amounts at least the report's, every other amount equal. Returns how many seabed amounts are
-// strictly larger.
-std::size_t expect_search_agrees_with_report(const EvaluationResult& search, const EvaluationResult& report) {
-  EXPECT_EQ(search.feasibility, report.feasibility);
-  EXPECT_EQ(search.constraint_violation == 0.0, report.constraint_violation == 0.0);
-  EXPECT_GE(search.constraint_violation, report.constraint_violation);
-  EXPECT_EQ(search.violation_count, report.violation_count);
-  std::size_t larger = 0;
-  if (search.violations.size() != report.violations.size()) {
-    ADD_FAILURE() << "violations listed: " << search.violations.size() << " vs " << report.violations.size();
-    return larger;
-  }
-  for (std::size_t v = 0; v < search.violations.size(); ++v) {
-    EXPECT_EQ(search.violations[v].kind, report.violations[v].kind);
-    EXPECT_EQ(search.violations[v].leg, report.violations[v].leg);
-    if (search.violations[v].kind == ConstraintKind::seabed_clearance) {
-      EXPECT_GE(search.violations[v].amount, report.violations[v].amount);
-      larger += search.violations[v].amount > report.violations[v].amount ? 1 : 0;
-    } else {
-      EXPECT_EQ(search.violations[v].amount, report.violations[v].amount);
-    }
-  }
-  return larger;
 }
 
 TEST(Evaluator, DeterministicLimitCollapsesToTheNominalTimeAndDanger) {
@@ -264,7 +238,7 @@ TEST(Evaluator, SearchPurposeChangesOnlyTheSmoothnessTheClearanceWidthAndSeabedA
       EXPECT_EQ(skip.length_m, full.length_m) << n;
       {
         SCOPED_TRACE("case " + std::to_string(n));
-        larger_amounts += expect_search_agrees_with_report(skip, full);
+        larger_amounts += testing::expect_search_agrees_with_report(skip, full);
       }
       if (environment->seabed && full.min_clearance_m.lo() > -std::numeric_limits<double>::infinity()) {
         // The report walks only the legs that can matter, lowest cheap bound first; its minimum
@@ -347,7 +321,7 @@ TEST(Evaluator, SearchAndReportAgreeOnRoutesHuggingAHeightFieldSeabed) {
         (full.feasible() ? feasible : infeasible) += 1;
         {
           SCOPED_TRACE("case " + std::to_string(n));
-          expect_search_agrees_with_report(fast, full);
+          testing::expect_search_agrees_with_report(fast, full);
         }
         EXPECT_LE(fast.min_clearance_m.lo(), full.min_clearance_m.lo()) << n;
         EXPECT_GE(fast.min_clearance_m.hi(), full.min_clearance_m.hi()) << n;
