@@ -95,6 +95,17 @@ Evaluator::Evaluator(std::shared_ptr<const Environment> environment, const Evalu
     const HeightField& f = *environment_->seabed;
     seabed_node_x_m_ = evaluation_detail::node_coordinate_table(f.origin_x_m(), f.spacing_x_m(), f.nx());
     seabed_node_y_m_ = evaluation_detail::node_coordinate_table(f.origin_y_m(), f.spacing_y_m(), f.ny());
+    const std::size_t cx = f.nx() - 1, cy = f.ny() - 1;
+    seabed_cell_extremes_m_.resize(2 * cx * cy);
+    const std::vector<double>& h = f.elevations_m();
+    for (std::size_t j = 0; j < cy; ++j) {
+      for (std::size_t i = 0; i < cx; ++i) {
+        const double a = h[j * f.nx() + i], b = h[j * f.nx() + i + 1];
+        const double c = h[(j + 1) * f.nx() + i], d = h[(j + 1) * f.nx() + i + 1];
+        seabed_cell_extremes_m_[2 * (j * cx + i)] = std::max(std::max(a, b), std::max(c, d));
+        seabed_cell_extremes_m_[2 * (j * cx + i) + 1] = std::min(std::min(a, b), std::min(c, d));
+      }
+    }
   }
   const std::vector<double>* axis_edges[3] = {&currents_.x_edges_m(), &currents_.y_edges_m(), &currents_.z_edges_m()};
   for (int a = 0; a < 3; ++a) {
@@ -203,6 +214,7 @@ EvaluatorWorkspace Evaluator::make_workspace(std::size_t queued_cells) const {
   ws.leg_vector_.resize(ns - 1);
   ws.needs_exact_clearance_.resize(ns - 1);
   ws.leg_outside_bathymetry_.resize(ns - 1);
+  ws.leg_seabed_cells_.resize(4 * (ns - 1));
   // Deferred violations of a search: at most one seabed violation per leg and two turning
   // violations per sample (check_turning), so 3 ns always suffice.
   ws.deferred_.resize(3 * ns);
@@ -444,17 +456,26 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
         rec.clearance_m = Interval(-kInf, kInf);
         clear_lo = -kInf;
       } else {
+        // The nodes of cells [i0, i1] x [j0, j1], through the cells' tabulated extremes.
         double highest = -kInf;
         double lowest = kInf;
-        for (std::size_t j = j0; j <= j1 + 1; ++j) {
-          for (std::size_t i = i0; i <= i1 + 1; ++i) {
-            const double h = seabed.node(i, j);
-            highest = std::max(highest, h);
-            lowest = std::min(lowest, h);
+        const std::size_t cells_x = seabed.nx - 1;
+        for (std::size_t j = j0; j <= j1; ++j) {
+          const double* row = seabed_cell_extremes_m_.data() + 2 * (j * cells_x);
+          for (std::size_t i = i0; i <= i1; ++i) {
+            highest = std::max(highest, row[2 * i]);
+            lowest = std::min(lowest, row[2 * i + 1]);
           }
         }
-        const Interval z_low(std::min(p.z, q.z));
-        rec.clearance_m = Interval((z_low - Interval(highest)).lo(), (z_low - Interval(lowest)).hi());
+        std::size_t* range = &ws.leg_seabed_cells_[4 * leg];
+        range[0] = i0;
+        range[1] = i1;
+        range[2] = j0;
+        range[3] = j1;
+        // [z_low - highest, z_low - lowest] rounded outwards: the interval difference of the point
+        // intervals, written out (all operands finite, so it is exactly what operator- returns).
+        const double z_low = std::min(p.z, q.z);
+        rec.clearance_m = Interval(round_down(z_low - highest), round_up(z_low - lowest));
         ws.needs_exact_clearance_[leg] = 1;
         cheap_upper = std::min(cheap_upper, rec.clearance_m.hi());
       }
@@ -513,27 +534,36 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       if (need == 0) continue;
       ws.needs_exact_clearance_[leg] = 0;
       if (need == 1) {
-        const double skip_above = search ? margin : std::max(margin, known_hi);
-        if (search && rec.clearance_m.lo() < margin && !(rec.clearance_m.hi() < margin)) {
-          // Left undecided by the node bound: the bound from the triangles' planes
-          // (seabed_bound.hpp; docs/evaluator.md §5, "the plane bound"), whose upper bound is the
-          // clearance at the leg's lower end point. It is widened by a slack ten times the kernel's
-          // own tightness target, so that it also holds the enclosure the kernel's walk gives and
-          // the search decides the margin as a report does. The leg lies over the grid (pass 1).
+        double skip_above = search ? margin : std::max(margin, known_hi);
+        // A leg the node bound leaves undecided first gets the bound of the triangles' planes
+        // (seabed_bound.hpp; docs/evaluator.md §5, "the plane bound"), whose upper bound is the
+        // clearance at the leg's lower end point. It is widened by a slack ten times the kernel's
+        // own tightness target, so that it also holds the enclosure the kernel's walk gives. A
+        // search asks it to decide the margin as a report does; a report asks it whether the leg
+        // can be the minimum or violate the margin at all, and walks the leg only if it can: a
+        // leg whose plane bound is at least max(margin, known_hi) is skipped by the argument above
+        // (its cheap lower bound is only tighter), so the violations, their amounts and the
+        // minimum stay those of a walk of every leg (Evaluator.SearchPurposeChanges... compares).
+        const bool undecided = search ? rec.clearance_m.lo() < margin && !(rec.clearance_m.hi() < margin)
+                                      : rec.clearance_m.lo() < skip_above;
+        if (undecided) {
+          // The leg lies over the grid, in the cells pass 1 found.
           const Vec3& p = pts[leg];
           const Vec3& q = pts[leg + 1];
-          std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
-          if (evaluation_detail::cell_range(seabed.origin_x_m, seabed.inverse_spacing_x, seabed.nx, seabed.node_x_m,
-                                            std::min(p.x, q.x), std::max(p.x, q.x), i0, i1) &&
-              evaluation_detail::cell_range(seabed.origin_y_m, seabed.inverse_spacing_y, seabed.ny, seabed.node_y_m,
-                                            std::min(p.y, q.y), std::max(p.y, q.y), j0, j1)) {
+          const std::size_t* range = &ws.leg_seabed_cells_[4 * leg];
+          const std::size_t i0 = range[0], i1 = range[1], j0 = range[2], j1 = range[3];
+          {
             const evaluation_detail::PlaneClearanceBound planes = evaluation_detail::plane_clearance_bound(
                 seabed, env.seabed->exact_node_differences(), p, q, i0, i1, j0, j1);
             const double slack = evaluation_detail::plane_bound_slack_m(p.z, q.z, planes.lo);
             rec.clearance_m = Interval(std::max(rec.clearance_m.lo(), round_down(planes.lo - slack)),
                                        std::min(rec.clearance_m.hi(), round_up(planes.hi + slack)));
+            // The widened upper bound is at least the kernel's (the slack's guarantee), so it may
+            // lower the threshold as a walk's upper bound does.
+            if (!search) known_hi = std::min(known_hi, rec.clearance_m.hi());
           }
         }
+        if (!search) skip_above = std::max(margin, known_hi);
         const bool certainly_short = search && rec.clearance_m.hi() < margin;
         if (certainly_short) {
           // Not walked: the amount comes from this cheap lower bound, which the kernel's lower bound
@@ -576,8 +606,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   if (search) {
     seabed_margin_pass(defer);
     deferred_seabed = deferred;
-    route_.sample_first_derivative(ws.control_, ws.first_derivative_);
-    route_.sample_second_derivative(ws.control_, ws.second_derivative_);
+    route_.sample_derivatives(ws.control_, ws.first_derivative_, ws.second_derivative_);
     shape = evaluation_detail::shape_pass(pts, ws.first_derivative_, ws.second_derivative_, options_, purpose,
                                           [&](std::size_t s, double amount) { defer(ConstraintKind::turning_radius, s, amount); });
   }
@@ -731,7 +760,8 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       auto finish_piece = [&](const EvaluatorWorkspace::QueuedPiece& piece, const PieceExtremes& x) {
         ++rec.pieces;
         if (piece.lower_too && x.any_valid) {
-          const double len = (Interval(piece.shrunk_b) - Interval(piece.shrunk_a)).lo();
+          // The lower end of Interval(b) - Interval(a), written out (a, b in [0, 1]).
+          const double len = round_down(piece.shrunk_b - piece.shrunk_a);
           if (len > 0.0) {
             leg_lo = x.g_max <= kMinimumGroundSpeed_mps
                          ? kInf
@@ -742,7 +772,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
         if (!x.all_passable || !x.any_valid) {
           leg_hi = kInf;
         } else {
-          const double len = (Interval(piece.ext_b) - Interval(piece.ext_a)).hi();
+          const double len = round_up(piece.ext_b - piece.ext_a);  // the upper end, likewise
           // All factors are positive: (len L+) / g-, each step rounded up.
           leg_hi = round_up(leg_hi + round_up(round_up(len * lf.length_m.hi()) / x.g_min));
         }
@@ -1024,8 +1054,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
     // Checked before the leg loop (above); its violations recorded here, in their usual place.
     for (std::size_t n = deferred_seabed; n < deferred; ++n) record(r, ws.deferred_[n].kind, ws.deferred_[n].leg, ws.deferred_[n].amount);
   } else {
-    route_.sample_first_derivative(ws.control_, ws.first_derivative_);
-    route_.sample_second_derivative(ws.control_, ws.second_derivative_);
+    route_.sample_derivatives(ws.control_, ws.first_derivative_, ws.second_derivative_);
     shape = evaluation_detail::shape_pass(pts, ws.first_derivative_, ws.second_derivative_, options_, purpose,
                                           [&](std::size_t s, double amount) { record(r, ConstraintKind::turning_radius, s, amount); });
   }

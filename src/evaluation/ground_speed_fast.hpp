@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "auvplan/evaluation/ground_speed.hpp"
 
@@ -173,6 +176,68 @@ inline bool fast_lower(double c_dn, double m_lo, double m_hi, double auv_speed_m
 }
 
 
+// The four ground speeds ground_speed_bounds_fast_first needs for one box: at m_end with c_up (the
+// upper bound's end candidate), the global maximum V / sqrt(sin2_lo) (sin2_lo replaced by 1 when
+// not positive, as the scalar code does), and at m_hi and m_lo with c_dn (the lower bound). Each is
+// fast_ground_speed_branch_free's (or the quotient's) operations on the same operands; with SSE2
+// they run two to a register (one sqrtpd for the two lower-bound candidates, one for the end
+// candidate and the global maximum): IEEE-754 makes every lane's add, multiply, divide and square
+// root the correctly rounded result, exactly as the scalar instructions give, so the values are bit
+// for bit the scalar ones (GroundSpeedFast.InlinedBoundsAreBitIdenticalToGroundSpeedBounds). The
+// square roots, the slowest step of a cell's bounds, then take half the divider's issue slots.
+struct PairedGroundSpeeds {
+  FastGroundSpeed end;
+  double global = 0.0;  // V / sqrt(sin2_lo), unrounded outwards
+  FastGroundSpeed at_hi;
+  FastGroundSpeed at_lo;
+};
+inline PairedGroundSpeeds paired_ground_speeds(double m_end, double c_up, double m_hi, double m_lo, double c_dn,
+                                               double sin2_lo, double auv_speed_mps, double v_sq) noexcept {
+  PairedGroundSpeeds out;
+#if defined(__SSE2__)
+  const __m128d zero = _mm_setzero_pd();
+  const __m128d vv = _mm_set1_pd(v_sq);
+  const __m128d speed = _mm_set1_pd(auv_speed_mps);
+  const __m128d one = _mm_set1_pd(1.0);
+  // Lower-bound pair, lanes (m_hi, m_lo), both with c_dn.
+  const __m128d m = _mm_set_pd(m_lo, m_hi);
+  const __m128d c = _mm_set1_pd(c_dn);
+  const __m128d s2 = _mm_sub_pd(one, _mm_mul_pd(c, c));
+  const __m128d m2 = _mm_mul_pd(m, m);
+  const __m128d d = _mm_sub_pd(vv, _mm_mul_pd(m2, s2));
+  const int ok = _mm_movemask_pd(_mm_cmpge_pd(d, _mm_mul_pd(_mm_set1_pd(0x1p-6), _mm_add_pd(vv, m2))));
+  // d > 0 ? d : 0 (a NaN d gives 0, as the scalar selection does)
+  const __m128d d_pos = _mm_and_pd(_mm_cmpgt_pd(d, zero), d);
+  // End candidate (lane 0) and the global maximum's radicand (lane 1).
+  const double s2_end = 1.0 - c_up * c_up;
+  const double m2_end = m_end * m_end;
+  const double d_end = v_sq - m2_end * s2_end;
+  const bool ok_end = d_end >= 0x1p-6 * (v_sq + m2_end);
+  const __m128d roots_a = _mm_sqrt_pd(_mm_set_pd(sin2_lo > 0.0 ? sin2_lo : 1.0, d_end > 0.0 ? d_end : 0.0));
+  const __m128d roots_b = _mm_sqrt_pd(d_pos);
+  const __m128d g = _mm_add_pd(_mm_mul_pd(m, c), roots_b);
+  const __m128d err = _mm_mul_pd(_mm_set1_pd(0x1p-47), _mm_add_pd(speed, m));
+  alignas(16) double lo[2];
+  alignas(16) double hi[2];
+  _mm_store_pd(lo, _mm_sub_pd(g, err));
+  _mm_store_pd(hi, _mm_add_pd(g, err));
+  alignas(16) double roots[2];
+  _mm_store_pd(roots, roots_a);
+  const double g_end = m_end * c_up + roots[0];
+  const double err_end = 0x1p-47 * (auv_speed_mps + m_end);
+  out.end = {g_end - err_end, g_end + err_end, ok_end};
+  out.global = auv_speed_mps / roots[1];
+  out.at_hi = {lo[0], hi[0], (ok & 1) != 0};
+  out.at_lo = {lo[1], hi[1], (ok & 2) != 0};
+#else
+  out.end = fast_ground_speed_branch_free(m_end, c_up, auv_speed_mps, v_sq);
+  out.global = auv_speed_mps / std::sqrt(sin2_lo > 0.0 ? sin2_lo : 1.0);
+  out.at_hi = fast_ground_speed_branch_free(m_hi, c_dn, auv_speed_mps, v_sq);
+  out.at_lo = fast_ground_speed_branch_free(m_lo, c_dn, auv_speed_mps, v_sq);
+#endif
+  return out;
+}
+
 // ground_speed_bounds (ground_speed.cpp) for its common case, written without data-dependent
 // branches: a valid box and a leg that both allow the fast path, with both fast bounds
 // succeeding. The values are those of fast_cos_range, fast_upper and fast_lower (the same
@@ -220,18 +285,16 @@ inline GroundSpeedBounds ground_speed_bounds_fast_first(const LegFrame& leg, con
     const bool below = vc_sq + vc_sq * 0x1p-50 < lo_side - lo_side * 0x1p-50;
     const bool above = vc_sq - vc_sq * 0x1p-50 > hi_side + hi_side * 0x1p-50;
     const bool decreasing = c_up <= 0.0;
-    const FastGroundSpeed g_end = fast_ground_speed_branch_free((decreasing | below) ? m_lo : m_hi, c_up, V, v_sq);
-    const double global = V / std::sqrt(sin2_lo > 0.0 ? sin2_lo : 1.0);
-    const double global_up = global + global * 0x1p-50;
+    const double m_end = (decreasing | below) ? m_lo : m_hi;
     const bool at_end = below | above;
-    const double up = decreasing ? g_end.hi
-                                 : (sin2_lo <= 0.0 ? crude : std::min(at_end ? g_end.hi : global_up, crude));
-    const bool upper_ok = (decreasing | ((sin2_lo > 0.0) & at_end)) ? g_end.ok : true;
-
-    // fast_lower: both ends of the m-range when c > 0, m+ alone otherwise.
-    const FastGroundSpeed g_hi = fast_ground_speed_branch_free(m_hi, c_dn, V, v_sq);
-    const FastGroundSpeed g_lo = fast_ground_speed_branch_free(m_lo, c_dn, V, v_sq);
     const bool both_ends = (c_dn > 0.0) & (m_lo < m_hi);
+    const PairedGroundSpeeds p = paired_ground_speeds(m_end, c_up, m_hi, m_lo, c_dn, sin2_lo, V, v_sq);
+    const double global_up = p.global + p.global * 0x1p-50;
+    const double up = decreasing ? p.end.hi
+                                 : (sin2_lo <= 0.0 ? crude : std::min(at_end ? p.end.hi : global_up, crude));
+    const bool upper_ok = (decreasing | ((sin2_lo > 0.0) & at_end)) ? p.end.ok : true;
+    const FastGroundSpeed& g_hi = p.at_hi;
+    const FastGroundSpeed& g_lo = p.at_lo;
     const double low = both_ends ? std::min(g_hi.lo, g_lo.lo) : g_hi.lo;
     if (upper_ok & g_hi.ok & (!both_ends | g_lo.ok)) {
       GroundSpeedBounds out;

@@ -104,8 +104,7 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
   double* const leg_clearance = ws.leg_distance_.data();  // scratch: the plain clearance per leg
   bool seabed_short = false;
   if (may_skip) {
-    ev.route_.sample_first_derivative(ws.control_, ws.first_derivative_);
-    ev.route_.sample_second_derivative(ws.control_, ws.second_derivative_);
+    ev.route_.sample_derivatives(ws.control_, ws.first_derivative_, ws.second_derivative_);
     shape = evaluation_detail::shape_pass(pts, ws.first_derivative_, ws.second_derivative_, opt, purpose,
                                           [&](std::size_t, double amount) { violate(amount * opt.min_turning_radius_m); });
     shape_done = true;
@@ -267,8 +266,7 @@ PlainEvaluationResult PlainEvaluator::evaluate(std::span<const double> decision,
   out.danger_lo = danger_lo;
   out.danger_hi = danger_hi;
   if (!shape_done) {
-    ev.route_.sample_first_derivative(ws.control_, ws.first_derivative_);
-    ev.route_.sample_second_derivative(ws.control_, ws.second_derivative_);
+    ev.route_.sample_derivatives(ws.control_, ws.first_derivative_, ws.second_derivative_);
     shape = evaluation_detail::shape_pass(pts, ws.first_derivative_, ws.second_derivative_, opt, purpose,
                                           [&](std::size_t, double amount) { violate(amount * opt.min_turning_radius_m); });
   }

@@ -5,6 +5,10 @@
 
 #include "auvplan/geometry/fp_environment.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace auvplan {
 
 Expected<void> BSplineRouteOptions::validate() const {
@@ -96,14 +100,25 @@ void BSplineRoute::assemble_control_points(const Vec3& start, const Vec3& end, s
 }
 
 namespace {
+// sum_j w[j] p_j, evaluated left to right: ((w0 p0 + w1 p1) + w2 p2) + w3 p3 per coordinate. With
+// SSE2, x and y share a register: each lane's multiply and add is the correctly rounded IEEE-754
+// result, so the lanes are bit for bit the scalar expressions (the B-spline tests compare them).
 template <class Weights>
 void combine(std::span<const Vec3> control, std::size_t first, const Weights& w, Vec3& out) noexcept {
   const Vec3& p0 = control[first];
   const Vec3& p1 = control[first + 1];
   const Vec3& p2 = control[first + 2];
   const Vec3& p3 = control[first + 3];
+#if defined(__SSE2__)
+  __m128d xy = _mm_mul_pd(_mm_set1_pd(w[0]), _mm_loadu_pd(&p0.x));
+  xy = _mm_add_pd(xy, _mm_mul_pd(_mm_set1_pd(w[1]), _mm_loadu_pd(&p1.x)));
+  xy = _mm_add_pd(xy, _mm_mul_pd(_mm_set1_pd(w[2]), _mm_loadu_pd(&p2.x)));
+  xy = _mm_add_pd(xy, _mm_mul_pd(_mm_set1_pd(w[3]), _mm_loadu_pd(&p3.x)));
+  _mm_storeu_pd(&out.x, xy);
+#else
   out.x = w[0] * p0.x + w[1] * p1.x + w[2] * p2.x + w[3] * p3.x;
   out.y = w[0] * p0.y + w[1] * p1.y + w[2] * p2.y + w[3] * p3.y;
+#endif
   out.z = w[0] * p0.z + w[1] * p1.z + w[2] * p2.z + w[3] * p3.z;
 }
 }  // namespace
@@ -122,6 +137,15 @@ void BSplineRoute::sample_first_derivative(std::span<const Vec3> control, std::s
   const FpEnvironmentGuard guard;
   for (std::size_t s = 0; s < sample_basis_.size(); ++s) {
     combine(control, sample_basis_[s].first_control, sample_basis_[s].d1, derivative[s]);
+  }
+}
+
+void BSplineRoute::sample_derivatives(std::span<const Vec3> control, std::span<Vec3> first,
+                                      std::span<Vec3> second) const noexcept {
+  const FpEnvironmentGuard guard;
+  for (std::size_t s = 0; s < sample_basis_.size(); ++s) {
+    combine(control, sample_basis_[s].first_control, sample_basis_[s].d1, first[s]);
+    combine(control, sample_basis_[s].first_control, sample_basis_[s].d2, second[s]);
   }
 }
 

@@ -122,6 +122,45 @@ TEST(BSplineRoute, TabulatedDerivativesMatchFiniteDifferences) {
   }
 }
 
+// The tabulated samples are the weighted sums of the control points evaluated left to right, bit
+// for bit (the evaluator's SSE2 pairing of x and y must not change a single rounding), and the
+// fused derivative pass gives exactly what the two separate passes give.
+TEST(BSplineRoute, SamplesAreTheLeftToRightWeightedSumsAndTheFusedDerivativesMatch) {
+  const std::uint64_t seed = auvplan::testing::test_seed("BSplineRoute.LeftToRightSums");
+  RandomStream rs(seed);
+  for (std::size_t free : {1u, 4u, 7u}) {
+    auto route = BSplineRoute::create({free, 101});
+    ASSERT_TRUE(route);
+    for (int trial = 0; trial < 20; ++trial) {
+      const auto f = random_free(rs, free);
+      std::vector<Vec3> control(route->control_point_count());
+      route->assemble_control_points({rs.uniform(0, 4e5), rs.uniform(0, 4e5), -10}, {4e5, 4e5, -20}, f, control);
+      std::vector<Vec3> pts(101), d1(101), d2(101), f1(101), f2(101);
+      route->sample(control, pts);
+      for (std::size_t k = 1; k + 1 < pts.size(); ++k) {
+        const double u = route->sample_parameters()[k];
+        double x = 0.0, y = 0.0, z = 0.0;
+        for (std::size_t i = 0; i < control.size(); ++i) {
+          const double w = route->basis(i, u);
+          x = x + w * control[i].x;
+          y = y + w * control[i].y;
+          z = z + w * control[i].z;
+        }
+        ASSERT_EQ(pts[k].x, x) << "seed " << seed << " free " << free << " sample " << k;
+        ASSERT_EQ(pts[k].y, y) << "seed " << seed << " free " << free << " sample " << k;
+        ASSERT_EQ(pts[k].z, z) << "seed " << seed << " free " << free << " sample " << k;
+      }
+      route->sample_first_derivative(control, d1);
+      route->sample_second_derivative(control, d2);
+      route->sample_derivatives(control, f1, f2);
+      for (std::size_t k = 0; k < d1.size(); ++k) {
+        ASSERT_EQ(f1[k], d1[k]) << "seed " << seed << " sample " << k;
+        ASSERT_EQ(f2[k], d2[k]) << "seed " << seed << " sample " << k;
+      }
+    }
+  }
+}
+
 TEST(DecisionFrame, BoundsStartAtZeroAndMappingRoundTrips) {
   DecisionFrame frame(-1000, 2000, -1600, 5000, 9000, 0, 4);
   const auto lb = frame.lower_bounds();

@@ -130,6 +130,7 @@ class EvaluatorWorkspace {
   // there so that the list and the CV are those of the usual order.
   std::vector<ConstraintViolation> deferred_;
   std::vector<unsigned char> leg_outside_bathymetry_;  // pass 1's verdict, recorded in leg order
+  std::vector<std::size_t> leg_seabed_cells_;  // pass 1's cell ranges i0, i1, j0, j1 per leg over the grid
   EvaluationResult result_;
 };
 
@@ -236,6 +237,10 @@ class Evaluator {
   // Enclosures of the seabed's node coordinates, lo and hi interleaved (empty without a height
   // field): the seabed pass's rigorous "over the grid" test reads them instead of recomputing.
   std::vector<double> seabed_node_x_m_, seabed_node_y_m_;
+  // Per seabed cell (i, j), row-major over the nx - 1 by ny - 1 cells: the highest and the lowest
+  // of its four nodes, interleaved (empty without a height field). Pass 1's node bound over a leg's
+  // cells reads one pair per cell instead of every node (the same extremes, exactly).
+  std::vector<double> seabed_cell_extremes_m_;
   double departure_earliest_s_ = 0.0;
   double departure_window_s_ = 0.0;
 };

@@ -48,6 +48,8 @@ class BSplineRoute {
   void sample(std::span<const Vec3> control, std::span<Vec3> points) const noexcept;
   void sample_first_derivative(std::span<const Vec3> control, std::span<Vec3> derivative) const noexcept;
   void sample_second_derivative(std::span<const Vec3> control, std::span<Vec3> derivative) const noexcept;
+  // Both derivatives in one pass (the same values as the two calls above).
+  void sample_derivatives(std::span<const Vec3> control, std::span<Vec3> first, std::span<Vec3> second) const noexcept;
 
   // C(u) for any u in [0, 1] by de Boor's algorithm (algorithms.md section 4); u = 1 gives E.
   [[nodiscard]] Vec3 evaluate(std::span<const Vec3> control, double u) const noexcept;
