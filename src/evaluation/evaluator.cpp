@@ -788,7 +788,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
         cell_count = 0;
       };
       auto add_piece = [&](const std::ptrdiff_t* lo3, const std::ptrdiff_t* hi3, double shrunk_a, double shrunk_b,
-                           double ext_a, double ext_b, bool lower_too) {
+                           double ext_a, double ext_b, bool lower_too) __attribute__((always_inline)) {
         const auto extent = [&](int a) { return static_cast<std::size_t>(hi3[a] - lo3[a] + 1); };
         const std::size_t volume = extent(0) * extent(1) * extent(2);
         const EvaluatorWorkspace::QueuedPiece piece{shrunk_a, shrunk_b, ext_a, ext_b, cell_count, volume, lower_too};
@@ -840,7 +840,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       const std::ptrdiff_t side[3] = {axes[0].both_sides ? 1 : 0, axes[1].both_sides ? 1 : 0,
                                       axes[2].both_sides ? 1 : 0};
       // The walk over the leg's pieces with the boxes of `span` (docs/evaluator.md "Cell coverage").
-      auto walk = [&]() {
+      auto walk = [&]() __attribute__((always_inline)) {
         leg_lo = 0.0;
         leg_hi = 0.0;
         impassable = false;
@@ -884,8 +884,62 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
         add_piece(cell, hi3, prev_hi, 1.0, prev_lo, 1.0, true);
         flush();
       };
+      // The usual leg: no end point on an interior edge, and every crossing parameter range apart
+      // from the next (all groups of the walk single crossings), so that its pieces are single
+      // cells, one after each crossing. Bounded cell by cell as the walk reaches it, without the
+      // queue: the same cells, pieces and operations in the same order as walk()
+      // (OrderedLegFastPath.* compares every record). Most legs are such legs; the queue's benefit
+      // (bounds that do not wait on the walk's branches) does not make up for its own cost here.
+      bool ordered = options_.ordered_leg_fast_path && side[0] == 0 && side[1] == 0 && side[2] == 0;
+      for (std::size_t n = 0; ordered && n + 1 < nc; ++n) ordered = crossing[n + 1].lo > crossing[n].hi;
+      auto walk_ordered = [&]() __attribute__((always_inline)) {
+        leg_lo = 0.0;
+        leg_hi = 0.0;
+        impassable = false;
+        invalid = false;
+        rec.pieces = 0;
+        const std::ptrdiff_t stride[3] = {1, static_cast<std::ptrdiff_t>(xe.size() - 1),
+                                          static_cast<std::ptrdiff_t>((xe.size() - 1) * (ye.size() - 1))};
+        std::ptrdiff_t cell_index = static_cast<std::ptrdiff_t>(currents_.index(
+            static_cast<std::size_t>(axes[0].start), static_cast<std::size_t>(axes[1].start),
+            static_cast<std::size_t>(axes[2].start)));
+        double shrunk_a = 0.0;
+        double ext_a = 0.0;
+        for (std::size_t n = 0; n <= nc; ++n) {
+          const double shrunk_b = n < nc ? crossing[n].lo : 1.0;
+          const double ext_b = n < nc ? crossing[n].hi : 1.0;
+          const auto c = static_cast<std::size_t>(cell_index);
+          const CurrentBoxTrig& cell = time_varying ? currents_.trig_over(c, span, scratch) : currents_.trig(c);
+          PieceExtremes x;
+          if (!cell.valid) {
+            invalid = true;
+          } else {
+            x.any_valid = true;
+            const GroundSpeedBounds g = evaluation_detail::ground_speed_bounds_fast_first(lf, cell, V, v_sq);
+            x.g_max = std::max(x.g_max, g.max_upper_mps);
+            if (g.all_passable) {
+              x.g_min = std::min(x.g_min, g.min_lower_mps);
+            } else {
+              x.all_passable = false;
+            }
+          }
+          finish_piece(EvaluatorWorkspace::QueuedPiece{shrunk_a, shrunk_b, ext_a, ext_b, 0, 1, true}, x);
+          if (n < nc) {
+            cell_index += crossing[n].step * stride[crossing[n].axis];
+            shrunk_a = crossing[n].hi;
+            ext_a = crossing[n].lo;
+          }
+        }
+      };
+      auto walk_leg = [&]() __attribute__((always_inline)) {
+        if (ordered) {
+          walk_ordered();
+        } else {
+          walk();
+        }
+      };
       if (!time_varying) {
-        walk();
+        walk_leg();
       } else {
         // Time-varying currents (docs/evaluator.md "Time-varying currents"): the leg is entered
         // during `entry` and left by entry.hi + T+_leg; its boxes are the hulls over the snapshots
@@ -897,7 +951,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
         span = currents_.snapshots_over(entry);
         const std::size_t last_snapshot = currents_.snapshot_count() - 1;
         for (;;) {
-          walk();
+          walk_leg();
           if (!(leg_hi < kInf)) {
             if (span.last == last_snapshot) break;
             span.last = last_snapshot;

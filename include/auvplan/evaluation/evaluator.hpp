@@ -62,6 +62,11 @@ struct EvaluatorOptions {
   // A search evaluation of an infeasible route leaves the objectives out (see EvaluationPurpose).
   // false: it computes them as a report does (tests compare the two).
   bool search_skips_infeasible_objectives = true;
+  // A leg whose cell crossings can all be ordered (and no end point on an interior edge) is bounded
+  // cell by cell as the walk reaches it, without the general walk's queue (docs/evaluator.md
+  // section 10, session 6): bit for bit the same result. false: every leg takes the general walk
+  // (tests compare the two).
+  bool ordered_leg_fast_path = true;
   // Departure time, seconds since 1970-01-01T00:00:00Z (docs/evaluator.md "Departure time").
   // Absent earliest: the current grid's first snapshot time. latest > earliest makes the departure a
   // decision variable: the decision vector gets one more, last, entry, the departure offset in
