@@ -757,7 +757,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
         }
       };
       // The piece's share of the leg's time bounds.
-      auto finish_piece = [&](const EvaluatorWorkspace::QueuedPiece& piece, const PieceExtremes& x) {
+      auto finish_piece = [&](const EvaluatorWorkspace::QueuedPiece& piece, const PieceExtremes& x) __attribute__((always_inline)) {
         ++rec.pieces;
         if (piece.lower_too && x.any_valid) {
           // The lower end of Interval(b) - Interval(a), written out (a, b in [0, 1]).

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/random/random_stream.hpp"
 #include "auvplan/route/bspline_route.hpp"
 #include "support/test_seed.hpp"
@@ -137,6 +138,9 @@ TEST(BSplineRoute, SamplesAreTheLeftToRightWeightedSumsAndTheFusedDerivativesMat
       route->assemble_control_points({rs.uniform(0, 4e5), rs.uniform(0, 4e5), -10}, {4e5, 4e5, -20}, f, control);
       std::vector<Vec3> pts(101), d1(101), d2(101), f1(101), f2(101);
       route->sample(control, pts);
+      // The expected sums in the kernel's environment (round to nearest, no FTZ/DAZ), as the
+      // route computes them, whatever the test process's environment (AUVPLAN_HOSTILE_FP).
+      const FpEnvironmentGuard guard;
       for (std::size_t k = 1; k + 1 < pts.size(); ++k) {
         const double u = route->sample_parameters()[k];
         double x = 0.0, y = 0.0, z = 0.0;
