@@ -431,6 +431,10 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   // margin's verdict early (below); a report runs it in the leg loop, while the leg's points are at
   // hand. A leg not over the grid is recorded in the leg loop, in leg order, either way.
   const bool search = purpose == EvaluationPurpose::search;
+  // The first leg of the lowest cheap lower bound, for the report's first walk (pass 2), kept as
+  // pass 1 meets the legs in their order.
+  std::size_t cheap_lowest_leg = ns;
+  double cheap_lowest_lo = kInf;
   auto seabed_pass1 = [&](std::size_t leg) {
     const Vec3& p = pts[leg];
     const Vec3& q = pts[leg + 1];
@@ -478,6 +482,10 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
         rec.clearance_m = Interval(round_down(z_low - highest), round_up(z_low - lowest));
         ws.needs_exact_clearance_[leg] = 1;
         cheap_upper = std::min(cheap_upper, rec.clearance_m.hi());
+        if (cheap_lowest_leg == ns || rec.clearance_m.lo() < cheap_lowest_lo) {
+          cheap_lowest_leg = leg;
+          cheap_lowest_lo = rec.clearance_m.lo();
+        }
       }
     }
   };
@@ -517,12 +525,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       return true;
     };
     if (!search) {
-      std::size_t lowest = ns;
-      for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
-        if (ws.needs_exact_clearance_[leg] != 0 && (lowest == ns || ws.legs_[leg].clearance_m.lo() < ws.legs_[lowest].clearance_m.lo())) {
-          lowest = leg;
-        }
-      }
+      const std::size_t lowest = cheap_lowest_leg;
       if (lowest != ns && ws.legs_[lowest].clearance_m.lo() < std::max(margin, known_hi)) {
         // walked already; a refused walk is retried (and recorded) in leg order below
         if (walk(lowest)) ws.needs_exact_clearance_[lowest] = 2;
