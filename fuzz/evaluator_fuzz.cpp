@@ -6,7 +6,9 @@
 // (FTZ/DAZ, any rounding mode): no crash, no UB; every interval well-formed (lo <= hi, no NaN); danger in
 // [0, 1]; CV >= 0 and CV == 0 iff feasible; feasible => finite T+; a non-finite decision is
 // infeasible; the search purpose gives the report's verdict and, for a feasible route, its
-// objectives (an infeasible one's left out: docs/evaluator.md section 5); and for one realisation sampled from the input (alternately uniform and extreme),
+// objectives (an infeasible one's left out: docs/evaluator.md section 5); a twin evaluator whose
+// legs all take the general walk gives the same report bit for bit; and for one realisation
+// sampled from the input (alternately uniform and extreme),
 // the realised time and danger lie inside the reported intervals (the rigour contract, design.md
 // section 3; tolerances as tests/support/evaluator_enclosure.hpp: the plain-double oracle's own
 // rounding).
@@ -23,16 +25,26 @@
 
 namespace {
 
-const auvplan::Evaluator& evaluator() {
-  static const auvplan::Evaluator instance = [] {
+// The evaluator, and a twin of it on the same environment whose legs all take the general walk
+// (EvaluatorOptions::ordered_leg_fast_path off), built once.
+struct Evaluators {
+  auvplan::Evaluator fast;
+  auvplan::Evaluator general;
+};
+
+const Evaluators& evaluators() {
+  static const Evaluators instance = [] {
     auto scenario = auvplan::builtin_scenario("paper-map1");
     if (!scenario) std::abort();
     auto environment = auvplan::build_environment(*scenario);
     if (!environment) std::abort();
     auto shared = std::make_shared<const auvplan::Environment>(std::move(*environment));
-    auto ev = auvplan::Evaluator::create(shared, auvplan::evaluator_options_for(*scenario));
-    if (!ev) std::abort();
-    return std::move(*ev);
+    auvplan::EvaluatorOptions options = auvplan::evaluator_options_for(*scenario);
+    auto ev = auvplan::Evaluator::create(shared, options);
+    options.ordered_leg_fast_path = false;
+    auto general = auvplan::Evaluator::create(shared, options);
+    if (!ev || !general) std::abort();
+    return Evaluators{std::move(*ev), std::move(*general)};
   }();
   return instance;
 }
@@ -45,7 +57,7 @@ bool well_formed(const auvplan::Interval& x) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace auvplan;
-  const Evaluator& ev = evaluator();
+  const Evaluator& ev = evaluators().fast;
   static auto workspace = ev.make_workspace();
   fuzzing::FuzzInput in(data, size);
   const auto upper = ev.frame().upper_bounds();
@@ -90,6 +102,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } else {
       AUVPLAN_FUZZ_CHECK(s.time_s.contains(r.time_s) && s.danger.contains(r.danger));
     }
+  }
+  {
+    // The general walk for every leg gives bit for bit the same report (docs/evaluator.md §10,
+    // session 6: the ordered-leg fast path).
+    static auto general_workspace = evaluators().general.make_workspace();
+    const EvaluationResult& g = [&]() -> const EvaluationResult& {
+      const fuzzing::HostileFpScope hostile(fuzzing::last_byte(data, size));
+      return evaluators().general.evaluate(decision, general_workspace);
+    }();
+    AUVPLAN_FUZZ_CHECK(g.time_s == r.time_s && g.danger == r.danger && g.length_m == r.length_m);
+    AUVPLAN_FUZZ_CHECK(g.min_clearance_m == r.min_clearance_m && g.violation_count == r.violation_count);
+    AUVPLAN_FUZZ_CHECK(g.constraint_violation == r.constraint_violation && g.feasibility == r.feasibility);
   }
   if (!finite) {
     AUVPLAN_FUZZ_CHECK(!r.feasible());
