@@ -842,13 +842,17 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
 
       const std::ptrdiff_t side[3] = {axes[0].both_sides ? 1 : 0, axes[1].both_sides ? 1 : 0,
                                       axes[2].both_sides ? 1 : 0};
-      // The walk over the leg's pieces with the boxes of `span` (docs/evaluator.md "Cell coverage").
-      auto walk = [&]() __attribute__((always_inline)) {
+      // Each walk of the leg (repeated as a time-varying span widens) starts from nothing.
+      auto start_walk = [&]() __attribute__((always_inline)) {
         leg_lo = 0.0;
         leg_hi = 0.0;
         impassable = false;
         invalid = false;
         rec.pieces = 0;
+      };
+      // The walk over the leg's pieces with the boxes of `span` (docs/evaluator.md "Cell coverage").
+      auto walk = [&]() __attribute__((always_inline)) {
+        start_walk();
         std::ptrdiff_t cell[3] = {axes[0].start, axes[1].start, axes[2].start};
         double prev_lo = 0.0;
         double prev_hi = 0.0;
@@ -896,11 +900,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       bool ordered = options_.ordered_leg_fast_path && side[0] == 0 && side[1] == 0 && side[2] == 0;
       for (std::size_t n = 0; ordered && n + 1 < nc; ++n) ordered = crossing[n + 1].lo > crossing[n].hi;
       auto walk_ordered = [&]() __attribute__((always_inline)) {
-        leg_lo = 0.0;
-        leg_hi = 0.0;
-        impassable = false;
-        invalid = false;
-        rec.pieces = 0;
+        start_walk();
         const std::ptrdiff_t stride[3] = {1, static_cast<std::ptrdiff_t>(xe.size() - 1),
                                           static_cast<std::ptrdiff_t>((xe.size() - 1) * (ye.size() - 1))};
         std::ptrdiff_t cell_index = static_cast<std::ptrdiff_t>(currents_.index(
