@@ -970,7 +970,11 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       if (impassable) record(r, ConstraintKind::impassable_leg, leg, 1.0);
     }
     rec.time_s = Interval(leg_lo, leg_hi);
-    time_lo = round_down(time_lo + leg_lo);
+    // The route's time is never negative: legs that add nothing to T- (off the current grid,
+    // skipped) would otherwise take the outward-rounded sum a DBL_MIN below zero each (the fuzz
+    // harness saw T- = -2.2e-306). Clamping at 0 keeps the enclosure and changes no sum that is
+    // positive.
+    time_lo = std::max(0.0, round_down(time_lo + leg_lo));
     time_hi = round_up(time_hi + leg_hi);
 
     // Pass 1 of the seabed clearance (before this loop for a search); its verdict "not over the

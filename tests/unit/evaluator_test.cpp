@@ -10,6 +10,8 @@
 #include <xmmintrin.h>
 #endif
 
+#include "auvplan/environment/builtin_scenarios.hpp"
+#include "auvplan/environment/environment_builder.hpp"
 #include "auvplan/evaluation/evaluator.hpp"
 #include "auvplan/geometry/height_field.hpp"
 #include "evaluation/shape_checks.hpp"
@@ -125,6 +127,43 @@ TEST(Evaluator, DeterministicLimitCollapsesToTheNominalTimeAndDanger) {
     EXPECT_NEAR(r.danger.hi(), v.danger, 1e-12) << n;
   }
   EXPECT_GT(finite, 50);
+}
+
+// A route whose first legs leave the current grid contributes nothing to T- there; the outward
+// rounding of the running sum must not take T- (or an arrival window's lower end) below zero. The
+// evaluator fuzz harness found T- = -2.2e-306 on such a route (session 6): a hundred round_down
+// steps of 0 + 0, each DBL_MIN lower. Decisions 5 % outside the decision box on one axis, as the
+// harness draws them, for every free point, then only for the first; on Map 1 (whose current grid
+// ends at the region's edges, like the harness's) and on the synthetic map.
+TEST(Evaluator, TimeLowerBoundsStayNonNegativeWhenLegsLeaveTheCurrentGrid) {
+  auto sc = builtin_scenario("paper-map1");
+  ASSERT_TRUE(sc) << sc.error().describe();
+  auto map1 = build_environment(*sc);
+  ASSERT_TRUE(map1) << map1.error().describe();
+  for (const auto& env : {std::shared_ptr<const Environment>(testing::make_synthetic_environment()),
+                          std::make_shared<const Environment>(std::move(*map1))}) {
+  auto ev = Evaluator::create(env, {});
+  ASSERT_TRUE(ev);
+  auto ws = ev->make_workspace();
+  const auto ub = ev->frame().upper_bounds();
+  for (const std::size_t outside_points : {ev->route().free_point_count(), std::size_t{1}}) {
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      std::vector<double> d(ub.size());
+      for (std::size_t i = 0; i < d.size(); ++i) d[i] = 0.5 * ub[i];
+      // x and y before the box's lower edge, z above the surface (the box's upper edge).
+      for (std::size_t k = 0; k < outside_points; ++k) d[3 * k + axis] = (axis == 2 ? 1.05 : -0.05) * ub[3 * k + axis];
+      for (const EvaluationPurpose purpose : {EvaluationPurpose::report, EvaluationPurpose::search}) {
+        const EvaluationResult& r = ev->evaluate(d, ws, purpose);
+        EXPECT_FALSE(r.feasible());
+        EXPECT_GE(r.time_s.lo(), 0.0) << "axis " << axis << " points " << outside_points;
+        for (const LegRecord& leg : ws.legs()) {
+          EXPECT_GE(leg.arrival_s.lo(), 0.0) << "axis " << axis << " points " << outside_points;
+          EXPECT_GE(leg.time_s.lo(), 0.0) << "axis " << axis << " points " << outside_points;
+        }
+      }
+    }
+  }
+  }
 }
 
 TEST(Evaluator, ResultsDoNotDependOnTheCallersRoundingModeOrFlushToZero) {
