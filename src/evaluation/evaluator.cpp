@@ -969,6 +969,9 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       if (invalid) record(r, ConstraintKind::invalid_current_cell, leg, 1.0);
       if (impassable) record(r, ConstraintKind::impassable_leg, leg, 1.0);
     }
+    // Likewise a leg's own T-: a piece whose length product underflows to 0 (a leg of a few
+    // hundred ulps, interval frame) rounds down to -DBL_MIN.
+    leg_lo = std::max(0.0, leg_lo);
     rec.time_s = Interval(leg_lo, leg_hi);
     // The route's time is never negative: legs that add nothing to T- (off the current grid,
     // skipped) would otherwise take the outward-rounded sum a DBL_MIN below zero each (the fuzz
