@@ -1078,9 +1078,9 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       }
       order[at] = b;
     }
-    std::fill(ws.leg_distance_.begin(), ws.leg_distance_.end(), kInf);
     double best_sq = kInf;
-    for (std::size_t n = 0; n < blocks; ++n) {
+    std::size_t visited = 0;  // blocks order[0, visited) have their legs' distances
+    for (std::size_t n = 0; n < blocks; ++n, visited = n) {
       const std::size_t b = order[n];
       if (block_distance[b] > reach + tol) break;
       if (best_sq < kInf && block_distance[b] > std::sqrt(best_sq) + 3.0 * tol) break;
@@ -1100,11 +1100,17 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
     double near_lo = kInf;
     double near_hi = kInf;
     const Ball ball{o, hz.uncertainty_radius_m};
-    for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
-      if (ws.leg_distance_[leg] > candidate_sq) continue;
-      const Interval range = segment_ball_distance_range(guard, Segment3{pts[leg], pts[leg + 1]}, ball);
-      near_lo = std::min(near_lo, range.lo());
-      near_hi = std::min(near_hi, range.hi());
+    // The candidates lie in the visited blocks (the others' legs are beyond the limit, as above);
+    // the minima do not depend on the order in which the candidates are met.
+    for (std::size_t n = 0; n < visited; ++n) {
+      const std::size_t first = order[n] * kDangerBlockLegs;
+      const std::size_t end = std::min(ns - 1, first + kDangerBlockLegs);
+      for (std::size_t leg = first; leg < end; ++leg) {
+        if (ws.leg_distance_[leg] > candidate_sq) continue;
+        const Interval range = segment_ball_distance_range(guard, Segment3{pts[leg], pts[leg + 1]}, ball);
+        near_lo = std::min(near_lo, range.lo());
+        near_hi = std::min(near_hi, range.hi());
+      }
     }
     danger_hi = std::max(danger_hi, evaluation_detail::danger_upper(near_lo, hz.l_min_m, hz.l_max_m));
     danger_lo = std::max(danger_lo, evaluation_detail::danger_lower(near_hi, hz.l_min_m, hz.l_max_m));
