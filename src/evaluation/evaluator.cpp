@@ -555,16 +555,14 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
           const Vec3& q = pts[leg + 1];
           const std::size_t* range = &ws.leg_seabed_cells_[4 * leg];
           const std::size_t i0 = range[0], i1 = range[1], j0 = range[2], j1 = range[3];
-          {
-            const evaluation_detail::PlaneClearanceBound planes = evaluation_detail::plane_clearance_bound(
-                seabed, env.seabed->exact_node_differences(), p, q, i0, i1, j0, j1);
-            const double slack = evaluation_detail::plane_bound_slack_m(p.z, q.z, planes.lo);
-            rec.clearance_m = Interval(std::max(rec.clearance_m.lo(), round_down(planes.lo - slack)),
-                                       std::min(rec.clearance_m.hi(), round_up(planes.hi + slack)));
-            // The widened upper bound is at least the kernel's (the slack's guarantee), so it may
-            // lower the threshold as a walk's upper bound does.
-            if (!search) known_hi = std::min(known_hi, rec.clearance_m.hi());
-          }
+          const evaluation_detail::PlaneClearanceBound planes = evaluation_detail::plane_clearance_bound(
+              seabed, env.seabed->exact_node_differences(), p, q, i0, i1, j0, j1);
+          const double slack = evaluation_detail::plane_bound_slack_m(p.z, q.z, planes.lo);
+          rec.clearance_m = Interval(std::max(rec.clearance_m.lo(), round_down(planes.lo - slack)),
+                                     std::min(rec.clearance_m.hi(), round_up(planes.hi + slack)));
+          // The widened upper bound is at least the kernel's (the slack's guarantee), so it may
+          // lower the threshold as a walk's upper bound does.
+          if (!search) known_hi = std::min(known_hi, rec.clearance_m.hi());
         }
         if (!search) skip_above = std::max(margin, known_hi);
         const bool certainly_short = search && rec.clearance_m.hi() < margin;

@@ -166,6 +166,28 @@ TEST(Evaluator, TimeLowerBoundsStayNonNegativeWhenLegsLeaveTheCurrentGrid) {
   }
 }
 
+// A route a few subnormals long at the region's corner: each leg's length is far below DBL_MIN,
+// so every piece's T- term rounds down from a subnormal to below zero; each leg's T- must still be
+// at least zero (session 6).
+TEST(Evaluator, TimeLowerBoundsStayNonNegativeOnLegsShorterThanTheSmallestNormalDouble) {
+  auto env = testing::make_synthetic_environment();
+  env->start = {0.0, 0.0, -50.0};
+  env->end = {4e-310, 0.0, -50.0};
+  auto ev = Evaluator::create(env, {});
+  ASSERT_TRUE(ev) << ev.error().describe();
+  auto ws = ev->make_workspace();
+  const std::vector<Vec3> free(ev->route().free_point_count(), Vec3{2e-310, 0.0, -50.0});
+  const EvaluationResult& r = ev->evaluate_free_points(free, ws);
+  std::size_t moving = 0;
+  for (const LegRecord& leg : ws.legs()) {
+    moving += leg.pieces > 0 ? 1 : 0;
+    EXPECT_GE(leg.time_s.lo(), 0.0);
+    EXPECT_GE(leg.arrival_s.lo(), 0.0);
+  }
+  EXPECT_GT(moving, 0u);  // some legs were bounded, not skipped as points
+  EXPECT_GE(r.time_s.lo(), 0.0);
+}
+
 TEST(Evaluator, ResultsDoNotDependOnTheCallersRoundingModeOrFlushToZero) {
   auto env = testing::make_synthetic_environment();
   auto ev = Evaluator::create(env, {});
