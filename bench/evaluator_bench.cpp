@@ -48,7 +48,7 @@ struct Fixture {
   std::shared_ptr<Environment> env;
   Evaluator evaluator;
   std::vector<std::vector<double>> decisions;
-  std::vector<std::vector<double>> feasible_decisions;  // the feasible ones (mode 2), filled on first use
+  std::vector<std::vector<double>> feasible_decisions;  // the feasible ones (modes 2, 3), filled on first use
 };
 
 // The fixture, or nullptr with the reason printed once (only the real-data one can be missing).
@@ -139,14 +139,16 @@ Fixture* fixture_or_skip(benchmark::State& state) {
 // Second argument: 0 = full evaluation (with the smoothness P1, P2), 1 = as the optimiser's
 // PathProblem evaluates during the search (EvaluationPurpose::search), 2 = the search over the
 // feasible routes of the set only (a search skips most of an infeasible route's work,
-// docs/evaluator.md §5, so modes 1 and 2 differ by the set's infeasible share).
+// docs/evaluator.md §5, so modes 1 and 2 differ by the set's infeasible share), 3 = the full
+// evaluation of the feasible routes only (what a plan's chosen route costs; an infeasible route's
+// report lists every violation and costs more).
 EvaluationPurpose evaluation_purpose(const benchmark::State& state) {
-  return state.range(1) == 0 ? EvaluationPurpose::report : EvaluationPurpose::search;
+  return state.range(1) == 0 || state.range(1) == 3 ? EvaluationPurpose::report : EvaluationPurpose::search;
 }
 
 // The route set of the benchmark's mode, or nullptr (skipped) when mode 2 finds no feasible route.
 const std::vector<std::vector<double>>* route_set(benchmark::State& state, Fixture& f) {
-  if (state.range(1) != 2) return &f.decisions;
+  if (state.range(1) != 2 && state.range(1) != 3) return &f.decisions;
   if (f.feasible_decisions.empty()) {
     auto ws = f.evaluator.make_workspace();
     for (const auto& d : f.decisions) {
@@ -225,8 +227,8 @@ void BM_RealisationEvaluation(benchmark::State& state) {
 // Arg: hazards on the synthetic 40 x 40 map (fill-mask seabed); 0 = the built-in Map 1 (height
 // field); 2 = the real Paria scenario (needs AUVPLAN_SHARED_DATA_DIR; aborts with the loader's
 // message when the data is absent).
-BENCHMARK(BM_RigorousEvaluation)->ArgsProduct({{5, 10, 0, 2}, {0, 1, 2}})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PlainEvaluation)->ArgsProduct({{5, 10, 0, 2}, {0, 1, 2}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RigorousEvaluation)->ArgsProduct({{5, 10, 0, 2}, {0, 1, 2, 3}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlainEvaluation)->ArgsProduct({{5, 10, 0, 2}, {0, 1, 2, 3}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RealisationEvaluation)->Arg(10)->Unit(benchmark::kMicrosecond);
 // Arg 1000 + h: the synthetic map with 5 hazards and time-varying currents, snapshots every h hours
 // (24: daily files as in Paria; 6: 6-hourly). Compared with Arg 5 (the same map, one snapshot).
@@ -243,7 +245,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
   }
   void print_ratios() const {
-    for (const char* mode : {"0", "1", "2"}) {
+    for (const char* mode : {"0", "1", "2", "3"}) {
       for (const char* arg : {"5", "10", "0", "2"}) {
         const std::string key = std::string(arg) + "/" + mode;
         const auto r = times_.find("BM_RigorousEvaluation/" + key);
@@ -252,7 +254,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
           const std::string a(arg);
           const std::string name = a == "0" ? "builtin-map1" : a == "2" ? "real-paria" : "synthetic-hazards=" + a;
           std::printf("%s %s rigorous_cpu_us=%.3f plain_cpu_us=%.3f ratio=%.3f\n", name.c_str(),
-                      std::string(mode) == "0" ? "full  " : (std::string(mode) == "1" ? "search" : "search-feasible"),
+                      std::string(mode) == "0"   ? "full  "
+                      : std::string(mode) == "1" ? "search"
+                      : std::string(mode) == "2" ? "search-feasible"
+                                                 : "full-feasible",
                       r->second, p->second, r->second / p->second);
         }
       }
