@@ -1,5 +1,7 @@
 // `auvplan certify ROUTE.json [SCENARIO] [--hull-radius M] [--out DIR]`: certifies the route's
-// whole continuous B-spline (docs/certification.md) and writes DIR/certificate.json atomically.
+// whole continuous B-spline (docs/certification.md) and writes DIR/certificate.json atomically
+// (DIR defaults to the current directory, not to the folder of ROUTE.json: a plan's folder holds the
+// plan's own certificate.json, which certifying another route there would replace).
 // Exit code 0 when every property is Proven, 4 (kExitInfeasible) when one is Refuted or Unknown.
 #include "cli/certify_command.hpp"
 
@@ -16,6 +18,7 @@
 #include "auvplan/output/atomic_file.hpp"
 #include "auvplan/output/sha256.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_directory.hpp"
 #include "cli/route_file.hpp"
 
 namespace auvplan::cli {
@@ -26,7 +29,8 @@ void add_certify_options(CLI::App& command, CertifyArguments& args) {
   command.add_option("--route", args.route_id, "With a result.json: the route id (default: the chosen one)");
   command.add_option("--hull-radius", args.hull_radius_m, "Hull radius (m) for the Euclidean seabed clearance")
       ->check(CLI::NonNegativeNumber);
-  command.add_option("--out", args.out_dir, "Directory for certificate.json (default: .)");
+  command.add_option("--out", args.out_dir, "Directory for certificate.json (default: .)")
+      ->check(reject_empty_path);
   command.add_option("--max-depth", args.max_depth, "Maximum subdivision depth per span (<= 20)")
       ->check(CLI::Range(0u, 20u));
   command.add_option("--max-boxes", args.max_boxes, "Budget of sub-span boxes over the whole route")
@@ -54,6 +58,10 @@ int run_certify(const CertifyArguments& args) {
   if (!frame) return report(frame.error());
   std::vector<Vec3> free_local;
   for (const GeoPoint& g : *free_geo) free_local.push_back(frame->to_local(g));
+  // Every input is read and valid: an unusable --out is reported now, before the certification,
+  // not after it (and a bad input creates no directory).
+  const std::filesystem::path out_dir(args.out_dir);
+  if (auto usable = prepare_output_directory(out_dir); !usable) return report(usable.error());
   auto cert = certifier->certify_free_points(free_local);
   if (!cert) return report(cert.error());
 
@@ -68,8 +76,7 @@ int run_certify(const CertifyArguments& args) {
   if (!scenario_hash) return report(scenario_hash.error());
   inputs.scenario_sha256 = *scenario_hash;
 
-  if (auto ok = ensure_directory(args.out_dir); !ok) return report(ok.error());
-  const std::filesystem::path out = std::filesystem::path(args.out_dir) / "certificate.json";
+  const std::filesystem::path out = out_dir / "certificate.json";
   if (auto ok = write_file_atomically(out, certificate_json(*cert, options, inputs)); !ok) return report(ok.error());
 
   std::printf("certificate of %s on %s: %s\n", args.route.c_str(), scenario->name.c_str(),

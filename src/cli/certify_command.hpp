@@ -10,7 +10,7 @@ struct CertifyArguments {
   std::string scenario;  // empty: the embedded default
   std::string route_id;  // with a result.json: which route (default: the chosen one)
   double hull_radius_m = 0.0;
-  std::string out_dir = ".";
+  std::string out_dir = ".";  // not the route's folder: a plan's own certificate.json is there
   unsigned max_depth = 14;
   std::size_t max_boxes = 1u << 16;
 };

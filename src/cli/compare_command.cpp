@@ -8,6 +8,7 @@
 #include "auvplan/output/atomic_file.hpp"
 #include "auvplan/robustness/strategy_comparison.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_directory.hpp"
 
 namespace auvplan::cli {
 
@@ -18,13 +19,16 @@ void add_compare_options(CLI::App& command, CompareArguments& args) {
   command.add_option("--iterations", args.iterations, "Iterations T (default 600)")->check(CLI::Range(1, 10000000));
   command.add_option("--samples", args.samples, "Realisations per chosen route (default 1000, 0: none)");
   command.add_option("--threads", args.threads, "Threads (results do not depend on it)");
-  command.add_option("--out", args.out, "Output directory (default .)");
+  command.add_option("--out", args.out, "Output directory (default auvplan-compare-out)")->check(reject_empty_path);
 }
 
 int run_compare(const CompareArguments& args) {
   if (auto ready = kernel_ready(); !ready) return report(ready.error());
   auto scenario = load_scenario(args.scenario);
   if (!scenario) return report(scenario.error());
+  // An unusable --out is reported before the plans and their Monte Carlo runs, not after them.
+  const std::filesystem::path dir(args.out);
+  if (auto usable = prepare_output_directory(dir); !usable) return report(usable.error());
   robustness::ComparisonOptions o;
   o.seeds = args.seeds;
   o.population = args.population;
@@ -33,8 +37,6 @@ int run_compare(const CompareArguments& args) {
   o.threads = args.threads;
   auto result = robustness::compare_strategies(*scenario, o);
   if (!result) return report(result.error());
-  const std::filesystem::path dir(args.out);
-  if (auto made = ensure_directory(dir); !made) return report(made.error());
   if (auto w = write_file_atomically(dir / "comparison.md", result->markdown); !w) return report(w.error());
   if (auto w = write_file_atomically(dir / "comparison.json", result->json); !w) return report(w.error());
   std::fputs(result->markdown.c_str(), stdout);

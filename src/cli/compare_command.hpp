@@ -16,7 +16,7 @@ struct CompareArguments {
   std::size_t iterations = 600;
   std::size_t samples = 1000;
   std::size_t threads = 1;
-  std::string out = ".";
+  std::string out = "auvplan-compare-out";
 };
 
 void add_compare_options(CLI::App& command, CompareArguments& args);

@@ -18,6 +18,7 @@
 #include "auvplan/planning/planner.hpp"
 #include "auvplan/planning/result_json.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_directory.hpp"
 #include "cli/figures.hpp"
 #include "cli/summary_table.hpp"
 #include "auvplan/certification/certificate_json.hpp"
@@ -74,16 +75,6 @@ class ProgressBar {
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_{};
 };
-
-// Creates the output directory and checks that files can be made in it.
-Expected<void> prepare_output_directory(const std::filesystem::path& out) {
-  if (out.empty()) return fail(ErrorCode::invalid_argument, "expected a directory path, got an empty one", "--out");
-  if (auto made = ensure_directory(out); !made) return made;
-  if (::access(out.c_str(), W_OK | X_OK) != 0) {
-    return fail(ErrorCode::io_write_failed, "output directory is not writable", out.string());
-  }
-  return {};
-}
 
 // Writes every output file, or none: each is first written completely under a hidden staging
 // name (atomically), and only when all are staged are they renamed over the targets, so a

@@ -23,6 +23,7 @@
 #include "auvplan/output/atomic_file.hpp"
 #include "auvplan/robustness/monte_carlo.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_directory.hpp"
 #include "cli/figures.hpp"
 
 namespace auvplan::cli {
@@ -37,7 +38,8 @@ void add_robustness_options(CLI::App& command, RobustnessArguments& args) {
   command.add_option("--theta", args.theta_deg, "Tested direction half-width, degrees (default: the scenario's)");
   command.add_option("--radius", args.hazard_radius_m, "Tested hazard radius, m (default: the scenario's)");
   command.add_option("--threads", args.threads, "Worker threads (results do not depend on it; 0 = all cores)");
-  command.add_option("--out", args.out, "Output directory for robustness.json (default .)");
+  command.add_option("--out", args.out, "Output directory for robustness.json (default: the folder of RESULT)")
+      ->check(reject_empty_path);
   command.add_flag("--plots", args.plots, "Also write monte_carlo.png: histograms per route (needs python3 with matplotlib)");
 }
 
@@ -73,7 +75,7 @@ Expected<std::vector<GeoPoint>> read_points(const nlohmann::json& array, const s
   return std::vector<GeoPoint>(points.begin() + 3, points.end() - 3);
 }
 
-Expected<void> run_robustness_job(const RobustnessArguments& args) {
+Expected<void> run_robustness_job(const RobustnessArguments& args, const std::filesystem::path& dir) {
   std::ifstream in(args.result);
   if (!in) return fail(ErrorCode::file_not_found, "cannot open the result file", args.result);
   std::stringstream text;
@@ -136,6 +138,10 @@ Expected<void> run_robustness_job(const RobustnessArguments& args) {
   if (!evaluator) return Unexpected(evaluator.error());
   auto frame = LocalFrame::create(shared->frame.origin_lon_deg, shared->frame.origin_lat_deg);
   if (!frame) return Unexpected(frame.error());
+
+  // Every input is read and valid: an unusable output directory is reported now, before the Monte
+  // Carlo run, not after it (and a bad input creates no directory).
+  if (auto usable = prepare_output_directory(dir); !usable) return usable;
 
   robustness::MonteCarloOptions mc;
   mc.samples = args.samples;
@@ -207,8 +213,6 @@ Expected<void> run_robustness_job(const RobustnessArguments& args) {
                 100.0 * r->inside_share());
   }
   out["routes"] = route_array;
-  const std::filesystem::path dir(args.out);
-  if (auto made = ensure_directory(dir); !made) return made;
   const std::filesystem::path path = dir / "robustness.json";
   if (auto written = write_file_atomically(path, out.dump(2) + "\n"); !written) return written;
   std::printf("wrote %s\n", path.string().c_str());
@@ -219,10 +223,11 @@ Expected<void> run_robustness_job(const RobustnessArguments& args) {
 
 int run_robustness(const RobustnessArguments& args) {
   if (auto ready = kernel_ready(); !ready) return report(ready.error());
-  if (auto done = run_robustness_job(args); !done) return report(done.error());
+  // robustness.json goes beside the result it assesses unless --out says otherwise.
+  const std::filesystem::path dir = args.out.empty() ? directory_of_input(args.result) : std::filesystem::path(args.out);
+  if (auto done = run_robustness_job(args, dir); !done) return report(done.error());
   if (args.plots) {
     // The histograms of realised time and danger per route, with the planned intervals marked.
-    const std::filesystem::path dir(args.out);
     if (const int status = run_plotting_tool({args.result, "--out", dir.string(), "--monte-carlo",
                                               (dir / "robustness.json").string(), "--histograms-only"});
         status != kExitOk) {

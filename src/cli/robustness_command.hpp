@@ -19,7 +19,7 @@ struct RobustnessArguments {
   std::optional<double> theta_deg;
   std::optional<double> hazard_radius_m;
   std::size_t threads = 1;
-  std::string out = ".";
+  std::string out;                // empty: the folder of `result`
   bool plots = false;              // also monte_carlo.png (tools/auvplan_plot.py)
 };
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace {
@@ -30,6 +31,12 @@ fs::path fresh_dir(const std::string& name) {
 int run(const std::string& args) {
   const std::string cmd = std::string(AUVPLAN_CLI_PATH) + " " + args + " > /dev/null 2>&1";
   return std::system(cmd.c_str());
+}
+
+// The exit code of the command (docs/cli.md), or -1 if it did not exit normally.
+int exit_code(const std::string& args) {
+  const int status = run(args);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 TEST(ExperimentCli, QuickPaperExperimentWritesEveryTable) {
@@ -99,6 +106,50 @@ TEST(RobustnessCli, ReadsAResultAndWritesPerRouteSamples) {
                 " --samples 30 --truncate --threads 2 --out " + dir2.string()), 0);
   EXPECT_EQ(read_json(dir2 / "robustness.json")["routes"], j["routes"]);
   EXPECT_NE(run("robustness " + (dir / "missing.json").string()), 0);
+  fs::remove_all(dir);
+}
+
+// Without --out, robustness.json goes beside the result.json it assesses (not into the current
+// directory); an empty --out is a usage error.
+TEST(RobustnessCli, WritesBesideTheResultByDefault) {
+  if (!fs::exists(AUVPLAN_CLI_PATH)) GTEST_SKIP() << "auvplan executable not built: " << AUVPLAN_CLI_PATH;
+  const fs::path dir = fresh_dir("robustness_default_out");
+  ASSERT_EQ(run("plan paper-map1 --population 8 --iterations 5 --quiet --out " + dir.string()), 0);
+  const fs::path elsewhere = fresh_dir("robustness_cwd");
+  fs::create_directories(elsewhere);
+  const fs::path previous = fs::current_path();
+  fs::current_path(elsewhere);
+  const int code = exit_code("robustness " + (dir / "result.json").string() + " --samples 20");
+  const int empty_out = exit_code("robustness " + (dir / "result.json").string() + " --samples 20 --out ''");
+  fs::current_path(previous);
+  EXPECT_EQ(code, 0);
+  EXPECT_TRUE(fs::exists(dir / "robustness.json"));
+  EXPECT_FALSE(fs::exists(elsewhere / "robustness.json"));
+  EXPECT_EQ(empty_out, 2);
+  fs::remove_all(dir);
+  fs::remove_all(elsewhere);
+}
+
+// An --out that cannot be a directory (a regular file on its path) is reported before the work,
+// with exit code 5: with a million realisations, or plans of 10^6 iterations, a check made after
+// the work would not return within the test's time limit. A bad input file creates no directory.
+TEST(OutputDirectoryCli, AnUnusableOutIsReportedBeforeTheWork) {
+  if (!fs::exists(AUVPLAN_CLI_PATH)) GTEST_SKIP() << "auvplan executable not built: " << AUVPLAN_CLI_PATH;
+  const fs::path dir = fresh_dir("unusable_out");
+  ASSERT_EQ(run("plan paper-map1 --population 8 --iterations 5 --quiet --out " + dir.string()), 0);
+  const fs::path blocker = dir / "a-file";
+  { std::ofstream(blocker) << "not a directory\n"; }
+  const std::string result = (dir / "result.json").string();
+  EXPECT_EQ(exit_code("robustness " + result + " --samples 1000000 --out " + (blocker / "sub").string()), 5);
+  EXPECT_EQ(exit_code("compare paper-map1 --seeds 1 --population 8 --iterations 1000000 --samples 10 --out " +
+                      (blocker / "sub").string()),
+            5);
+  EXPECT_EQ(exit_code("certify " + result + " --out " + (blocker / "sub").string()), 5);
+  EXPECT_EQ(exit_code("compare paper-map1 --out ''"), 2);
+  EXPECT_EQ(exit_code("certify " + result + " --out ''"), 2);
+  // A missing result file: an input error, and the --out it named is not created.
+  EXPECT_EQ(exit_code("robustness " + (dir / "missing.json").string() + " --out " + (dir / "never").string()), 3);
+  EXPECT_FALSE(fs::exists(dir / "never"));
   fs::remove_all(dir);
 }
 
