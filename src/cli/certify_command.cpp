@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "auvplan/certification/certificate_findings.hpp"
 #include "auvplan/certification/certificate_json.hpp"
 #include "auvplan/environment/builtin_scenarios.hpp"
 #include "auvplan/environment/environment_builder.hpp"
@@ -88,6 +89,7 @@ int run_certify(const CertifyArguments& args) {
                 std::string(verdict_name(pc.verdict)).c_str(), pc.margin_m.lo(), pc.margin_m.hi(),
                 std::string(certified_property_unit(kind)).c_str());
   }
+  std::printf("%s", certificate_findings(*cert).c_str());
   std::printf("  time (s) [%.6g, %.6g]  danger [%.6g, %.6g]  boxes %zu  depth %u\n", cert->time_s.lo(),
               cert->time_s.hi(), cert->danger.lo(), cert->danger.hi(), cert->boxes, cert->max_depth_reached);
   std::printf("  wrote %s\n", out.string().c_str());

@@ -12,6 +12,7 @@
 
 #include "auvplan/environment/builtin_scenarios.hpp"
 #include "auvplan/geometry/fp_environment.hpp"
+#include "auvplan/certification/certificate_findings.hpp"
 #include "auvplan/output/atomic_file.hpp"
 #include "auvplan/output/route_export.hpp"
 #include "auvplan/output/sha256.hpp"
@@ -197,6 +198,13 @@ int run_plan(const PlanArguments& args) {
                   std::string(verdict_name(certificate->overall)).c_str(), certificate->boxes,
                   certificate->max_depth_reached);
     certificate_line = line;
+    certificate_line += certificate_findings(*certificate);
+    if (certificate->overall != Verdict::Proven) {
+      certificate_line +=
+          "  (the plan's constraints hold on its sampled route, the legs between sample points; the curve "
+          "between them is what the certificate judges: docs/certification.md, \"When a plan's curve is not "
+          "proven\")\n";
+    }
   }
   if (auto written = replace_all_or_none(files); !written) return report(written.error());
 

@@ -368,6 +368,37 @@ TEST(CliEndToEnd, RealPariaScenarioPlansWithProvenanceOfEveryDataFile) {
   }
 }
 
+// The plan's output explains a certificate that is not Proven: one line per Refuted or Unknown
+// property of certificate.json, with its verdict, and the note that the plan's constraints are
+// those of the sampled route. The default Paria plan (N 30, T 600, seed 1) is such a plan at
+// commit abb210d: its chosen curve passes 8 mm inside the 5 m seabed margin and turns tighter than
+// the 100 m radius between two sample points (docs/certification.md, "When a plan's curve is not
+// proven"). Should a later change make it Proven, the test still checks that no such line is printed.
+TEST(CliEndToEnd, PlanExplainsEveryPropertyItsCertificateDoesNotProve) {
+  if (!fs::is_directory(AUVPLAN_SHARED_DATA_DIR)) {
+    GTEST_SKIP() << "shared data folder " << AUVPLAN_SHARED_DATA_DIR << " absent";
+  }
+  TempDir dir;
+  const fs::path scenario = paria_scenario(dir);
+  const RunResult r = run_cli("plan " + quoted(scenario.string()) + " --out " + quoted((dir / "out").string()), dir);
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 4) << r.exit_code << " " << r.err;
+  const Json certificate = Json::parse(read_text(dir / "out" / "certificate.json"));
+  std::size_t not_proven = 0;
+  for (const auto& [name, property] : certificate["properties"].items()) {
+    const std::string verdict = property["verdict"].get<std::string>();
+    const bool listed = r.out.find("  " + name + " " + verdict + ":") != std::string::npos;
+    if (verdict == "proven") {
+      EXPECT_FALSE(listed) << name << "\n" << r.out;
+    } else {
+      ++not_proven;
+      EXPECT_TRUE(listed) << name << " " << verdict << "\n" << r.out;
+    }
+  }
+  const bool note = r.out.find("the plan's constraints hold on its sampled route") != std::string::npos;
+  EXPECT_EQ(note, certificate["overall"] != "proven") << r.out;
+  std::printf("[ coverage ] %zu propert%s not proven on the Paria plan\n", not_proven, not_proven == 1 ? "y" : "ies");
+}
+
 // Issue 11: time-varying currents and a departure window from the command line; the departure is
 // chosen inside the window and reported in ISO 8601 UTC, and evaluate rebuilds the same model.
 TEST(CliEndToEnd, PariaWithTimeVaryingCurrentsChoosesTheDepartureInTheWindow) {
