@@ -40,8 +40,11 @@ void add_plan_options(CLI::App& command, PlanArguments& args) {
       ->check(CLI::Range(1, 256));
   command.add_option("--out", args.out, "Output directory (created if needed)");
   command.add_flag("--plots", args.plots, "Also write PNG figures (needs python3 with matplotlib)");
-  command.add_flag("--no-certify", args.no_certify,
-                   "Do not certify the chosen route over its continuous curve (certificate.json)");
+  CLI::Option* no_certify = command.add_flag("--no-certify", args.no_certify,
+                                              "Do not certify the chosen route over its continuous curve (certificate.json)");
+  command.add_flag("--require-proven", args.require_proven,
+                   "Exit with code 4 unless the chosen route's certificate is Proven (the files are still written)")
+      ->excludes(no_certify);
   command.add_flag("--quiet", args.quiet, "No progress bar and no table");
   command.add_flag("--verbose", args.verbose, "Also print the effective options");
   add_time_options(command, args.time, true);
@@ -179,6 +182,7 @@ int run_plan(const PlanArguments& args) {
   // The chosen route is certified over its whole continuous B-spline (docs/certification.md), not
   // only at its sample points; the certificate is written beside result.json.
   std::string certificate_line;
+  Verdict chosen_verdict = Verdict::Unknown;  // of the chosen route's certificate (Unknown: none made)
   for (const PlannedRoute& route : plan->routes) {
     if (!route.chosen || args.no_certify || route.control_points.size() < 7) continue;
     const std::vector<Vec3> free_points(route.control_points.begin() + 3, route.control_points.end() - 3);
@@ -198,6 +202,7 @@ int run_plan(const PlanArguments& args) {
                   std::string(verdict_name(certificate->overall)).c_str(), certificate->boxes,
                   certificate->max_depth_reached);
     certificate_line = line;
+    chosen_verdict = certificate->overall;
     certificate_line += certificate_findings(*certificate);
     if (certificate->overall != Verdict::Proven) {
       certificate_line +=
@@ -227,6 +232,11 @@ int run_plan(const PlanArguments& args) {
   if (!any_feasible) {
     std::fprintf(stderr, "auvplan: no feasible route was found (see the violations in %s)\n",
                  (out / "result.json").string().c_str());
+    return kExitInfeasible;
+  }
+  if (args.require_proven && chosen_verdict != Verdict::Proven) {
+    std::fprintf(stderr, "auvplan: --require-proven: the chosen route's certificate is %s, not proven (see %s)\n",
+                 std::string(verdict_name(chosen_verdict)).c_str(), (out / "certificate.json").string().c_str());
     return kExitInfeasible;
   }
   return kExitOk;

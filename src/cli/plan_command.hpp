@@ -18,6 +18,7 @@ struct PlanArguments {
   std::string out = "auvplan-out";
   bool plots = false;
   bool no_certify = false;       // skip the certificate of the chosen route
+  bool require_proven = false;   // exit 4 unless the chosen curve's certificate is Proven
   bool quiet = false;
   bool verbose = false;
   TimeArguments time;

@@ -396,6 +396,16 @@ TEST(CliEndToEnd, PlanExplainsEveryPropertyItsCertificateDoesNotProve) {
   }
   const bool note = r.out.find("the plan's constraints hold on its sampled route") != std::string::npos;
   EXPECT_EQ(note, certificate["overall"] != "proven") << r.out;
+  // --require-proven turns a chosen curve that is not Proven into exit code 4 (same plan: the
+  // runs are deterministic), and still writes the files.
+  const RunResult strict = run_cli("plan " + quoted(scenario.string()) + " --require-proven --quiet --out " +
+                                       quoted((dir / "strict").string()),
+                                   dir);
+  EXPECT_EQ(strict.exit_code, certificate["overall"] == "proven" ? 0 : 4) << strict.err;
+  EXPECT_TRUE(fs::exists(dir / "strict" / "certificate.json"));
+  if (strict.exit_code == 4) {
+    EXPECT_NE(strict.err.find("--require-proven"), std::string::npos) << strict.err;
+  }
   std::printf("[ coverage ] %zu propert%s not proven on the Paria plan\n", not_proven, not_proven == 1 ? "y" : "ies");
 }
 

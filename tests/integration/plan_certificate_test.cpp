@@ -48,6 +48,19 @@ TEST(PlanCertificate, PlanWritesACertificateOfTheChosenRouteByDefault) {
   std::filesystem::remove(log);
 }
 
+// --require-proven: exit 0 exactly when the chosen route's certificate is Proven (Map 1's default
+// plans are), and it cannot be combined with --no-certify (a usage error).
+TEST(PlanCertificate, RequireProvenFollowsTheCertificate) {
+  const auto out = scratch("require");
+  const auto log = std::filesystem::temp_directory_path() / ("auvplan_plan_cert_log3_" + std::to_string(::getpid()));
+  const int code = run("plan --iterations 20 --seed 3 --require-proven --out " + out.string(), log);
+  const auto doc = nlohmann::json::parse(read_all(out / "certificate.json"));
+  EXPECT_EQ(code, doc["overall"] == "proven" ? 0 : 4) << read_all(log);
+  EXPECT_EQ(run("plan --iterations 5 --require-proven --no-certify --out " + out.string(), log), 2) << read_all(log);
+  std::filesystem::remove_all(out);
+  std::filesystem::remove(log);
+}
+
 TEST(PlanCertificate, NoCertifySkipsTheCertificate) {
   const auto out = scratch("skip");
   const auto log = std::filesystem::temp_directory_path() / ("auvplan_plan_cert_log2_" + std::to_string(::getpid()));
