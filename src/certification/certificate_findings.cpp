@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "auvplan/geometry/fp_environment.hpp"
+
 namespace auvplan {
 namespace {
 
@@ -16,6 +18,9 @@ std::string number(double v) {
 }  // namespace
 
 std::string certificate_findings(const RouteCertificate& certificate) {
+  // glibc's printf rounds decimal output in the current rounding mode: the caller's mode must not
+  // change the text (a caller in FE_UPWARD got "0.004001" for 0.004).
+  const FpEnvironmentGuard guard;
   std::string out;
   for (std::size_t p = 0; p < kCertifiedPropertyCount; ++p) {
     const auto kind = static_cast<CertifiedProperty>(p);
