@@ -49,7 +49,9 @@ TEST(PlanCertificate, PlanWritesACertificateOfTheChosenRouteByDefault) {
 }
 
 // --require-proven: exit 0 exactly when the chosen route's certificate is Proven (Map 1's default
-// plans are), and it cannot be combined with --no-certify (a usage error).
+// plans are), and it cannot be combined with --no-certify (a usage error). The exit code 4 of a
+// curve that is not Proven is pinned on the real Paria plan
+// (CliEndToEnd.PlanExplainsEveryPropertyItsCertificateDoesNotProve).
 TEST(PlanCertificate, RequireProvenFollowsTheCertificate) {
   const auto out = scratch("require");
   const auto log = std::filesystem::temp_directory_path() / ("auvplan_plan_cert_log3_" + std::to_string(::getpid()));
