@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 
+#include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/output/atomic_file.hpp"
 #include "auvplan/output/sha256.hpp"
 
@@ -110,6 +111,11 @@ Expected<void> SweepStore::write_failure(std::size_t job_index, const Error& err
 }
 
 Expected<SweepStatus> SweepStore::assemble() const {
+  // The kernel's FP environment for the whole gathering: the medians 0.5 (a + b) are rounded, and
+  // the C library's number conversions (the JSON parser's strtod, printf's decimals) round in the
+  // caller's rounding mode, so a caller in FE_UPWARD would otherwise get other numbers in both
+  // files (test SweepCli.AssembledFilesDoNotDependOnTheCallersRoundingMode).
+  const FpEnvironmentGuard guard;
   const SweepSpec& spec = *spec_;
   SweepStatus status;
   status.jobs = spec.job_count();

@@ -2,6 +2,7 @@
 // independence. Sizes are tiny: these test the plumbing, not the paper's claims.
 #include <gtest/gtest.h>
 
+#include <cfenv>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,9 @@
 #include <sstream>
 #include <string>
 #include <unistd.h>
+
+#include "auvplan/sweep/sweep_spec.hpp"
+#include "auvplan/sweep/sweep_store.hpp"
 
 namespace {
 
@@ -206,6 +210,36 @@ TEST_F(SweepCli, WithoutMpiItRefusesToRunAsOneOfSeveralRanks) {
             2);
   EXPECT_NE(read_text(dir / "err.txt").find("built without MPI"), std::string::npos) << read_text(dir / "err.txt");
   EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+// The summary's medians (0.5 (a + b) over two seeds) and decimals (glibc's printf rounds in the
+// caller's rounding mode) are the library's numbers: SweepStore::assemble gives the same files
+// for a caller in FE_UPWARD as for one in round-to-nearest, and as the CLI wrote.
+TEST_F(SweepCli, AssembledFilesDoNotDependOnTheCallersRoundingMode) {
+  const fs::path dir = fresh_dir("rounding");
+  const fs::path spec_path = write_sweep(dir, false);
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run(cli() + " sweep " + spec_path.string() + " --out " + out.string(), dir / "err.txt"), 0)
+      << read_text(dir / "err.txt");
+  const std::string cli_summary = read_text(out / "sweep_summary.md");
+  const std::string cli_result = read_text(out / "sweep_result.json");
+  ASSERT_NE(cli_summary.find("| sboa |"), std::string::npos) << cli_summary;
+
+  auto spec = auvplan::sweep::load_sweep_spec(spec_path.string());
+  ASSERT_TRUE(spec) << spec.error().message;
+  auto store = auvplan::sweep::SweepStore::open(out, *spec);
+  ASSERT_TRUE(store) << store.error().message;
+  for (const int mode : {FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO, FE_TONEAREST}) {
+    ASSERT_EQ(std::fesetround(mode), 0);
+    const auto status = store->assemble();
+    const int mode_after = std::fegetround();
+    std::fesetround(FE_TONEAREST);
+    ASSERT_TRUE(status) << status.error().message;
+    EXPECT_EQ(mode_after, mode) << "assemble must restore the caller's rounding mode";
+    EXPECT_EQ(read_text(out / "sweep_summary.md"), cli_summary) << "rounding mode " << mode;
+    EXPECT_EQ(read_text(out / "sweep_result.json"), cli_result) << "rounding mode " << mode;
+  }
   fs::remove_all(dir);
 }
 
