@@ -29,11 +29,19 @@ class Problems {
  public:
   void add(const std::string& field, const std::string& message) { items_.push_back({field, message}); }
   [[nodiscard]] bool empty() const noexcept { return items_.empty(); }
+  // The error's field is the first problem's. One problem: its message alone, since describe()
+  // prefixes the field (repeating it read "strategies[1]: strategies[1]: repeats ..."). Several:
+  // "N problems: " and each with its field, as the scenario parser reports them.
   [[nodiscard]] Error to_error(std::string_view source) const {
     std::string text;
-    for (const auto& item : items_) {
-      if (!text.empty()) text.append("; ");
-      text.append(item.first.empty() ? std::string("(root)") : item.first).append(": ").append(item.second);
+    if (items_.size() == 1) {
+      text = items_.front().second;
+    } else {
+      text = std::to_string(items_.size()) + " problems: ";
+      for (std::size_t n = 0; n < items_.size(); ++n) {
+        if (n > 0) text.append("; ");
+        text.append(items_[n].first.empty() ? std::string("(root)") : items_[n].first).append(": ").append(items_[n].second);
+      }
     }
     return make_error(ErrorCode::invalid_scenario, std::move(text), std::string(source), items_.front().first);
   }

@@ -130,6 +130,20 @@ TEST(SweepSpec, EveryProblemIsReportedAtOnceWithItsFieldPath) {
   }
 }
 
+TEST(SweepSpec, AnErrorNamesItsFieldOnceWhenDescribed) {
+  auto one = parse_sweep_spec(R"({"name": "x", "scenarios": ["paper-map1"], "strategies": ["sboa", "sboa"], "seeds": [1]})",
+                              "one.json", "");
+  ASSERT_FALSE(one);
+  EXPECT_EQ(one.error().field, "strategies[1]");
+  EXPECT_EQ(one.error().describe(), "one.json: strategies[1]: repeats an earlier strategy [invalid_scenario]");
+  auto two = parse_sweep_spec(R"({"name": "x", "scenarios": ["paper-map1"], "strategies": ["sboa", "sboa"], "seeds": [1, 1]})",
+                              "two.json", "");
+  ASSERT_FALSE(two);
+  EXPECT_EQ(two.error().describe(),
+            "two.json: strategies[1]: 2 problems: strategies[1]: repeats an earlier strategy; seeds[1]: repeats an "
+            "earlier seed [invalid_scenario]");
+}
+
 TEST(SweepSpec, SyntaxErrorsAndMissingFilesNameTheFile) {
   auto syntax = parse_sweep_spec("{\"name\": ", "broken.json", "");
   ASSERT_FALSE(syntax);
