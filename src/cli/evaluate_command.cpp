@@ -4,6 +4,7 @@
 // (S, S, S, F1..Fn, E, E, E) or {"free_points": [...]} with F1..Fn only (docs/cli.md).
 #include "cli/evaluate_command.hpp"
 
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -19,6 +20,7 @@
 #include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/planning/planner.hpp"
 #include "cli/commands.hpp"
+#include "cli/json_fields.hpp"
 #include "cli/route_file.hpp"
 
 namespace auvplan::cli {
@@ -33,61 +35,68 @@ void add_evaluate_options(CLI::App& command, EvaluateArguments& args) {
 
 namespace {
 
-// The scenario a result.json was planned on ("builtin:<name>" -> "<name>"), or "" if `path` is
-// not a result.json or does not say. Evaluating a result's route on another scenario than its own
-// would report a meaningless route, so that scenario is the default.
-std::string scenario_of_result(const std::string& path) {
+// The document of a result.json at `path`, or an empty object when the file is not one (a route
+// file: it has no planned scenario, current model or departure). read_route_free_points has read
+// and checked the file already; these look up what it does not need.
+nlohmann::json result_document(const std::string& path) {
   std::ifstream in(path);
-  if (!in) return {};
+  if (!in) return nlohmann::json::object();
   std::stringstream text;
   text << in.rdbuf();
-  const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
-  if (doc.is_discarded() || !doc.is_object() || doc.value("format", "") != "auvplan-result") return {};
-  const nlohmann::json* scenario = nullptr;
-  if (doc.contains("provenance") && doc["provenance"].is_object() && doc["provenance"].contains("scenario")) {
-    scenario = &doc["provenance"]["scenario"];
+  nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
+  if (doc.is_discarded() || !doc.is_object() || !doc.contains("format") || doc["format"] != "auvplan-result") {
+    return nlohmann::json::object();
   }
-  if (scenario == nullptr || !scenario->is_object()) return {};
-  const std::string source = scenario->value("source", "");
+  return doc;
+}
+
+// The scenario a result.json was planned on ("builtin:<name>" -> "<name>"), or "" if it does not
+// say. Evaluating a result's route on another scenario than its own would report a meaningless
+// route, so that scenario is the default. A field of another type is an error naming it.
+Expected<std::string> scenario_of_result(const nlohmann::json& doc, const std::string& path) {
+  const auto provenance = object_field(doc, "provenance", path, "provenance");
+  if (!provenance) return Unexpected(provenance.error());
+  const auto scenario = object_field(*provenance, "scenario", path, "provenance.scenario");
+  if (!scenario) return Unexpected(scenario.error());
+  auto source = string_field(*scenario, "source", "", path, "provenance.scenario.source");
+  if (!source) return source;
   const std::string builtin_prefix = "builtin:";
-  if (source.rfind(builtin_prefix, 0) == 0) return source.substr(builtin_prefix.size());
+  if (source->rfind(builtin_prefix, 0) == 0) return source->substr(builtin_prefix.size());
   return source;
 }
 
 // The current time mode a result.json was planned with (scenario.currents.time_mode), or "".
-std::string time_mode_of_result(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return {};
-  std::stringstream text;
-  text << in.rdbuf();
-  const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
-  if (doc.is_discarded() || !doc.is_object() || !doc.contains("scenario") || !doc["scenario"].is_object())
-    return {};
-  const nlohmann::json& sc = doc["scenario"];
-  if (!sc.contains("currents") || !sc["currents"].is_object()) return {};
-  const std::string mode = sc["currents"].value("time_mode", "");
-  return mode == "steady" ? std::string() : mode;
+Expected<std::string> time_mode_of_result(const nlohmann::json& doc, const std::string& path) {
+  const auto scenario = object_field(doc, "scenario", path, "scenario");
+  if (!scenario) return Unexpected(scenario.error());
+  const auto currents = object_field(*scenario, "currents", path, "scenario.currents");
+  if (!currents) return Unexpected(currents.error());
+  auto mode = string_field(*currents, "time_mode", "", path, "scenario.currents.time_mode");
+  if (!mode) return mode;
+  return *mode == "steady" ? std::string() : *mode;
 }
 
 // The departure (s since 1970 UTC) recorded with a route of a result.json (route `id`, or the
 // chosen one), if any.
-std::optional<double> departure_of_result(const std::string& path, const std::string& id) {
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
-  std::stringstream text;
-  text << in.rdbuf();
-  const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
-  if (doc.is_discarded() || !doc.is_object() || !doc.contains("routes") || !doc["routes"].is_array())
-    return std::nullopt;
-  for (const nlohmann::json& r : doc["routes"]) {
-    if (!r.is_object()) continue;
-    const bool match = id.empty() ? r.value("chosen", false) : r.value("id", "") == id;
-    if (match && r.contains("departure") && r["departure"].is_object() && r["departure"].contains("time_s") &&
-        r["departure"]["time_s"].is_number()) {
-      return r["departure"]["time_s"].get<double>();
-    }
+Expected<std::optional<double>> departure_of_result(const nlohmann::json& doc, const std::string& path,
+                                                    const std::string& id) {
+  if (!doc.contains("routes") || !doc["routes"].is_array()) return std::optional<double>();
+  for (std::size_t k = 0; k < doc["routes"].size(); ++k) {
+    const nlohmann::json& r = doc["routes"][k];
+    const std::string at = "routes[" + std::to_string(k) + "]";
+    const auto chosen = bool_field(r, "chosen", false, path, at + ".chosen");
+    if (!chosen) return Unexpected(chosen.error());
+    const auto route_id = string_field(r, "id", "", path, at + ".id");
+    if (!route_id) return Unexpected(route_id.error());
+    if (!(id.empty() ? *chosen : *route_id == id)) continue;
+    const auto departure = object_field(r, "departure", path, at + ".departure");
+    if (!departure) return Unexpected(departure.error());
+    if (!departure->contains("time_s")) return std::optional<double>();
+    const auto time = number_field(*departure, "time_s", 0.0, -DBL_MAX, path, at + ".departure.time_s");
+    if (!time) return Unexpected(time.error());
+    return std::optional<double>(*time);
   }
-  return std::nullopt;
+  return std::optional<double>();
 }
 
 std::string interval_text(const Interval& x, double scale) {
@@ -103,21 +112,30 @@ int run_evaluate(const EvaluateArguments& args) {
   if (auto ready = kernel_ready(); !ready) return report(ready.error());
   auto free_geo = read_route_free_points(args.route, args.route_id);
   if (!free_geo) return report(free_geo.error());
-  std::string scenario_name = args.scenario.empty() ? scenario_of_result(args.route) : args.scenario;
-  if (scenario_name.empty()) scenario_name = kDefaultScenarioName;
+  const nlohmann::json result = result_document(args.route);
+  std::string scenario_name = args.scenario;
+  if (scenario_name.empty()) {
+    auto planned_on = scenario_of_result(result, args.route);
+    if (!planned_on) return report(planned_on.error());
+    scenario_name = planned_on->empty() ? std::string(kDefaultScenarioName) : *planned_on;
+  }
   auto scenario = load_scenario(scenario_name);
   if (!scenario) return report(scenario.error());
   scenario->route.free_control_points = free_geo->size();
   // A result.json is evaluated on the current model it was planned with, unless the flag says.
   TimeArguments time = args.time;
   if (time.current_time_mode.empty() && scenario->currents.kind == CurrentSourceKind::files) {
-    time.current_time_mode = time_mode_of_result(args.route);
+    auto planned_mode = time_mode_of_result(result, args.route);
+    if (!planned_mode) return report(planned_mode.error());
+    time.current_time_mode = *planned_mode;
   }
   if (auto applied = apply_time_options(time, *scenario); !applied) return report(applied.error());
   // A result.json's route departs when it was planned to, unless --depart says otherwise.
-  const std::optional<double> planned_departure =
-      args.time.depart.empty() ? departure_of_result(args.route, args.route_id) : std::nullopt;
-  if (planned_departure) scenario->departure = {*planned_departure, std::nullopt};
+  if (args.time.depart.empty()) {
+    auto planned_departure = departure_of_result(result, args.route, args.route_id);
+    if (!planned_departure) return report(planned_departure.error());
+    if (*planned_departure) scenario->departure = {**planned_departure, std::nullopt};
+  }
   auto environment = build_environment(*scenario);
   if (!environment) return report(environment.error());
   auto shared = std::make_shared<const Environment>(std::move(*environment));

@@ -4,6 +4,7 @@
 // planned intervals and flown through the same N random realisations (stream 0; docs/reproduction.md).
 #include "cli/robustness_command.hpp"
 
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -23,6 +24,7 @@
 #include "auvplan/output/atomic_file.hpp"
 #include "auvplan/robustness/monte_carlo.hpp"
 #include "cli/commands.hpp"
+#include "cli/json_fields.hpp"
 #include "cli/output_directory.hpp"
 #include "cli/figures.hpp"
 
@@ -81,13 +83,22 @@ Expected<void> run_robustness_job(const RobustnessArguments& args, const std::fi
   std::stringstream text;
   text << in.rdbuf();
   const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
-  if (doc.is_discarded() || !doc.is_object() || doc.value("format", "") != "auvplan-result") {
+  if (doc.is_discarded() || !doc.is_object() || !doc.contains("format") || doc["format"] != "auvplan-result") {
     return fail(ErrorCode::file_format, "expected a result.json written by auvplan plan", args.result, "format");
   }
-  const auto& prov = doc.value("provenance", nlohmann::json::object());
-  const std::string strategy = prov.value("strategy", "sboa");
-  const std::string source =
-      prov.contains("scenario") && prov["scenario"].is_object() ? prov["scenario"].value("source", "") : "";
+  // Every field read below is checked for its type (cli/json_fields.hpp): a mistyped one is an
+  // input error naming it, not an exception.
+  const std::string& file = args.result;
+  const auto prov = object_field(doc, "provenance", file, "provenance");
+  if (!prov) return Unexpected(prov.error());
+  const auto strategy_field = string_field(*prov, "strategy", "sboa", file, "provenance.strategy");
+  if (!strategy_field) return Unexpected(strategy_field.error());
+  const std::string strategy = *strategy_field;
+  const auto prov_scenario = object_field(*prov, "scenario", file, "provenance.scenario");
+  if (!prov_scenario) return Unexpected(prov_scenario.error());
+  const auto source_field = string_field(*prov_scenario, "source", "", file, "provenance.scenario.source");
+  if (!source_field) return Unexpected(source_field.error());
+  const std::string source = *source_field;
   if (source.empty()) return fail(ErrorCode::file_format, "expected the scenario's source", args.result, "provenance.scenario.source");
   if (!doc.contains("routes") || !doc["routes"].is_array() || doc["routes"].empty()) {
     return fail(ErrorCode::file_format, "expected a non-empty array", args.result, "routes");
@@ -99,35 +110,57 @@ Expected<void> run_robustness_job(const RobustnessArguments& args, const std::fi
     if (!r.is_object()) return fail(ErrorCode::file_format, "expected an object", args.result, "routes[" + std::to_string(k) + "]");
     auto pts = read_points(r.value("control_points", nlohmann::json()), args.result, field);
     if (!pts) return Unexpected(pts.error());
+    const std::string at = "routes[" + std::to_string(k) + "]";
     std::optional<double> departure;
-    if (r.contains("departure") && r["departure"].is_object() && r["departure"].contains("time_s") &&
-        r["departure"]["time_s"].is_number()) {
-      departure = r["departure"]["time_s"].get<double>();
+    const auto departure_object = object_field(r, "departure", file, at + ".departure");
+    if (!departure_object) return Unexpected(departure_object.error());
+    if (departure_object->contains("time_s")) {
+      const auto time = number_field(*departure_object, "time_s", 0.0, -DBL_MAX, file, at + ".departure.time_s");
+      if (!time) return Unexpected(time.error());
+      departure = *time;
     }
-    routes.push_back({r.value("id", "route-" + std::to_string(k + 1)), r.value("chosen", false),
-                      std::move(*pts), departure});
+    const auto id = string_field(r, "id", "route-" + std::to_string(k + 1), file, at + ".id");
+    if (!id) return Unexpected(id.error());
+    const auto chosen = bool_field(r, "chosen", false, file, at + ".chosen");
+    if (!chosen) return Unexpected(chosen.error());
+    routes.push_back({*id, *chosen, std::move(*pts), departure});
   }
 
   // The scenario as planned (the result's uncertainty; MOSBOA: without uncertainty).
   auto loaded = load_scenario(source);
   if (!loaded) return Unexpected(loaded.error());
   Scenario tested = *loaded;
-  if (doc.contains("scenario") && doc["scenario"].contains("uncertainty")) {
-    const auto& u = doc["scenario"]["uncertainty"];
-    if (u.value("enabled", true)) {
-      tested.uncertainty.phi_mps = u.value("phi_mps", tested.uncertainty.phi_mps);
-      tested.uncertainty.theta_deg = u.value("theta_deg", tested.uncertainty.theta_deg);
-      tested.uncertainty.hazard_radius_m = u.value("hazard_radius_m", tested.uncertainty.hazard_radius_m);
+  const auto planned_scenario = object_field(doc, "scenario", file, "scenario");
+  if (!planned_scenario) return Unexpected(planned_scenario.error());
+  const auto u = object_field(*planned_scenario, "uncertainty", file, "scenario.uncertainty");
+  if (!u) return Unexpected(u.error());
+  const auto enabled = bool_field(*u, "enabled", true, file, "scenario.uncertainty.enabled");
+  if (!enabled) return Unexpected(enabled.error());
+  if (*enabled) {
+    // The same limits as a scenario's uncertainty section (docs/scenarios.md).
+    const auto phi = number_field(*u, "phi_mps", tested.uncertainty.phi_mps, 0.0, file, "scenario.uncertainty.phi_mps");
+    if (!phi) return Unexpected(phi.error());
+    const auto theta = number_field(*u, "theta_deg", tested.uncertainty.theta_deg, 0.0, file, "scenario.uncertainty.theta_deg");
+    if (!theta) return Unexpected(theta.error());
+    if (*theta > 180.0) {
+      return fail(ErrorCode::file_format, "expected a number in [0, 180]", file, "scenario.uncertainty.theta_deg");
     }
+    const auto radius = number_field(*u, "hazard_radius_m", tested.uncertainty.hazard_radius_m, 0.0, file,
+                                     "scenario.uncertainty.hazard_radius_m");
+    if (!radius) return Unexpected(radius.error());
+    tested.uncertainty.phi_mps = *phi;
+    tested.uncertainty.theta_deg = *theta;
+    tested.uncertainty.hazard_radius_m = *radius;
   }
   // The current model over time as planned (issue 11; absent in older results: the scenario's).
-  if (tested.currents.kind == CurrentSourceKind::files && doc.contains("scenario") &&
-      doc["scenario"].is_object() && doc["scenario"].contains("currents") &&
-      doc["scenario"]["currents"].is_object()) {
-    const std::string mode = doc["scenario"]["currents"].value("time_mode", "");
-    if (mode == "varying") tested.currents.time_mode = CurrentTimeMode::varying;
-    if (mode == "envelope") tested.currents.time_mode = CurrentTimeMode::envelope;
-    if (mode == "index") tested.currents.time_mode = CurrentTimeMode::index;
+  if (tested.currents.kind == CurrentSourceKind::files) {
+    const auto currents = object_field(*planned_scenario, "currents", file, "scenario.currents");
+    if (!currents) return Unexpected(currents.error());
+    const auto mode = string_field(*currents, "time_mode", "", file, "scenario.currents.time_mode");
+    if (!mode) return Unexpected(mode.error());
+    if (*mode == "varying") tested.currents.time_mode = CurrentTimeMode::varying;
+    if (*mode == "envelope") tested.currents.time_mode = CurrentTimeMode::envelope;
+    if (*mode == "index") tested.currents.time_mode = CurrentTimeMode::index;
   }
   Scenario planned = strategy == "mosboa" ? without_uncertainty(tested) : tested;
   planned.route.free_control_points = routes.front().free_geo.size();

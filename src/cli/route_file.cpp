@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/json_fields.hpp"
+
 namespace auvplan::cli {
 
 namespace {
@@ -43,16 +45,24 @@ Expected<std::vector<GeoPoint>> read_route_free_points(const std::string& path, 
   if (doc.is_discarded() || !doc.is_object()) return fail(ErrorCode::file_format, "not a JSON object", path);
   nlohmann::json control;
   std::string field = "control_points";
-  if (doc.value("format", "") == "auvplan-result") {
+  const auto format = string_field(doc, "format", "", path, "format");
+  if (!format) return Unexpected(format.error());
+  if (*format == "auvplan-result") {
     if (!doc.contains("routes") || !doc["routes"].is_array()) {
       return fail(ErrorCode::file_format, "expected an array", path, "routes");
     }
-    const std::string wanted = route_id.empty() ? doc.value("chosen_route", "") : route_id;
+    const auto chosen = string_field(doc, "chosen_route", "", path, "chosen_route");
+    if (!chosen) return Unexpected(chosen.error());
+    const std::string wanted = route_id.empty() ? *chosen : route_id;
     for (std::size_t k = 0; k < doc["routes"].size(); ++k) {
       const auto& r = doc["routes"][k];
-      if (r.is_object() && r.value("id", "") == wanted) {
+      const std::string at = "routes[" + std::to_string(k) + "]";
+      if (!r.is_object()) return fail(ErrorCode::file_format, "expected a JSON object, got " + shown_json(r), path, at);
+      const auto id = string_field(r, "id", "", path, at + ".id");
+      if (!id) return Unexpected(id.error());
+      if (*id == wanted) {
         control = r.value("control_points", nlohmann::json());
-        field = "routes[" + std::to_string(k) + "].control_points";
+        field = at + ".control_points";
       }
     }
     if (control.is_null()) return fail(ErrorCode::invalid_argument, "no route with id \"" + wanted + "\"", path, "routes");

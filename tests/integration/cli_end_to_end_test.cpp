@@ -587,6 +587,62 @@ TEST(CliBadInput, EvaluateMalformedRouteFileIsAnInputError) {
   expect_one_line_error(typed, "free_points[0]");
 }
 
+// A result.json edited by hand or by another tool: every field that evaluate, certify and
+// robustness read back, given another type (or, for the uncertainty, a value out of range), is an
+// input error (exit 3) naming the field, never an internal error (exit 70, which nlohmann's
+// type_error used to reach: {"format": 5}).
+TEST(CliBadInput, MistypedFieldsOfAResultFileAreInputErrorsNamingTheField) {
+  TempDir dir;
+  const RunResult plan =
+      run_cli(std::string("plan ") + kSmallBudget + " --quiet --no-certify --out " + quoted((dir / "out").string()), dir);
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  const Json result = Json::parse(read_text(dir / "out" / "result.json"));
+  std::size_t chosen = 0;
+  for (std::size_t k = 0; k < result["routes"].size(); ++k) {
+    if (result["routes"][k]["chosen"].get<bool>()) chosen = k;
+  }
+  const std::string c = std::to_string(chosen);
+  struct Case {
+    const char* command;
+    std::string pointer;
+    Json value;
+    std::string naming;
+  };
+  const std::vector<Case> cases = {
+      {"evaluate", "/format", 5, "format: expected a string, got 5"},
+      {"certify", "/format", Json::array({1}), "format: expected a string"},
+      {"evaluate", "/chosen_route", 7, "chosen_route: expected a string"},
+      {"certify", "/routes/0/id", 3, "routes[0].id: expected a string"},
+      {"evaluate", "/routes/0", "route", "routes[0]: expected a JSON object"},
+      {"evaluate", "/provenance/scenario/source", 1, "provenance.scenario.source: expected a string"},
+      {"evaluate", "/provenance/scenario", "paper-map1", "provenance.scenario: expected a JSON object"},
+      {"evaluate", "/routes/0/chosen", "yes", "routes[0].chosen: expected true or false"},
+      {"evaluate", "/routes/" + c + "/departure", 5, "routes[" + c + "].departure: expected a JSON object"},
+      {"evaluate", "/routes/" + c + "/departure", Json{{"time_s", "noon"}}, "routes[" + c + "].departure.time_s"},
+      {"robustness", "/provenance/strategy", 1, "provenance.strategy: expected a string"},
+      {"robustness", "/routes/0/chosen", 1, "routes[0].chosen: expected true or false"},
+      {"robustness", "/routes/0/id", false, "routes[0].id: expected a string"},
+      {"robustness", "/scenario/uncertainty", 3, "scenario.uncertainty: expected a JSON object"},
+      {"robustness", "/scenario/uncertainty/enabled", 1, "scenario.uncertainty.enabled: expected true or false"},
+      {"robustness", "/scenario/uncertainty/phi_mps", "0.05", "scenario.uncertainty.phi_mps: expected a finite number"},
+      {"robustness", "/scenario/uncertainty/phi_mps", -0.1, "scenario.uncertainty.phi_mps: expected a finite number >= 0"},
+      {"robustness", "/scenario/uncertainty/theta_deg", 500, "scenario.uncertainty.theta_deg: expected a number in [0, 180]"},
+  };
+  for (std::size_t n = 0; n < cases.size(); ++n) {
+    const Case& k = cases[n];
+    SCOPED_TRACE(std::string(k.command) + " " + k.pointer + " = " + k.value.dump());
+    Json edited = result;
+    edited[Json::json_pointer(k.pointer)] = k.value;
+    const fs::path file = dir / ("edited-" + std::to_string(n) + ".json");
+    write_text(file, edited.dump(2));
+    const std::string extra = std::string(k.command) == "robustness" ? " --samples 5 --out " + quoted((dir / "mc").string()) : "";
+    const RunResult r = run_cli(std::string(k.command) + " " + quoted(file.string()) + extra, dir);
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    expect_one_line_error(r, k.naming);
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  }
+}
+
 TEST(CliBadInput, EvaluateMissingRouteFileIsAnInputError) {
   TempDir dir;
   const RunResult r = run_cli("evaluate " + quoted((dir / "absent.json").string()), dir);
