@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 
 #include "auvplan/certification/certificate_findings.hpp"
@@ -34,8 +35,9 @@ void add_certify_options(CLI::App& command, CertifyArguments& args) {
       ->check(reject_empty_path);
   command.add_option("--max-depth", args.max_depth, "Maximum subdivision depth per span (<= 20)")
       ->check(CLI::Range(0u, 20u));
-  command.add_option("--max-boxes", args.max_boxes, "Budget of sub-span boxes over the whole route")
-      ->check(CLI::PositiveNumber);
+  // A range, not CLI::PositiveNumber, whose message printed DBL_MAX in full ("not in range 0.000000 to 1797...").
+  command.add_option("--max-boxes", args.max_boxes, "Budget of sub-span boxes over the whole route (>= 1)")
+      ->check(CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max()));
 }
 
 int run_certify(const CertifyArguments& args) {

@@ -6,6 +6,7 @@
 
 #include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/output/atomic_file.hpp"
+#include "auvplan/robustness/monte_carlo.hpp"
 #include "auvplan/robustness/strategy_comparison.hpp"
 #include "cli/commands.hpp"
 #include "cli/output_directory.hpp"
@@ -17,7 +18,8 @@ void add_compare_options(CLI::App& command, CompareArguments& args) {
   command.add_option("--seeds", args.seeds, "Seeds (default 1 2 3)");
   command.add_option("--population", args.population, "Population N (default 30)")->check(CLI::Range(4, 100000));
   command.add_option("--iterations", args.iterations, "Iterations T (default 600)")->check(CLI::Range(1, 10000000));
-  command.add_option("--samples", args.samples, "Realisations per chosen route (default 1000, 0: none)");
+  command.add_option("--samples", args.samples, "Realisations per chosen route (default 1000, 0: none, at most 10^8)")
+      ->check(CLI::Range(std::size_t{0}, robustness::MonteCarloOptions::kMaxSamples));
   command.add_option("--threads", args.threads, "Threads (results do not depend on it)");
   command.add_option("--out", args.out, "Output directory (default auvplan-compare-out)")->check(reject_empty_path);
 }

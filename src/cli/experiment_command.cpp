@@ -8,6 +8,7 @@
 
 #include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/output/atomic_file.hpp"
+#include "auvplan/robustness/monte_carlo.hpp"
 #include "auvplan/robustness/paper_experiment.hpp"
 #include "cli/commands.hpp"
 
@@ -20,7 +21,8 @@ void add_experiment_options(CLI::App& command, ExperimentArguments& args) {
   command.add_option("--seeds", args.seeds, "Seeds (default: 1..5, quick: 1..3)");
   command.add_option("--population", args.population, "Population N (default 30)");
   command.add_option("--iterations", args.iterations, "Iterations T (default 600, quick 60)");
-  command.add_option("--samples", args.samples, "Monte Carlo realisations per route (default 1000, quick 200)");
+  command.add_option("--samples", args.samples, "Monte Carlo realisations per route (default 1000, quick 200, at most 10^8)")
+      ->check(CLI::Range(std::size_t{0}, robustness::MonteCarloOptions::kMaxSamples));
   command.add_option("--threads", args.threads, "Threads (results do not depend on it)");
   command.add_flag("--replan", args.replan, "Table 7 also in mode replan (IMOSBOA re-planned at every level)");
   command.add_option("--map1", args.map1,

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <limits>
 #include <numbers>
 #include <thread>
@@ -24,7 +25,14 @@ bool finite_non_negative(double v) { return std::isfinite(v) && v >= 0.0; }
 }  // namespace
 
 Expected<void> MonteCarloOptions::validate() const {
-  if (samples == 0) return fail(ErrorCode::invalid_argument, "expected at least one sample", "MonteCarloOptions", "samples");
+  if (samples == 0 || samples > kMaxSamples) {
+    // An unchecked count would reach the allocation of the per-realisation arrays and throw
+    // std::bad_alloc out of assess_route (the CLI reported `--samples 99999999999999` as an
+    // internal error).
+    return fail(ErrorCode::invalid_argument,
+                "expected 1 <= samples <= " + std::to_string(kMaxSamples) + ", got " + std::to_string(samples),
+                "MonteCarloOptions", "samples");
+  }
   if (!finite_non_negative(phi_mps)) {
     return fail(ErrorCode::invalid_argument, "expected a finite phi >= 0 (m/s)", "MonteCarloOptions", "phi_mps");
   }

@@ -14,6 +14,7 @@
 
 #include "auvplan/environment/builtin_scenarios.hpp"
 #include "auvplan/optimise/strategy_factory.hpp"
+#include "auvplan/robustness/monte_carlo.hpp"
 #include "auvplan/output/sha256.hpp"
 #include "auvplan/version.hpp"
 #include "auvplan/geometry/fp_environment.hpp"
@@ -370,7 +371,7 @@ Expected<SweepSpec> parse_sweep_spec(std::string_view json_text, std::string_vie
     } else {
       reject_unknown(mc, "monte_carlo", {"samples", "truncate", "field", "levels"}, problems);
       if (mc.contains("samples")) {
-        if (auto v = integer_in(mc["samples"], "monte_carlo.samples", 0, 100000000, problems)) spec.samples = *v;
+        if (auto v = integer_in(mc["samples"], "monte_carlo.samples", 0, robustness::MonteCarloOptions::kMaxSamples, problems)) spec.samples = *v;
       }
       if (mc.contains("truncate")) {
         if (!mc["truncate"].is_boolean()) {

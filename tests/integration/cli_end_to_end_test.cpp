@@ -643,6 +643,29 @@ TEST(CliBadInput, MistypedFieldsOfAResultFileAreInputErrorsNamingTheField) {
   }
 }
 
+// Counts that would not fit in memory are usage errors naming the option (robustness --samples
+// 10^14 used to end in "internal error: std::bad_alloc"), and CLI11's positive-number check, whose
+// message printed DBL_MAX in full, is a plain range.
+TEST(CliBadInput, OversizedCountsAreUsageErrorsNamingTheOption) {
+  TempDir dir;
+  const RunResult plan =
+      run_cli(std::string("plan ") + kSmallBudget + " --quiet --no-certify --out " + quoted((dir / "out").string()), dir);
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  const std::string result = quoted((dir / "out" / "result.json").string());
+  for (const std::string& args : {"robustness " + result + " --samples 99999999999999", std::string("compare --samples 100000001"),
+                                  std::string("experiment --samples 100000001")}) {
+    SCOPED_TRACE(args);
+    const RunResult r = run_cli(args, dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    expect_one_line_error(r, "--samples");
+    EXPECT_NE(r.err.find("not in range"), std::string::npos) << r.err;
+  }
+  const RunResult boxes = run_cli("certify " + result + " --max-boxes 0", dir);
+  EXPECT_EQ(boxes.exit_code, 2) << boxes.err;
+  expect_one_line_error(boxes, "--max-boxes: Value 0 not in range 1 to");
+  EXPECT_EQ(boxes.err.find("179769"), std::string::npos) << boxes.err;
+}
+
 TEST(CliBadInput, EvaluateMissingRouteFileIsAnInputError) {
   TempDir dir;
   const RunResult r = run_cli("evaluate " + quoted((dir / "absent.json").string()), dir);

@@ -246,6 +246,17 @@ TEST(MonteCarloRobustness, RejectsBadOptionsAndWrongPointCounts) {
   MonteCarloOptions o;
   o.samples = 0;
   EXPECT_FALSE(assess_route(*plan.evaluator, free_points(r), r.evaluation.time_s, r.evaluation.danger, o, 0));
+  // More realisations than the kept arrays may take: an error naming the field, not std::bad_alloc
+  // out of assess_route (10^14 samples used to throw it).
+  o.samples = MonteCarloOptions::kMaxSamples + 1;
+  const auto too_many = assess_route(*plan.evaluator, free_points(r), r.evaluation.time_s, r.evaluation.danger, o, 0);
+  ASSERT_FALSE(too_many);
+  EXPECT_EQ(too_many.error().code, ErrorCode::invalid_argument);
+  EXPECT_EQ(too_many.error().field, "samples");
+  o.samples = 100000000000000;
+  EXPECT_FALSE(assess_route(*plan.evaluator, free_points(r), r.evaluation.time_s, r.evaluation.danger, o, 0));
+  o.samples = MonteCarloOptions::kMaxSamples;
+  EXPECT_TRUE(o.validate());
   o.samples = 5;
   o.phi_mps = -1.0;
   EXPECT_FALSE(assess_route(*plan.evaluator, free_points(r), r.evaluation.time_s, r.evaluation.danger, o, 0));

@@ -36,7 +36,10 @@ enum class FieldDraw : std::uint8_t {
 };
 
 struct MonteCarloOptions {
-  std::size_t samples = 1000;     // M (seed: 1000)
+  // The most realisations one assessment takes: every realised time and danger is kept (16 bytes
+  // each) for the statistics in index order, so 10^8 need 1.6 GB per route (and take hours).
+  static constexpr std::size_t kMaxSamples = 100000000;
+  std::size_t samples = 1000;     // M (seed: 1000), 1..kMaxSamples
   std::uint64_t seed = 1;
   double phi_mps = 0.05;          // tested half-width of the current speed (sigma = phi / 3)
   double theta_deg = 10.0;        // tested half-width of the current direction (sigma = theta / 3)
@@ -49,7 +52,7 @@ struct MonteCarloOptions {
   // When the route leaves (seconds since 1970-01-01T00:00:00Z); absent: the evaluator's fixed or
   // earliest departure. Matters only for time-varying currents.
   std::optional<double> departure_s;
-  // samples >= 1, finite non-negative half-widths and radius.
+  // 1 <= samples <= kMaxSamples, finite non-negative half-widths and radius.
   [[nodiscard]] Expected<void> validate() const;
 };
 
