@@ -591,12 +591,19 @@ TEST(CliBadInput, EvaluateMalformedRouteFileIsAnInputError) {
 // robustness read back, given another type (or, for the uncertainty, a value out of range), is an
 // input error (exit 3) naming the field, never an internal error (exit 70, which nlohmann's
 // type_error used to reach: {"format": 5}).
-TEST(CliBadInput, MistypedFieldsOfAResultFileAreInputErrorsNamingTheField) {
-  TempDir dir;
+// The result.json of a small uncertified plan of the default scenario, in DIR/out.
+fs::path small_result(const TempDir& dir) {
   const RunResult plan =
       run_cli(std::string("plan ") + kSmallBudget + " --quiet --no-certify --out " + quoted((dir / "out").string()), dir);
-  ASSERT_EQ(plan.exit_code, 0) << plan.err;
-  const Json result = Json::parse(read_text(dir / "out" / "result.json"));
+  EXPECT_EQ(plan.exit_code, 0) << plan.err;
+  return dir / "out" / "result.json";
+}
+
+TEST(CliBadInput, MistypedFieldsOfAResultFileAreInputErrorsNamingTheField) {
+  TempDir dir;
+  const fs::path written = small_result(dir);
+  ASSERT_TRUE(fs::exists(written));
+  const Json result = Json::parse(read_text(written));
   std::size_t chosen = 0;
   for (std::size_t k = 0; k < result["routes"].size(); ++k) {
     if (result["routes"][k]["chosen"].get<bool>()) chosen = k;
@@ -648,10 +655,9 @@ TEST(CliBadInput, MistypedFieldsOfAResultFileAreInputErrorsNamingTheField) {
 // message printed DBL_MAX in full, is a plain range.
 TEST(CliBadInput, OversizedCountsAreUsageErrorsNamingTheOption) {
   TempDir dir;
-  const RunResult plan =
-      run_cli(std::string("plan ") + kSmallBudget + " --quiet --no-certify --out " + quoted((dir / "out").string()), dir);
-  ASSERT_EQ(plan.exit_code, 0) << plan.err;
-  const std::string result = quoted((dir / "out" / "result.json").string());
+  const fs::path written = small_result(dir);
+  ASSERT_TRUE(fs::exists(written));
+  const std::string result = quoted(written.string());
   for (const std::string& args : {"robustness " + result + " --samples 99999999999999", std::string("compare --samples 100000001"),
                                   std::string("experiment --samples 100000001")}) {
     SCOPED_TRACE(args);
