@@ -11,6 +11,7 @@
 #include "auvplan/robustness/monte_carlo.hpp"
 #include "auvplan/robustness/paper_experiment.hpp"
 #include "cli/commands.hpp"
+#include "cli/seed_option.hpp"
 
 namespace auvplan::cli {
 
@@ -18,7 +19,7 @@ void add_experiment_options(CLI::App& command, ExperimentArguments& args) {
   command.add_option("experiment", args.which, "Which experiment (paper)")->required()->check(CLI::IsMember({"paper"}));
   command.add_flag("--quick", args.quick, "Reduced sizes: 3 seeds, T 60, 200 realisations");
   command.add_option("--out", args.out, "Output directory")->required();
-  command.add_option("--seeds", args.seeds, "Seeds (default: 1..5, quick: 1..3)");
+  command.add_option("--seeds", args.seeds, "Seeds (default: 1..5, quick: 1..3)")->check(seed_validator());
   command.add_option("--population", args.population, "Population N (default 30)");
   command.add_option("--iterations", args.iterations, "Iterations T (default 600, quick 60)");
   command.add_option("--samples", args.samples, "Monte Carlo realisations per route (default 1000, quick 200, at most 10^8)")

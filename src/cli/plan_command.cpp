@@ -21,6 +21,7 @@
 #include "cli/commands.hpp"
 #include "cli/output_directory.hpp"
 #include "cli/figures.hpp"
+#include "cli/seed_option.hpp"
 #include "cli/summary_table.hpp"
 #include "auvplan/certification/certificate_json.hpp"
 #include "auvplan/certification/route_certificate.hpp"
@@ -31,9 +32,9 @@ void add_plan_options(CLI::App& command, PlanArguments& args) {
   command.add_option("scenario", args.scenario, "Scenario JSON file or built-in name (default: paper-map1)");
   command.add_option("--algorithm", args.algorithm, "sboa | woa | jaya | boa | sswo | mosboa")
       ->check(CLI::IsMember({"sboa", "woa", "jaya", "boa", "sswo", "mosboa"}));
-  // NonNegativeNumber: CLI11 2.1 would otherwise wrap "-1" round to 2^64 - 1 silently.
+  // seed_validator: CLI11 2.1 would otherwise wrap "-1" round to 2^64 - 1 and saturate 2^64 silently.
   command.add_option("--seed", args.seed, "Random seed (results are identical for equal seeds)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(seed_validator());
   command.add_option("--population", args.population, "Population size N")->check(CLI::Range(4, 100000));
   command.add_option("--iterations", args.iterations, "Iterations T")->check(CLI::Range(1, 10000000));
   command.add_option("--threads", args.threads, "Evaluation threads (any number gives the same result)")

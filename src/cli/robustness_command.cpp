@@ -27,6 +27,7 @@
 #include "cli/json_fields.hpp"
 #include "cli/output_directory.hpp"
 #include "cli/figures.hpp"
+#include "cli/seed_option.hpp"
 
 namespace auvplan::cli {
 
@@ -34,7 +35,7 @@ void add_robustness_options(CLI::App& command, RobustnessArguments& args) {
   command.add_option("result", args.result, "result.json written by auvplan plan")->required();
   command.add_option("--samples", args.samples, "Realisations per route (default 1000, at most 10^8)")
       ->check(CLI::Range(std::size_t{1}, robustness::MonteCarloOptions::kMaxSamples));
-  command.add_option("--seed", args.seed, "Seed of the realisations (default 1)");
+  command.add_option("--seed", args.seed, "Seed of the realisations (default 1)")->check(seed_validator());
   command.add_flag("--truncate", args.truncate, "Truncate the draws to the box / ball (|z| <= 3)");
   command.add_flag("--global", args.global_field, "One current perturbation for the whole field");
   command.add_option("--phi", args.phi_mps, "Tested speed half-width, m/s (default: the scenario's)");

@@ -780,6 +780,29 @@ TEST(CliBadInput, NegativeSeedIsAUsageError) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+// Every seed option takes exactly the decimal integers 0 .. 2^64 - 1: CLI11 wrapped robustness's
+// --seed -1 round to 2^64 - 1 and saturated plan's --seed 2^64 to it, running another seed than
+// the one asked for without a word.
+TEST(CliBadInput, SeedsOutsideTheUnsigned64BitRangeAreUsageErrors) {
+  TempDir dir;
+  const fs::path written = small_result(dir);
+  ASSERT_TRUE(fs::exists(written));
+  for (const std::string& args :
+       {"robustness " + quoted(written.string()) + " --samples 3 --seed -1", std::string("plan --seed 18446744073709551616"),
+        std::string("plan --seed 0x10"), std::string("compare paper-map1 --seeds 1 -2 --samples 0"),
+        std::string("experiment paper --seeds 99999999999999999999")}) {
+    SCOPED_TRACE(args);
+    const RunResult r = run_cli(args + " --out " + quoted((dir / "never").string()), dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    expect_one_line_error(r, "expected a decimal integer in [0, 18446744073709551615]");
+    EXPECT_FALSE(fs::exists(dir / "never"));
+  }
+  const RunResult largest = run_cli(std::string("plan ") + kSmallBudget + " --quiet --no-certify --seed 18446744073709551615 --out " +
+                                        quoted((dir / "largest").string()),
+                                    dir);
+  EXPECT_EQ(largest.exit_code, 0) << largest.err;
+}
+
 // Regression: an empty --out gave "cannot create the directory: Invalid argument" naming nothing.
 TEST(CliBadInput, EmptyOutputDirectoryIsAUsageErrorNamingTheOption) {
   TempDir dir;
