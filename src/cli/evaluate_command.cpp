@@ -18,6 +18,7 @@
 #include "auvplan/environment/local_frame.hpp"
 #include "auvplan/environment/utc_time.hpp"
 #include "auvplan/geometry/fp_environment.hpp"
+#include "auvplan/io/text_file.hpp"
 #include "auvplan/planning/planner.hpp"
 #include "cli/commands.hpp"
 #include "cli/json_fields.hpp"
@@ -39,11 +40,9 @@ namespace {
 // file: it has no planned scenario, current model or departure). read_route_free_points has read
 // and checked the file already; these look up what it does not need.
 nlohmann::json result_document(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return nlohmann::json::object();
-  std::stringstream text;
-  text << in.rdbuf();
-  nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
+  const auto text = read_text_file(path, "route file");
+  if (!text) return nlohmann::json::object();
+  nlohmann::json doc = nlohmann::json::parse(*text, nullptr, false);
   if (doc.is_discarded() || !doc.is_object() || !doc.contains("format") || doc["format"] != "auvplan-result") {
     return nlohmann::json::object();
   }

@@ -21,6 +21,7 @@
 #include "auvplan/evaluation/evaluator.hpp"
 #include "auvplan/evaluation/scenario_options.hpp"
 #include "auvplan/geometry/fp_environment.hpp"
+#include "auvplan/io/text_file.hpp"
 #include "auvplan/output/atomic_file.hpp"
 #include "auvplan/robustness/monte_carlo.hpp"
 #include "cli/commands.hpp"
@@ -80,11 +81,9 @@ Expected<std::vector<GeoPoint>> read_points(const nlohmann::json& array, const s
 }
 
 Expected<void> run_robustness_job(const RobustnessArguments& args, const std::filesystem::path& dir) {
-  std::ifstream in(args.result);
-  if (!in) return fail(ErrorCode::file_not_found, "cannot open the result file", args.result);
-  std::stringstream text;
-  text << in.rdbuf();
-  const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
+  const auto text = read_text_file(args.result, "result file");
+  if (!text) return Unexpected(text.error());
+  const nlohmann::json doc = nlohmann::json::parse(*text, nullptr, false);
   if (doc.is_discarded() || !doc.is_object() || !doc.contains("format") || doc["format"] != "auvplan-result") {
     return fail(ErrorCode::file_format, "expected a result.json written by auvplan plan", args.result, "format");
   }

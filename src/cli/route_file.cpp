@@ -2,10 +2,9 @@
 #include "cli/route_file.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "auvplan/io/text_file.hpp"
 #include "cli/json_fields.hpp"
 
 namespace auvplan::cli {
@@ -37,11 +36,9 @@ Expected<std::vector<GeoPoint>> points_of(const nlohmann::json& array, const std
 }  // namespace
 
 Expected<std::vector<GeoPoint>> read_route_free_points(const std::string& path, const std::string& route_id) {
-  std::ifstream in(path);
-  if (!in) return fail(ErrorCode::file_not_found, "cannot open the route file", path);
-  std::stringstream text;
-  text << in.rdbuf();
-  const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
+  const auto text = read_text_file(path, "route file");
+  if (!text) return Unexpected(text.error());
+  const nlohmann::json doc = nlohmann::json::parse(*text, nullptr, false);
   if (doc.is_discarded() || !doc.is_object()) return fail(ErrorCode::file_format, "not a JSON object", path);
   nlohmann::json control;
   std::string field = "control_points";

@@ -25,6 +25,7 @@
 
 #include "auvplan/environment/builtin_scenarios.hpp"
 #include "auvplan/geometry/fp_environment.hpp"
+#include "auvplan/io/text_file.hpp"
 
 namespace auvplan {
 
@@ -582,13 +583,10 @@ Expected<Scenario> load_scenario(const std::string& path_or_builtin) {
     if (auto builtin = builtin_scenario(path_or_builtin)) return builtin;
     return fail(ErrorCode::file_not_found, "scenario file not found (nor a built-in scenario name)", path_or_builtin);
   }
-  std::ifstream in(path_or_builtin, std::ios::binary);
-  if (!in) return fail(ErrorCode::file_unreadable, "cannot open the scenario file", path_or_builtin);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return fail(ErrorCode::file_unreadable, "cannot read the scenario file", path_or_builtin);
+  const auto text = read_text_file(path_or_builtin, "scenario file");
+  if (!text) return Unexpected(text.error());
   const std::string base_dir = std::filesystem::path(path_or_builtin).parent_path().string();
-  return parse_scenario(text.str(), path_or_builtin, base_dir);
+  return parse_scenario(*text, path_or_builtin, base_dir);
 }
 
 Scenario without_uncertainty(Scenario scenario) {

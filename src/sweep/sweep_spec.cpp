@@ -1,6 +1,7 @@
 // Sweep files: parsing, validation (every problem at once, each naming its field path), the job
 // product and each job's identity. docs/sweep.md documents every field; docs/sweep.schema.json is
 // the same contract for editors (tests/unit/sweep_spec_test.cpp checks the two agree on examples).
+#include "auvplan/io/text_file.hpp"
 #include "auvplan/sweep/sweep_spec.hpp"
 
 #include <nlohmann/json.hpp>
@@ -422,12 +423,9 @@ Expected<SweepSpec> load_sweep_spec(const std::string& path) {
   if (!std::filesystem::exists(path, ec)) {
     return Unexpected(make_error(ErrorCode::file_not_found, "sweep file not found", path));
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Unexpected(make_error(ErrorCode::file_unreadable, "cannot open the sweep file", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return Unexpected(make_error(ErrorCode::file_unreadable, "cannot read the sweep file", path));
-  return parse_sweep_spec(text.str(), path, std::filesystem::path(path).parent_path().string());
+  const auto text = read_text_file(path, "sweep file");
+  if (!text) return Unexpected(text.error());
+  return parse_sweep_spec(*text, path, std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace auvplan::sweep

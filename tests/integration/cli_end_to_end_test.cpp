@@ -672,6 +672,27 @@ TEST(CliBadInput, OversizedCountsAreUsageErrorsNamingTheOption) {
   EXPECT_EQ(boxes.err.find("179769"), std::string::npos) << boxes.err;
 }
 
+// A directory where a file is expected is named as one (it read as an empty file before: "not
+// valid JSON: unexpected end of input", "not a JSON object", "format: expected a result.json").
+TEST(CliBadInput, ADirectoryGivenAsAnInputFileIsAnInputErrorSayingSo) {
+  TempDir dir;
+  fs::create_directories(dir / "folder");
+  const std::string folder = quoted((dir / "folder").string());
+  const std::string out = " --out " + quoted((dir / "never").string());
+  for (const auto& [args, kind] : std::vector<std::pair<std::string, std::string>>{
+           {"plan " + folder + out, "scenario file"},
+           {"evaluate " + folder, "route file"},
+           {"certify " + folder + out, "route file"},
+           {"robustness " + folder + out, "result file"},
+           {"sweep " + folder + out, "sweep file"}}) {
+    SCOPED_TRACE(args);
+    const RunResult r = run_cli(args, dir);
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    expect_one_line_error(r, "folder: is a directory, not a " + kind);
+    EXPECT_FALSE(fs::exists(dir / "never"));
+  }
+}
+
 TEST(CliBadInput, EvaluateMissingRouteFileIsAnInputError) {
   TempDir dir;
   const RunResult r = run_cli("evaluate " + quoted((dir / "absent.json").string()), dir);
