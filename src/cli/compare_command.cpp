@@ -21,7 +21,7 @@ void add_compare_options(CLI::App& command, CompareArguments& args) {
   command.add_option("--iterations", args.iterations, "Iterations T (default 600)")->check(CLI::Range(1, 10000000));
   command.add_option("--samples", args.samples, "Realisations per chosen route (default 1000, 0: none, at most 10^8)")
       ->check(CLI::Range(std::size_t{0}, robustness::MonteCarloOptions::kMaxSamples));
-  command.add_option("--threads", args.threads, "Threads (results do not depend on it)");
+  command.add_option("--threads", args.threads, "Threads (results do not depend on it)")->check(CLI::Range(1, 256));
   command.add_option("--out", args.out, "Output directory (default auvplan-compare-out)")->check(reject_empty_path);
 }
 

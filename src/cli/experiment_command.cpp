@@ -24,7 +24,7 @@ void add_experiment_options(CLI::App& command, ExperimentArguments& args) {
   command.add_option("--iterations", args.iterations, "Iterations T (default 600, quick 60)");
   command.add_option("--samples", args.samples, "Monte Carlo realisations per route (default 1000, quick 200, at most 10^8)")
       ->check(CLI::Range(std::size_t{0}, robustness::MonteCarloOptions::kMaxSamples));
-  command.add_option("--threads", args.threads, "Threads (results do not depend on it)");
+  command.add_option("--threads", args.threads, "Threads (results do not depend on it)")->check(CLI::Range(1, 256));
   command.add_flag("--replan", args.replan, "Table 7 also in mode replan (IMOSBOA re-planned at every level)");
   command.add_option("--map1", args.map1,
                      "Scenario of Tables 1, 2 and 4-7: a built-in name or a scenario file (default paper-map1)");

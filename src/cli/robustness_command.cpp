@@ -42,7 +42,8 @@ void add_robustness_options(CLI::App& command, RobustnessArguments& args) {
   command.add_option("--phi", args.phi_mps, "Tested speed half-width, m/s (default: the scenario's)");
   command.add_option("--theta", args.theta_deg, "Tested direction half-width, degrees (default: the scenario's)");
   command.add_option("--radius", args.hazard_radius_m, "Tested hazard radius, m (default: the scenario's)");
-  command.add_option("--threads", args.threads, "Worker threads (results do not depend on it; 0 = all cores)");
+  command.add_option("--threads", args.threads, "Worker threads (results do not depend on it; 0 = all cores)")
+      ->check(CLI::Range(std::size_t{0}, robustness::MonteCarloOptions::kMaxThreads));
   command.add_option("--out", args.out, "Output directory for robustness.json (default: the folder of RESULT)")
       ->check(reject_empty_path);
   command.add_flag("--plots", args.plots, "Also write monte_carlo.png: histograms per route (needs python3 with matplotlib)");

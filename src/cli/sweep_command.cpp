@@ -12,14 +12,20 @@
 #include "auvplan/output/atomic_file.hpp"
 #include "auvplan/sweep/sweep_job_runner.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_directory.hpp"
 #include "cli/sweep_execution.hpp"
 
 namespace auvplan::cli {
 
 void add_sweep_options(CLI::App& command, SweepArguments& args) {
   command.add_option("sweep", args.sweep_file, "Sweep description (JSON, docs/sweep.md)")->required();
-  command.add_option("--out", args.out, "Output folder (job files, sweep_result.json, sweep_summary.md)")->required();
-  command.add_option("--threads", args.threads, "Threads per job (results do not depend on it; default 1)");
+  // Both checked here, before any job: an empty --out failed as "cannot create the directory:
+  // Invalid argument" naming nothing, and --threads 0 failed every job one by one (exit 7).
+  command.add_option("--out", args.out, "Output folder (job files, sweep_result.json, sweep_summary.md)")
+      ->required()
+      ->check(CLI::Validator(reject_empty_path, "PATH"));
+  command.add_option("--threads", args.threads, "Threads per job (results do not depend on it; default 1)")
+      ->check(CLI::Range(1, 256));
   command.add_flag("--restart", args.restart, "Recompute every job, ignoring those already in the output folder");
   command.add_flag("--quiet", args.quiet, "No per-job progress lines");
 }

@@ -33,6 +33,11 @@ Expected<void> MonteCarloOptions::validate() const {
                 "expected 1 <= samples <= " + std::to_string(kMaxSamples) + ", got " + std::to_string(samples),
                 "MonteCarloOptions", "samples");
   }
+  if (threads > kMaxThreads) {
+    return fail(ErrorCode::invalid_argument,
+                "expected at most " + std::to_string(kMaxThreads) + " threads (0: all cores), got " + std::to_string(threads),
+                "MonteCarloOptions", "threads");
+  }
   if (!finite_non_negative(phi_mps)) {
     return fail(ErrorCode::invalid_argument, "expected a finite phi >= 0 (m/s)", "MonteCarloOptions", "phi_mps");
   }

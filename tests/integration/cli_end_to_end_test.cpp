@@ -651,8 +651,9 @@ TEST(CliBadInput, MistypedFieldsOfAResultFileAreInputErrorsNamingTheField) {
 }
 
 // Counts that would not fit in memory are usage errors naming the option (robustness --samples
-// 10^14 used to end in "internal error: std::bad_alloc"), and CLI11's positive-number check, whose
-// message printed DBL_MAX in full, is a plain range.
+// 10^14 used to end in "internal error: std::bad_alloc"), and so are thread counts out of range
+// and a sweep's empty --out; CLI11's positive-number check, whose message printed DBL_MAX in full,
+// is a plain range.
 TEST(CliBadInput, OversizedCountsAreUsageErrorsNamingTheOption) {
   TempDir dir;
   const fs::path written = small_result(dir);
@@ -666,6 +667,23 @@ TEST(CliBadInput, OversizedCountsAreUsageErrorsNamingTheOption) {
     expect_one_line_error(r, "--samples");
     EXPECT_NE(r.err.find("not in range"), std::string::npos) << r.err;
   }
+  // Thread counts: checked on the command line, before any work (robustness started one thread
+  // per realisation up to the count; a sweep failed every job with the library's message, exit 7).
+  write_text(dir / "sweep.json", R"({"name": "t", "scenarios": ["paper-map1"], "strategies": ["sboa"], "seeds": [1],
+                                     "optimiser": {"population": 4, "iterations": 1}, "monte_carlo": {"samples": 2}})");
+  const std::string never = " --out " + quoted((dir / "never").string());
+  for (const std::string& args :
+       {"robustness " + result + " --samples 3 --threads 100000" + never, "sweep " + quoted((dir / "sweep.json").string()) + " --threads 0" + never,
+        "compare paper-map1 --seeds 1 --samples 0 --threads 0" + never, "experiment paper --quick --threads 100000" + never}) {
+    SCOPED_TRACE(args);
+    const RunResult r = run_cli(args, dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    expect_one_line_error(r, "--threads: Value");
+    EXPECT_FALSE(fs::exists(dir / "never"));
+  }
+  const RunResult empty_out = run_cli("sweep " + quoted((dir / "sweep.json").string()) + " --out ''", dir);
+  EXPECT_EQ(empty_out.exit_code, 2) << empty_out.err;
+  expect_one_line_error(empty_out, "--out: expected a directory path, got an empty one");
   const RunResult boxes = run_cli("certify " + result + " --max-boxes 0", dir);
   EXPECT_EQ(boxes.exit_code, 2) << boxes.err;
   expect_one_line_error(boxes, "--max-boxes: Value 0 not in range 1 to");

@@ -257,6 +257,10 @@ TEST(MonteCarloRobustness, RejectsBadOptionsAndWrongPointCounts) {
   EXPECT_FALSE(assess_route(*plan.evaluator, free_points(r), r.evaluation.time_s, r.evaluation.danger, o, 0));
   o.samples = MonteCarloOptions::kMaxSamples;
   EXPECT_TRUE(o.validate());
+  o.threads = MonteCarloOptions::kMaxThreads + 1;
+  ASSERT_FALSE(o.validate());
+  EXPECT_EQ(o.validate().error().field, "threads");
+  o.threads = 1;
   o.samples = 5;
   o.phi_mps = -1.0;
   EXPECT_FALSE(assess_route(*plan.evaluator, free_points(r), r.evaluation.time_s, r.evaluation.danger, o, 0));

@@ -47,12 +47,15 @@ struct MonteCarloOptions {
   std::optional<double> hazard_radius_m;
   bool truncate = false;          // draws conditioned on |perturbation| <= 3 sigma (box, ball)
   FieldDraw field = FieldDraw::per_cell;
-  std::size_t threads = 1;        // worker threads over realisations; 0 = hardware concurrency
+  // Worker threads over realisations; 0 = hardware concurrency; at most kMaxThreads (each is a
+  // std::thread: --threads 100000 would have tried to start one per realisation, up to that many).
+  static constexpr std::size_t kMaxThreads = 256;
+  std::size_t threads = 1;
   bool keep_samples = true;       // keep every realised time and danger (histograms)
   // When the route leaves (seconds since 1970-01-01T00:00:00Z); absent: the evaluator's fixed or
   // earliest departure. Matters only for time-varying currents.
   std::optional<double> departure_s;
-  // 1 <= samples <= kMaxSamples, finite non-negative half-widths and radius.
+  // 1 <= samples <= kMaxSamples, threads <= kMaxThreads, finite non-negative half-widths and radius.
   [[nodiscard]] Expected<void> validate() const;
 };
 
