@@ -303,7 +303,10 @@ void semantic_issues(const json& doc, std::string_view base_dir, std::vector<Sce
   auto check_file = [&](const std::string& field, const std::string& path) {
     const std::string resolved = resolve_path(base_dir, path);
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(resolved, ec)) {
+    const auto status = std::filesystem::status(resolved, ec);
+    if (std::filesystem::is_directory(status)) {
+      issues.push_back({field, "is a directory, not a data file: " + resolved});
+    } else if (!std::filesystem::is_regular_file(status)) {
       issues.push_back({field, "file not found: " + resolved});
     }
   };

@@ -169,6 +169,17 @@ TEST(ScenarioValidation, SourceFieldsMustBelongTogetherAndFilesMustExist) {
                         "bathymetry.builtin"}) {
     EXPECT_TRUE(has_issue(issues, f)) << f << "\n" << dump(issues);
   }
+  // A directory where a data file is expected is named as one, not as a missing file.
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "auvplan-scenario-data-folder.nc";
+  std::filesystem::create_directories(folder);
+  doc["currents"] = json::parse(R"({"source": "files", "files": []})");
+  doc["currents"]["files"] = json::array({folder.string()});
+  const auto directory = validate_scenario_text(doc.dump(), "/nonexistent-dir");
+  const auto named = std::find_if(directory.begin(), directory.end(),
+                                  [](const ScenarioIssue& i) { return i.field == "currents.files[0]"; });
+  ASSERT_NE(named, directory.end()) << dump(directory);
+  EXPECT_EQ(named->message, "is a directory, not a data file: " + folder.string());
+  std::filesystem::remove(folder);
   doc["currents"] = json::parse(R"({"source": "builtin", "builtin": "atlantis"})");
   doc["bathymetry"] = json::parse(R"({"source": "from_current_fill_mask"})");
   const auto more = issues_for(doc);
