@@ -688,6 +688,10 @@ TEST(CliBadInput, OversizedCountsAreUsageErrorsNamingTheOption) {
   EXPECT_EQ(boxes.exit_code, 2) << boxes.err;
   expect_one_line_error(boxes, "--max-boxes: Value 0 not in range 1 to");
   EXPECT_EQ(boxes.err.find("179769"), std::string::npos) << boxes.err;
+  const RunResult hull = run_cli("certify " + result + " --hull-radius -1", dir);
+  EXPECT_EQ(hull.exit_code, 2) << hull.err;
+  expect_one_line_error(hull, "--hull-radius: Value -1 not in range 0");
+  EXPECT_EQ(hull.err.find("179769"), std::string::npos) << hull.err;
 }
 
 // A directory where a file is expected is named as one (it read as an empty file before: "not
