@@ -20,6 +20,7 @@
 #include "auvplan/output/atomic_file.hpp"
 #include "auvplan/output/sha256.hpp"
 #include "cli/commands.hpp"
+#include "cli/number_option.hpp"
 #include "cli/output_directory.hpp"
 #include "cli/route_file.hpp"
 
@@ -29,10 +30,10 @@ void add_certify_options(CLI::App& command, CertifyArguments& args) {
   command.add_option("route", args.route, "Route JSON, or a result.json written by auvplan plan")->required();
   command.add_option("scenario", args.scenario, "Scenario file or built-in name (default: paper-map1)");
   command.add_option("--route", args.route_id, "With a result.json: the route id (default: the chosen one)");
-  // Within the input domain (|x| <= 1e7 m); a range, not CLI::NonNegativeNumber, whose message
-  // printed DBL_MAX in full.
+  // Within the input domain (|x| <= 1e7 m); not CLI::NonNegativeNumber, whose message printed
+  // DBL_MAX in full, nor CLI::Range, which prints its bounds with six decimals.
   command.add_option("--hull-radius", args.hull_radius_m, "Hull radius (m) for the Euclidean seabed clearance, 0 .. 1e7")
-      ->check(CLI::Range(0.0, 1e7));
+      ->check(plain_range(0.0, 1e7, "m"));
   command.add_option("--out", args.out_dir, "Directory for certificate.json (default: .)")
       ->check(reject_empty_path);
   command.add_option("--max-depth", args.max_depth, "Maximum subdivision depth per span (<= 20)")

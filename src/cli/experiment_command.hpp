@@ -15,9 +15,11 @@ struct ExperimentArguments {
   bool quick = false;
   std::string out;
   std::vector<std::uint64_t> seeds;  // empty: the mode's default
-  std::size_t population = 0;        // 0: the mode's default
-  std::size_t iterations = 0;
-  std::size_t samples = 0;
+  // Absent: the mode's default. (A 0 used to stand for "absent", so an explicit --population 0 or
+  // --samples 0 ran the defaults silently.)
+  std::optional<std::size_t> population;
+  std::optional<std::size_t> iterations;
+  std::optional<std::size_t> samples;
   std::size_t threads = 1;
   bool stress = false;
   bool replan = false;               // Table 7 also in mode replan

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -24,6 +25,7 @@
 #include "auvplan/robustness/monte_carlo.hpp"
 #include "cli/commands.hpp"
 #include "cli/json_fields.hpp"
+#include "cli/number_option.hpp"
 #include "cli/output_directory.hpp"
 #include "cli/figures.hpp"
 #include "cli/seed_option.hpp"
@@ -37,9 +39,15 @@ void add_robustness_options(CLI::App& command, RobustnessArguments& args) {
   command.add_option("--seed", args.seed, "Seed of the realisations (default 1)")->check(seed_validator());
   command.add_flag("--truncate", args.truncate, "Truncate the draws to the box / ball (|z| <= 3)");
   command.add_flag("--global", args.global_field, "One current perturbation for the whole field");
-  command.add_option("--phi", args.phi_mps, "Tested speed half-width, m/s (default: the scenario's)");
-  command.add_option("--theta", args.theta_deg, "Tested direction half-width, degrees (default: the scenario's)");
-  command.add_option("--radius", args.hazard_radius_m, "Tested hazard radius, m (default: the scenario's)");
+  // The domains of MonteCarloOptions::validate, checked while parsing so that a message names the
+  // option rather than the library's field.
+  const double unbounded = std::numeric_limits<double>::infinity();
+  command.add_option("--phi", args.phi_mps, "Tested speed half-width, m/s, >= 0 (default: the scenario's)")
+      ->check(plain_range(0.0, unbounded, "m/s"));
+  command.add_option("--theta", args.theta_deg, "Tested direction half-width, 0 .. 180 degrees (default: the scenario's)")
+      ->check(plain_range(0.0, 180.0, "degrees"));
+  command.add_option("--radius", args.hazard_radius_m, "Tested hazard radius, m, >= 0 (default: the scenario's)")
+      ->check(plain_range(0.0, unbounded, "m"));
   command.add_option("--threads", args.threads, "Worker threads (results do not depend on it; 0 = all cores)")
       ->check(CLI::Range(std::size_t{0}, robustness::MonteCarloOptions::kMaxThreads));
   command.add_option("--out", args.out, "Output directory for robustness.json (default: the folder of RESULT)")

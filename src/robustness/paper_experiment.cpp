@@ -198,9 +198,37 @@ std::string robustness_table(const std::vector<RouteRobustness>& rows) {
 
 Expected<void> PaperExperimentOptions::validate() const {
   if (seeds.empty()) return fail(ErrorCode::invalid_argument, "expected at least one seed", "experiment", "seeds");
-  if (population < 4) return fail(ErrorCode::invalid_argument, "expected a population >= 4", "experiment", "population");
-  if (iterations < 1) return fail(ErrorCode::invalid_argument, "expected iterations >= 1", "experiment", "iterations");
-  if (samples < 1) return fail(ErrorCode::invalid_argument, "expected samples >= 1", "experiment", "samples");
+  // Every limit is checked here, before the first plan, so that a bad option fails at once and not
+  // after the tables before it have been computed (the optimiser and the Monte Carlo runs check the
+  // same limits again, late).
+  if (population < 4 || population > 100000) {
+    return fail(ErrorCode::invalid_argument, "expected a population in 4 .. 100000", "experiment", "population");
+  }
+  if (iterations < 1 || iterations > 10000000) {
+    return fail(ErrorCode::invalid_argument, "expected iterations in 1 .. 10^7", "experiment", "iterations");
+  }
+  if (samples < 1 || samples > MonteCarloOptions::kMaxSamples) {
+    return fail(ErrorCode::invalid_argument, "expected samples in 1 .. 10^8", "experiment", "samples");
+  }
+  if (threads < 1 || threads > MonteCarloOptions::kMaxThreads) {
+    return fail(ErrorCode::invalid_argument, "expected threads in 1 .. 256", "experiment", "threads");
+  }
+  if (hazard_radius_m && !(*hazard_radius_m >= 0.0 && *hazard_radius_m <= 1e6)) {
+    return fail(ErrorCode::invalid_argument, "expected a tested hazard radius in 0 .. 1e6 m", "experiment",
+                "hazard_radius_m");
+  }
+  for (const double theta : table7_theta_deg) {
+    if (!(theta >= 0.0 && theta <= 180.0)) {
+      return fail(ErrorCode::invalid_argument, "expected Table 7 directions in 0 .. 180 degrees", "experiment",
+                  "table7_theta_deg");
+    }
+  }
+  for (const double phi : table7_phi_mps) {
+    if (!(phi >= 0.0 && std::isfinite(phi))) {
+      return fail(ErrorCode::invalid_argument, "expected finite Table 7 speeds >= 0 (m/s)", "experiment",
+                  "table7_phi_mps");
+    }
+  }
   if (table7_theta_deg.empty() || table7_phi_mps.empty()) {
     return fail(ErrorCode::invalid_argument, "expected a non-empty Table 7 grid", "experiment", "table7");
   }

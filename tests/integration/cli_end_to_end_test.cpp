@@ -690,8 +690,69 @@ TEST(CliBadInput, OversizedCountsAreUsageErrorsNamingTheOption) {
   EXPECT_EQ(boxes.err.find("179769"), std::string::npos) << boxes.err;
   const RunResult hull = run_cli("certify " + result + " --hull-radius -1", dir);
   EXPECT_EQ(hull.exit_code, 2) << hull.err;
-  expect_one_line_error(hull, "--hull-radius: Value -1 not in range 0");
+  expect_one_line_error(hull, "--hull-radius: expected a number in 0 .. 1e+07 m, got '-1'");
   EXPECT_EQ(hull.err.find("179769"), std::string::npos) << hull.err;
+}
+
+// Real-valued options with a domain are checked while parsing, with a message naming the option
+// and its range. robustness --phi / --theta / --radius were checked only by MonteCarloOptions,
+// whose message named its own field ("MonteCarloOptions: phi_mps"); CLI::Range printed its bounds
+// with six decimals ("0.000000 to 1000000.000000").
+TEST(CliBadInput, RealOptionsOutsideTheirDomainNameTheOptionAndTheRange) {
+  TempDir dir;
+  const fs::path written = small_result(dir);
+  ASSERT_TRUE(fs::exists(written));
+  const std::string result = quoted(written.string());
+  const std::string never = " --out " + quoted((dir / "never").string());
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"robustness " + result + " --phi -0.1", "--phi: expected a finite number >= 0 m/s, got '-0.1'"},
+           {"robustness " + result + " --phi nan", "--phi: expected a finite number >= 0 m/s, got 'nan'"},
+           {"robustness " + result + " --phi 0.1x", "--phi: expected a finite number >= 0 m/s, got '0.1x'"},
+           {"robustness " + result + " --theta 181", "--theta: expected a number in 0 .. 180 degrees, got '181'"},
+           {"robustness " + result + " --radius -5", "--radius: expected a finite number >= 0 m, got '-5'"},
+           {"robustness " + result + " --radius inf", "--radius: expected a finite number >= 0 m, got 'inf'"},
+           {"experiment paper --quick --hazard-radius 2e6", "--hazard-radius: expected a number in 0 .. 1e+06 m, got '2e6'"},
+           {"certify " + result + " --hull-radius 1e8", "--hull-radius: expected a number in 0 .. 1e+07 m, got '1e8'"}}) {
+    SCOPED_TRACE(args);
+    const RunResult r = run_cli(args + never, dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    expect_one_line_error(r, message);
+    EXPECT_EQ(r.err.find("MonteCarloOptions"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "never"));
+  }
+  // The bounds themselves are accepted (a run with 2 realisations at the edge of the domain).
+  const RunResult edge = run_cli("robustness " + result + " --samples 2 --phi 0 --theta 180 --radius 0" + never, dir);
+  EXPECT_EQ(edge.exit_code, 0) << edge.err;
+}
+
+// experiment: an explicit 0 for --population, --iterations or --samples used to mean "the mode's
+// default" and ran silently; a population above the optimiser's limit failed only after the first
+// tables had been computed; and --out was made only after the whole run, so a run of tens of
+// minutes was lost to an output directory that could not be written.
+TEST(CliBadInput, ExperimentChecksItsCountsAndItsOutputBeforeRunning) {
+  TempDir dir;
+  const std::string never = " --out " + quoted((dir / "never").string());
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--population 0", "--population: Value 0 not in range 4 to 100000"},
+           {"--population 100001", "--population: Value 100001 not in range 4 to 100000"},
+           {"--iterations 0", "--iterations: Value 0 not in range 1 to 10000000"},
+           {"--samples 0", "--samples: Value 0 not in range 1 to 100000000"}}) {
+    SCOPED_TRACE(args);
+    const RunResult r = run_cli("experiment paper --quick " + args + never, dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    expect_one_line_error(r, message);
+    EXPECT_EQ(r.err.find("seed 1:"), std::string::npos) << "ran before failing: " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "never"));
+  }
+  // An output directory that cannot be made: reported before any plan (no progress lines).
+  write_text(dir / "file", "not a directory");
+  const RunResult blocked =
+      run_cli("experiment paper --quick --seeds 1 --population 4 --iterations 1 --samples 2 --out " +
+                  quoted((dir / "file" / "sub").string()),
+              dir);
+  EXPECT_EQ(blocked.exit_code, 5) << blocked.err;
+  EXPECT_EQ(blocked.err.find("seed 1:"), std::string::npos) << "ran before failing: " << blocked.err;
+  EXPECT_NE(blocked.err.find("sub"), std::string::npos) << blocked.err;
 }
 
 // A directory where a file is expected is named as one (it read as an empty file before: "not
