@@ -23,12 +23,16 @@
 #include "cli/number_option.hpp"
 #include "cli/output_directory.hpp"
 #include "cli/route_file.hpp"
+#include "cli/scenario_inputs.hpp"
 
 namespace auvplan::cli {
 
 void add_certify_options(CLI::App& command, CertifyArguments& args) {
-  command.add_option("route", args.route, "Route JSON, or a result.json written by auvplan plan")->required();
-  command.add_option("scenario", args.scenario, "Scenario file or built-in name (default: paper-map1)");
+  command.add_option("route", args.route, "Route JSON, or a result.json written by auvplan plan")
+      ->required()
+      ->check(reject_empty_input);
+  command.add_option("scenario", args.scenario, "Scenario file or built-in name (default: a result.json's own scenario, else paper-map1)")
+      ->check(reject_empty_input);
   command.add_option("--route", args.route_id, "With a result.json: the route id (default: the chosen one)");
   // Within the input domain (|x| <= 1e7 m); not CLI::NonNegativeNumber, whose message printed
   // DBL_MAX in full, nor CLI::Range, which prints its bounds with six decimals.
@@ -47,9 +51,25 @@ int run_certify(const CertifyArguments& args) {
   if (auto ready = kernel_ready(); !ready) return report(ready.error());
   auto free_geo = read_route_free_points(args.route, args.route_id);
   if (!free_geo) return report(free_geo.error());
-  const std::string scenario_name = args.scenario.empty() ? std::string(kDefaultScenarioName) : args.scenario;
-  auto scenario = load_scenario(scenario_name);
+  // A result.json is certified on the scenario it was planned on unless another is named (it was
+  // certified on paper-map1 whatever it recorded: a route of another map failed with a message
+  // about a B-spline's control points, or, when near enough, got a certificate on the wrong map).
+  const auto planned_on = planned_scenario_of(result_document(args.route), args.route);
+  if (!planned_on) return report(planned_on.error());
+  const std::string& planned_scenario = *planned_on;
+  std::string scenario_name = args.scenario;
+  if (scenario_name.empty()) scenario_name = planned_scenario.empty() ? std::string(kDefaultScenarioName) : planned_scenario;
+  // The result's own scenario is found again and must be the one it was planned with.
+  const bool as_planned = args.scenario.empty() && !planned_scenario.empty();
+  auto scenario = as_planned ? load_planned_scenario(scenario_name, args.route) : load_scenario(scenario_name);
   if (!scenario) return report(scenario.error());
+  if (as_planned) {
+    const auto hashes = scenario_input_hashes(scenario_name, *scenario);
+    if (!hashes) return report(hashes.error());
+    if (auto unchanged = check_inputs_unchanged(result_document(args.route), args.route, *hashes); !unchanged) {
+      return report(unchanged.error());
+    }
+  }
   scenario->route.free_control_points = free_geo->size();
   auto environment = build_environment(*scenario);
   if (!environment) return report(environment.error());
@@ -62,8 +82,9 @@ int run_certify(const CertifyArguments& args) {
   if (!certifier) return report(certifier.error());
   auto frame = LocalFrame::create(shared->frame.origin_lon_deg, shared->frame.origin_lat_deg);
   if (!frame) return report(frame.error());
-  std::vector<Vec3> free_local;
-  for (const GeoPoint& g : *free_geo) free_local.push_back(frame->to_local(g));
+  auto in_frame = route_in_frame(*free_geo, *frame, args.route, scenario_name, planned_scenario);
+  if (!in_frame) return report(in_frame.error());
+  const std::vector<Vec3>& free_local = *in_frame;
   // Every input is read and valid: an unusable --out is reported now, before the certification,
   // not after it (and a bad input creates no directory).
   const std::filesystem::path out_dir(args.out_dir);

@@ -11,6 +11,7 @@
 #include "cli/evaluate_command.hpp"
 #include "cli/experiment_command.hpp"
 #include "cli/info_commands.hpp"
+#include "cli/output_directory.hpp"
 #include "cli/plan_command.hpp"
 #include "cli/robustness_command.hpp"
 #include "cli/selftest_command.hpp"
@@ -64,7 +65,7 @@ int run(int argc, char** argv) {
 
   std::string inspect_path;
   CLI::App* inspect = app.add_subcommand("inspect", "Say what a NetCDF file holds and how auvplan would read it");
-  inspect->add_option("file", inspect_path, "NetCDF file")->required();
+  inspect->add_option("file", inspect_path, "NetCDF file")->required()->check(reject_empty_input);
 
   bool selftest_quiet = false;
   CLI::App* selftest = app.add_subcommand("selftest", "Run the kernel's floating-point self-test and show its bounds");

@@ -15,7 +15,7 @@
 namespace auvplan::cli {
 
 void add_compare_options(CLI::App& command, CompareArguments& args) {
-  command.add_option("scenario", args.scenario, "Scenario file or built-in name")->required();
+  command.add_option("scenario", args.scenario, "Scenario file or built-in name")->required()->check(reject_empty_input);
   command.add_option("--seeds", args.seeds, "Seeds (default 1 2 3)")->check(seed_validator());
   command.add_option("--population", args.population, "Population N (default 30)")->check(CLI::Range(4, 100000));
   command.add_option("--iterations", args.iterations, "Iterations T (default 600)")->check(CLI::Range(1, 10000000));

@@ -20,81 +20,24 @@
 #include "auvplan/planning/planner.hpp"
 #include "cli/commands.hpp"
 #include "cli/json_fields.hpp"
+#include "cli/output_directory.hpp"
 #include "cli/route_file.hpp"
+#include "cli/scenario_inputs.hpp"
 
 namespace auvplan::cli {
 
 void add_evaluate_options(CLI::App& command, EvaluateArguments& args) {
-  command.add_option("route", args.route, "Route JSON, or a result.json written by auvplan plan")->required();
+  command.add_option("route", args.route, "Route JSON, or a result.json written by auvplan plan")
+      ->required()
+      ->check(reject_empty_input);
   command.add_option("scenario", args.scenario,
-                     "Scenario file or built-in name (default: a result.json's own scenario, else paper-map1)");
+                     "Scenario file or built-in name (default: a result.json's own scenario, else paper-map1)")
+      ->check(reject_empty_input);
   command.add_option("--route", args.route_id, "With a result.json: the route id (default: the chosen one)");
   add_time_options(command, args.time, false);
 }
 
 namespace {
-
-// The document of a result.json at `path`, or an empty object when the file is not one (a route
-// file: it has no planned scenario, current model or departure). read_route_free_points has read
-// and checked the file already; these look up what it does not need.
-nlohmann::json result_document(const std::string& path) {
-  const auto text = read_text_file(path, "route file");
-  if (!text) return nlohmann::json::object();
-  nlohmann::json doc = nlohmann::json::parse(*text, nullptr, false);
-  if (doc.is_discarded() || !doc.is_object() || !doc.contains("format") || doc["format"] != "auvplan-result") {
-    return nlohmann::json::object();
-  }
-  return doc;
-}
-
-// The scenario a result.json was planned on ("builtin:<name>" -> "<name>"), or "" if it does not
-// say. Evaluating a result's route on another scenario than its own would report a meaningless
-// route, so that scenario is the default. A field of another type is an error naming it.
-Expected<std::string> scenario_of_result(const nlohmann::json& doc, const std::string& path) {
-  const auto provenance = object_field(doc, "provenance", path, "provenance");
-  if (!provenance) return Unexpected(provenance.error());
-  const auto scenario = object_field(*provenance, "scenario", path, "provenance.scenario");
-  if (!scenario) return Unexpected(scenario.error());
-  auto source = string_field(*scenario, "source", "", path, "provenance.scenario.source");
-  if (!source) return source;
-  const std::string builtin_prefix = "builtin:";
-  if (source->rfind(builtin_prefix, 0) == 0) return source->substr(builtin_prefix.size());
-  return source;
-}
-
-// The current time mode a result.json was planned with (scenario.currents.time_mode), or "".
-Expected<std::string> time_mode_of_result(const nlohmann::json& doc, const std::string& path) {
-  const auto scenario = object_field(doc, "scenario", path, "scenario");
-  if (!scenario) return Unexpected(scenario.error());
-  const auto currents = object_field(*scenario, "currents", path, "scenario.currents");
-  if (!currents) return Unexpected(currents.error());
-  auto mode = string_field(*currents, "time_mode", "", path, "scenario.currents.time_mode");
-  if (!mode) return mode;
-  return *mode == "steady" ? std::string() : *mode;
-}
-
-// The departure (s since 1970 UTC) recorded with a route of a result.json (route `id`, or the
-// chosen one), if any.
-Expected<std::optional<double>> departure_of_result(const nlohmann::json& doc, const std::string& path,
-                                                    const std::string& id) {
-  if (!doc.contains("routes") || !doc["routes"].is_array()) return std::optional<double>();
-  for (std::size_t k = 0; k < doc["routes"].size(); ++k) {
-    const nlohmann::json& r = doc["routes"][k];
-    const std::string at = "routes[" + std::to_string(k) + "]";
-    const auto chosen = bool_field(r, "chosen", false, path, at + ".chosen");
-    if (!chosen) return Unexpected(chosen.error());
-    const auto route_id = string_field(r, "id", "", path, at + ".id");
-    if (!route_id) return Unexpected(route_id.error());
-    if (!(id.empty() ? *chosen : *route_id == id)) continue;
-    const auto departure = object_field(r, "departure", path, at + ".departure");
-    if (!departure) return Unexpected(departure.error());
-    if (!departure->contains("time_s")) return std::optional<double>();
-    const auto time = number_field(*departure, "time_s", 0.0, -DBL_MAX, path, at + ".departure.time_s");
-    if (!time) return Unexpected(time.error());
-    return std::optional<double>(*time);
-  }
-  return std::optional<double>();
-}
 
 std::string interval_text(const Interval& x, double scale) {
   char buffer[96];
@@ -110,26 +53,34 @@ int run_evaluate(const EvaluateArguments& args) {
   auto free_geo = read_route_free_points(args.route, args.route_id);
   if (!free_geo) return report(free_geo.error());
   const nlohmann::json result = result_document(args.route);
+  const auto planned_on = planned_scenario_of(result, args.route);
+  if (!planned_on) return report(planned_on.error());
+  const std::string& planned_scenario = *planned_on;
   std::string scenario_name = args.scenario;
-  if (scenario_name.empty()) {
-    auto planned_on = scenario_of_result(result, args.route);
-    if (!planned_on) return report(planned_on.error());
-    scenario_name = planned_on->empty() ? std::string(kDefaultScenarioName) : *planned_on;
-  }
-  auto scenario = load_scenario(scenario_name);
+  if (scenario_name.empty()) scenario_name = planned_scenario.empty() ? std::string(kDefaultScenarioName) : planned_scenario;
+  // The result's own scenario is found again and must be the one it was planned with.
+  const bool as_planned = args.scenario.empty() && !planned_scenario.empty();
+  auto scenario = as_planned ? load_planned_scenario(scenario_name, args.route) : load_scenario(scenario_name);
   if (!scenario) return report(scenario.error());
+  if (as_planned) {
+    const auto hashes = scenario_input_hashes(scenario_name, *scenario);
+    if (!hashes) return report(hashes.error());
+    if (auto unchanged = check_inputs_unchanged(result_document(args.route), args.route, *hashes); !unchanged) {
+      return report(unchanged.error());
+    }
+  }
   scenario->route.free_control_points = free_geo->size();
   // A result.json is evaluated on the current model it was planned with, unless the flag says.
   TimeArguments time = args.time;
   if (time.current_time_mode.empty() && scenario->currents.kind == CurrentSourceKind::files) {
-    auto planned_mode = time_mode_of_result(result, args.route);
+    auto planned_mode = planned_time_mode_of(result, args.route);
     if (!planned_mode) return report(planned_mode.error());
     time.current_time_mode = *planned_mode;
   }
   if (auto applied = apply_time_options(time, *scenario); !applied) return report(applied.error());
   // A result.json's route departs when it was planned to, unless --depart says otherwise.
   if (args.time.depart.empty()) {
-    auto planned_departure = departure_of_result(result, args.route, args.route_id);
+    auto planned_departure = planned_departure_of(result, args.route, args.route_id);
     if (!planned_departure) return report(planned_departure.error());
     if (*planned_departure) scenario->departure = {**planned_departure, std::nullopt};
   }
@@ -140,8 +91,9 @@ int run_evaluate(const EvaluateArguments& args) {
   if (!evaluator) return report(evaluator.error());
   auto frame = LocalFrame::create(shared->frame.origin_lon_deg, shared->frame.origin_lat_deg);
   if (!frame) return report(frame.error());
-  std::vector<Vec3> free_local;
-  for (const GeoPoint& g : *free_geo) free_local.push_back(frame->to_local(g));
+  auto in_frame = route_in_frame(*free_geo, *frame, args.route, scenario_name, planned_scenario);
+  if (!in_frame) return report(in_frame.error());
+  const std::vector<Vec3>& free_local = *in_frame;
   EvaluatorWorkspace ws = evaluator->make_workspace();
   const double departure = evaluator->departure_earliest_s();
   const EvaluationResult& r = evaluator->evaluate_free_points(free_local, departure, ws);

@@ -25,4 +25,10 @@ inline std::string reject_empty_path(const std::string& value) {
   return value.empty() ? std::string("expected a directory path, got an empty one") : std::string();
 }
 
+// The same for an input named on the command line (a file, or a scenario's built-in name): an
+// empty one used to mean "not given", so `plan ''` planned the default scenario without a word.
+inline std::string reject_empty_input(const std::string& value) {
+  return value.empty() ? std::string("expected a file path or a built-in name, got an empty one") : std::string();
+}
+
 }  // namespace auvplan::cli

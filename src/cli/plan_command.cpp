@@ -15,11 +15,12 @@
 #include "auvplan/certification/certificate_findings.hpp"
 #include "auvplan/output/atomic_file.hpp"
 #include "auvplan/output/route_export.hpp"
-#include "auvplan/output/sha256.hpp"
 #include "auvplan/planning/planner.hpp"
+#include "auvplan/output/sha256.hpp"
 #include "auvplan/planning/result_json.hpp"
 #include "cli/commands.hpp"
 #include "cli/output_directory.hpp"
+#include "cli/scenario_inputs.hpp"
 #include "cli/figures.hpp"
 #include "cli/seed_option.hpp"
 #include "cli/summary_table.hpp"
@@ -29,7 +30,8 @@
 namespace auvplan::cli {
 
 void add_plan_options(CLI::App& command, PlanArguments& args) {
-  command.add_option("scenario", args.scenario, "Scenario JSON file or built-in name (default: paper-map1)");
+  command.add_option("scenario", args.scenario, "Scenario JSON file or built-in name (default: paper-map1)")
+      ->check(reject_empty_input);
   command.add_option("--algorithm", args.algorithm, "sboa | woa | jaya | boa | sswo | mosboa")
       ->check(CLI::IsMember({"sboa", "woa", "jaya", "boa", "sswo", "mosboa"}));
   // seed_validator: CLI11 2.1 would otherwise wrap "-1" round to 2^64 - 1 and saturate 2^64 silently.
@@ -149,22 +151,10 @@ int run_plan(const PlanArguments& args) {
   // Provenance: hashes of the scenario file (or of the built-in's name) and of every data file.
   ResultProvenance provenance;
   provenance.command = args.command_line;
-  if (std::filesystem::exists(scenario_name)) {
-    auto hash = sha256_file_hex(scenario_name);
-    if (!hash) return report(hash.error());
-    provenance.scenario_sha256 = *hash;
-  } else {
-    provenance.scenario_sha256 = sha256_hex("builtin:" + scenario->name);
-  }
-  std::vector<std::string> data_files = scenario->currents.files;
-  if (!scenario->bathymetry.file.empty()) data_files.push_back(scenario->bathymetry.file);
-  data_files.insert(data_files.end(), scenario->bathymetry.structure_files.begin(),
-                    scenario->bathymetry.structure_files.end());
-  for (const std::string& path : data_files) {
-    auto hash = sha256_file_hex(path);
-    if (!hash) return report(hash.error());
-    provenance.data_files.emplace_back(path, *hash);
-  }
+  auto hashes = scenario_input_hashes(scenario_name, *scenario);
+  if (!hashes) return report(hashes.error());
+  provenance.scenario_sha256 = hashes->scenario_sha256;
+  provenance.data_files = hashes->data_files;
 
   auto json = plan_result_json(*plan, provenance);
   if (!json) return report(json.error());

@@ -27,13 +27,14 @@
 #include "cli/json_fields.hpp"
 #include "cli/number_option.hpp"
 #include "cli/output_directory.hpp"
+#include "cli/scenario_inputs.hpp"
 #include "cli/figures.hpp"
 #include "cli/seed_option.hpp"
 
 namespace auvplan::cli {
 
 void add_robustness_options(CLI::App& command, RobustnessArguments& args) {
-  command.add_option("result", args.result, "result.json written by auvplan plan")->required();
+  command.add_option("result", args.result, "result.json written by auvplan plan")->required()->check(reject_empty_input);
   command.add_option("--samples", args.samples, "Realisations per route (default 1000, at most 10^8)")
       ->check(CLI::Range(std::size_t{1}, robustness::MonteCarloOptions::kMaxSamples));
   command.add_option("--seed", args.seed, "Seed of the realisations (default 1)")->check(seed_validator());
@@ -135,8 +136,13 @@ Expected<void> run_robustness_job(const RobustnessArguments& args, const std::fi
   }
 
   // The scenario as planned (the result's uncertainty; MOSBOA: without uncertainty).
-  auto loaded = load_scenario(source);
+  auto loaded = load_planned_scenario(source, args.result);
   if (!loaded) return Unexpected(loaded.error());
+  // The same scenario and data as planned: a scenario file edited since would test the routes in
+  // another scenario without a word.
+  const auto hashes = scenario_input_hashes(source, *loaded);
+  if (!hashes) return Unexpected(hashes.error());
+  if (auto unchanged = check_inputs_unchanged(doc, args.result, *hashes); !unchanged) return Unexpected(unchanged.error());
   Scenario tested = *loaded;
   const auto planned_scenario = object_field(doc, "scenario", file, "scenario");
   if (!planned_scenario) return Unexpected(planned_scenario.error());

@@ -1,6 +1,7 @@
 // Route files (route_file.hpp). The same formats as `auvplan evaluate` reads (docs/cli.md).
 #include "cli/route_file.hpp"
 
+#include <cfloat>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -76,6 +77,88 @@ Expected<std::vector<GeoPoint>> read_route_free_points(const std::string& path, 
     return fail(ErrorCode::invalid_scenario, "a control polygon needs S x3, at least one free point and E x3", path, field);
   }
   return std::vector<GeoPoint>(points->begin() + 3, points->end() - 3);
+}
+
+// The document of a result.json at `path`, or an empty object when the file is not one (a route
+// file: it has no planned scenario, current model or departure). read_route_free_points has read
+// and checked the file already; the planned_* look-ups find what it does not need.
+nlohmann::json result_document(const std::string& path) {
+  const auto text = read_text_file(path, "route file");
+  if (!text) return nlohmann::json::object();
+  nlohmann::json doc = nlohmann::json::parse(*text, nullptr, false);
+  if (doc.is_discarded() || !doc.is_object() || !doc.contains("format") || doc["format"] != "auvplan-result") {
+    return nlohmann::json::object();
+  }
+  return doc;
+}
+
+// The scenario a result.json was planned on ("builtin:<name>" -> "<name>"), or "" if it does not
+// say. Evaluating a result's route on another scenario than its own would report a meaningless
+// route, so that scenario is the default. A field of another type is an error naming it.
+Expected<std::string> planned_scenario_of(const nlohmann::json& doc, const std::string& path) {
+  const auto provenance = object_field(doc, "provenance", path, "provenance");
+  if (!provenance) return Unexpected(provenance.error());
+  const auto scenario = object_field(*provenance, "scenario", path, "provenance.scenario");
+  if (!scenario) return Unexpected(scenario.error());
+  auto source = string_field(*scenario, "source", "", path, "provenance.scenario.source");
+  if (!source) return source;
+  const std::string builtin_prefix = "builtin:";
+  if (source->rfind(builtin_prefix, 0) == 0) return source->substr(builtin_prefix.size());
+  return source;
+}
+
+// The current time mode a result.json was planned with (scenario.currents.time_mode), or "".
+Expected<std::string> planned_time_mode_of(const nlohmann::json& doc, const std::string& path) {
+  const auto scenario = object_field(doc, "scenario", path, "scenario");
+  if (!scenario) return Unexpected(scenario.error());
+  const auto currents = object_field(*scenario, "currents", path, "scenario.currents");
+  if (!currents) return Unexpected(currents.error());
+  auto mode = string_field(*currents, "time_mode", "", path, "scenario.currents.time_mode");
+  if (!mode) return mode;
+  return *mode == "steady" ? std::string() : *mode;
+}
+
+// The departure (s since 1970 UTC) recorded with a route of a result.json (route `id`, or the
+// chosen one), if any.
+Expected<std::optional<double>> planned_departure_of(const nlohmann::json& doc, const std::string& path,
+                                                    const std::string& id) {
+  if (!doc.contains("routes") || !doc["routes"].is_array()) return std::optional<double>();
+  for (std::size_t k = 0; k < doc["routes"].size(); ++k) {
+    const nlohmann::json& r = doc["routes"][k];
+    const std::string at = "routes[" + std::to_string(k) + "]";
+    const auto chosen = bool_field(r, "chosen", false, path, at + ".chosen");
+    if (!chosen) return Unexpected(chosen.error());
+    const auto route_id = string_field(r, "id", "", path, at + ".id");
+    if (!route_id) return Unexpected(route_id.error());
+    if (!(id.empty() ? *chosen : *route_id == id)) continue;
+    const auto departure = object_field(r, "departure", path, at + ".departure");
+    if (!departure) return Unexpected(departure.error());
+    if (!departure->contains("time_s")) return std::optional<double>();
+    const auto time = number_field(*departure, "time_s", 0.0, -DBL_MAX, path, at + ".departure.time_s");
+    if (!time) return Unexpected(time.error());
+    return std::optional<double>(*time);
+  }
+  return std::optional<double>();
+}
+
+Expected<std::vector<Vec3>> route_in_frame(const std::vector<GeoPoint>& free_points, const LocalFrame& frame,
+                                           const std::string& route_path, const std::string& scenario_name,
+                                           const std::string& planned_scenario) {
+  std::vector<Vec3> local;
+  local.reserve(free_points.size());
+  for (std::size_t k = 0; k < free_points.size(); ++k) {
+    const Vec3 p = frame.to_local(free_points[k]);
+    if (!in_input_domain(p)) {
+      std::string message = "free point " + std::to_string(k + 1) + " lies more than 10^4 km from scenario '" +
+                            scenario_name + "' (outside its input domain, |x| <= 1e7 m)";
+      if (!planned_scenario.empty() && planned_scenario != scenario_name) {
+        message += "; the route was planned on '" + planned_scenario + "'";
+      }
+      return fail(ErrorCode::out_of_domain, message, route_path, "free_points[" + std::to_string(k) + "]");
+    }
+    local.push_back(p);
+  }
+  return local;
 }
 
 }  // namespace auvplan::cli

@@ -18,7 +18,7 @@
 namespace auvplan::cli {
 
 void add_sweep_options(CLI::App& command, SweepArguments& args) {
-  command.add_option("sweep", args.sweep_file, "Sweep description (JSON, docs/sweep.md)")->required();
+  command.add_option("sweep", args.sweep_file, "Sweep description (JSON, docs/sweep.md)")->required()->check(reject_empty_input);
   // Both checked here, before any job: an empty --out failed as "cannot create the directory:
   // Invalid argument" naming nothing, and --threads 0 failed every job one by one (exit 7).
   command.add_option("--out", args.out, "Output folder (job files, sweep_result.json, sweep_summary.md)")

@@ -99,6 +99,11 @@ RunResult run_cli(const std::string& args, const TempDir& dir) {
   return r;
 }
 
+// run_cli from the working directory `cwd` (relative paths in ARGS are read from there).
+RunResult run_cli_in(const std::string& args, const TempDir& dir, const fs::path& cwd) {
+  return run_cli("--version >/dev/null && cd " + quoted(cwd.string()) + " && " + quoted(AUVPLAN_CLI_PATH) + " " + args, dir);
+}
+
 std::string schema_path() { return std::string(AUVPLAN_SOURCE_DIR) + "/docs/result.schema.json"; }
 
 // Validates `document` against docs/result.schema.json; the messages of every failure, or "".
@@ -753,6 +758,101 @@ TEST(CliBadInput, ExperimentChecksItsCountsAndItsOutputBeforeRunning) {
   EXPECT_EQ(blocked.exit_code, 5) << blocked.err;
   EXPECT_EQ(blocked.err.find("seed 1:"), std::string::npos) << "ran before failing: " << blocked.err;
   EXPECT_NE(blocked.err.find("sub"), std::string::npos) << blocked.err;
+}
+
+// The commands that read a result.json back find its scenario again and check it is the one it was
+// planned with. certify used paper-map1 whatever the result recorded (a route of another map got a
+// library's message about B-spline control points, or a certificate on the wrong map); a scenario
+// or data file edited since the plan was used without a word; a relative scenario path not found
+// from another directory read as if the user had typed it.
+TEST(CliReadBack, AResultIsReadOnItsOwnUnchangedScenario) {
+  TempDir dir;
+  const std::string scenario_text = R"({
+    "name": "readback",
+    "region": {"lon_min_deg": 123, "lon_max_deg": 127, "lat_min_deg": 1, "lat_max_deg": 5, "depth_max_m": 1500},
+    "start": {"lon_deg": 123.25, "lat_deg": 1.25, "depth_m": 50},
+    "end": {"lon_deg": 126.11, "lat_deg": 3.91, "depth_m": 100},
+    "auv_speed_mps": 0.9,
+    "currents": {"source": "builtin", "builtin": "paper-map1", "grid": {"nx": 40, "ny": 40}},
+    "bathymetry": {"source": "builtin", "builtin": "paper-map1"}
+  })";
+  fs::create_directories(dir / "work");
+  write_text(dir / "work" / "readback.json", scenario_text);
+  // Planned from dir/work with a relative scenario path, as a user would.
+  const RunResult plan = run_cli_in(std::string("plan readback.json ") + kSmallBudget + " --quiet --no-certify --out out",
+                                 dir, dir / "work");
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  const std::string result = quoted((dir / "work" / "out" / "result.json").string());
+  const std::string out = " --out " + quoted((dir / "certs").string());
+
+  // From the directory plan ran in: each command uses the recorded scenario, unchanged.
+  const RunResult certify = run_cli_in("certify out/result.json" + out, dir, dir / "work");
+  EXPECT_TRUE(certify.exit_code == 0 || certify.exit_code == 4) << certify.err;
+  EXPECT_NE(certify.out.find("on readback:"), std::string::npos) << certify.out;
+  const RunResult evaluate = run_cli_in("evaluate out/result.json", dir, dir / "work");
+  EXPECT_TRUE(evaluate.exit_code == 0 || evaluate.exit_code == 4) << evaluate.err;
+  EXPECT_NE(evaluate.out.find("on readback"), std::string::npos) << evaluate.out;
+  const RunResult robustness = run_cli_in("robustness out/result.json --samples 2 --out " + quoted((dir / "mc").string()), dir, dir / "work");
+  EXPECT_EQ(robustness.exit_code, 0) << robustness.err;
+
+  // From elsewhere, the relative path is not found: the error names the result's field and why.
+  for (const std::string& command : {"certify " + result + out, "evaluate " + result,
+                                     "robustness " + result + " --samples 2" + out}) {
+    SCOPED_TRACE(command);
+    const RunResult r = run_cli(command, dir);
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    expect_one_line_error(r, "provenance.scenario.source: the scenario the result was planned on, 'readback.json', is not found from the current directory");
+  }
+
+  // The scenario edited since the plan (a different hazard-free speed): refused, naming the hash.
+  std::string edited = scenario_text;
+  edited.replace(edited.find("0.9"), 3, "1.1");
+  write_text(dir / "work" / "readback.json", edited);
+  for (const std::string& command : {"certify out/result.json" + out, std::string("evaluate out/result.json"),
+                                     "robustness out/result.json --samples 2" + out}) {
+    SCOPED_TRACE(command);
+    const RunResult r = run_cli_in(command, dir, dir / "work");
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    expect_one_line_error(r, "provenance.scenario.sha256: the scenario has changed since the plan");
+  }
+  // Naming a scenario on the command line is the way to evaluate a route elsewhere on purpose.
+  const RunResult named = run_cli_in("evaluate out/result.json readback.json", dir, dir / "work");
+  EXPECT_TRUE(named.exit_code == 0 || named.exit_code == 4) << named.err;
+
+  // A route far from the named scenario: an input error naming the route file (not "CubicBSpline:
+  // control_points[3]" or an "invalid_decision" verdict).
+  write_text(dir / "far.json", R"({"free_points": [{"lon_deg": -65.0, "lat_deg": 11.5, "depth_m": 20},
+                                                   {"lon_deg": -64.0, "lat_deg": 11.6, "depth_m": 20}]})");
+  for (const std::string& command : {"certify " + quoted((dir / "far.json").string()) + " paper-map1" + out,
+                                     "evaluate " + quoted((dir / "far.json").string()) + " paper-map1"}) {
+    SCOPED_TRACE(command);
+    const RunResult r = run_cli(command, dir);
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    expect_one_line_error(r, "far.json: free_points[0]: free point 1 lies more than 10^4 km from scenario 'paper-map1'");
+  }
+}
+
+// An empty input on the command line is a usage error naming the argument: it used to mean "not
+// given", so `plan ''` planned the default scenario and `certify result.json ''` certified on it.
+TEST(CliBadInput, AnEmptyInputArgumentIsAUsageError) {
+  TempDir dir;
+  const std::string never = " --out " + quoted((dir / "never").string());
+  for (const auto& [args, argument] : std::vector<std::pair<std::string, std::string>>{
+           {"plan ''" + never, "scenario"},
+           {"certify ''" + never, "route"},
+           {"certify route.json ''" + never, "scenario"},
+           {"evaluate ''", "route"},
+           {"evaluate route.json ''", "scenario"},
+           {"robustness ''" + never, "result"},
+           {"compare ''" + never, "scenario"},
+           {"sweep ''" + never, "sweep"},
+           {"inspect ''", "file"}}) {
+    SCOPED_TRACE(args);
+    const RunResult r = run_cli(args, dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    expect_one_line_error(r, argument + ": expected a file path or a built-in name, got an empty one");
+    EXPECT_FALSE(fs::exists(dir / "never"));
+  }
 }
 
 // A directory where a file is expected is named as one (it read as an empty file before: "not
