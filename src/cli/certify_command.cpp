@@ -60,16 +60,8 @@ int run_certify(const CertifyArguments& args) {
   std::string scenario_name = args.scenario;
   if (scenario_name.empty()) scenario_name = planned_scenario.empty() ? std::string(kDefaultScenarioName) : planned_scenario;
   // The result's own scenario is found again and must be the one it was planned with.
-  const bool as_planned = args.scenario.empty() && !planned_scenario.empty();
-  auto scenario = as_planned ? load_planned_scenario(scenario_name, args.route) : load_scenario(scenario_name);
+  auto scenario = load_route_scenario(scenario_name, args.scenario.empty() && !planned_scenario.empty(), args.route);
   if (!scenario) return report(scenario.error());
-  if (as_planned) {
-    const auto hashes = scenario_input_hashes(scenario_name, *scenario);
-    if (!hashes) return report(hashes.error());
-    if (auto unchanged = check_inputs_unchanged(result_document(args.route), args.route, *hashes); !unchanged) {
-      return report(unchanged.error());
-    }
-  }
   scenario->route.free_control_points = free_geo->size();
   auto environment = build_environment(*scenario);
   if (!environment) return report(environment.error());

@@ -7,6 +7,7 @@
 #include "auvplan/error.hpp"
 #include "auvplan/output/sha256.hpp"
 #include "cli/json_fields.hpp"
+#include "cli/route_file.hpp"
 
 namespace auvplan::cli {
 
@@ -83,6 +84,18 @@ Expected<void> check_inputs_unchanged(const nlohmann::json& result, const std::s
     }
   }
   return {};
+}
+
+Expected<Scenario> load_route_scenario(const std::string& name, bool as_planned, const std::string& route_path) {
+  if (!as_planned) return load_scenario(name);
+  auto scenario = load_planned_scenario(name, route_path);
+  if (!scenario) return scenario;
+  const auto hashes = scenario_input_hashes(name, *scenario);
+  if (!hashes) return Unexpected(hashes.error());
+  if (auto unchanged = check_inputs_unchanged(result_document(route_path), route_path, *hashes); !unchanged) {
+    return Unexpected(unchanged.error());
+  }
+  return scenario;
 }
 
 }  // namespace auvplan::cli

@@ -33,4 +33,9 @@ Expected<Scenario> load_planned_scenario(const std::string& source, const std::s
 Expected<void> check_inputs_unchanged(const nlohmann::json& result, const std::string& result_path,
                                       const ScenarioInputHashes& now);
 
+// The scenario evaluate and certify use for a route file: `name` as given, or, when `as_planned`
+// (no scenario named and the file is a result.json that records one), the planned scenario, loaded
+// by load_planned_scenario and checked by check_inputs_unchanged.
+Expected<Scenario> load_route_scenario(const std::string& name, bool as_planned, const std::string& route_path);
+
 }  // namespace auvplan::cli
