@@ -43,6 +43,9 @@ class RecordingProblem final : public bench::DelegatingProblem {
 
 // Fixture argument for the real Paria scenario (the others: hazards on the synthetic map, 0 = Map 1).
 constexpr std::size_t kRealParia = 2;
+// The built-in Map 1 with EvaluatorOptions::between_samples = curve (docs/evaluator.md "Between the
+// samples"), on the same routes as Arg 0.
+constexpr std::size_t kMap1Curve = 3000;
 
 struct Fixture {
   std::shared_ptr<Environment> env;
@@ -58,10 +61,10 @@ Fixture* fixture(std::size_t hazards) {
   if (it != cache.end()) return it->second;
   std::shared_ptr<Environment> env;
   EvaluatorOptions eo;
-  if (hazards == 0 || hazards == kRealParia) {
+  if (hazards == 0 || hazards == kRealParia || hazards == kMap1Curve) {
     // The built-in Map 1 (scenario branch): its own seabed (height field), currents and hazards;
     // or the real Paria scenario (GLO12 envelope over 8 days, GEBCO seabed), read in place.
-    auto sc = hazards == 0 ? builtin_scenario("paper-map1") : bench::load_bench_scenario("paria");
+    auto sc = hazards != kRealParia ? builtin_scenario("paper-map1") : bench::load_bench_scenario("paria");
     auto built = sc ? build_environment(*sc) : Expected<Environment>(Unexpected(sc.error()));
     if (!built) {
       std::fprintf(stderr, "%s\n", built.error().describe().c_str());
@@ -71,6 +74,7 @@ Fixture* fixture(std::size_t hazards) {
     }
     env = std::make_shared<Environment>(std::move(*built));
     eo = evaluator_options_for(*sc);
+    if (hazards == kMap1Curve) eo.between_samples = BetweenSamples::curve;
   } else if (hazards >= 1000) {
     // Time-varying synthetic map (issue 11), 5 hazards: snapshots every (hazards - 1000) hours,
     // enough to cover the longest routes (about 6 days); the field turns by 0.7 rad a day (and
@@ -234,6 +238,8 @@ BENCHMARK(BM_RealisationEvaluation)->Arg(10)->Unit(benchmark::kMicrosecond);
 // (24: daily files as in Paria; 6: 6-hourly). Compared with Arg 5 (the same map, one snapshot).
 BENCHMARK(BM_RigorousEvaluation)->Arg(1024)->Arg(1006)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RealisationEvaluation)->Arg(1024)->Unit(benchmark::kMicrosecond);
+// Arg 3000: Map 1 checked on the curve between the samples (compare with Arg 0 in the same run).
+BENCHMARK(BM_RigorousEvaluation)->ArgsProduct({{3000}, {0, 1, 2, 3}})->Unit(benchmark::kMicrosecond);
 
 // Collects per-run times so that the ratios can be printed from the same run.
 class RatioReporter : public benchmark::ConsoleReporter {

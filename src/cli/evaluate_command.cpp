@@ -34,6 +34,10 @@ void add_evaluate_options(CLI::App& command, EvaluateArguments& args) {
                      "Scenario file or built-in name (default: a result.json's own scenario, else paper-map1)")
       ->check(reject_empty_input);
   command.add_option("--route", args.route_id, "With a result.json: the route id (default: the chosen one)");
+  command.add_option("--between-samples", args.between_samples,
+                     "sampled | curve: what the limits and the seabed margin are checked on (default: as a result.json "
+                     "was planned, else the scenario's)")
+      ->check(CLI::IsMember({"sampled", "curve"}));
   add_time_options(command, args.time, false);
 }
 
@@ -62,6 +66,14 @@ int run_evaluate(const EvaluateArguments& args) {
   auto scenario = load_route_scenario(scenario_name, args.scenario.empty() && !planned_scenario.empty(), args.route);
   if (!scenario) return report(scenario.error());
   scenario->route.free_control_points = free_geo->size();
+  // A result's route is checked as it was planned (options.evaluator.between_samples) unless told.
+  std::string between = args.between_samples;
+  if (between.empty()) {
+    auto planned_between = planned_between_samples_of(result, args.route);
+    if (!planned_between) return report(planned_between.error());
+    between = *planned_between;
+  }
+  if (!between.empty()) scenario->route.check_curve_between_samples = between == "curve";
   // A result.json is evaluated on the current model it was planned with, unless the flag says.
   TimeArguments time = args.time;
   if (time.current_time_mode.empty() && scenario->currents.kind == CurrentSourceKind::files) {

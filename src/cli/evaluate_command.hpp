@@ -12,6 +12,7 @@ struct EvaluateArguments {
   std::string scenario;  // empty: the embedded default
   std::string route_id;  // with a result.json: which route (default: the chosen one)
   TimeArguments time;    // --current-time-mode, --depart
+  std::string between_samples;  // "sampled" | "curve"; empty: as planned (a result.json), else the scenario's
 };
 
 void add_evaluate_options(CLI::App& command, EvaluateArguments& args);

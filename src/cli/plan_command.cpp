@@ -50,6 +50,11 @@ void add_plan_options(CLI::App& command, PlanArguments& args) {
       ->excludes(no_certify);
   command.add_flag("--quiet", args.quiet, "No progress bar and no table");
   command.add_flag("--verbose", args.verbose, "Also print the effective options");
+  command.add_option("--between-samples", args.between_samples,
+                     "What the vehicle limits and seabed margin are checked on: sampled (the samples and the legs "
+                     "between them, the paper's model) or curve (also the continuous B-spline between them, so that "
+                     "the chosen curve can be proven); default: the scenario's route.between_samples, else sampled")
+      ->check(CLI::IsMember({"sampled", "curve"}));
   add_time_options(command, args.time, true);
 }
 
@@ -127,6 +132,7 @@ int run_plan(const PlanArguments& args) {
   auto scenario = load_scenario(scenario_name);
   if (!scenario) return report(scenario.error());
   if (auto applied = apply_time_options(args.time, *scenario); !applied) return report(applied.error());
+  if (!args.between_samples.empty()) scenario->route.check_curve_between_samples = args.between_samples == "curve";
   // An unusable --out is reported before the (possibly long) planning, not after it.
   const std::filesystem::path out(args.out);
   if (auto usable = prepare_output_directory(out); !usable) return report(usable.error());
@@ -197,9 +203,13 @@ int run_plan(const PlanArguments& args) {
     certificate_line += certificate_findings(*certificate);
     if (certificate->overall != Verdict::Proven) {
       certificate_line +=
-          "  (the plan's constraints hold on its sampled route, the legs between sample points; the curve "
-          "between them is what the certificate judges: docs/certification.md, \"When a plan's curve is not "
-          "proven\")\n";
+          plan->evaluator->options().between_samples == BetweenSamples::curve
+              ? "  (the plan bounded the curve between the samples too: a property the certificate does not prove "
+                "is one its subdivision could not decide, or one the plan does not check, such as hazard standoff; "
+                "docs/certification.md)\n"
+              : "  (the plan's constraints hold on its sampled route, the legs between sample points; the curve "
+                "between them is what the certificate judges: docs/certification.md, \"When a plan's curve is not "
+                "proven\"; plan --between-samples curve checks the curve too)\n";
     }
   }
   if (auto written = replace_all_or_none(files); !written) return report(written.error());

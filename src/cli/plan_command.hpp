@@ -21,6 +21,7 @@ struct PlanArguments {
   bool require_proven = false;   // exit 4 unless the chosen curve's certificate is Proven
   bool quiet = false;
   bool verbose = false;
+  std::string between_samples;   // "sampled" | "curve"; empty: the scenario's route.between_samples
   TimeArguments time;
   std::string command_line;
 };

@@ -27,6 +27,7 @@
 #include "cli/json_fields.hpp"
 #include "cli/number_option.hpp"
 #include "cli/output_directory.hpp"
+#include "cli/route_file.hpp"
 #include "cli/scenario_inputs.hpp"
 #include "cli/figures.hpp"
 #include "cli/seed_option.hpp"
@@ -144,6 +145,10 @@ Expected<void> run_robustness_job(const RobustnessArguments& args, const std::fi
   if (!hashes) return Unexpected(hashes.error());
   if (auto unchanged = check_inputs_unchanged(doc, args.result, *hashes); !unchanged) return Unexpected(unchanged.error());
   Scenario tested = *loaded;
+  // The limits as planned (plan --between-samples may have overridden the scenario's).
+  const auto between = planned_between_samples_of(doc, file);
+  if (!between) return Unexpected(between.error());
+  if (!between->empty()) tested.route.check_curve_between_samples = *between == "curve";
   const auto planned_scenario = object_field(doc, "scenario", file, "scenario");
   if (!planned_scenario) return Unexpected(planned_scenario.error());
   const auto u = object_field(*planned_scenario, "uncertainty", file, "scenario.uncertainty");

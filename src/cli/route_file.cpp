@@ -118,6 +118,20 @@ Expected<std::string> planned_time_mode_of(const nlohmann::json& doc, const std:
   return *mode == "steady" ? std::string() : *mode;
 }
 
+Expected<std::string> planned_between_samples_of(const nlohmann::json& doc, const std::string& path) {
+  const auto options = object_field(doc, "options", path, "options");
+  if (!options) return Unexpected(options.error());
+  const auto evaluator = object_field(*options, "evaluator", path, "options.evaluator");
+  if (!evaluator) return Unexpected(evaluator.error());
+  auto between = string_field(*evaluator, "between_samples", "", path, "options.evaluator.between_samples");
+  if (!between) return between;
+  if (!between->empty() && *between != "sampled" && *between != "curve") {
+    return fail(ErrorCode::file_format, "expected \"sampled\" or \"curve\", got \"" + *between + "\"", path,
+                "options.evaluator.between_samples");
+  }
+  return between;
+}
+
 // The departure (s since 1970 UTC) recorded with a route of a result.json (route `id`, or the
 // chosen one), if any.
 Expected<std::optional<double>> planned_departure_of(const nlohmann::json& doc, const std::string& path,

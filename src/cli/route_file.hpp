@@ -33,6 +33,9 @@ Expected<std::vector<Vec3>> route_in_frame(const std::vector<GeoPoint>& free_poi
                                            const std::string& planned_scenario);
 Expected<std::string> planned_scenario_of(const nlohmann::json& doc, const std::string& path);
 Expected<std::string> planned_time_mode_of(const nlohmann::json& doc, const std::string& path);
+// options.evaluator.between_samples: "sampled", "curve", or "" when the result does not say (older
+// results: sampled).
+Expected<std::string> planned_between_samples_of(const nlohmann::json& doc, const std::string& path);
 Expected<std::optional<double>> planned_departure_of(const nlohmann::json& doc, const std::string& path,
                                                      const std::string& id);
 

@@ -512,6 +512,7 @@ Scenario to_scenario(const json& doc, std::string_view source_name, std::string_
   if (const json* r = member(doc, "route")) {
     sc.route.free_control_points = size_at(*r, "free_control_points", sc.route.free_control_points);
     sc.route.samples = size_at(*r, "samples", sc.route.samples);
+    sc.route.check_curve_between_samples = string_at(*r, "between_samples") == "curve";
   }
   if (const json* d = member(doc, "departure")) {
     // Validated above: parse errors cannot reach here.
@@ -562,7 +563,13 @@ Expected<Scenario> parse_scenario(std::string_view json_text, std::string_view s
   const std::optional<json> doc = parse_json(json_text, issues);
   if (doc) issues = issues_of(*doc, base_dir);
   if (!issues.empty()) {
-    std::string message = std::to_string(issues.size()) + (issues.size() == 1 ? " problem: " : " problems: ");
+    // One problem: its field and message ("file: route.samples: wrong type ..."; it read
+    // "route.samples: 1 problem: route.samples: wrong type ..."). Several: the count and each with
+    // its field; the error's field is the first one's (for callers of the API).
+    if (issues.size() == 1) {
+      return fail(ErrorCode::invalid_scenario, issues.front().message, std::string(source_name), issues.front().field);
+    }
+    std::string message = std::to_string(issues.size()) + " problems: ";
     for (std::size_t i = 0; i < issues.size(); ++i) {
       if (i > 0) message += "; ";
       message += (issues[i].field.empty() ? std::string("(root)") : issues[i].field) + ": " + issues[i].message;

@@ -11,6 +11,7 @@
 #include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/geometry/height_field.hpp"
 #include "auvplan/geometry/interval_math.hpp"
+#include "evaluation/curve_checks.hpp"
 #include "evaluation/evaluator_detail.hpp"
 #include "evaluation/ground_speed_fast.hpp"
 #include "evaluation/mesh_clearance.hpp"
@@ -104,6 +105,27 @@ Evaluator::Evaluator(std::shared_ptr<const Environment> environment, const Evalu
         const double c = h[(j + 1) * f.nx() + i], d = h[(j + 1) * f.nx() + i + 1];
         seabed_cell_extremes_m_[2 * (j * cx + i)] = std::max(std::max(a, b), std::max(c, d));
         seabed_cell_extremes_m_[2 * (j * cx + i) + 1] = std::min(std::min(a, b), std::min(c, d));
+      }
+    }
+  }
+  if (options_.between_samples == BetweenSamples::curve) {
+    if (environment_->seabed) {
+      // The slope of each triangle, |grad S| = |(dS/dx, dS/dy)| (geometry/height_field.hpp: LR has
+      // ((h10 - h00) / hx, (h11 - h10) / hy), UL ((h11 - h01) / hx, (h01 - h00) / hy)), raised by a
+      // relative 1e-12 over its rounding.
+      const HeightField& f = *environment_->seabed;
+      const std::size_t cx = f.nx() - 1, cy = f.ny() - 1;
+      const std::vector<double>& h = f.elevations_m();
+      seabed_cell_slope_.assign(cx * cy, 0.0);
+      for (std::size_t j = 0; j < cy; ++j) {
+        for (std::size_t i = 0; i < cx; ++i) {
+          const double h00 = h[j * f.nx() + i], h10 = h[j * f.nx() + i + 1];
+          const double h01 = h[(j + 1) * f.nx() + i], h11 = h[(j + 1) * f.nx() + i + 1];
+          const double lr = std::hypot((h10 - h00) / f.spacing_x_m(), (h11 - h10) / f.spacing_y_m());
+          const double ul = std::hypot((h11 - h01) / f.spacing_x_m(), (h01 - h00) / f.spacing_y_m());
+          seabed_cell_slope_[j * cx + i] = std::max(lr, ul) * (1.0 + 1e-12);
+          seabed_max_slope_ = std::max(seabed_max_slope_, seabed_cell_slope_[j * cx + i]);
+        }
       }
     }
   }
@@ -218,6 +240,18 @@ EvaluatorWorkspace Evaluator::make_workspace(std::size_t queued_cells) const {
   // Deferred violations of a search: at most one seabed violation per leg and two turning
   // violations per sample (check_turning), so 3 ns always suffice.
   ws.deferred_.resize(3 * ns);
+  if (options_.between_samples == BetweenSamples::curve) {
+    // ... and at most four more per leg from the curve between the samples (turning, pitch, depth).
+    ws.deferred_.resize(7 * ns);
+    const std::size_t knots = route_.interior_knots().size();
+    ws.knot_points_.resize(knots);
+    ws.knot_first_.resize(knots);
+    ws.curve_legs_.resize(4 * (ns - 1));
+    ws.seabed_allowance_m_.assign(ns - 1, 0.0);
+    ws.break_u_.resize(knots + 2);
+    ws.break_point_.resize(knots + 2);
+    ws.break_first_.resize(knots + 2);
+  }
   ws.point_cells_.resize(3 * ns);
   // Room for one leg's pieces (a leg has crossings + 1 pieces, and a box piece per group of
   // crossings that cannot be ordered; the queue is emptied at the end of each leg's walk); a leg
@@ -492,6 +526,110 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   if (search) {
     for (std::size_t leg = 0; leg + 1 < ns; ++leg) seabed_pass1(leg);
   }
+  // ---- the curve between the samples (BetweenSamples::curve; docs/evaluator.md "Between the samples") ----
+  // Bounds of the continuous B-spline over each sample interval (curve_checks.hpp), and from them
+  // each leg's seabed allowance: on a leg over the grid, the curve at parameter u lies within
+  // deviation_xy horizontally and deviation_z vertically of the chord's point at u, and the seabed
+  // (piecewise linear) differs between the two by at most its slope G over the cells in between times
+  // deviation_xy; so the curve's clearance is at least the chord's minimum minus deviation_z + G
+  // deviation_xy, and the margin pass requires margin + that allowance of the chord.
+  const bool curve_mode = options_.between_samples == BetweenSamples::curve;
+  bool derivatives_ready = false;
+  auto curve_pass = [&]() {
+    route_.sample_derivatives(ws.control_, ws.first_derivative_, ws.second_derivative_);
+    derivatives_ready = true;
+    route_.sample_interior_knots(ws.control_, ws.knot_points_, ws.knot_first_);
+    const std::vector<double>& su = route_.sample_parameters();
+    const std::span<const double> knots = route_.interior_knots();
+    const std::size_t nc = ws.control_.size();
+    const Vec3 start_direction = ws.control_[3] - ws.control_[0];
+    const Vec3 end_direction = ws.control_[nc - 1] - ws.control_[nc - 4];
+    // The whole curve lies in the convex hull of its control points (exact doubles, weights >= 0
+    // summing to 1): its z between theirs, with no rounding slack (a route along the surface, its
+    // control points at z = 0, is not taken for one above it).
+    double control_z_lo = kInf, control_z_hi = -kInf;
+    for (const Vec3& c : ws.control_) {
+      control_z_lo = std::min(control_z_lo, c.z);
+      control_z_hi = std::max(control_z_hi, c.z);
+    }
+    std::size_t k = 0;
+    for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+      std::size_t n = 0;
+      ws.break_u_[n] = su[leg];
+      ws.break_point_[n] = pts[leg];
+      ws.break_first_[n++] = ws.first_derivative_[leg];
+      while (k < knots.size() && knots[k] <= su[leg]) ++k;
+      for (std::size_t m = k; m < knots.size() && knots[m] < su[leg + 1]; ++m) {
+        ws.break_u_[n] = knots[m];
+        ws.break_point_[n] = ws.knot_points_[m];
+        ws.break_first_[n++] = ws.knot_first_[m];
+      }
+      ws.break_u_[n] = su[leg + 1];
+      ws.break_point_[n] = pts[leg + 1];
+      ws.break_first_[n++] = ws.first_derivative_[leg + 1];
+      const evaluation_detail::CurveLegBounds b = evaluation_detail::curve_leg_bounds(
+          std::span<const double>(ws.break_u_.data(), n), std::span<const Vec3>(ws.break_point_.data(), n),
+          std::span<const Vec3>(ws.break_first_.data(), n), knots.front(), knots.back(), start_direction,
+          end_direction);
+      double* out = &ws.curve_legs_[4 * leg];
+      out[0] = b.curvature_hi;
+      out[1] = b.tan_pitch_hi;
+      out[2] = std::max(b.z_lo_m, control_z_lo);
+      out[3] = std::min(b.z_hi_m, control_z_hi);
+      double allowance = 0.0;
+      if (have_seabed) {
+        // The cells the chord and the curve can be over: the leg's box widened by deviation_xy.
+        const Vec3& p = pts[leg];
+        const Vec3& q = pts[leg + 1];
+        const double w = b.deviation_xy_m;
+        std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
+        double slope = seabed_max_slope_;
+        if (evaluation_detail::cell_range(seabed.origin_x_m, seabed.inverse_spacing_x, seabed.nx, seabed.node_x_m,
+                                          std::min(p.x, q.x) - w, std::max(p.x, q.x) + w, i0, i1) &&
+            evaluation_detail::cell_range(seabed.origin_y_m, seabed.inverse_spacing_y, seabed.ny, seabed.node_y_m,
+                                          std::min(p.y, q.y) - w, std::max(p.y, q.y) + w, j0, j1)) {
+          slope = 0.0;
+          const std::size_t cells_x = seabed.nx - 1;
+          for (std::size_t j = j0; j <= j1; ++j) {
+            for (std::size_t i = i0; i <= i1; ++i) slope = std::max(slope, seabed_cell_slope_[j * cells_x + i]);
+          }
+        }
+        // else: the widened box leaves the grid, where the seabed is not defined; the grid's largest
+        // slope stands in (docs/evaluator.md "Between the samples", limits).
+        allowance = round_up(b.deviation_z_m + round_up(slope * b.deviation_xy_m));
+      }
+      ws.seabed_allowance_m_[leg] = allowance;
+    }
+  };
+  // The curve's own violations, after the sampled turning check (in that place for both purposes):
+  // its curvature, and its pitch and depth where the leg and its samples do not violate them already.
+  auto curve_violations = [&](auto&& emit) {
+    const double radius = options_.min_turning_radius_m;
+    const double tan_limit = pitch_limited ? std::tan(max_pitch_rad) : kInf;
+    for (std::size_t leg = 0; leg + 1 < ns; ++leg) {
+      const Vec3& p = pts[leg];
+      const Vec3& q = pts[leg + 1];
+      if (p == q) continue;
+      const double* b = &ws.curve_legs_[4 * leg];
+      if (radius > 0.0 && b[0] * radius > 1.0) {
+        // Amounts are capped where C' may vanish (curvature +inf): 100 times the limit.
+        emit(ConstraintKind::turning_radius, leg, std::min(b[0], 100.0 / radius) - 1.0 / radius);
+      }
+      const double chord_pitch = std::atan2(std::fabs(q.z - p.z), std::hypot(q.x - p.x, q.y - p.y));
+      if (pitch_limited && b[1] > tan_limit && chord_pitch <= max_pitch_rad) {
+        emit(ConstraintKind::pitch_limit, leg, std::atan(std::min(b[1], 1e12)) - max_pitch_rad);
+      }
+      const double deepest = -b[2];
+      if (deepest > options_.max_operating_depth_m && -p.z <= options_.max_operating_depth_m &&
+          -q.z <= options_.max_operating_depth_m) {
+        emit(ConstraintKind::max_operating_depth, leg, deepest - options_.max_operating_depth_m);
+      }
+      const double shallowest = -b[3];
+      if (shallowest < options_.min_depth_m && -p.z >= options_.min_depth_m && -q.z >= options_.min_depth_m) {
+        emit(ConstraintKind::min_depth, leg, options_.min_depth_m - shallowest);
+      }
+    }
+  };
   // ---- seabed clearance, pass 2: the kernel's exact walk where it can matter ----
   // A leg whose cheap lower bound is at least the margin and at least the smallest upper bound
   // known for any leg's clearance can neither violate the margin nor be the leg of minimum
@@ -536,8 +674,10 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       const unsigned char need = ws.needs_exact_clearance_[leg];
       if (need == 0) continue;
       ws.needs_exact_clearance_[leg] = 0;
+      // The chord's margin, raised by the curve's allowance in BetweenSamples::curve.
+      const double leg_margin = curve_mode ? round_up(margin + ws.seabed_allowance_m_[leg]) : margin;
       if (need == 1) {
-        double skip_above = search ? margin : std::max(margin, known_hi);
+        double skip_above = search ? leg_margin : std::max(leg_margin, known_hi);
         // A leg the node bound leaves undecided first gets the bound of the triangles' planes
         // (seabed_bound.hpp; docs/evaluator.md §5, "the plane bound"), whose upper bound is the
         // clearance at the leg's lower end point. It is widened by a slack ten times the kernel's
@@ -547,7 +687,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
         // leg whose plane bound is at least max(margin, known_hi) is skipped by the argument above
         // (its cheap lower bound is only tighter), so the violations, their amounts and the
         // minimum stay those of a walk of every leg (Evaluator.SearchPurposeChanges... compares).
-        const bool undecided = search ? rec.clearance_m.lo() < margin && !(rec.clearance_m.hi() < margin)
+        const bool undecided = search ? rec.clearance_m.lo() < leg_margin && !(rec.clearance_m.hi() < leg_margin)
                                       : rec.clearance_m.lo() < skip_above;
         if (undecided) {
           // The leg lies over the grid, in the cells pass 1 found.
@@ -564,8 +704,8 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
           // lower the threshold as a walk's upper bound does.
           if (!search) known_hi = std::min(known_hi, rec.clearance_m.hi());
         }
-        if (!search) skip_above = std::max(margin, known_hi);
-        const bool certainly_short = search && rec.clearance_m.hi() < margin;
+        if (!search) skip_above = std::max(leg_margin, known_hi);
+        const bool certainly_short = search && rec.clearance_m.hi() < leg_margin;
         if (certainly_short) {
           // Not walked: the amount comes from this cheap lower bound, which the kernel's lower bound
           // (what a report walks) may undercut by a few ulps of its own rounding (seen on Paria). The
@@ -583,8 +723,8 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       }
       clear_lo = std::min(clear_lo, rec.clearance_m.lo());
       clear_hi = std::min(clear_hi, rec.clearance_m.hi());
-      if (rec.clearance_m.lo() < margin) {
-        emit(ConstraintKind::seabed_clearance, leg, margin - rec.clearance_m.lo());
+      if (rec.clearance_m.lo() < leg_margin) {
+        emit(ConstraintKind::seabed_clearance, leg, leg_margin - rec.clearance_m.lo());
       }
     }
   };
@@ -605,11 +745,13 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   };
   evaluation_detail::ShapeSummary shape;
   if (search) {
+    if (curve_mode) curve_pass();
     seabed_margin_pass(defer);
     deferred_seabed = deferred;
-    route_.sample_derivatives(ws.control_, ws.first_derivative_, ws.second_derivative_);
+    if (!derivatives_ready) route_.sample_derivatives(ws.control_, ws.first_derivative_, ws.second_derivative_);
     shape = evaluation_detail::shape_pass(pts, ws.first_derivative_, ws.second_derivative_, options_, purpose,
                                           [&](std::size_t s, double amount) { defer(ConstraintKind::turning_radius, s, amount); });
+    if (curve_mode) curve_violations(defer);
   }
   // Point constraints recorded, pass 1 finding a leg off the bathymetry (clear_lo = -inf), or a
   // deferred violation; the leg loop adds its own records as it goes.
@@ -987,6 +1129,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   if (search) {
     for (std::size_t n = 0; n < deferred_seabed; ++n) record(r, ws.deferred_[n].kind, ws.deferred_[n].leg, ws.deferred_[n].amount);
   } else {
+    if (curve_mode) curve_pass();
     seabed_margin_pass([&](ConstraintKind kind, std::size_t leg, double amount) { record(r, kind, leg, amount); });
   }
 
@@ -1122,9 +1265,10 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
     // Checked before the leg loop (above); its violations recorded here, in their usual place.
     for (std::size_t n = deferred_seabed; n < deferred; ++n) record(r, ws.deferred_[n].kind, ws.deferred_[n].leg, ws.deferred_[n].amount);
   } else {
-    route_.sample_derivatives(ws.control_, ws.first_derivative_, ws.second_derivative_);
+    if (!derivatives_ready) route_.sample_derivatives(ws.control_, ws.first_derivative_, ws.second_derivative_);
     shape = evaluation_detail::shape_pass(pts, ws.first_derivative_, ws.second_derivative_, options_, purpose,
                                           [&](std::size_t s, double amount) { record(r, ConstraintKind::turning_radius, s, amount); });
+    if (curve_mode) curve_violations([&](ConstraintKind kind, std::size_t leg, double amount) { record(r, kind, leg, amount); });
   }
   r.p1_rad = shape.p1_rad;
   r.p2_rad = shape.p2_rad;

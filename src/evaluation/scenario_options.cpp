@@ -11,6 +11,7 @@ EvaluatorOptions evaluator_options_for(const Scenario& scenario) {
   o.min_turning_radius_m = scenario.vehicle.min_turning_radius_m;
   o.route.free_points = scenario.route.free_control_points;
   o.route.samples = scenario.route.samples;
+  o.between_samples = scenario.route.check_curve_between_samples ? BetweenSamples::curve : BetweenSamples::sampled;
   o.departure_earliest_s = scenario.departure.earliest_s;
   o.departure_latest_s = scenario.departure.latest_s;
   return o;

@@ -144,7 +144,8 @@ Expected<std::string> plan_result_json(const PlanResult& plan, const ResultProve
                           {"max_pitch_deg", eo.max_pitch_deg},
                           {"min_turning_radius_m", eo.min_turning_radius_m},
                           {"w1", eo.w1},
-                          {"w2", eo.w2}};
+                          {"w2", eo.w2},
+                          {"between_samples", eo.between_samples == BetweenSamples::curve ? "curve" : "sampled"}};
   root["options"] = options;
 
   Json scenario;

@@ -37,14 +37,10 @@ Expected<BSplineRoute> BSplineRoute::create(const BSplineRouteOptions& options) 
   }
   route.knots_.insert(route.knots_.end(), kDegree + 1, 1.0);
 
-  const std::size_t ns = options.samples;
-  route.sample_u_.resize(ns);
-  route.sample_basis_.resize(ns);
-  for (std::size_t s = 0; s < ns; ++s) {
-    const double u = s + 1 == ns ? 1.0 : static_cast<double>(s) / static_cast<double>(ns - 1);
-    route.sample_u_[s] = u;
+  // The basis of C, C' and C'' at u (span and the four non-zero weights).
+  auto tabulate = [&route](double u) {
+    SampleBasis b;
     const std::size_t span = route.span_index(u);
-    SampleBasis& b = route.sample_basis_[s];
     b.first_control = span - kDegree;
     const auto& k = route.knots_;
     for (std::size_t j = 0; j < 4; ++j) {
@@ -61,6 +57,19 @@ Expected<BSplineRoute> BSplineRoute::create(const BSplineRouteOptions& options) 
       };
       b.d2[j] = 3.0 * (ratio(d_quadratic(i), k[i + 3] - k[i]) - ratio(d_quadratic(i + 1), k[i + 4] - k[i + 1]));
     }
+    return b;
+  };
+  const std::size_t ns = options.samples;
+  route.sample_u_.resize(ns);
+  route.sample_basis_.resize(ns);
+  for (std::size_t s = 0; s < ns; ++s) {
+    const double u = s + 1 == ns ? 1.0 : static_cast<double>(s) / static_cast<double>(ns - 1);
+    route.sample_u_[s] = u;
+    route.sample_basis_[s] = tabulate(u);
+  }
+  for (std::size_t i = kDegree + 1; i + kDegree + 1 < route.knots_.size(); ++i) {
+    route.interior_knots_.push_back(route.knots_[i]);
+    route.knot_basis_.push_back(tabulate(route.knots_[i]));
   }
   return route;
 }
@@ -146,6 +155,14 @@ void BSplineRoute::sample_derivatives(std::span<const Vec3> control, std::span<V
   for (std::size_t s = 0; s < sample_basis_.size(); ++s) {
     combine(control, sample_basis_[s].first_control, sample_basis_[s].d1, first[s]);
     combine(control, sample_basis_[s].first_control, sample_basis_[s].d2, second[s]);
+  }
+}
+
+void BSplineRoute::sample_interior_knots(std::span<const Vec3> control, std::span<Vec3> points,
+                                         std::span<Vec3> first) const noexcept {
+  for (std::size_t k = 0; k < knot_basis_.size(); ++k) {
+    combine(control, knot_basis_[k].first_control, knot_basis_[k].w, points[k]);
+    combine(control, knot_basis_[k].first_control, knot_basis_[k].d1, first[k]);
   }
 }
 

@@ -414,6 +414,47 @@ TEST(CliEndToEnd, PlanExplainsEveryPropertyItsCertificateDoesNotProve) {
   std::printf("[ coverage ] %zu propert%s not proven on the Paria plan\n", not_proven, not_proven == 1 ? "y" : "ies");
 }
 
+// --between-samples curve: the vehicle limits and the seabed margin also hold on the continuous
+// curve (docs/evaluator.md, "Between the samples"). The default Paria plan (N 30, T 600, seed 1) has
+// a chosen curve that its certificate refutes (seabed and turning radius between two samples,
+// docs/certification.md); re-checked with the curve's bounds, that route is infeasible for both
+// reasons, and the plan made with them chooses a route whose certificate is Proven. Its result
+// records the option, and evaluate and robustness read the route back with it.
+TEST(CliEndToEnd, PlanningWithTheCurveBetweenSamplesGivesAProvenPariaRoute) {
+  if (!fs::is_directory(AUVPLAN_SHARED_DATA_DIR)) {
+    GTEST_SKIP() << "shared data folder " << AUVPLAN_SHARED_DATA_DIR << " absent";
+  }
+  TempDir dir;
+  const std::string scenario = quoted(paria_scenario(dir).string());
+  const RunResult sampled = run_cli("plan " + scenario + " --quiet --out " + quoted((dir / "sampled").string()), dir);
+  ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
+  const Json sampled_result = Json::parse(read_text(dir / "sampled" / "result.json"));
+  EXPECT_EQ(sampled_result["options"]["evaluator"]["between_samples"], "sampled");
+  const std::string sampled_route = quoted((dir / "sampled" / "result.json").string());
+  const RunResult as_planned = run_cli("evaluate " + sampled_route, dir);
+  EXPECT_EQ(as_planned.exit_code, 0) << as_planned.err;
+  const RunResult rechecked = run_cli("evaluate " + sampled_route + " --between-samples curve", dir);
+  EXPECT_EQ(rechecked.exit_code, 4) << rechecked.out;
+  EXPECT_NE(rechecked.out.find("seabed_clearance at leg"), std::string::npos) << rechecked.out;
+  EXPECT_NE(rechecked.out.find("turning_radius at leg"), std::string::npos) << rechecked.out;
+
+  const RunResult curve = run_cli("plan " + scenario + " --between-samples curve --require-proven --quiet --out " +
+                                      quoted((dir / "curve").string()),
+                                  dir);
+  ASSERT_EQ(curve.exit_code, 0) << curve.out << curve.err;
+  expect_valid_outputs(dir / "curve");
+  const Json curve_result = Json::parse(read_text(dir / "curve" / "result.json"));
+  EXPECT_EQ(curve_result["options"]["evaluator"]["between_samples"], "curve");
+  const Json certificate = Json::parse(read_text(dir / "curve" / "certificate.json"));
+  EXPECT_EQ(certificate["overall"], "proven") << certificate.dump();
+  const std::string curve_route = quoted((dir / "curve" / "result.json").string());
+  const RunResult reread = run_cli("evaluate " + curve_route, dir);
+  EXPECT_EQ(reread.exit_code, 0) << reread.out;
+  EXPECT_NE(reread.out.find("feasible"), std::string::npos) << reread.out;
+  const RunResult mc = run_cli("robustness " + curve_route + " --samples 20 --out " + quoted((dir / "mc").string()), dir);
+  EXPECT_EQ(mc.exit_code, 0) << mc.err;
+}
+
 // Issue 11: time-varying currents and a departure window from the command line; the departure is
 // chosen inside the window and reported in ISO 8601 UTC, and evaluate rebuilds the same model.
 TEST(CliEndToEnd, PariaWithTimeVaryingCurrentsChoosesTheDepartureInTheWindow) {

@@ -94,6 +94,18 @@ TEST(EvaluatorAllocation, EvaluateWithHeightFieldClearanceAllocatesNothing) {
   expect_no_allocation(std::make_shared<Environment>(std::move(*env)), evaluator_options_for(*sc));
 }
 
+// BetweenSamples::curve: the knot samples, the curve's bounds and the seabed allowance use the
+// workspace's own buffers (built-in Map 1 with its seabed; some routes violate the curve's limits).
+TEST(EvaluatorAllocation, TheCurveBetweenSamplesAllocatesNothing) {
+  auto sc = builtin_scenario("paper-map1");
+  ASSERT_TRUE(sc);
+  auto env = build_environment(*sc);
+  ASSERT_TRUE(env);
+  EvaluatorOptions options = evaluator_options_for(*sc);
+  options.between_samples = BetweenSamples::curve;
+  expect_no_allocation(std::make_shared<Environment>(std::move(*env)), options);
+}
+
 // The mesh seabed path (a ridge TIN and a box wreck, data/scenarios/mesh-ridge.json): random
 // routes touch the ridge or pass it; the kernel's unseeded traversal allocates nothing.
 TEST(EvaluatorAllocation, EvaluateWithMeshClearanceAllocatesNothing) {

@@ -11,6 +11,8 @@
 #endif
 
 #include "auvplan/environment/builtin_scenarios.hpp"
+#include "auvplan/certification/certificate_json.hpp"
+#include "auvplan/certification/route_certificate.hpp"
 #include "auvplan/environment/environment_builder.hpp"
 #include "auvplan/evaluation/evaluator.hpp"
 #include "auvplan/geometry/height_field.hpp"
@@ -345,6 +347,113 @@ TEST(Evaluator, SearchPurposeChangesOnlyTheSmoothnessTheClearanceWidthAndSeabedA
 // kernel's walk of every leg gives (each seabed violation's amount is margin - the walk's lower
 // bound, the minimum clearance is the minimum over all walks), for a grid with exact and one with
 // inexact node differences and for margins 0 and 15 m.
+// BetweenSamples::curve (docs/evaluator.md, "Between the samples") on routes hugging a rippled
+// seabed with a 15 m margin, a 10 km turning radius and 30 samples: the search and a report agree as in the
+// sampled model; the curve mode is stricter (every violation of the sampled model is one of it, so
+// a route feasible with the curve is feasible without); and the certificate of the continuous curve
+// never refutes the seabed clearance, the depth limits, the pitch or the turning radius of a route
+// the curve mode calls feasible (the guarantee the mode exists for). Routes are drawn until enough
+// of them are feasible with the curve, and some infeasible with the curve only.
+TEST(Evaluator, CurveBetweenSamplesIsStricterAgreesInTheSearchAndTheCertificateConfirmsIt) {
+  testing::SyntheticOptions so;
+  so.seamount = false;   // every current cell above 900 m is valid
+  so.strong_jet = false;  // and passable
+  auto env = testing::make_synthetic_environment(so);
+  RandomStream rs(auvplan::testing::test_seed("Evaluator.CurveBetweenSamples"));
+  // A rippled shelf at 140-260 m (61 x 61 nodes over the region), independent of the currents.
+  const std::size_t nodes = 61;
+  const double sx = env->region.max_x_m / static_cast<double>(nodes - 1);
+  const double sy = env->region.max_y_m / static_cast<double>(nodes - 1);
+  std::vector<double> elevation(nodes * nodes);
+  for (std::size_t j = 0; j < nodes; ++j) {
+    for (std::size_t i = 0; i < nodes; ++i) {
+      const double x = static_cast<double>(i) * sx, y = static_cast<double>(j) * sy;
+      elevation[j * nodes + i] = -200.0 + 40.0 * std::sin(x / 7000.0) * std::cos(y / 5000.0) + 20.0 * std::sin(x / 23000.0);
+    }
+  }
+  auto field = HeightField::create(0.0, 0.0, sx, sy, nodes, nodes, std::move(elevation));
+  ASSERT_TRUE(field.has_value());
+  auto with_field = std::make_shared<Environment>(*env);
+  with_field->seabed = *field;
+  EvaluatorOptions sampled;
+  sampled.clearance_margin_m = 15.0;
+  sampled.min_turning_radius_m = 10000.0;
+  sampled.max_pitch_deg = 20.0;
+  sampled.route.samples = 30;  // 20 km legs: the curve strays tens of metres from them
+  EvaluatorOptions curve = sampled;
+  curve.between_samples = BetweenSamples::curve;
+  auto ev_sampled = Evaluator::create(with_field, sampled);
+  auto ev_curve = Evaluator::create(with_field, curve);
+  ASSERT_TRUE(ev_sampled && ev_curve);
+  auto certifier = Certifier::create(with_field, certify_options_for(curve, 0.0));
+  ASSERT_TRUE(certifier) << certifier.error().describe();
+  auto ws_sampled = ev_sampled->make_workspace();
+  auto ws_report = ev_curve->make_workspace();
+  auto ws_search = ev_curve->make_workspace();
+  const RegionBox& box = with_field->region;
+  std::size_t feasible = 0, curve_only = 0, certified = 0;
+  std::vector<std::pair<double, std::vector<Vec3>>> candidates;  // feasible with the curve: (clearance, route)
+  const std::uint64_t cases = auvplan::testing::scaled_cases(400);
+  for (std::uint64_t n = 0; n < cases; ++n) {
+    std::vector<Vec3> free(ev_curve->route().free_point_count());
+    for (std::size_t k = 0; k < free.size(); ++k) {
+      // Along the straight route with a lateral wander (turns from gentle to tight).
+      const double f = (static_cast<double>(k) + 1.0) / static_cast<double>(free.size() + 1);
+      const Vec3 line = with_field->start + f * (with_field->end - with_field->start);
+      Vec3& p = free[k];
+      const double wander = n % 3 == 0 ? 30000.0 : 3000.0;
+      p.x = std::clamp(line.x + rs.uniform(-wander, wander), box.min_x_m, box.max_x_m);
+      p.y = std::clamp(line.y + rs.uniform(-wander, wander), box.min_y_m, box.max_y_m);
+      // 5-80 m over the highest seabed within 4 km of the point, so that the legs hug the margin.
+      double ground = -std::numeric_limits<double>::infinity();
+      for (int a = -4; a <= 4; ++a) {
+        for (int b = -4; b <= 4; ++b) {
+          const auto g = seabed_elevation(*field, std::clamp(p.x + 1000.0 * a, box.min_x_m, box.max_x_m),
+                                          std::clamp(p.y + 1000.0 * b, box.min_y_m, box.max_y_m));
+          if (g) ground = std::max(ground, g->hi());
+        }
+      }
+      p.z = std::clamp(ground + rs.uniform(5.0, 80.0), box.min_z_m, box.max_z_m);
+    }
+    const EvaluationResult without = ev_sampled->evaluate_free_points(free, ws_sampled);
+    const EvaluationResult report = ev_curve->evaluate_free_points(free, ws_report);
+    const EvaluationResult& search = ev_curve->evaluate_free_points(free, ws_search, EvaluationPurpose::search);
+    SCOPED_TRACE("case " + std::to_string(n));
+    testing::expect_search_agrees_with_report(search, report);
+    // Stricter: the sampled model's violations (kind, leg) are among the curve mode's.
+    if (without.violation_count == without.violations.size() && report.violation_count == report.violations.size()) {
+      for (const auto& v : without.violations) {
+        const bool found = std::any_of(report.violations.begin(), report.violations.end(),
+                                       [&](const ConstraintViolation& w) { return w.kind == v.kind && w.leg == v.leg; });
+        EXPECT_TRUE(found) << constraint_name(v.kind) << " at leg " << v.leg;
+      }
+    }
+    if (report.feasible()) {
+      EXPECT_TRUE(without.feasible());
+      ++feasible;
+      candidates.push_back({report.min_clearance_m.lo(), free});
+    } else if (without.feasible()) {
+      ++curve_only;
+    }
+  }
+  // The certificate of the feasible routes closest to the seabed margin (those the allowance decides).
+  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t c = 0; c < candidates.size() && certified < 25; ++c, ++certified) {
+    auto cert = certifier->certify_free_points(candidates[c].second);
+    ASSERT_TRUE(cert) << cert.error().describe();
+    for (const CertifiedProperty property : {CertifiedProperty::seabed_clearance, CertifiedProperty::depth_limits,
+                                             CertifiedProperty::pitch, CertifiedProperty::turning_radius}) {
+      EXPECT_NE(cert->at(property).verdict, Verdict::Refuted)
+          << "route with clearance " << candidates[c].first << ": " << certified_property_name(property) << " margin ["
+          << cert->at(property).margin_m.lo() << ", " << cert->at(property).margin_m.hi() << "]";
+    }
+  }
+  std::printf("[ coverage ] %zu feasible with the curve (%zu certified), %zu infeasible with the curve only\n", feasible,
+              certified, curve_only);
+  EXPECT_GE(feasible, 10u);
+  EXPECT_GE(curve_only, 10u);
+}
+
 TEST(Evaluator, SearchAndReportAgreeOnRoutesHuggingAHeightFieldSeabed) {
   testing::SyntheticOptions so;
   auto env = testing::make_synthetic_environment(so);

@@ -201,6 +201,27 @@ TEST(ScenarioValidation, ParseErrorListsEveryIssueAndNamesTheFirstField) {
   EXPECT_FALSE(sc.error().field.empty());
 }
 
+// A single problem names its field once: "bad.json: route.between_samples: <message>" (it read
+// "route.between_samples: 1 problem: route.between_samples: ...").
+TEST(ScenarioValidation, ASingleProblemNamesItsFieldOnce) {
+  json doc = valid_scenario();
+  doc["route"]["between_samples"] = "curvy";
+  auto sc = parse_scenario(doc.dump(), "bad.json");
+  ASSERT_FALSE(sc);
+  EXPECT_EQ(sc.error().field, "route.between_samples");
+  EXPECT_EQ(sc.error().message.find("route.between_samples"), std::string::npos) << sc.error().message;
+  EXPECT_EQ(sc.error().message.find("problem"), std::string::npos) << sc.error().message;
+  const std::string line = sc.error().describe();
+  EXPECT_EQ(line.find("route.between_samples"), line.rfind("route.between_samples")) << line;
+  // Both values of the field are accepted and reach the scenario.
+  for (const char* value : {"sampled", "curve"}) {
+    doc["route"]["between_samples"] = value;
+    auto ok = parse_scenario(doc.dump(), "good.json");
+    ASSERT_TRUE(ok) << ok.error().describe();
+    EXPECT_EQ(ok->route.check_curve_between_samples, std::string(value) == "curve");
+  }
+}
+
 TEST(ScenarioValidation, NotJsonAndNotAnObjectAreClearErrors) {
   auto a = parse_scenario("{\"name\": ", "x.json");
   ASSERT_FALSE(a);

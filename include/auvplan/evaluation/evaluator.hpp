@@ -29,6 +29,20 @@ enum class VerticalSmoothness : std::uint8_t {
   literal = 1,  // P2 = sum |wrap(atan2(dy, dz)+ - atan2(dy, dz)-)| as printed in the seed
 };
 
+// What the vehicle's limits and the seabed margin are checked on (docs/evaluator.md, "Between the
+// samples").
+enum class BetweenSamples : std::uint8_t {
+  // The samples and the straight legs between them (algorithms.md sections 4-5: the paper's model;
+  // the default, so that plans and the reproduction are the paper's). The continuous curve can pass
+  // closer to the seabed and turn tighter between two samples (its certificate says so).
+  sampled = 0,
+  // Also the continuous B-spline between the samples: its curvature, pitch and depth over each
+  // sample interval, bounded from its Bezier form, and the seabed margin raised on each leg by how
+  // far the curve can stray from the leg (times the seabed's slope there), so that a feasible
+  // route's curve meets the margins the certificate checks.
+  curve = 1,
+};
+
 // What an evaluation is for. `search` gives what an optimiser needs to rank a candidate, and only
 // that: the objectives (time, danger), feasibility and the violations' kinds and legs are
 // bit-identical to `report`; the smoothness P1, P2, S is NaN (only the final choice among the
@@ -55,6 +69,7 @@ struct EvaluatorOptions {
   double min_depth_m = 0.0;               // minimum depth below the surface (0: may surface)
   double max_pitch_deg = 30.0;            // max climb/dive angle of a leg
   double min_turning_radius_m = 50.0;     // minimum turning radius (sampled curvature, polyline turns)
+  BetweenSamples between_samples = BetweenSamples::sampled;
   VerticalSmoothness vertical_smoothness = VerticalSmoothness::pitch;
   double w1 = 1.0;                        // S = w1 P1 + w2 P2 (algorithms.md section 7)
   double w2 = 1.0;
@@ -136,6 +151,15 @@ class EvaluatorWorkspace {
   std::vector<ConstraintViolation> deferred_;
   std::vector<unsigned char> leg_outside_bathymetry_;  // pass 1's verdict, recorded in leg order
   std::vector<std::size_t> leg_seabed_cells_;  // pass 1's cell ranges i0, i1, j0, j1 per leg over the grid
+  // BetweenSamples::curve: C, C' at the interior knots, each leg's bounds of the curve, the raise of
+  // its seabed margin, and one leg's breakpoints (u, C, C') as curve_leg_bounds takes them.
+  std::vector<Vec3> knot_points_;
+  std::vector<Vec3> knot_first_;
+  std::vector<double> curve_legs_;  // per leg: curvature, tan pitch, z low, z high bounds of the curve
+  std::vector<double> seabed_allowance_m_;
+  std::vector<double> break_u_;
+  std::vector<Vec3> break_point_;
+  std::vector<Vec3> break_first_;
   EvaluationResult result_;
 };
 
@@ -246,6 +270,10 @@ class Evaluator {
   // of its four nodes, interleaved (empty without a height field). Pass 1's node bound over a leg's
   // cells reads one pair per cell instead of every node (the same extremes, exactly).
   std::vector<double> seabed_cell_extremes_m_;
+  // BetweenSamples::curve: per seabed cell an upper bound of the slope |grad S| of its two triangles
+  // (m/m), and the largest over the grid.
+  std::vector<double> seabed_cell_slope_;
+  double seabed_max_slope_ = 0.0;
   double departure_earliest_s_ = 0.0;
   double departure_window_s_ = 0.0;
 };

@@ -51,6 +51,13 @@ class BSplineRoute {
   // Both derivatives in one pass (the same values as the two calls above).
   void sample_derivatives(std::span<const Vec3> control, std::span<Vec3> first, std::span<Vec3> second) const noexcept;
 
+  // The interior knots 1/(n-2), ..., (n-3)/(n-2) in increasing order (the breaks of the curve's
+  // cubic pieces), and C, C' there (sizes interior_knots().size()), tabulated like the samples: the
+  // evaluator's checks between the samples split a sample interval at the knots inside it
+  // (docs/evaluator.md, "Between the samples").
+  [[nodiscard]] std::span<const double> interior_knots() const noexcept { return interior_knots_; }
+  void sample_interior_knots(std::span<const Vec3> control, std::span<Vec3> points, std::span<Vec3> first) const noexcept;
+
   // C(u) for any u in [0, 1] by de Boor's algorithm (algorithms.md section 4); u = 1 gives E.
   [[nodiscard]] Vec3 evaluate(std::span<const Vec3> control, double u) const noexcept;
   // N_{i,3}(u) by the Cox-de Boor recursion (0/0 := 0), for tests of the tabulated basis.
@@ -71,6 +78,8 @@ class BSplineRoute {
   std::vector<double> knots_;
   std::vector<double> sample_u_;
   std::vector<SampleBasis> sample_basis_;
+  std::vector<double> interior_knots_;
+  std::vector<SampleBasis> knot_basis_;
 };
 
 // The optimiser's decision frame (algorithms.md section 2.12, decision Z32): every coordinate has
