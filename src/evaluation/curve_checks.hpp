@@ -92,7 +92,7 @@ inline CurveLegBounds curve_leg_bounds(std::span<const double> u, std::span<cons
   const std::size_t n = u.size();
   const Vec3& p0 = point[0];
   const Vec3& p1 = point[n - 1];
-  const double span = u[n - 1] - u[0];
+  const double inverse_span = 1.0 / (u[n - 1] - u[0]);
   double magnitude = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     magnitude = std::max({magnitude, std::fabs(point[k].x), std::fabs(point[k].y), std::fabs(point[k].z)});
@@ -106,11 +106,13 @@ inline CurveLegBounds curve_leg_bounds(std::span<const double> u, std::span<cons
     const double a = u[k];
     const double b = u[k + 1];
     const double d = b - a;
-    const Vec3 B[4] = {point[k], point[k] + (d / 3.0) * first[k], point[k + 1] - (d / 3.0) * first[k + 1], point[k + 1]};
+    const double third = d * (1.0 / 3.0);
+    const double inverse_d = 1.0 / d;
+    const Vec3 B[4] = {point[k], point[k] + third * first[k], point[k + 1] - third * first[k + 1], point[k + 1]};
     for (int m = 0; m < 4; ++m) {
       out.z_lo_m = std::min(out.z_lo_m, B[m].z);
       out.z_hi_m = std::max(out.z_hi_m, B[m].z);
-      const double t = (a + static_cast<double>(m) * d / 3.0 - u[0]) / span;  // chord parameter of Bezier point m
+      const double t = (a + static_cast<double>(m) * third - u[0]) * inverse_span;  // chord parameter of Bezier point m
       const Vec3 chord = p0 + t * (p1 - p0);
       const Vec3 e = B[m] - chord;
       dev[0] = std::max(dev[0], std::fabs(e.x));
@@ -125,8 +127,9 @@ inline CurveLegBounds curve_leg_bounds(std::span<const double> u, std::span<cons
       continue;  // curvature 0
     }
     // C' on [a, b]: quadratic Bezier points H0, H1, H2; C'': linear S0, S1 (in t = (u - a) / d).
-    const Vec3 H[3] = {first[k], (3.0 / d) * (B[2] - B[1]), first[k + 1]};
-    const Vec3 S[2] = {(6.0 / (d * d)) * (B[2] - 2.0 * B[1] + B[0]), (6.0 / (d * d)) * (B[3] - 2.0 * B[2] + B[1])};
+    const double six_over_d_sq = 6.0 * inverse_d * inverse_d;
+    const Vec3 H[3] = {first[k], (3.0 * inverse_d) * (B[2] - B[1]), first[k + 1]};
+    const Vec3 S[2] = {six_over_d_sq * (B[2] - 2.0 * B[1] + B[0]), six_over_d_sq * (B[3] - 2.0 * B[2] + B[1])};
     Box velocity;
     for (const Vec3& h : H) velocity.add(h);
     // Rounding of the B_k (<= slack each) reaches the hodograph's middle point through 3 / d and the
@@ -135,8 +138,8 @@ inline CurveLegBounds curve_leg_bounds(std::span<const double> u, std::span<cons
     double h_mag = 0.0, s_mag = 0.0;
     for (int ax = 0; ax < 3; ++ax) h_mag = std::max(h_mag, velocity.magnitude(ax));
     for (const Vec3& v : S) s_mag = std::max({s_mag, std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
-    const double h_err = 6.0 * slack / d + 1e-12 * h_mag;
-    const double s_err = 24.0 * slack / (d * d) + 1e-12 * s_mag;
+    const double h_err = 6.0 * slack * inverse_d + 1e-12 * h_mag;
+    const double s_err = 4.0 * slack * six_over_d_sq + 1e-12 * s_mag;
     velocity.widen(h_err);
     // C' x C'' is a cubic with Bezier points P0 = H0 x S0, P1 = (2 H1 x S0 + H0 x S1) / 3,
     // P2 = (H2 x S0 + 2 H1 x S1) / 3, P3 = H2 x S1 (the product of Bernstein forms), so its norm is
@@ -147,9 +150,9 @@ inline CurveLegBounds curve_leg_bounds(std::span<const double> u, std::span<cons
     const double h_norm = std::sqrt(3.0) * (h_mag + h_err), s_norm = std::sqrt(3.0) * (s_mag + s_err);
     const double product_err = 2.0 * std::sqrt(3.0) * (h_err * s_norm + h_norm * s_err + h_err * s_err) +
                                1e-12 * h_norm * s_norm;
-    double cross_hi = 0.0;
-    for (const Vec3& v : P) cross_hi = std::max(cross_hi, norm(v));
-    cross_hi += product_err;
+    double cross_sq = 0.0;
+    for (const Vec3& v : P) cross_sq = std::max(cross_sq, dot(v, v));
+    const double cross_hi = std::sqrt(cross_sq) + product_err;
     const double speed_lo = velocity.distance_from_origin(3);
     const double horizontal_lo = velocity.distance_from_origin(2);
     const double curvature = speed_lo > 0.0 ? cross_hi / (speed_lo * speed_lo * speed_lo) : inf;

@@ -246,8 +246,7 @@ EvaluatorWorkspace Evaluator::make_workspace(std::size_t queued_cells) const {
     const std::size_t knots = route_.interior_knots().size();
     ws.knot_points_.resize(knots);
     ws.knot_first_.resize(knots);
-    ws.curve_legs_.resize(4 * (ns - 1));
-    ws.seabed_allowance_m_.assign(ns - 1, 0.0);
+    ws.curve_legs_.resize(6 * (ns - 1));
     ws.break_u_.resize(knots + 2);
     ws.break_point_.resize(knots + 2);
     ws.break_first_.resize(knots + 2);
@@ -571,35 +570,43 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
           std::span<const double>(ws.break_u_.data(), n), std::span<const Vec3>(ws.break_point_.data(), n),
           std::span<const Vec3>(ws.break_first_.data(), n), knots.front(), knots.back(), start_direction,
           end_direction);
-      double* out = &ws.curve_legs_[4 * leg];
+      double* out = &ws.curve_legs_[6 * leg];
       out[0] = b.curvature_hi;
       out[1] = b.tan_pitch_hi;
       out[2] = std::max(b.z_lo_m, control_z_lo);
       out[3] = std::min(b.z_hi_m, control_z_hi);
-      double allowance = 0.0;
-      if (have_seabed) {
-        // The cells the chord and the curve can be over: the leg's box widened by deviation_xy.
-        const Vec3& p = pts[leg];
-        const Vec3& q = pts[leg + 1];
-        const double w = b.deviation_xy_m;
-        std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
-        double slope = seabed_max_slope_;
-        if (evaluation_detail::cell_range(seabed.origin_x_m, seabed.inverse_spacing_x, seabed.nx, seabed.node_x_m,
-                                          std::min(p.x, q.x) - w, std::max(p.x, q.x) + w, i0, i1) &&
-            evaluation_detail::cell_range(seabed.origin_y_m, seabed.inverse_spacing_y, seabed.ny, seabed.node_y_m,
-                                          std::min(p.y, q.y) - w, std::max(p.y, q.y) + w, j0, j1)) {
-          slope = 0.0;
-          const std::size_t cells_x = seabed.nx - 1;
-          for (std::size_t j = j0; j <= j1; ++j) {
-            for (std::size_t i = i0; i <= i1; ++i) slope = std::max(slope, seabed_cell_slope_[j * cells_x + i]);
-          }
-        }
-        // else: the widened box leaves the grid, where the seabed is not defined; the grid's largest
-        // slope stands in (docs/evaluator.md "Between the samples", limits).
-        allowance = round_up(b.deviation_z_m + round_up(slope * b.deviation_xy_m));
-      }
-      ws.seabed_allowance_m_[leg] = allowance;
+      out[4] = b.deviation_xy_m;
+      out[5] = b.deviation_z_m;
     }
+  };
+  // The seabed allowance of a leg (curve mode): the curve's clearance is at least the leg's minus
+  // deviation_z + G deviation_xy, G the largest slope of the cells the leg's box widened by
+  // deviation_xy meets. `lo`: the leg's current lower clearance bound. Where even the grid's largest
+  // slope cannot bring the leg below the margin, that slope is used instead of the cells' (no cell
+  // loop): such a leg is clear either way, and every decision of the margin pass about it (no walk
+  // in a search; in a report a walk only if it can be the minimum, by known_hi) is the same.
+  auto seabed_allowance = [&](std::size_t leg, double lo) {
+    const double* b = &ws.curve_legs_[6 * leg];
+    const double global = round_up(b[5] + round_up(seabed_max_slope_ * b[4]));
+    if (lo >= round_up(options_.clearance_margin_m + global)) return global;
+    const Vec3& p = pts[leg];
+    const Vec3& q = pts[leg + 1];
+    const double w = b[4];
+    std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
+    double slope = seabed_max_slope_;
+    if (evaluation_detail::cell_range(seabed.origin_x_m, seabed.inverse_spacing_x, seabed.nx, seabed.node_x_m,
+                                      std::min(p.x, q.x) - w, std::max(p.x, q.x) + w, i0, i1) &&
+        evaluation_detail::cell_range(seabed.origin_y_m, seabed.inverse_spacing_y, seabed.ny, seabed.node_y_m,
+                                      std::min(p.y, q.y) - w, std::max(p.y, q.y) + w, j0, j1)) {
+      slope = 0.0;
+      const std::size_t cells_x = seabed.nx - 1;
+      for (std::size_t j = j0; j <= j1; ++j) {
+        for (std::size_t i = i0; i <= i1; ++i) slope = std::max(slope, seabed_cell_slope_[j * cells_x + i]);
+      }
+    }
+    // else: the widened box leaves the grid, where the seabed is not defined; the grid's largest
+    // slope stands in (docs/evaluator.md "Between the samples", limits).
+    return round_up(b[5] + round_up(slope * b[4]));
   };
   // The curve's own violations, after the sampled turning check (in that place for both purposes):
   // its curvature, and its pitch and depth where the leg and its samples do not violate them already.
@@ -610,13 +617,14 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       const Vec3& p = pts[leg];
       const Vec3& q = pts[leg + 1];
       if (p == q) continue;
-      const double* b = &ws.curve_legs_[4 * leg];
+      const double* b = &ws.curve_legs_[6 * leg];
       if (radius > 0.0 && b[0] * radius > 1.0) {
         // Amounts are capped where C' may vanish (curvature +inf): 100 times the limit.
         emit(ConstraintKind::turning_radius, leg, std::min(b[0], 100.0 / radius) - 1.0 / radius);
       }
-      const double chord_pitch = std::atan2(std::fabs(q.z - p.z), std::hypot(q.x - p.x, q.y - p.y));
-      if (pitch_limited && b[1] > tan_limit && chord_pitch <= max_pitch_rad) {
+      // The leg's own pitch within the limit: |dz| <= tan(limit) |d_xy|, compared squared.
+      const double dx = q.x - p.x, dy = q.y - p.y, dz = q.z - p.z;
+      if (pitch_limited && b[1] > tan_limit && dz * dz <= tan_limit * tan_limit * (dx * dx + dy * dy)) {
         emit(ConstraintKind::pitch_limit, leg, std::atan(std::min(b[1], 1e12)) - max_pitch_rad);
       }
       const double deepest = -b[2];
@@ -675,7 +683,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
       if (need == 0) continue;
       ws.needs_exact_clearance_[leg] = 0;
       // The chord's margin, raised by the curve's allowance in BetweenSamples::curve.
-      const double leg_margin = curve_mode ? round_up(margin + ws.seabed_allowance_m_[leg]) : margin;
+      const double leg_margin = curve_mode ? round_up(margin + seabed_allowance(leg, rec.clearance_m.lo())) : margin;
       if (need == 1) {
         double skip_above = search ? leg_margin : std::max(leg_margin, known_hi);
         // A leg the node bound leaves undecided first gets the bound of the triangles' planes

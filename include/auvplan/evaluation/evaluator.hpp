@@ -155,8 +155,8 @@ class EvaluatorWorkspace {
   // its seabed margin, and one leg's breakpoints (u, C, C') as curve_leg_bounds takes them.
   std::vector<Vec3> knot_points_;
   std::vector<Vec3> knot_first_;
-  std::vector<double> curve_legs_;  // per leg: curvature, tan pitch, z low, z high bounds of the curve
-  std::vector<double> seabed_allowance_m_;
+  // per leg: the curve's curvature, tan pitch, z low, z high bounds, deviations xy and z from the leg
+  std::vector<double> curve_legs_;
   std::vector<double> break_u_;
   std::vector<Vec3> break_point_;
   std::vector<Vec3> break_first_;
