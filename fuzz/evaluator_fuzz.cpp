@@ -11,7 +11,10 @@
 // sampled from the input (alternately uniform and extreme),
 // the realised time and danger lie inside the reported intervals (the rigour contract, design.md
 // section 3; tolerances as tests/support/evaluator_enclosure.hpp: the plain-double oracle's own
-// rounding).
+// rounding). A third evaluator checks the curve between the samples (EvaluatorOptions::
+// between_samples = curve): its search gives its report's verdict, it is stricter (a route feasible
+// with the curve is feasible without), and its time, danger, length and clearance are the
+// sampled report's (the curve changes only the constraints).
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -30,6 +33,7 @@ namespace {
 struct Evaluators {
   auvplan::Evaluator fast;
   auvplan::Evaluator general;
+  auvplan::Evaluator curve;
 };
 
 const Evaluators& evaluators() {
@@ -43,8 +47,11 @@ const Evaluators& evaluators() {
     auto ev = auvplan::Evaluator::create(shared, options);
     options.ordered_leg_fast_path = false;
     auto general = auvplan::Evaluator::create(shared, options);
-    if (!ev || !general) std::abort();
-    return Evaluators{std::move(*ev), std::move(*general)};
+    options.ordered_leg_fast_path = true;
+    options.between_samples = auvplan::BetweenSamples::curve;
+    auto curve = auvplan::Evaluator::create(shared, options);
+    if (!ev || !general || !curve) std::abort();
+    return Evaluators{std::move(*ev), std::move(*general), std::move(*curve)};
   }();
   return instance;
 }
@@ -114,6 +121,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     AUVPLAN_FUZZ_CHECK(g.time_s == r.time_s && g.danger == r.danger && g.length_m == r.length_m);
     AUVPLAN_FUZZ_CHECK(g.min_clearance_m == r.min_clearance_m && g.violation_count == r.violation_count);
     AUVPLAN_FUZZ_CHECK(g.constraint_violation == r.constraint_violation && g.feasibility == r.feasibility);
+  }
+  {
+    // The curve between the samples: stricter, same objectives, and the search agrees.
+    static auto curve_workspace = evaluators().curve.make_workspace();
+    static auto curve_search_workspace = evaluators().curve.make_workspace();
+    const fuzzing::HostileFpScope hostile(fuzzing::last_byte(data, size));
+    const EvaluationResult& c = evaluators().curve.evaluate(decision, curve_workspace);
+    const EvaluationResult& cs = evaluators().curve.evaluate(decision, curve_search_workspace, EvaluationPurpose::search);
+    AUVPLAN_FUZZ_CHECK(c.constraint_violation >= 0.0 && c.feasible() == (c.constraint_violation == 0.0));
+    AUVPLAN_FUZZ_CHECK(cs.feasible() == c.feasible() && cs.violation_count == c.violation_count);
+    AUVPLAN_FUZZ_CHECK(!c.feasible() || r.feasible());
+    AUVPLAN_FUZZ_CHECK(c.violation_count >= r.violation_count);
+    AUVPLAN_FUZZ_CHECK(c.time_s == r.time_s && c.danger == r.danger && c.length_m == r.length_m);
+    AUVPLAN_FUZZ_CHECK(c.min_clearance_m == r.min_clearance_m);
   }
   if (!finite) {
     AUVPLAN_FUZZ_CHECK(!r.feasible());

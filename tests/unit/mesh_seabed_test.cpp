@@ -265,7 +265,9 @@ TEST(MeshSeabed, BadMeshFilesGiveErrorsNamingFileAndField) {
   spec.bathymetry = R"("source": "mesh", "file": "ridge_tin.obj", "structures": ["no_such_wreck.stl"])";
   auto missing = mesh_scenario(spec);
   ASSERT_FALSE(missing);
-  EXPECT_NE(missing.error().message.find("bathymetry.structures[0]"), std::string::npos) << missing.error().describe();
+  EXPECT_EQ(missing.error().field, "bathymetry.structures[0]") << missing.error().describe();
+  EXPECT_NE(missing.error().describe().find("bathymetry.structures[0]: file not found"), std::string::npos)
+      << missing.error().describe();
   // Metres read as geographic coordinates: the vertex is named and the expectation stated.
   spec.bathymetry = R"("source": "mesh", "file": "ridge_tin.obj", "mesh_coordinates": "geographic")";
   auto geo = mesh_scenario(spec);
