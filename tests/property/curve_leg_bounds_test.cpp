@@ -150,8 +150,12 @@ TEST(CurveLegBounds, HoldForTheExactCurveBetweenEverySampleAndAreTight) {
   std::printf("curve bounds: %zu legs, %zu exact points, %zu legs with an unbounded curvature; curvature bound / "
               "largest exact curvature: median %.3f, 90th percentile %.3f\n",
               legs_checked, points_checked, infinite, ratios[ratios.size() / 2], p90);
-  EXPECT_LE(ratios[ratios.size() / 2], 1.5);
-  EXPECT_LE(p90, 5.0);
+  // The tightness over enough legs (the sanitizer runs' AUVPLAN_TEST_CASES_SCALE = 0.1 leaves a
+  // few routes, whose percentiles say little).
+  if (ratios.size() >= 1000) {
+    EXPECT_LE(ratios[ratios.size() / 2], 1.5);
+    EXPECT_LE(p90, 5.0);
+  }
 }
 
 }  // namespace

@@ -450,8 +450,12 @@ TEST(Evaluator, CurveBetweenSamplesIsStricterAgreesInTheSearchAndTheCertificateC
   }
   std::printf("[ coverage ] %zu feasible with the curve (%zu certified), %zu infeasible with the curve only\n", feasible,
               certified, curve_only);
-  EXPECT_GE(feasible, 10u);
-  EXPECT_GE(curve_only, 10u);
+  // Both kinds of route occur (at the full size: AUVPLAN_TEST_CASES_SCALE = 0.1 under the sanitizers
+  // leaves about one route infeasible with the curve only).
+  if (cases >= 400) {
+    EXPECT_GE(feasible, 10u);
+    EXPECT_GE(curve_only, 10u);
+  }
 }
 
 TEST(Evaluator, SearchAndReportAgreeOnRoutesHuggingAHeightFieldSeabed) {
