@@ -108,24 +108,22 @@ Evaluator::Evaluator(std::shared_ptr<const Environment> environment, const Evalu
       }
     }
   }
-  if (options_.between_samples == BetweenSamples::curve) {
-    if (environment_->seabed) {
-      // The slope of each triangle, |grad S| = |(dS/dx, dS/dy)| (geometry/height_field.hpp: LR has
-      // ((h10 - h00) / hx, (h11 - h10) / hy), UL ((h11 - h01) / hx, (h01 - h00) / hy)), raised by a
-      // relative 1e-12 over its rounding.
-      const HeightField& f = *environment_->seabed;
-      const std::size_t cx = f.nx() - 1, cy = f.ny() - 1;
-      const std::vector<double>& h = f.elevations_m();
-      seabed_cell_slope_.assign(cx * cy, 0.0);
-      for (std::size_t j = 0; j < cy; ++j) {
-        for (std::size_t i = 0; i < cx; ++i) {
-          const double h00 = h[j * f.nx() + i], h10 = h[j * f.nx() + i + 1];
-          const double h01 = h[(j + 1) * f.nx() + i], h11 = h[(j + 1) * f.nx() + i + 1];
-          const double lr = std::hypot((h10 - h00) / f.spacing_x_m(), (h11 - h10) / f.spacing_y_m());
-          const double ul = std::hypot((h11 - h01) / f.spacing_x_m(), (h01 - h00) / f.spacing_y_m());
-          seabed_cell_slope_[j * cx + i] = std::max(lr, ul) * (1.0 + 1e-12);
-          seabed_max_slope_ = std::max(seabed_max_slope_, seabed_cell_slope_[j * cx + i]);
-        }
+  if (options_.between_samples == BetweenSamples::curve && environment_->seabed) {
+    // The slope of each triangle, |grad S| = |(dS/dx, dS/dy)| (geometry/height_field.hpp: LR has
+    // ((h10 - h00) / hx, (h11 - h10) / hy), UL ((h11 - h01) / hx, (h01 - h00) / hy)), raised by a
+    // relative 1e-12 over its rounding.
+    const HeightField& f = *environment_->seabed;
+    const std::size_t cx = f.nx() - 1, cy = f.ny() - 1;
+    const std::vector<double>& h = f.elevations_m();
+    seabed_cell_slope_.assign(cx * cy, 0.0);
+    for (std::size_t j = 0; j < cy; ++j) {
+      for (std::size_t i = 0; i < cx; ++i) {
+        const double h00 = h[j * f.nx() + i], h10 = h[j * f.nx() + i + 1];
+        const double h01 = h[(j + 1) * f.nx() + i], h11 = h[(j + 1) * f.nx() + i + 1];
+        const double lr = std::hypot((h10 - h00) / f.spacing_x_m(), (h11 - h10) / f.spacing_y_m());
+        const double ul = std::hypot((h11 - h01) / f.spacing_x_m(), (h01 - h00) / f.spacing_y_m());
+        seabed_cell_slope_[j * cx + i] = std::max(lr, ul) * (1.0 + 1e-12);
+        seabed_max_slope_ = std::max(seabed_max_slope_, seabed_cell_slope_[j * cx + i]);
       }
     }
   }
