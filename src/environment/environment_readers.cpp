@@ -1,5 +1,5 @@
-// Default data readers: the NetCDF readers of src/io/ (branch netcdf), adapted to the scenario's
-// source descriptions. Until those readers are merged, reading a file reports that clearly.
+// Default data readers: the NetCDF and MEDSLIK-II readers of src/io/, adapted to the scenario's
+// source descriptions (format detection, band-by-band and level-by-level reading).
 #include "environment_readers.hpp"
 
 #include <cmath>
@@ -30,14 +30,79 @@ Expected<GeoCurrentData> concatenate_snapshots(std::vector<GeoCurrentData> parts
   return out;
 }
 
+Expected<GeoBathymetry> bathymetry_rows(const GeoBathymetry& whole, std::size_t first, std::size_t count) {
+  const std::size_t nx = whole.grid.nx, ny = whole.grid.ny;
+  if (whole.grid.two_dimensional || whole.grid.lat_deg.size() != ny || whole.elevation_m.size() != nx * ny ||
+      count == 0 || first >= ny || count > ny - first) {
+    return fail(ErrorCode::invalid_argument,
+                "rows " + std::to_string(first) + " .. " + std::to_string(first + count) +
+                    " (exclusive) are outside the " + std::to_string(ny) + " rows of the grid",
+                whole.provenance.path, "rows");
+  }
+  GeoBathymetry band;
+  band.grid = whole.grid;
+  band.grid.ny = count;
+  const auto from = static_cast<std::ptrdiff_t>(first), to = static_cast<std::ptrdiff_t>(first + count);
+  band.grid.lat_deg.assign(whole.grid.lat_deg.begin() + from, whole.grid.lat_deg.begin() + to);
+  if (whole.grid.native_y_m.size() == ny) {
+    band.grid.native_y_m.assign(whole.grid.native_y_m.begin() + from, whole.grid.native_y_m.begin() + to);
+  }
+  const auto stride = static_cast<std::ptrdiff_t>(nx);
+  band.elevation_m.assign(whole.elevation_m.begin() + from * stride, whole.elevation_m.begin() + to * stride);
+  band.provenance = whole.provenance;
+  return band;
+}
+
 }  // namespace auvplan::detail
 
 #if __has_include("auvplan/io/netcdf_reader.hpp")
+#include <memory>
+
+#include "auvplan/io/bathymetry_file_format.hpp"
+#include "auvplan/io/medslik_bathymetry.hpp"
 #include "auvplan/io/netcdf_reader.hpp"
 #define AUVPLAN_HAVE_NETCDF_READERS 1
 #endif
 
 namespace auvplan {
+
+#if defined(AUVPLAN_HAVE_NETCDF_READERS)
+namespace {
+
+// The scenario's bathymetry.format, else what the file's first bytes say.
+Expected<BathymetryFileFormat> bathymetry_format_of(const ScenarioBathymetry& source) {
+  if (source.format) return *source.format;
+  auto detected = detect_bathymetry_file_format(source.file);
+  if (!detected) {
+    Error e = detected.error();
+    e.field = "bathymetry.file";
+    return Unexpected(std::move(e));
+  }
+  return detected;
+}
+
+// A dtm.bath, with a reader error that says how the format was chosen: a text file that is
+// neither format would otherwise read as a broken dtm.bath only.
+Expected<GeoBathymetry> read_medslik_for_scenario(const ScenarioBathymetry& source) {
+  auto read = read_medslik_bathymetry(source.file);
+  if (!read && !source.format && read.error().code == ErrorCode::file_format) {
+    Error e = read.error();
+    e.message = "not NetCDF (no CDF or HDF5 signature), so read as a MEDSLIK-II dtm.bath: " + e.message +
+                " (set bathymetry.format to say which format the file is)";
+    return Unexpected(std::move(e));
+  }
+  return read;
+}
+
+BathymetrySource netcdf_bathymetry_source(const ScenarioBathymetry& source) {
+  BathymetrySource spec;
+  spec.path = source.file;
+  spec.variable = source.variable;
+  return spec;
+}
+
+}  // namespace
+#endif
 
 DataReaders default_data_readers() {
   DataReaders readers;
@@ -52,20 +117,32 @@ DataReaders default_data_readers() {
     return read_currents(spec);
   };
   readers.read_bathymetry = [](const ScenarioBathymetry& source) -> Expected<GeoBathymetry> {
-    BathymetrySource spec;
-    spec.path = source.file;
-    spec.variable = source.variable;
-    return read_bathymetry(spec);
+    auto format = bathymetry_format_of(source);
+    if (!format) return Unexpected(format.error());
+    if (*format == BathymetryFileFormat::medslik_bath) return read_medslik_for_scenario(source);
+    return read_bathymetry(netcdf_bathymetry_source(source));
   };
   // Band by band: the axes once, then each band of rows (re-opening the file; the values are those
-  // of the whole read, BathymetrySource::rows).
+  // of the whole read, BathymetrySource::rows). A dtm.bath is text without an index: read once,
+  // then served band by band from memory (MEDSLIK-II grids are small).
   readers.open_bathymetry_by_rows = [](const ScenarioBathymetry& source) -> Expected<BathymetryRowSource> {
-    BathymetrySource spec;
-    spec.path = source.file;
-    spec.variable = source.variable;
+    auto format = bathymetry_format_of(source);
+    if (!format) return Unexpected(format.error());
+    BathymetryRowSource rows;
+    if (*format == BathymetryFileFormat::medslik_bath) {
+      auto whole = read_medslik_for_scenario(source);
+      if (!whole) return Unexpected(whole.error());
+      auto shared = std::make_shared<const GeoBathymetry>(std::move(*whole));
+      rows.axes = *shared;
+      rows.axes.elevation_m.clear();
+      rows.read_rows = [shared](std::size_t first, std::size_t count) -> Expected<GeoBathymetry> {
+        return detail::bathymetry_rows(*shared, first, count);
+      };
+      return rows;
+    }
+    const BathymetrySource spec = netcdf_bathymetry_source(source);
     auto axes = read_bathymetry_axes(spec);
     if (!axes) return Unexpected(axes.error());
-    BathymetryRowSource rows;
     rows.axes = std::move(*axes);
     rows.read_rows = [spec](std::size_t first, std::size_t count) -> Expected<GeoBathymetry> {
       BathymetrySource band = spec;

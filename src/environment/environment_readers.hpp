@@ -9,4 +9,8 @@ namespace auvplan::detail {
 // required; times must increase from file to file).
 Expected<GeoCurrentData> concatenate_snapshots(std::vector<GeoCurrentData> parts);
 
+// Rows [first, first + count) of a bathymetry held in memory on a 1-D lon/lat grid, as
+// BathymetrySource::rows reads them from a NetCDF file (the band-by-band build).
+Expected<GeoBathymetry> bathymetry_rows(const GeoBathymetry& whole, std::size_t first, std::size_t count);
+
 }  // namespace auvplan::detail

@@ -407,8 +407,13 @@ void semantic_issues(const json& doc, std::string_view base_dir, std::vector<Sce
     if (source && *source != "mesh" && member(*b, "structures") == nullptr && member(*b, "mesh_coordinates") != nullptr) {
       issues.push_back({"bathymetry.mesh_coordinates", "only allowed with source 'mesh' or with structures"});
     }
-    if (source && *source != "file" && member(*b, "variable") != nullptr) {
-      issues.push_back({"bathymetry.variable", "only allowed with source 'file'"});
+    for (const char* key : {"variable", "format"}) {
+      if (source && *source != "file" && member(*b, key) != nullptr) {
+        issues.push_back({std::string("bathymetry.") + key, "only allowed with source 'file'"});
+      }
+    }
+    if (string_at(*b, "format") == "medslik_bath" && member(*b, "variable") != nullptr) {
+      issues.push_back({"bathymetry.variable", "not allowed with format 'medslik_bath' (a dtm.bath holds one grid)"});
     }
     if (source == "from_current_fill_mask" && current_source && *current_source != "files") {
       issues.push_back({"bathymetry.source", "from_current_fill_mask needs currents.source 'files'"});
@@ -492,6 +497,7 @@ Scenario to_scenario(const json& doc, std::string_view source_name, std::string_
   if (bsource == "builtin") sc.bathymetry.kind = BathymetrySourceKind::builtin;
   if (auto file = string_at(b, "file")) sc.bathymetry.file = resolve_path(base_dir, *file);
   sc.bathymetry.variable = string_at(b, "variable").value_or("");
+  if (auto format = string_at(b, "format")) sc.bathymetry.format = bathymetry_file_format_from_name(*format);
   sc.bathymetry.builtin = string_at(b, "builtin").value_or("");
   sc.bathymetry.resample = string_at(b, "resample") == "bilinear" ? ResampleMode::bilinear : ResampleMode::conservative_max;
   if (const json* g = member(b, "grid")) {

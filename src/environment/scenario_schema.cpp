@@ -111,9 +111,10 @@ constexpr const char* kSchemaText = R"auvplanschema(
       "description": "Where the seabed comes from.",
       "required": ["source"],
       "properties": {
-        "source": {"type": "string", "enum": ["file", "from_current_fill_mask", "mesh", "builtin"], "description": "file: a gridded NetCDF bathymetry (GEBCO, ETOPO); from_current_fill_mask: the deepest valid level of the current files; mesh: a triangle mesh (OBJ, PLY, STL); builtin: a synthetic seabed by name."},
+        "source": {"type": "string", "enum": ["file", "from_current_fill_mask", "mesh", "builtin"], "description": "file: a gridded bathymetry, NetCDF (GEBCO, ETOPO, GMT) or MEDSLIK-II dtm.bath; from_current_fill_mask: the deepest valid level of the current files; mesh: a triangle mesh (OBJ, PLY, STL); builtin: a synthetic seabed by name."},
         "file": {"type": "string", "minLength": 1, "description": "Bathymetry or mesh file (sources file and mesh); path relative to the scenario file's folder."},
         "variable": {"type": "string", "minLength": 1, "description": "Elevation or depth variable (source file); absent: the reader's search (elevation, z, ROSE, ...)."},
+        "format": {"type": "string", "enum": ["netcdf", "medslik_bath"], "description": "Format of the bathymetry file (source file): netcdf (netCDF-3, CDF5, netCDF-4/HDF5) or medslik_bath (MEDSLIK-II ASCII dtm.bath: depths positive down, rows north to south, 9999 = land); absent: detected from the file's first bytes."},
         "builtin": {"type": "string", "minLength": 1, "description": "Name of a built-in synthetic seabed (source builtin): paper-map1, paper-map2."},
         "resample": {"type": "string", "enum": ["conservative_max", "bilinear"], "description": "Resampling onto the local grid (default conservative_max, never below the source surface)."},
         "grid": {"$ref": "#/definitions/grid", "description": "Local height-field nodes (nx, ny); absent: the source resolution."},

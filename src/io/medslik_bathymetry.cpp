@@ -20,15 +20,32 @@ Expected<GeoBathymetry> read_medslik_bathymetry(const std::string& path) {
   if (!in) return fail(ErrorCode::file_unreadable, "exists but cannot be opened for reading", path);
   std::string comment, line;
   std::getline(in, comment);
+  // The comment goes into the provenance (and result.json): printable ASCII only, at most 80 bytes.
+  comment = comment.substr(0, 80);
+  for (char& c : comment) {
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = ' ';
+  }
   double lon0 = 0, lon1 = 0, lat0 = 0, lat1 = 0;
   if (!std::getline(in, line) || !(std::istringstream(line) >> lon0 >> lon1 >> lat0 >> lat1) || !(lon0 < lon1) ||
-      !(lat0 < lat1)) {
-    return fail(ErrorCode::file_format, "line 2 must hold lon_min lon_max lat_min lat_max with min < max", path, "line 2");
+      !(lat0 < lat1) || !std::isfinite(lon0) || !std::isfinite(lon1) || lat0 < -90.0 || lat1 > 90.0) {
+    return fail(ErrorCode::file_format,
+                "line 2 must hold lon_min lon_max lat_min lat_max (degrees, finite, min < max, latitudes within "
+                "[-90, 90])",
+                path, "line 2");
   }
   long nx = 0, ny = 0;
   if (!std::getline(in, line) || !(std::istringstream(line) >> nx >> ny) || nx < 2 || ny < 2 || nx > 100000 ||
       ny > 100000) {
     return fail(ErrorCode::file_format, "line 3 must hold the node counts nx ny (each 2 .. 100000)", path, "line 3");
+  }
+  // Every node takes at least two bytes (a digit and a line end): a header promising more nodes
+  // than the file can hold is refused before anything is allocated (100000 x 100000 would be 80 GB).
+  const auto file_bytes = std::filesystem::file_size(path, ec);
+  if (!ec && static_cast<double>(nx) * static_cast<double>(ny) * 2.0 > static_cast<double>(file_bytes)) {
+    return fail(ErrorCode::file_format,
+                "line 3 announces " + std::to_string(nx) + " x " + std::to_string(ny) +
+                    " depth values, more than the file's " + std::to_string(file_bytes) + " bytes can hold (truncated?)",
+                path, "line 3");
   }
   GeoBathymetry out;
   out.grid.nx = static_cast<std::size_t>(nx);
@@ -62,7 +79,7 @@ Expected<GeoBathymetry> read_medslik_bathymetry(const std::string& path) {
     out.elevation_m[j * out.grid.nx + i] = -depth;
   }
   out.provenance.path = path;
-  out.provenance.variable = "MEDSLIK-II depth grid (" + comment.substr(0, 80) + ")";
+  out.provenance.variable = "MEDSLIK-II depth grid (" + comment + ")";
   out.provenance.assumptions.push_back(
       "MEDSLIK-II layout: depths in metres positive down, rows north to south, 9999 = land (" + std::to_string(land) +
       " land nodes, NaN); nodes evenly spaced from the header's corners");

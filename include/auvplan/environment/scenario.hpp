@@ -12,6 +12,7 @@
 #include "auvplan/config.hpp"
 #include "auvplan/environment/local_frame.hpp"
 #include "auvplan/expected.hpp"
+#include "auvplan/io/bathymetry_file_format.hpp"
 
 namespace auvplan {
 
@@ -66,6 +67,9 @@ struct ScenarioBathymetry {
   BathymetrySourceKind kind = BathymetrySourceKind::builtin;
   std::string file;                // file and mesh kinds (resolved path)
   std::string variable;            // empty: elevation / z / ROSE / depth ... (reader's choice)
+  // The file kind's format: NetCDF or MEDSLIK-II dtm.bath; absent: detected from the file's first
+  // bytes (detect_bathymetry_file_format).
+  std::optional<BathymetryFileFormat> format;
   std::string builtin;
   ResampleMode resample = ResampleMode::conservative_max;
   std::size_t nx = 0;              // local grid nodes; 0: from the source resolution
