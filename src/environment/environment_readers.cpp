@@ -98,7 +98,28 @@ BathymetrySource netcdf_bathymetry_source(const ScenarioBathymetry& source) {
   BathymetrySource spec;
   spec.path = source.file;
   spec.variable = source.variable;
+  spec.axes = source.axes;
   return spec;
+}
+
+CurrentSource netcdf_current_source(const ScenarioCurrents& source) {
+  CurrentSource spec;
+  spec.paths = source.files;
+  spec.east_variable = source.east_variable;
+  spec.north_variable = source.north_variable;
+  spec.axes = source.axes;
+  return spec;
+}
+
+// The readers name a named axis "axes.lon" ...; in a scenario that is "bathymetry.axes.lon".
+template <class T>
+Expected<T> in_scenario_section(Expected<T> read, const char* section) {
+  if (!read && read.error().field.rfind("axes.", 0) == 0) {
+    Error e = read.error();
+    e.field = std::string(section) + "." + e.field;
+    return Unexpected(std::move(e));
+  }
+  return read;
 }
 
 }  // namespace
@@ -110,17 +131,13 @@ DataReaders default_data_readers() {
   // The whole grid is read (no cut): the builder checks that the region is covered and names the
   // file when it is not; the files of the examples are small.
   readers.read_currents = [](const ScenarioCurrents& source) -> Expected<GeoCurrentData> {
-    CurrentSource spec;
-    spec.paths = source.files;
-    spec.east_variable = source.east_variable;
-    spec.north_variable = source.north_variable;
-    return read_currents(spec);
+    return in_scenario_section(read_currents(netcdf_current_source(source)), "currents");
   };
   readers.read_bathymetry = [](const ScenarioBathymetry& source) -> Expected<GeoBathymetry> {
     auto format = bathymetry_format_of(source);
     if (!format) return Unexpected(format.error());
     if (*format == BathymetryFileFormat::medslik_bath) return read_medslik_for_scenario(source);
-    return read_bathymetry(netcdf_bathymetry_source(source));
+    return in_scenario_section(read_bathymetry(netcdf_bathymetry_source(source)), "bathymetry");
   };
   // Band by band: the axes once, then each band of rows (re-opening the file; the values are those
   // of the whole read, BathymetrySource::rows). A dtm.bath is text without an index: read once,
@@ -141,31 +158,28 @@ DataReaders default_data_readers() {
       return rows;
     }
     const BathymetrySource spec = netcdf_bathymetry_source(source);
-    auto axes = read_bathymetry_axes(spec);
+    auto axes = in_scenario_section(read_bathymetry_axes(spec), "bathymetry");
     if (!axes) return Unexpected(axes.error());
     rows.axes = std::move(*axes);
     rows.read_rows = [spec](std::size_t first, std::size_t count) -> Expected<GeoBathymetry> {
       BathymetrySource band = spec;
       band.rows = BathymetrySource::RowRange{first, count};
-      return read_bathymetry(band);
+      return in_scenario_section(read_bathymetry(band), "bathymetry");
     };
     return rows;
   };
   // Level by level: the axes once, then each slab of levels (re-opening the files; the values are
   // those of the whole read, CurrentSource::levels).
   readers.open_currents_by_level = [](const ScenarioCurrents& source) -> Expected<CurrentLevelSource> {
-    CurrentSource spec;
-    spec.paths = source.files;
-    spec.east_variable = source.east_variable;
-    spec.north_variable = source.north_variable;
-    auto axes = read_current_axes(spec);
+    const CurrentSource spec = netcdf_current_source(source);
+    auto axes = in_scenario_section(read_current_axes(spec), "currents");
     if (!axes) return Unexpected(axes.error());
     CurrentLevelSource levels;
     levels.axes = std::move(*axes);
     levels.read_levels = [spec](std::size_t first, std::size_t count) -> Expected<GeoCurrentData> {
       CurrentSource slab = spec;
       slab.levels = CurrentSource::LevelRange{first, count};
-      return read_currents(slab);
+      return in_scenario_section(read_currents(slab), "currents");
     };
     return levels;
   };

@@ -335,7 +335,7 @@ void semantic_issues(const json& doc, std::string_view base_dir, std::vector<Sce
       } else if (member(*c, "builtin") == nullptr) {
         issues.push_back({"currents.builtin", "source 'builtin' needs the name of a built-in field"});
       }
-      for (const char* key : {"files", "variables", "time"}) {
+      for (const char* key : {"files", "variables", "time", "axes"}) {
         if (member(*c, key) != nullptr) issues.push_back({std::string("currents.") + key, "only allowed with source 'files'"});
       }
     }
@@ -407,7 +407,7 @@ void semantic_issues(const json& doc, std::string_view base_dir, std::vector<Sce
     if (source && *source != "mesh" && member(*b, "structures") == nullptr && member(*b, "mesh_coordinates") != nullptr) {
       issues.push_back({"bathymetry.mesh_coordinates", "only allowed with source 'mesh' or with structures"});
     }
-    for (const char* key : {"variable", "format"}) {
+    for (const char* key : {"variable", "format", "axes"}) {
       if (source && *source != "file" && member(*b, key) != nullptr) {
         issues.push_back({std::string("bathymetry.") + key, "only allowed with source 'file'"});
       }
@@ -415,10 +415,22 @@ void semantic_issues(const json& doc, std::string_view base_dir, std::vector<Sce
     if (string_at(*b, "format") == "medslik_bath" && member(*b, "variable") != nullptr) {
       issues.push_back({"bathymetry.variable", "not allowed with format 'medslik_bath' (a dtm.bath holds one grid)"});
     }
+    if (string_at(*b, "format") == "medslik_bath" && member(*b, "axes") != nullptr) {
+      issues.push_back({"bathymetry.axes", "not allowed with format 'medslik_bath' (a dtm.bath states its own grid)"});
+    }
     if (source == "from_current_fill_mask" && current_source && *current_source != "files") {
       issues.push_back({"bathymetry.source", "from_current_fill_mask needs currents.source 'files'"});
     }
   }
+}
+
+AxisVariableNames axis_names_at(const json& axes) {
+  AxisVariableNames names;
+  names.lon = string_at(axes, "lon").value_or("");
+  names.lat = string_at(axes, "lat").value_or("");
+  names.depth = string_at(axes, "depth").value_or("");
+  names.time = string_at(axes, "time").value_or("");
+  return names;
 }
 
 std::size_t size_at(const json& object, const char* key, std::size_t fallback) {
@@ -474,6 +486,7 @@ Scenario to_scenario(const json& doc, std::string_view source_name, std::string_
       sc.currents.east_variable = string_at(*v, "east").value_or("");
       sc.currents.north_variable = string_at(*v, "north").value_or("");
     }
+    if (const json* a = member(c, "axes")) sc.currents.axes = axis_names_at(*a);
     if (const json* t = member(c, "time")) {
       const auto mode = string_at(*t, "mode");
       sc.currents.time_mode = mode == "envelope"  ? CurrentTimeMode::envelope
@@ -498,6 +511,7 @@ Scenario to_scenario(const json& doc, std::string_view source_name, std::string_
   if (auto file = string_at(b, "file")) sc.bathymetry.file = resolve_path(base_dir, *file);
   sc.bathymetry.variable = string_at(b, "variable").value_or("");
   if (auto format = string_at(b, "format")) sc.bathymetry.format = bathymetry_file_format_from_name(*format);
+  if (const json* a = member(b, "axes")) sc.bathymetry.axes = axis_names_at(*a);
   sc.bathymetry.builtin = string_at(b, "builtin").value_or("");
   sc.bathymetry.resample = string_at(b, "resample") == "bilinear" ? ResampleMode::bilinear : ResampleMode::conservative_max;
   if (const json* g = member(b, "grid")) {

@@ -91,6 +91,18 @@ constexpr const char* kSchemaText = R"auvplanschema(
             "north": {"type": "string", "minLength": 1, "description": "Northward (or grid y) velocity variable, m/s."}
           }
         },
+        "axes": {
+          "type": "object",
+          "additionalProperties": false,
+          "minProperties": 1,
+          "description": "Coordinate variables of the current files whose axes do not say what they are: each a 1-D variable on one of the current variables' dimensions (source files).",
+          "properties": {
+            "lon": {"type": "string", "minLength": 1, "description": "Variable holding the longitudes, degrees east (e.g. x)."},
+            "lat": {"type": "string", "minLength": 1, "description": "Variable holding the latitudes, degrees north (e.g. y)."},
+            "depth": {"type": "string", "minLength": 1, "description": "Variable holding the depth levels (units and positive as docs/data.md)."},
+            "time": {"type": "string", "minLength": 1, "description": "Variable holding the times ('<unit> since <date>' units)."}
+          }
+        },
         "time": {
           "type": "object",
           "additionalProperties": false,
@@ -114,6 +126,16 @@ constexpr const char* kSchemaText = R"auvplanschema(
         "source": {"type": "string", "enum": ["file", "from_current_fill_mask", "mesh", "builtin"], "description": "file: a gridded bathymetry, NetCDF (GEBCO, ETOPO, GMT) or MEDSLIK-II dtm.bath; from_current_fill_mask: the deepest valid level of the current files; mesh: a triangle mesh (OBJ, PLY, STL); builtin: a synthetic seabed by name."},
         "file": {"type": "string", "minLength": 1, "description": "Bathymetry or mesh file (sources file and mesh); path relative to the scenario file's folder."},
         "variable": {"type": "string", "minLength": 1, "description": "Elevation or depth variable (source file); absent: the reader's search (elevation, z, ROSE, ...)."},
+        "axes": {
+          "type": "object",
+          "additionalProperties": false,
+          "minProperties": 1,
+          "description": "Coordinate variables of a NetCDF grid whose axes do not say what they are (a GMT/COARDS grid z(y, x) with x, y without units): each a 1-D variable on one of the bathymetry variable's dimensions (source file, format netcdf).",
+          "properties": {
+            "lon": {"type": "string", "minLength": 1, "description": "Variable holding the longitudes, degrees east (e.g. x)."},
+            "lat": {"type": "string", "minLength": 1, "description": "Variable holding the latitudes, degrees north (e.g. y)."}
+          }
+        },
         "format": {"type": "string", "enum": ["netcdf", "medslik_bath"], "description": "Format of the bathymetry file (source file): netcdf (netCDF-3, CDF5, netCDF-4/HDF5) or medslik_bath (MEDSLIK-II ASCII dtm.bath: depths positive down, rows north to south, 9999 = land); absent: detected from the file's first bytes."},
         "builtin": {"type": "string", "minLength": 1, "description": "Name of a built-in synthetic seabed (source builtin): paper-map1, paper-map2."},
         "resample": {"type": "string", "enum": ["conservative_max", "bilinear"], "description": "Resampling onto the local grid (default conservative_max, never below the source surface)."},

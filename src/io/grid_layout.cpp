@@ -10,6 +10,7 @@
 #include <memory>
 #include <numbers>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 namespace auvplan::io::detail {
@@ -227,9 +228,54 @@ AxisSelection whole_axis(std::size_t n, bool reversed) {
   return s;
 }
 
-Expected<VariableAxes> map_variable_axes(const NetcdfFile& file, const NcVariable& var) {
+Expected<VariableAxes> map_variable_axes(const NetcdfFile& file, const NcVariable& var,
+                                         const AxisVariableNames& names) {
   VariableAxes axes;
   std::vector<int> unassigned;
+  // The axes the caller named come first: their dimensions take no other role.
+  std::vector<int> named_dims;
+  struct Named {
+    const std::string* name;
+    const char* field;
+    const char* role;
+    int* dim;
+    const NcVariable** coord;
+  };
+  const Named named[] = {{&names.lon, "axes.lon", "longitude", &axes.x_dim, &axes.x_coord},
+                         {&names.lat, "axes.lat", "latitude", &axes.y_dim, &axes.y_coord},
+                         {&names.depth, "axes.depth", "depth", &axes.z_dim, &axes.z_coord},
+                         {&names.time, "axes.time", "time", &axes.t_dim, &axes.t_coord}};
+  for (const Named& n : named) {
+    if (n.name->empty()) continue;
+    const NcVariable* c = file.find_variable(*n.name);
+    if (c == nullptr) {
+      return fail(ErrorCode::missing_variable,
+                  "no variable '" + *n.name + "' in the file (named as the " + n.role + " axis)", file.path(),
+                  n.field);
+    }
+    const bool on_var = c->dim_ids.size() == 1 &&
+                        std::find(var.dim_ids.begin(), var.dim_ids.end(), c->dim_ids[0]) != var.dim_ids.end();
+    if (!on_var) {
+      std::string dims;
+      for (const std::string& d : file.dimension_names(var)) dims += (dims.empty() ? "" : ", ") + d;
+      return fail(ErrorCode::invalid_data,
+                  "'" + *n.name + "' (named as the " + n.role + " axis) is not a 1-D coordinate variable on one of "
+                  "the dimensions of '" + var.name + "' (" + dims + ")",
+                  file.path(), n.field);
+    }
+    const int dim = c->dim_ids[0];
+    if (std::find(named_dims.begin(), named_dims.end(), dim) != named_dims.end()) {
+      return fail(ErrorCode::invalid_data,
+                  "'" + *n.name + "' is on dimension '" + file.dimension(dim).name +
+                      "', which another named axis already takes",
+                  file.path(), n.field);
+    }
+    named_dims.push_back(dim);
+    *n.dim = dim;
+    *n.coord = c;
+  }
+  axes.lon_named = !names.lon.empty();
+  axes.lat_named = !names.lat.empty();
   auto assign = [&](AxisRole role, int dim) -> Expected<void> {
     int* slot = nullptr;
     switch (role) {
@@ -251,6 +297,7 @@ Expected<VariableAxes> map_variable_axes(const NetcdfFile& file, const NcVariabl
     return {};
   };
   for (int dim : var.dim_ids) {
+    if (std::find(named_dims.begin(), named_dims.end(), dim) != named_dims.end()) continue;
     const NcVariable* coord = coordinate_for_dimension(file, dim);
     AxisRole role = coord != nullptr ? classify_coordinate(*coord) : AxisRole::unknown;
     if (role == AxisRole::unknown) role = role_from_dimension_name(file.dimension(dim).name);
@@ -277,12 +324,18 @@ Expected<VariableAxes> map_variable_axes(const NetcdfFile& file, const NcVariabl
       return fail(ErrorCode::invalid_data,
                   "cannot map dimension '" + file.dimension(dim).name + "' (length " +
                       std::to_string(file.dimension(dim).length) +
-                      ") to an axis: expected time, depth, latitude/y and longitude/x",
+                      ") to an axis: expected time, depth, latitude/y and longitude/x; if a 1-D variable on it "
+                      "holds depths or times, name it with axes {\"depth\": ...} or {\"time\": ...} "
+                      "(currents.axes in a scenario)",
                   file.path(), var.name);
     }
   }
   if (axes.x_dim < 0 || axes.y_dim < 0) {
     return fail(ErrorCode::missing_variable, "variable does not have two horizontal dimensions", file.path(), var.name);
+  }
+  for (auto [dim, coord] : {std::pair{axes.x_dim, &axes.x_coord}, std::pair{axes.y_dim, &axes.y_coord},
+                            std::pair{axes.z_dim, &axes.z_coord}, std::pair{axes.t_dim, &axes.t_coord}}) {
+    if (dim >= 0 && *coord == nullptr) *coord = coordinate_for_dimension(file, dim);
   }
   return axes;
 }
@@ -335,10 +388,11 @@ Expected<HorizontalLayout> read_horizontal_layout(const NetcdfFile& file, const 
   if (h.nx == 0 || h.ny == 0) {
     return fail(ErrorCode::invalid_data, "horizontal grid is empty", file.path(), var.name);
   }
-  const NcVariable* xc = coordinate_for_dimension(file, axes.x_dim);
-  const NcVariable* yc = coordinate_for_dimension(file, axes.y_dim);
-  const AxisRole xr = xc != nullptr ? classify_coordinate(*xc) : AxisRole::unknown;
-  const AxisRole yr = yc != nullptr ? classify_coordinate(*yc) : AxisRole::unknown;
+  const NcVariable* xc = axes.x_coord;
+  const NcVariable* yc = axes.y_coord;
+  // A named axis is longitude (latitude) whatever its attributes say.
+  const AxisRole xr = axes.lon_named ? AxisRole::longitude : xc != nullptr ? classify_coordinate(*xc) : AxisRole::unknown;
+  const AxisRole yr = axes.lat_named ? AxisRole::latitude : yc != nullptr ? classify_coordinate(*yc) : AxisRole::unknown;
 
   h.grid_mapping = trim(var.text("grid_mapping"));
   if (!h.grid_mapping.empty()) {
@@ -359,8 +413,16 @@ Expected<HorizontalLayout> read_horizontal_layout(const NetcdfFile& file, const 
     if (!yv) return Unexpected(yv.error());
     if (auto m = check_monotonic(*xv, file.path(), xc->name); !m) return Unexpected(m.error());
     if (auto m = check_monotonic(*yv, file.path(), yc->name); !m) return Unexpected(m.error());
-    if (trim(xc->text("units")).empty()) h.notes.push_back("longitude '" + xc->name + "' has no units: assumed degrees_east");
-    if (trim(yc->text("units")).empty()) h.notes.push_back("latitude '" + yc->name + "' has no units: assumed degrees_north");
+    for (const auto& [c, named, role, units] : {std::tuple{xc, axes.lon_named, "longitude", "degrees_east"},
+                                                std::tuple{yc, axes.lat_named, "latitude", "degrees_north"}}) {
+      const std::string given = trim(c->text("units"));
+      if (named) {
+        h.notes.push_back(std::string(role) + " from '" + c->name + "' as the caller named it (axes), read as " + units +
+                          (given.empty() ? std::string(" (no units attribute)") : " (its units '" + given + "' ignored)"));
+      } else if (given.empty()) {
+        h.notes.push_back(std::string(role) + " '" + c->name + "' has no units: assumed " + units);
+      }
+    }
     for (double lat : *yv) {
       if (lat < -90.0 || lat > 90.0) {
         return fail(ErrorCode::invalid_data, "latitude outside [-90, 90]", file.path(), yc->name);
@@ -432,10 +494,16 @@ Expected<HorizontalLayout> read_horizontal_layout(const NetcdfFile& file, const 
     h.notes.push_back("no 2-D longitude/latitude variables: computed from " + h.x_name + "/" + h.y_name +
                       " with the grid mapping");
   } else {
+    // The commonest case is a GMT/COARDS grid whose x and y carry no units: name the option that
+    // tells the reader which axis is which.
+    const std::string x_name = xc != nullptr ? xc->name : file.dimension(axes.x_dim).name;
+    const std::string y_name = yc != nullptr ? yc->name : file.dimension(axes.y_dim).name;
     return fail(ErrorCode::missing_variable,
                 "no longitude/latitude coordinates for dimensions '" + file.dimension(axes.y_dim).name + "', '" +
                     file.dimension(axes.x_dim).name + "' (expected 1-D lon/lat axes, 2-D lon/lat variables, or "
-                    "projection x/y with a grid_mapping)",
+                    "projection x/y with a grid_mapping); if '" + x_name + "' and '" + y_name +
+                    "' are longitude and latitude in degrees, say so with axes {\"lon\": \"" + x_name +
+                    "\", \"lat\": \"" + y_name + "\"} (bathymetry.axes or currents.axes in a scenario)",
                 file.path(), var.name);
   }
   for (double v : h.lat2d) {

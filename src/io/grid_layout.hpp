@@ -31,10 +31,17 @@ struct AxisSelection {
   std::size_t out_length = 0;
 };
 
-// Dimension roles of one variable.
+// Dimension roles of one variable, and the 1-D coordinate variable of each (the dimension's own,
+// or the one the caller named in AxisVariableNames; null when there is none).
 struct VariableAxes {
   int x_dim = -1, y_dim = -1, z_dim = -1, t_dim = -1;  // dim ids, -1 if absent
   std::vector<int> singleton_dims;                      // size-1 dims read at index 0
+  const NcVariable* x_coord = nullptr;
+  const NcVariable* y_coord = nullptr;
+  const NcVariable* z_coord = nullptr;
+  const NcVariable* t_coord = nullptr;
+  bool lon_named = false;  // x_coord / y_coord named by the caller: read as longitude / latitude
+  bool lat_named = false;
 };
 
 // Horizontal grid of a variable as the file gives it.
@@ -53,8 +60,11 @@ struct HorizontalLayout {
   std::vector<std::string> notes;    // assumptions made while reading
 };
 
-// Classifies the dimensions of `var` (by coordinate variables of the same name, then CF order).
-Expected<VariableAxes> map_variable_axes(const NetcdfFile& file, const NcVariable& var);
+// Classifies the dimensions of `var`: first the axes `names` gives (each a 1-D variable on one of
+// var's dimensions, else an error naming "axes.lon" ...), then by coordinate variables of the
+// same name, then CF order.
+Expected<VariableAxes> map_variable_axes(const NetcdfFile& file, const NcVariable& var,
+                                         const AxisVariableNames& names = {});
 
 // Reads the horizontal coordinates (1-D or 2-D), checking NaN and monotonicity.
 Expected<HorizontalLayout> read_horizontal_layout(const NetcdfFile& file, const NcVariable& var,

@@ -27,16 +27,10 @@ void add_note(std::vector<std::string>& notes, const std::string& note) {
   if (std::find(notes.begin(), notes.end(), note) == notes.end()) notes.push_back(note);
 }
 
-const NcVariable* coordinate_of(const NetcdfFile& file, int dim_id) {
-  if (dim_id < 0) return nullptr;
-  const NcVariable* v = file.find_variable(file.dimension(dim_id).name);
-  return v != nullptr && v->dim_ids.size() == 1 && v->dim_ids[0] == dim_id ? v : nullptr;
-}
-
 // Depth levels in metres positive down, in file order, from the vertical coordinate's units and
 // positive attributes (or the recorded assumption of metres, positive down).
-Expected<std::vector<double>> read_depth_axis(const NetcdfFile& file, int z_dim, std::vector<std::string>& notes) {
-  const NcVariable* zc = coordinate_of(file, z_dim);
+Expected<std::vector<double>> read_depth_axis(const NetcdfFile& file, int z_dim, const NcVariable* zc,
+                                              std::vector<std::string>& notes) {
   if (zc == nullptr) {
     const std::size_t n = file.dimension(z_dim).length;
     if (n == 1) {
@@ -84,8 +78,7 @@ Expected<std::vector<double>> read_depth_axis(const NetcdfFile& file, int z_dim,
   return values;
 }
 
-Expected<std::vector<double>> read_time_axis(const NetcdfFile& file, int t_dim) {
-  const NcVariable* tc = coordinate_of(file, t_dim);
+Expected<std::vector<double>> read_time_axis(const NetcdfFile& file, int t_dim, const NcVariable* tc) {
   if (tc == nullptr) {
     return fail(ErrorCode::missing_variable, "time dimension has no coordinate variable", file.path(),
                 file.dimension(t_dim).name);
@@ -199,7 +192,7 @@ Expected<GeoCurrentData> read_currents_impl(const CurrentSource& spec, bool with
         file, f == 0 || !spec.east_variable.empty() ? spec.east_variable : plans[0].east->name,
         f == 0 || !spec.east_variable.empty() ? spec.north_variable : plans[0].north->name);
     if (!choice) return Unexpected(choice.error());
-    auto axes = io::detail::map_variable_axes(file, *choice->east);
+    auto axes = io::detail::map_variable_axes(file, *choice->east, spec.axes);
     if (!axes) return Unexpected(axes.error());
     if (choice->north->dim_ids != choice->east->dim_ids) {
       return fail(ErrorCode::invalid_data,
@@ -210,7 +203,7 @@ Expected<GeoCurrentData> read_currents_impl(const CurrentSource& spec, bool with
     if (!this_layout) return Unexpected(this_layout.error());
     std::vector<double> depths{0.0};
     if (axes->z_dim >= 0) {
-      auto d = read_depth_axis(file, axes->z_dim, notes);
+      auto d = read_depth_axis(file, axes->z_dim, axes->z_coord, notes);
       if (!d) return Unexpected(d.error());
       depths = std::move(*d);
     } else {
@@ -218,7 +211,7 @@ Expected<GeoCurrentData> read_currents_impl(const CurrentSource& spec, bool with
     }
     std::vector<double> times{0.0};
     if (axes->t_dim >= 0) {
-      auto t = read_time_axis(file, axes->t_dim);
+      auto t = read_time_axis(file, axes->t_dim, axes->t_coord);
       if (!t) return Unexpected(t.error());
       times = std::move(*t);
     } else {
@@ -400,7 +393,14 @@ Expected<GeoBathymetry> read_bathymetry_impl(const BathymetrySource& spec, bool 
   auto choice = io::detail::choose_bathymetry_variable(file, spec.variable);
   if (!choice) return Unexpected(choice.error());
   const NcVariable& var = *choice->variable;
-  auto axes = io::detail::map_variable_axes(file, var);
+  for (const auto& [name, field] : {std::pair{&spec.axes.depth, "axes.depth"}, std::pair{&spec.axes.time, "axes.time"}}) {
+    if (!name->empty()) {
+      return fail(ErrorCode::invalid_argument, "a bathymetry grid has no " + std::string(field + 5) +
+                                                   " axis to name (only axes.lon and axes.lat)",
+                  file.path(), field);
+    }
+  }
+  auto axes = io::detail::map_variable_axes(file, var, spec.axes);
   if (!axes) return Unexpected(axes.error());
   for (int dim : {axes->z_dim, axes->t_dim}) {
     if (dim >= 0 && file.dimension(dim).length != 1) {

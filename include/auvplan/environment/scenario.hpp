@@ -12,6 +12,7 @@
 #include "auvplan/config.hpp"
 #include "auvplan/environment/local_frame.hpp"
 #include "auvplan/expected.hpp"
+#include "auvplan/io/axis_variable_names.hpp"
 #include "auvplan/io/bathymetry_file_format.hpp"
 
 namespace auvplan {
@@ -47,6 +48,7 @@ struct ScenarioCurrents {
   std::vector<std::string> files;  // resolved paths (relative ones against the scenario's folder)
   std::string east_variable;       // empty: found by standard_name
   std::string north_variable;
+  AxisVariableNames axes;          // "axes": coordinate variables the files do not label (lon, lat, depth, time)
   CurrentTimeMode time_mode = CurrentTimeMode::index;
   std::size_t time_index = 0;      // index into the concatenated times of all files
   std::string builtin;             // name of a built-in synthetic field ("paper-map1", ...)
@@ -70,6 +72,7 @@ struct ScenarioBathymetry {
   // The file kind's format: NetCDF or MEDSLIK-II dtm.bath; absent: detected from the file's first
   // bytes (detect_bathymetry_file_format).
   std::optional<BathymetryFileFormat> format;
+  AxisVariableNames axes;          // "axes": lon/lat coordinate variables of an unlabelled NetCDF grid
   std::string builtin;
   ResampleMode resample = ResampleMode::conservative_max;
   std::size_t nx = 0;              // local grid nodes; 0: from the source resolution

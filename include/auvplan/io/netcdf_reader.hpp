@@ -18,6 +18,7 @@
 #include "auvplan/config.hpp"
 #include "auvplan/environment/geo_data.hpp"
 #include "auvplan/expected.hpp"
+#include "auvplan/io/axis_variable_names.hpp"
 
 namespace auvplan {
 
@@ -50,6 +51,9 @@ struct CurrentSource {
   std::string east_variable;
   std::string north_variable;
   VectorFrame vector_frame = VectorFrame::from_metadata;
+  // Coordinate variables named by the caller for axes the file does not label (docs/data.md).
+  // Errors about them name the field "axes.lon", "axes.lat", "axes.depth" or "axes.time".
+  AxisVariableNames axes;
   // Cut to this box (nodes inside it, inclusive); nullopt = the whole grid.
   std::optional<LonLatBox> region;
   // Keep the levels down to this depth (metres, positive down): every level <= limit, plus the first
@@ -69,6 +73,8 @@ struct BathymetrySource {
   std::string path;
   // Explicit variable name; empty = find it by standard_name / known names (docs/data.md).
   std::string variable;
+  // Longitude and latitude coordinate variables named by the caller (depth and time must be empty).
+  AxisVariableNames axes;
   std::optional<LonLatBox> region;
   // Overrides the detected sign convention: true = the values are heights (positive up), false =
   // depths (positive down). nullopt = detect from attributes (and record how in the provenance).
