@@ -64,8 +64,8 @@ int run(int argc, char** argv) {
   add_certify_options(*certify, certify_args);
 
   std::string inspect_path;
-  CLI::App* inspect = app.add_subcommand("inspect", "Say what a NetCDF file holds and how auvplan would read it");
-  inspect->add_option("file", inspect_path, "NetCDF file")->required()->check(reject_empty_input);
+  CLI::App* inspect = app.add_subcommand("inspect", "Say what a NetCDF file or MEDSLIK-II dtm.bath holds and how auvplan would read it");
+  inspect->add_option("file", inspect_path, "NetCDF file or MEDSLIK-II dtm.bath")->required()->check(reject_empty_input);
 
   bool selftest_quiet = false;
   CLI::App* selftest = app.add_subcommand("selftest", "Run the kernel's floating-point self-test and show its bounds");

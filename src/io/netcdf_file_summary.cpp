@@ -9,6 +9,7 @@
 #include "auvplan/io/netcdf_reader.hpp"
 #include "auvplan/geometry/fp_environment.hpp"
 #include "io/cf_conventions.hpp"
+#include "io/grid_layout.hpp"
 #include "io/netcdf_file.hpp"
 #include "io/readers_internal.hpp"
 #include "io/variable_choice.hpp"
@@ -48,6 +49,82 @@ void grid_range(const GeoHorizontalGrid& g, NetcdfFileSummary& s) {
   s.max_lon_deg = *std::max_element(g.lon_deg.begin(), g.lon_deg.end());
   s.min_lat_deg = *std::min_element(g.lat_deg.begin(), g.lat_deg.end());
   s.max_lat_deg = *std::max_element(g.lat_deg.begin(), g.lat_deg.end());
+}
+
+std::string percent(std::size_t part, std::size_t whole) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(1);
+  s << (whole == 0 ? 0.0 : 100.0 * static_cast<double>(part) / static_cast<double>(whole)) << " %";
+  return s.str();
+}
+
+// Labels of the depth levels of `var`'s vertical axis ("10 m"), or empty when it has none of
+// length > 1; `position` is that axis's place among var's dimensions.
+std::vector<std::string> level_labels(const io::detail::NetcdfFile& file, const io::detail::NcVariable& var,
+                                      std::size_t& position) {
+  auto axes = io::detail::map_variable_axes(file, var);
+  if (!axes || axes->z_dim < 0 || file.dimension(axes->z_dim).length < 2) return {};
+  const auto at = std::find(var.dim_ids.begin(), var.dim_ids.end(), axes->z_dim);
+  position = static_cast<std::size_t>(at - var.dim_ids.begin());
+  const std::size_t n = file.dimension(axes->z_dim).length;
+  std::vector<std::string> labels(n);
+  std::vector<double> depths;
+  if (axes->z_coord != nullptr) {
+    if (auto read = io::detail::read_coordinate(file, *axes->z_coord); read && read->size() == n) depths = *read;
+  }
+  const std::string units = axes->z_coord != nullptr ? io::detail::trim(axes->z_coord->text("units")) : "";
+  for (std::size_t k = 0; k < n; ++k) {
+    // Without units the readers assume metres (and say so among the assumptions).
+    labels[k] = depths.empty() ? "level " + std::to_string(k) : num(depths[k]) + " " + (units.empty() ? "m" : units);
+  }
+  return labels;
+}
+
+// Reads the variable one slab of its first dimension at a time, so that memory stays at one slab.
+Expected<NetcdfValueStatistics> value_statistics(const io::detail::NetcdfFile& file, const io::detail::NcVariable& var) {
+  NetcdfValueStatistics st;
+  const std::vector<std::size_t> shape = file.shape(var);
+  std::size_t level_position = 0;
+  const std::vector<std::string> labels = level_labels(file, var, level_position);
+  std::vector<std::size_t> level_values(labels.size(), 0), level_missing(labels.size(), 0);
+  std::size_t level_stride = 1;
+  for (std::size_t d = level_position + 1; d < shape.size(); ++d) level_stride *= shape[d];
+  const std::size_t slabs = shape.empty() ? 1 : shape[0];
+  std::size_t slab_size = 1;
+  for (std::size_t d = 1; d < shape.size(); ++d) slab_size *= shape[d];
+  if (slabs == 0 || slab_size == 0) return st;
+  const io::detail::ValueDecoder decoder = io::detail::make_decoder(var);
+  std::vector<double> values(slab_size);
+  for (std::size_t slab = 0; slab < slabs; ++slab) {
+    std::vector<std::size_t> start(shape.size(), 0), count = shape;
+    if (!shape.empty()) {
+      start[0] = slab;
+      count[0] = 1;
+    }
+    auto ok = file.read_raw(var, start, count, values.data());
+    if (!ok) return Unexpected(ok.error());
+    decoder.decode_in_place(values.data(), values.size());
+    for (std::size_t e = 0; e < slab_size; ++e) {
+      const double v = values[e];
+      const bool missing = !std::isfinite(v);
+      ++st.values;
+      if (missing) {
+        ++st.missing;
+      } else {
+        st.min = st.min ? std::min(*st.min, v) : v;
+        st.max = st.max ? std::max(*st.max, v) : v;
+      }
+      if (!labels.empty()) {
+        const std::size_t flat = slab * slab_size + e;
+        const std::size_t k = (flat / level_stride) % labels.size();
+        ++level_values[k];
+        if (missing) ++level_missing[k];
+      }
+    }
+  }
+  for (std::size_t k = 0; k < labels.size(); ++k) st.levels.push_back({labels[k], level_values[k], level_missing[k]});
+  return st;
 }
 
 }  // namespace
@@ -93,6 +170,27 @@ Expected<NetcdfFileSummary> describe_netcdf_file(const std::string& path) {
       const auto role = io::detail::classify_coordinate(v, &reason);
       vs.axis_role = io::detail::axis_role_name(role);
       vs.axis_reason = reason;
+      if (role == io::detail::AxisRole::time) {
+        auto units = io::detail::parse_time_units(v.text("units"), v.text("calendar"), path, v.name);
+        auto times = io::detail::read_coordinate(file, v);
+        if (units && times && !times->empty()) {
+          const auto [lo, hi] = std::minmax_element(times->begin(), times->end());
+          vs.first_time_s = *lo * units->seconds_per_unit + units->epoch_offset_s;
+          vs.last_time_s = *hi * units->seconds_per_unit + units->epoch_offset_s;
+        }
+      }
+    } else if (v.type == NC_CHAR || v.type == NC_STRING || v.dim_ids.empty()) {
+      vs.values_note = v.dim_ids.empty() ? "a scalar (not scanned)" : "text (not scanned)";
+    } else {
+      std::size_t count = 1;
+      for (std::size_t n : file.shape(v)) count = n != 0 && count > kMaxInspectedValues / n ? kMaxInspectedValues + 1 : count * n;
+      if (count > kMaxInspectedValues) {
+        vs.values_note = "more than " + std::to_string(kMaxInspectedValues) + " values (not scanned)";
+      } else if (auto st = value_statistics(file, v)) {
+        vs.values = std::move(*st);
+      } else {
+        vs.values_note = "values unreadable: " + st.error().message;
+      }
     }
     s.variables.push_back(std::move(vs));
   }
@@ -129,6 +227,14 @@ Expected<NetcdfFileSummary> describe_netcdf_file(const std::string& path) {
       s.bathymetry_reason = bathy_choice->reason;
       if (!s.min_lon_deg) grid_range(bathy->grid, s);
       for (const auto& a : bathy->provenance.assumptions) s.assumptions.push_back("bathymetry: " + a);
+      // The elevation as the planner gets it (sign rule, land mask applied), when not too large.
+      if (bathy->grid.nx * bathy->grid.ny <= kMaxInspectedValues) {
+        if (auto values = io::detail::read_bathymetry_impl(spec, true)) {
+          s.bathymetry_values = summarise_bathymetry_values(*values);
+        } else {
+          s.problems.push_back("bathymetry values: " + values.error().describe());
+        }
+      }
     } else {
       s.problems.push_back("bathymetry: " + bathy.error().describe());
     }
@@ -153,6 +259,29 @@ std::string NetcdfFileSummary::to_text() const {
     if (v.fill_value) o << " _FillValue=" << num(*v.fill_value);
     if (v.missing_value) o << " missing_value=" << num(*v.missing_value);
     if (!v.axis_role.empty()) o << "\n      axis: " << v.axis_role << " (" << v.axis_reason << ")";
+    if (v.first_time_s) {
+      o << "\n      time span (UTC): " << io::detail::iso8601_utc(*v.first_time_s) << " .. "
+        << io::detail::iso8601_utc(*v.last_time_s);
+    }
+    if (v.values) {
+      const NetcdfValueStatistics& st = *v.values;
+      o << "\n      valid values: ";
+      if (st.min) {
+        o << num(*st.min) << " .. " << num(*st.max) << (v.units.empty() ? "" : " " + v.units);
+      } else {
+        o << "none";
+      }
+      o << "; missing (fill, missing_value, out of valid range): " << percent(st.missing, st.values) << " of "
+        << st.values;
+      if (!st.levels.empty()) {
+        o << "\n      missing per depth level:";
+        for (std::size_t k = 0; k < st.levels.size(); ++k) {
+          o << (k ? "," : "") << " " << st.levels[k].level << ": " << percent(st.levels[k].missing, st.levels[k].values);
+        }
+      }
+    } else if (!v.values_note.empty()) {
+      o << "\n      values: " << v.values_note;
+    }
     o << "\n";
   }
   if (min_lon_deg) {
@@ -168,6 +297,7 @@ std::string NetcdfFileSummary::to_text() const {
     for (double d : depths_m) o << " " << num(d);
     o << "\n";
   }
+  if (bathymetry_values) o << "bathymetry values: " << bathymetry_values->to_text() << "\n";
   o << "auvplan would read:\n";
   o << "  currents: " << (current_variables.empty() ? std::string("none") : current_variables + " (" + current_reason + ")")
     << "\n";

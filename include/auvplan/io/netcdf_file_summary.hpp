@@ -1,6 +1,8 @@
 // NetcdfFileSummary: what a NetCDF file holds and how auvplan would read it, for
 // `auvplan inspect FILE.nc` (variables, dimensions, detected axes, units, fill values, packing,
-// region, time range, and which variables would be read as currents / bathymetry and why).
+// region, time range, and which variables would be read as currents / bathymetry and why), and what
+// the values say: per data variable the range of valid values and the share of missing ones per
+// depth level, per time axis the span in UTC, for a bathymetry the elevation range and land share.
 #pragma once
 
 #include <cstddef>
@@ -10,6 +12,7 @@
 
 #include "auvplan/config.hpp"
 #include "auvplan/expected.hpp"
+#include "auvplan/io/bathymetry_value_summary.hpp"
 
 namespace auvplan {
 
@@ -17,6 +20,24 @@ struct NetcdfDimensionSummary {
   std::string name;
   std::size_t length = 0;
   bool unlimited = false;
+};
+
+// The values of one depth level of a variable (all times together).
+struct NetcdfLevelShare {
+  std::string level;  // the depth coordinate's value and units ("10 m"), or "level 3"
+  std::size_t values = 0;
+  std::size_t missing = 0;
+};
+
+// The values of a data variable as a reader decodes them: missing = _FillValue, missing_value,
+// outside valid_range / valid_min / valid_max, or NaN; min and max over the others, unpacked
+// (scale_factor, add_offset), in the variable's own units.
+struct NetcdfValueStatistics {
+  std::size_t values = 0;
+  std::size_t missing = 0;
+  std::optional<double> min;
+  std::optional<double> max;
+  std::vector<NetcdfLevelShare> levels;  // when the variable has a vertical axis of length > 1
 };
 
 struct NetcdfVariableSummary {
@@ -33,6 +54,10 @@ struct NetcdfVariableSummary {
   double add_offset = 0.0;
   std::string axis_role;  // for coordinate variables: "longitude", "vertical", ...; else empty
   std::string axis_reason;
+  std::optional<NetcdfValueStatistics> values;  // data variables (not coordinates), when scanned
+  std::string values_note;                      // why the values were not scanned, if not
+  std::optional<double> first_time_s;           // time coordinates: the span, seconds since 1970Z
+  std::optional<double> last_time_s;
 };
 
 struct NetcdfFileSummary {
@@ -52,12 +77,16 @@ struct NetcdfFileSummary {
   std::string current_reason;
   std::string bathymetry_variable;
   std::string bathymetry_reason;
+  std::optional<BathymetryValueSummary> bathymetry_values;  // of the bathymetry variable, as read
   std::vector<std::string> assumptions;  // what a reader would assume (missing units, ...)
   std::vector<std::string> problems;     // what would stop a reader (the error it would give)
 
   // A human-readable report (several lines, ending in a newline).
   [[nodiscard]] std::string to_text() const;
 };
+
+// Variables with more values than this are described without scanning their values.
+inline constexpr std::size_t kMaxInspectedValues = 400'000'000;
 
 Expected<NetcdfFileSummary> describe_netcdf_file(const std::string& path);
 
