@@ -25,6 +25,7 @@
 #include "auvplan/environment/builtin_scenarios.hpp"
 #include "auvplan/geometry/fp_environment.hpp"
 #include "auvplan/io/text_file.hpp"
+#include "environment/overflowing_json_numbers.hpp"
 
 namespace auvplan {
 
@@ -555,33 +556,61 @@ std::vector<ScenarioIssue> issues_of(const json& doc, std::string_view base_dir)
   return issues;
 }
 
-std::optional<json> parse_json(std::string_view text, std::vector<ScenarioIssue>& issues) {
-  try {
-    return json::parse(text.begin(), text.end());
-  } catch (const json::exception& e) {
-    // parse_error, and also out_of_range for a number literal beyond binary64 (e.g. 2e308: found
-    // by fuzz/scenario_fuzz.cpp, regression fuzz/regressions/scenario/number_out_of_range.json).
-    issues.push_back({"", std::string("not valid JSON: ") + e.what()});
+// The document and the problems found while reading it. A number a double cannot hold (1e999)
+// is reported by its field, as every other problem, and read as null so that the rest of the
+// document is still checked (the null's own "wrong type" is not reported again).
+struct ParsedDocument {
+  std::optional<json> doc;
+  std::vector<ScenarioIssue> issues;
+  std::vector<std::string> overflowed_fields;
+};
+
+ParsedDocument parse_json(std::string_view text) {
+  ParsedDocument parsed;
+  std::string readable(text);
+  for (const detail::OverflowingNumber& n : detail::replace_overflowing_numbers(readable)) {
+    parsed.issues.push_back({n.field, "number " + n.literal +
+                                          " is beyond the range of a double (magnitude up to about 1.8e308); expected "
+                                          "a finite number"});
+    parsed.overflowed_fields.push_back(n.field);
   }
-  return std::nullopt;
+  try {
+    parsed.doc = json::parse(readable.begin(), readable.end());
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number literal beyond binary64 (e.g. 2e308: found by
+    // fuzz/scenario_fuzz.cpp, regression fuzz/regressions/scenario/number_out_of_range.json) that
+    // replace_overflowing_numbers could not place (more than its limit).
+    parsed.issues.push_back({"", std::string("not valid JSON: ") + e.what()});
+  }
+  return parsed;
+}
+
+// The issues of a parsed document after those of its reading.
+std::vector<ScenarioIssue> all_issues(const ParsedDocument& parsed, std::string_view base_dir) {
+  std::vector<ScenarioIssue> issues = parsed.issues;
+  if (!parsed.doc) return issues;
+  for (ScenarioIssue& issue : issues_of(*parsed.doc, base_dir)) {
+    const bool overflowed =
+        std::find(parsed.overflowed_fields.begin(), parsed.overflowed_fields.end(), issue.field) !=
+        parsed.overflowed_fields.end();
+    if (!overflowed) issues.push_back(std::move(issue));
+  }
+  return issues;
 }
 
 }  // namespace
 
 std::vector<ScenarioIssue> validate_scenario_text(std::string_view json_text, std::string_view base_dir) {
   const FpEnvironmentGuard guard;
-  std::vector<ScenarioIssue> issues;
-  const std::optional<json> doc = parse_json(json_text, issues);
-  if (!doc) return issues;
-  return issues_of(*doc, base_dir);
+  return all_issues(parse_json(json_text), base_dir);
 }
 
 Expected<Scenario> parse_scenario(std::string_view json_text, std::string_view source_name, std::string_view base_dir) {
   // Decimal parsing and unit conversions in the default environment, whatever the caller's mode.
   const FpEnvironmentGuard guard;
-  std::vector<ScenarioIssue> issues;
-  const std::optional<json> doc = parse_json(json_text, issues);
-  if (doc) issues = issues_of(*doc, base_dir);
+  const ParsedDocument parsed = parse_json(json_text);
+  const std::vector<ScenarioIssue> issues = all_issues(parsed, base_dir);
+  const std::optional<json>& doc = parsed.doc;
   if (!issues.empty()) {
     // One problem: its field and message ("file: route.samples: wrong type ..."; it read
     // "route.samples: 1 problem: route.samples: wrong type ..."). Several: the count and each with
