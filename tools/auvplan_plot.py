@@ -4,9 +4,11 @@
 Usage: auvplan_plot.py RESULT.json --out DIR [--monte-carlo ROBUSTNESS.json [--histograms-only]]
 
 Reads the result.json that `auvplan plan` writes (docs/result.md describes every field) and writes
-PNG files into DIR: map.png (seabed shading, current arrows at the preview depth, hazard balls,
-every archived route, the chosen one highlighted), route_3d.png, pareto.png (time x danger with
-interval bars). Each figure carries the data credit lines listed in the result.
+PNG files into DIR (created when absent): map.png (the planner's seabed surface, triangulated as
+the planner triangulates it, with land where the model has land; the current boxes at the preview
+depth as wedges, speed range by direction range; hazard balls; every archived route, the chosen one
+highlighted), route_3d.png, pareto.png (time x danger with interval bars). Each figure carries the
+data credit lines listed in the result.
 Exit codes: 0 ok, 2 bad arguments, 3 unreadable or malformed result, 5 cannot write a figure.
 """
 import argparse
@@ -22,9 +24,11 @@ try:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy as np
-    from matplotlib.colors import ListedColormap, PowerNorm
+    from matplotlib.colors import PowerNorm
     from matplotlib.lines import Line2D
-    from matplotlib.patches import Ellipse, Patch
+    from matplotlib.patches import Ellipse, Patch, PathPatch
+    from matplotlib.path import Path
+    from matplotlib.tri import Triangulation
     from matplotlib.transforms import offset_copy
 except ImportError as exc:  # pragma: no cover - depends on the machine
     print(f"auvplan_plot: matplotlib is not available ({exc}); install python3-matplotlib", file=sys.stderr)
@@ -112,71 +116,174 @@ def seabed_arrays(seabed):
     return lon, lat, depth
 
 
-def node_edges(a):
-    """Cell corners around 2-D node coordinates: midpoints between neighbouring nodes, extended by
-    half a spacing at the borders. Explicit corners let pcolormesh draw the slightly curved grid
-    (a local Cartesian grid seen in longitude/latitude) without guessing edges."""
-    a = np.asarray(a, dtype=float)
-    if a.shape[1] > 1:
-        mid = 0.5 * (a[:, 1:] + a[:, :-1])
-        a = np.hstack([2 * a[:, :1] - mid[:, :1], mid, 2 * a[:, -1:] - mid[:, -1:]])
-    else:
-        a = np.hstack([a, a])
-    if a.shape[0] > 1:
-        mid = 0.5 * (a[1:, :] + a[:-1, :])
-        a = np.vstack([2 * a[:1, :] - mid[:1, :], mid, 2 * a[-1:, :] - mid[-1:, :]])
-    else:
-        a = np.vstack([a, a])
-    return a
+def seabed_triangulation(lon, lat, seabed):
+    """The planner's surface over the preview nodes: each cell (i, j) .. (i+1, j+1) split along the
+    diagonal from node (i, j) to node (i+1, j+1) into two planar triangles (docs/result.md,
+    map_preview.seabed.triangulation), so that a filled contour of it is the model's seabed and its
+    zero contour the model's coastline, not a shape made of whole cells around each node."""
+    ny, nx = lon.shape
+    triangles = []
+    for j in range(ny - 1):
+        for i in range(nx - 1):
+            a, b, c, d = j * nx + i, j * nx + i + 1, (j + 1) * nx + i + 1, (j + 1) * nx + i
+            triangles.append((a, b, c))
+            triangles.append((a, c, d))
+    if seabed.get("triangulation", "diagonal_i_j_to_i1_j1") != "diagonal_i_j_to_i1_j1":
+        print(f"auvplan_plot: unknown seabed triangulation {seabed.get('triangulation')!r}; drawn with the "
+              "(i, j)-(i+1, j+1) diagonal", file=sys.stderr)
+    return Triangulation(lon.ravel(), lat.ravel(), triangles)
 
 
 def draw_seabed(fig, ax, seabed):
-    """Water depth in blues (deeper is darker) with its colour bar; land (depth <= 0) in tan."""
+    """Water depth in blues (deeper is darker) with its colour bar; land (depth <= 0) in tan, both
+    as filled contours of the triangulated surface (exact for planar triangles)."""
     lon, lat, depth = seabed_arrays(seabed)
-    lon_edges, lat_edges = node_edges(lon), node_edges(lat)
-    water = np.ma.masked_where(~(depth > 0), depth)
-    land = np.ma.masked_where(~(depth <= 0), np.ones_like(depth))
-    mesh = None
-    if water.count() > 0:
-        # Square-root scale: the shelf depths that matter to an AUV stay distinguishable next to
-        # deep basins.
-        mesh = ax.pcolormesh(lon_edges, lat_edges, water, shading="flat", cmap="Blues",
-                             norm=PowerNorm(gamma=0.5, vmin=0.0, vmax=float(np.nanmax(depth))), rasterized=True)
-    if land.count() > 0:
-        ax.pcolormesh(lon_edges, lat_edges, land, shading="flat", cmap=ListedColormap(["#d8c39a"]), vmin=0, vmax=1,
-                      rasterized=True)
-    if mesh is not None:
+    if lon.shape[0] < 2 or lon.shape[1] < 2 or not np.isfinite(depth).any():
+        return False
+    # Nodes the model does not have (null in the file) are left out with the triangles that use them.
+    depth_filled = np.where(np.isfinite(depth), depth, 0.0)
+    tri = seabed_triangulation(lon, lat, seabed)
+    missing = ~np.isfinite(depth.ravel())
+    if missing.any():
+        tri.set_mask(missing[tri.triangles].any(axis=1))
+    values = depth_filled.ravel()
+    deepest = float(np.nanmax(depth))
+    shallowest = float(np.nanmin(depth))
+    has_land = shallowest <= 0.0
+    contours = None
+    if deepest > 0.0:
+        # Square-root spaced levels: the shelf depths that matter to an AUV stay distinguishable
+        # next to deep basins.
+        levels = np.unique(np.concatenate([[0.0], (np.linspace(0.0, 1.0, 25) ** 2) * deepest]))
+        contours = ax.tricontourf(tri, values, levels=levels, cmap="Blues",
+                                  norm=PowerNorm(gamma=0.5, vmin=0.0, vmax=deepest), zorder=1)
+    if has_land:
+        ax.tricontourf(tri, values, levels=[shallowest - 1.0, 0.0], colors=["#d8c39a"], zorder=1)
+        if deepest > 0.0:
+            ax.tricontour(tri, values, levels=[0.0], colors=["0.35"], linewidths=0.6, zorder=2)
+    if contours is not None:
         # A colour bar exactly as tall as the map, whatever the region's aspect.
-        bar = fig.colorbar(mesh, cax=ax.inset_axes([1.02, 0.0, 0.035, 1.0]))
-        deepest = float(np.nanmax(depth))
+        bar = fig.colorbar(contours, cax=ax.inset_axes([1.02, 0.0, 0.035, 1.0]))
         ticks = [t for t in (0, 25, 100, 250, 500, 1000, 2000, 3000, 4000, 5000, 6000, 8000, 10000) if t <= deepest]
         bar.set_ticks(ticks)
         bar.set_label("seabed depth (m, square-root scale)")
         bar.ax.invert_yaxis()  # deeper further down, as in the sea
-    return land.count() > 0
+    return has_land
+
+
+def interval_bounds(iv):
+    """(lo, hi) of an interval object of result.json, or None when a bound is missing."""
+    if not isinstance(iv, dict) or iv.get("lo") is None or iv.get("hi") is None:
+        return None
+    return float(iv["lo"]), float(iv["hi"])
+
+
+def box_wedge(lon, lat, speed, direction, metres_per_mps, deg_per_m_lon, deg_per_m_lat):
+    """The outline of a current box as drawn on the map, a Path: an annular sector from the lowest
+    to the highest speed (radius in proportion to speed) across the direction interval (the
+    direction the water flows towards, counter-clockwise from east), about the cell centre. A box
+    whose directions cover the whole circle is a ring (a disc when its lowest speed is 0)."""
+    (s_lo, s_hi), (d_lo, d_hi) = speed, direction
+    outer = s_hi * metres_per_mps
+    inner = max(s_lo, 0.0) * metres_per_mps
+
+    def arc(radius, start, stop, steps):
+        angles = np.linspace(start, stop, steps)
+        return list(zip(lon + radius * np.cos(angles) * deg_per_m_lon, lat + radius * np.sin(angles) * deg_per_m_lat))
+
+    if d_hi - d_lo >= 2.0 * math.pi - 1e-9:
+        rings = [arc(outer, 0.0, 2.0 * math.pi, 73)]
+        if inner > 0.0:
+            rings.append(arc(inner, 2.0 * math.pi, 0.0, 73))  # the other way round: a hole
+    else:
+        steps = max(2, int(math.ceil((d_hi - d_lo) / math.radians(5.0))) + 1)
+        rings = [arc(outer, d_lo, d_hi, steps) + arc(inner, d_hi, d_lo, steps)]
+    vertices, codes = [], []
+    for ring in rings:
+        vertices += ring + [ring[0]]
+        codes += [Path.MOVETO] + [Path.LINETO] * (len(ring) - 1) + [Path.CLOSEPOLY]
+    return Path(vertices, codes)
+
+
+def arrow_spacing_m(arrows, deg_per_m_lon, deg_per_m_lat):
+    """The typical distance between neighbouring arrow positions (median nearest neighbour), metres."""
+    xs = np.array([a["lon_deg"] for a in arrows], dtype=float) / deg_per_m_lon
+    ys = np.array([a["lat_deg"] for a in arrows], dtype=float) / deg_per_m_lat
+    if xs.size < 2:
+        return None
+    nearest = []
+    for k in range(xs.size):
+        d = np.hypot(xs - xs[k], ys - ys[k])
+        d[k] = np.inf
+        nearest.append(float(np.min(d)))
+    return float(np.median(nearest))
+
+
+def draw_currents(ax, result, currents, deg_per_m_lon, deg_per_m_lat, handles):
+    """Each cell's box as a wedge (speed range x direction range); the nominal vector as an arrow
+    only where it is a data vector (not in envelope mode, where it is the centre of a box spanning
+    several times and may point where the water never flows)."""
+    arrows = currents["arrows"]
+    mode = ((result.get("scenario") or {}).get("currents") or {}).get("time_mode", "")
+    boxes = [(a, interval_bounds(a.get("speed_mps")), interval_bounds(a.get("direction_rad"))) for a in arrows]
+    top = [b[1][1] for b in boxes if b[1] is not None]
+    if not top:
+        top = [math.hypot(a["east_mps"], a["north_mps"]) for a in arrows]
+    reference = max([t for t in top if math.isfinite(t)] + [0.0])
+    if reference <= 0.0:
+        reference = 1.0
+    spacing = arrow_spacing_m(arrows, deg_per_m_lon, deg_per_m_lat)
+    if spacing is None:
+        region = (result.get("scenario") or {}).get("region") or {}
+        spacing = ((region["lat_max_deg"] - region["lat_min_deg"]) / deg_per_m_lat / 20.0) if region else 1000.0
+    # The fastest box reaches 0.45 of the spacing of the arrows: neighbouring boxes do not overlap.
+    metres_per_mps = 0.45 * spacing / reference
+    drew_box = False
+    for arrow, speed, direction in boxes:
+        if speed is None or direction is None or not all(map(math.isfinite, speed + direction)):
+            continue
+        ax.add_patch(PathPatch(box_wedge(arrow["lon_deg"], arrow["lat_deg"], speed, direction, metres_per_mps,
+                                         deg_per_m_lon, deg_per_m_lat),
+                               facecolor="#ffb000", edgecolor="#7a4a00", linewidth=0.4, alpha=0.8, zorder=3))
+        drew_box = True
+    show_nominal = mode != "envelope" or not drew_box
+    if show_nominal:
+        east = np.array([a["east_mps"] for a in arrows], dtype=float)
+        north = np.array([a["north_mps"] for a in arrows], dtype=float)
+        ax.quiver([a["lon_deg"] for a in arrows], [a["lat_deg"] for a in arrows], east * metres_per_mps * deg_per_m_lon,
+                  north * metres_per_mps * deg_per_m_lat, angles="xy", scale_units="xy", scale=1.0, color="0.15",
+                  width=0.0022, zorder=4)
+    depth = currents.get("depth_m", 0)
+    if drew_box:
+        label = f"current box at {depth:.0f} m: speed range x direction range"
+        if mode == "envelope":
+            label += " over all times"
+        handles.append(Patch(facecolor="#ffb000", edgecolor="#7a4a00", alpha=0.75, label=label))
+    if show_nominal:
+        handles.append(Line2D([], [], color="0.15", marker=r"$\rightarrow$", linestyle="", markersize=10,
+                              label="nominal current (the data vector)"))
+    # Scale: a bar the length of the reference speed, above the map's top-left corner.
+    length_deg = reference * metres_per_mps * deg_per_m_lon
+    x0, x1 = ax.get_xlim()
+    y0, y1 = ax.get_ylim()
+    ax.plot([x0, x0 + length_deg], [y1 + 0.03 * (y1 - y0)] * 2, color="#7a4a00", linewidth=2.0, clip_on=False,
+            zorder=8)
+    ax.text(x0 + length_deg + 0.01 * (x1 - x0), y1 + 0.03 * (y1 - y0), f"{reference:.2f} m/s", fontsize=8,
+            va="center", ha="left", clip_on=False)
 
 
 def plot_map(result, out_dir):
     fig, ax = plt.subplots(figsize=(9, 7))
+    # Grey where the model has no seabed: the corners of a lon/lat box outside the local rectangle
+    # the planner uses (docs/frames.md), which a route cannot reach either.
+    ax.set_facecolor("#e4e4e4")
     preview = result.get("map_preview") or {}
     scenario = result.get("scenario", {})
     handles = []
     seabed = preview.get("seabed")
     if seabed and seabed.get("depth_m"):
         if draw_seabed(fig, ax, seabed):
-            handles.append(Patch(facecolor="#d8c39a", edgecolor="0.5", label="land (depth <= 0)"))
-    currents = preview.get("currents")
-    if currents and currents.get("arrows"):
-        arrows = currents["arrows"]
-        east = np.array([a["east_mps"] for a in arrows], dtype=float)
-        north = np.array([a["north_mps"] for a in arrows], dtype=float)
-        speed = np.hypot(east, north)
-        reference = float(np.nanmax(speed)) if speed.size and np.nanmax(speed) > 0 else 1.0
-        arrows_artist = ax.quiver([a["lon_deg"] for a in arrows], [a["lat_deg"] for a in arrows], east, north,
-                                  color="0.2", width=0.0025, scale=reference * 20, scale_units="width",
-                                  zorder=3)
-        ax.quiverkey(arrows_artist, 0.03, 1.025, reference, f"{reference:.2f} m/s current at {currents.get('depth_m', 0):.0f} m",
-                     labelpos="E", coordinates="axes", fontproperties={"size": 8})
+            handles.append(Patch(facecolor="#d8c39a", edgecolor="0.5", label="land in the model (seabed at or above 0 m)"))
     lat_mid = region_mid_lat(result)
     deg_per_m_lat = 1.0 / (KM_PER_DEG_LAT * 1000.0)
     deg_per_m_lon = deg_per_m_lat / max(math.cos(math.radians(lat_mid)), 1e-6)
@@ -218,6 +325,9 @@ def plot_map(result, out_dir):
     if region:
         ax.set_xlim(region["lon_min_deg"], region["lon_max_deg"])
         ax.set_ylim(region["lat_min_deg"], region["lat_max_deg"])
+    currents = preview.get("currents")
+    if currents and currents.get("arrows"):
+        draw_currents(ax, result, currents, deg_per_m_lon, deg_per_m_lat, handles)
     ax.set_xlabel("longitude (deg E)")
     ax.set_ylabel("latitude (deg N)")
     count = len(result["routes"])
@@ -384,8 +494,10 @@ def main(argv):
         args = parser.parse_args(argv)
     except SystemExit as exc:
         return 2 if exc.code else 0
-    if not os.path.isdir(args.out):
-        fail(5, f"{args.out}: not a directory")
+    try:
+        os.makedirs(args.out, exist_ok=True)
+    except OSError as exc:
+        fail(5, f"{args.out}: cannot create the output directory: {exc.strerror}")
     if args.histograms_only and not args.monte_carlo:
         fail(2, "--histograms-only needs --monte-carlo ROBUSTNESS.json")
     result = load_result(args.result)

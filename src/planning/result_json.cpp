@@ -34,28 +34,56 @@ Json number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr
 
 Json geo_json(const GeoPoint& p) { return {{"lon_deg", p.lon_deg}, {"lat_deg", p.lat_deg}, {"depth_m", p.depth_m}}; }
 
+// What the figures draw (tools/auvplan_plot.py): the planner's own seabed surface and current
+// boxes, coarsened only where they are too large for a result file.
 Json map_preview(const Environment& env, const LocalFrame& frame) {
   Json preview;
   if (env.seabed) {
+    // The height field's nodes, up to 200 per side; the figure triangulates them as the planner
+    // does (each cell split along the diagonal from node (i, j) to node (i+1, j+1)), so that the
+    // coastline drawn is the model's. A larger field is shown every step-th node, each preview node
+    // carrying the shallowest depth of the block of nodes it stands for: the figure may then show
+    // land the model does not have, never hide land it has.
     const HeightField& field = *env.seabed;
-    const std::size_t step_i = std::max<std::size_t>(1, (field.nx() + 79) / 80);
-    const std::size_t step_j = std::max<std::size_t>(1, (field.ny() + 79) / 80);
+    constexpr std::size_t kMaxNodesPerSide = 200;
+    const std::size_t step_i = std::max<std::size_t>(1, (field.nx() + kMaxNodesPerSide - 1) / kMaxNodesPerSide);
+    const std::size_t step_j = std::max<std::size_t>(1, (field.ny() + kMaxNodesPerSide - 1) / kMaxNodesPerSide);
+    // The last node of each side is always kept, so the preview covers the whole field.
+    auto preview_indices = [](std::size_t n, std::size_t step) {
+      std::vector<std::size_t> idx;
+      for (std::size_t i = 0; i < n; i += step) idx.push_back(i);
+      if (!idx.empty() && idx.back() != n - 1) idx.push_back(n - 1);
+      return idx;
+    };
+    const std::vector<std::size_t> is = preview_indices(field.nx(), step_i), js = preview_indices(field.ny(), step_j);
     Json lon = Json::array(), lat = Json::array(), depth = Json::array();
-    for (std::size_t j = 0; j < field.ny(); j += step_j) {
+    for (std::size_t b = 0; b < js.size(); ++b) {
+      const std::size_t j = js[b];
       Json lon_row = Json::array(), lat_row = Json::array(), depth_row = Json::array();
-      for (std::size_t i = 0; i < field.nx(); i += step_i) {
+      for (std::size_t a = 0; a < is.size(); ++a) {
+        const std::size_t i = is[a];
         const Vec3 node{field.origin_x_m() + static_cast<double>(i) * field.spacing_x_m(),
                         field.origin_y_m() + static_cast<double>(j) * field.spacing_y_m(), 0.0};
         const GeoPoint g = frame.to_geographic(node);
+        // The block of model nodes this preview node stands for: up to the next preview node.
+        const std::size_t i_end = a + 1 < is.size() ? is[a + 1] : i + 1, j_end = b + 1 < js.size() ? js[b + 1] : j + 1;
+        double highest = field.node_elevation_m(i, j);
+        for (std::size_t jj = j; jj < j_end; ++jj) {
+          for (std::size_t ii = i; ii < i_end; ++ii) highest = std::max(highest, field.node_elevation_m(ii, jj));
+        }
         lon_row.push_back(g.lon_deg);
         lat_row.push_back(g.lat_deg);
-        depth_row.push_back(-field.node_elevation_m(i, j));
+        depth_row.push_back(-highest);
       }
       lon.push_back(lon_row);
       lat.push_back(lat_row);
       depth.push_back(depth_row);
     }
-    preview["seabed"] = {{"lon_deg", lon}, {"lat_deg", lat}, {"depth_m", depth}};
+    preview["seabed"] = {{"lon_deg", lon},
+                         {"lat_deg", lat},
+                         {"depth_m", depth},
+                         {"node_step", {step_i, step_j}},
+                         {"triangulation", "diagonal_i_j_to_i1_j1"}};
   }
   const CurrentGrid& grid = env.currents;
   if (grid.nx() > 0 && grid.ny() > 0 && grid.nz() > 0 && grid.nt() > 0) {
@@ -75,8 +103,14 @@ Json map_preview(const Environment& env, const LocalFrame& frame) {
         const Vec3 centre{0.5 * (grid.x_edges_m[i] + grid.x_edges_m[i + 1]),
                           0.5 * (grid.y_edges_m[j] + grid.y_edges_m[j + 1]), 0.0};
         const GeoPoint g = frame.to_geographic(centre);
-        arrows.push_back({{"lon_deg", g.lon_deg}, {"lat_deg", g.lat_deg}, {"east_mps", cell.east_mps},
-                          {"north_mps", cell.north_mps}});
+        // The box as well as its nominal vector: over a reversing tide (envelope mode) the centre
+        // of the box is a direction that never occurs, so the figure draws the box.
+        arrows.push_back({{"lon_deg", g.lon_deg},
+                          {"lat_deg", g.lat_deg},
+                          {"east_mps", cell.east_mps},
+                          {"north_mps", cell.north_mps},
+                          {"speed_mps", interval_json(cell.speed_mps)},
+                          {"direction_rad", interval_json(cell.direction_rad)}});
       }
     }
     preview["currents"] = {{"depth_m", level_depth}, {"arrows", arrows}};
