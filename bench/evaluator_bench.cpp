@@ -97,7 +97,7 @@ Fixture* fixture(std::size_t hazards) {
   }
   auto* f = new Fixture{env, std::move(*ev), {}, {}};
   RandomStream rs(2026);
-  const auto ub = f->evaluator.decision_upper_bounds();
+  const auto ub = f->evaluator.frame().upper_bounds();  // the region box, as the route set always was
   if (hazards == kRealParia) {
     // A straight line along the Paria shelf runs into the seabed, so these routes are the ones a
     // plan evaluates: every 28th candidate of a short IMOSBOA plan (30 x 60, seed 7, one thread).

@@ -21,6 +21,7 @@ std::string_view error_code_name(ErrorCode code) noexcept {
     case ErrorCode::invalid_scenario: return "invalid_scenario";
     case ErrorCode::position_outside_data: return "position_outside_data";
     case ErrorCode::position_on_land: return "position_on_land";
+    case ErrorCode::time_outside_data: return "time_outside_data";
     case ErrorCode::io_write_failed: return "io_write_failed";
     case ErrorCode::budget_exhausted: return "budget_exhausted";
     case ErrorCode::internal: return "internal";

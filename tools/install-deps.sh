@@ -15,7 +15,7 @@ packages=(
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev libpugixml-dev
   libpagmo-dev
   libopenmpi-dev openmpi-bin
-  python3 python3-matplotlib python3-numpy
+  python3 python3-matplotlib python3-numpy libxml2-utils
   gcovr
 )
 

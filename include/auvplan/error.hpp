@@ -28,6 +28,7 @@ enum class ErrorCode : std::int32_t {
   invalid_scenario = 30,     // a scenario file or struct that fails validation
   position_outside_data = 31,
   position_on_land = 32,
+  time_outside_data = 33,    // a departure or arrival outside the times the current data cover
   io_write_failed = 40,
   budget_exhausted = 50,
   internal = 99,             // a bug in auvplan: please report it

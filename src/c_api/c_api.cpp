@@ -128,6 +128,7 @@ const char* auvplan_error_message(int code) {
     case AUVPLAN_INVALID_SCENARIO: return "invalid_scenario: a scenario that fails validation";
     case AUVPLAN_POSITION_OUTSIDE_DATA: return "position_outside_data: a position outside the data";
     case AUVPLAN_POSITION_ON_LAND: return "position_on_land: a position on land or under the seabed";
+    case AUVPLAN_TIME_OUTSIDE_DATA: return "time_outside_data: a departure or arrival outside the times of the current data";
     case AUVPLAN_IO_WRITE_FAILED: return "io_write_failed: an output could not be written";
     case AUVPLAN_BUDGET_EXHAUSTED: return "budget_exhausted: a computation budget was spent";
     case AUVPLAN_INTERNAL: return "internal: a bug in auvplan, please report it";

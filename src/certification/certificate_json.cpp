@@ -79,6 +79,9 @@ std::string certificate_json(const RouteCertificate& c, const CertifyOptions& o,
                        {"route_sha256", in.route_sha256},
                        {"scenario", in.scenario},
                        {"scenario_sha256", in.scenario_sha256}};
+  if (!in.route_id.empty()) doc["inputs"]["route_id"] = in.route_id;
+  if (!in.run_id.empty()) doc["inputs"]["run_id"] = in.run_id;
+  doc["time_extrapolation"] = Json{{"extrapolated", !in.time_extrapolation.empty()}, {"warnings", in.time_extrapolation}};
   return doc.dump(2) + "\n";
 }
 

@@ -126,6 +126,73 @@ LegFrame tangent_frame(const FirstDerivativePiece& first) noexcept {
   return leg;
 }
 
+// A point inside the curve's domain where the tangent direction may jump (docs/certification.md,
+// "Turning radius"): Refuted when it provably does (a corner or a reversal: no finite turning
+// radius), Unknown when that cannot be decided, Proven when the two directions are provably equal.
+struct TangentBreak {
+  double u = 0.0;
+  SpanRange where;
+  Verdict verdict = Verdict::Unknown;
+};
+
+// Compares an arriving direction a and a leaving direction b (interval enclosures).
+Verdict same_direction(const IntervalVec3& a, const IntervalVec3& b) noexcept {
+  const IntervalVec3 c = cross(a, b);
+  const auto certainly_nonzero = [](const Interval& x) { return x.lo() > 0.0 || x.hi() < 0.0; };
+  const auto exactly_zero = [](const Interval& x) { return x.lo() == 0.0 && x.hi() == 0.0; };
+  const Interval d = a.x * b.x + a.y * b.y + a.z * b.z;
+  if (certainly_nonzero(c.x) || certainly_nonzero(c.y) || certainly_nonzero(c.z) || d.hi() < 0.0) {
+    return Verdict::Refuted;
+  }
+  if (exactly_zero(c.x) && exactly_zero(c.y) && exactly_zero(c.z) && d.lo() > 0.0) return Verdict::Proven;
+  return Verdict::Unknown;
+}
+
+IntervalVec3 difference(const Vec3& to, const Vec3& from) noexcept {
+  return {Interval(to.x) - Interval(from.x), Interval(to.y) - Interval(from.y), Interval(to.z) - Interval(from.z)};
+}
+
+// (1) Three equal control points P_i = P_{i+1} = P_{i+2} inside the polygon: C' = 0 at the knot
+//     u_{i+3}, where the curve arrives along P_i - A and leaves along B - P_i (A, B the nearest
+//     control points that differ from P_i). With no such A or B the curve rests at a clamped end.
+// (2) An interior knot of multiplicity >= 3: the curve is only C0 there, and C'(u-) and C'(u+)
+//     (the end control points of the neighbouring spans' hodographs) may point different ways.
+std::vector<TangentBreak> tangent_breaks(const FpEnvironmentGuard& guard, const CubicBSpline& spline) {
+  std::vector<TangentBreak> out;
+  const std::vector<Vec3>& P = spline.control_points();
+  const std::vector<double>& U = spline.knots();
+  const auto same = [](const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+  const auto span_at = [&](double u) {
+    auto span = spline.find_span(u);
+    const std::size_t k = span ? *span : 0;
+    return SpanRange{k, u, u};
+  };
+  for (std::size_t i = 1; i + 3 < P.size(); ++i) {
+    if (!same(P[i], P[i + 1]) || !same(P[i + 1], P[i + 2])) continue;
+    std::size_t a = i;
+    while (a > 0 && same(P[a - 1], P[i])) --a;
+    std::size_t b = i + 2;
+    while (b + 1 < P.size() && same(P[b + 1], P[i])) ++b;
+    if (a == 0 || b + 1 == P.size()) continue;  // resting at a clamped end: no direction before or after
+    const double u = U[i + 3];
+    if (!(u > spline.u_min() && u < spline.u_max())) continue;
+    out.push_back({u, span_at(u), same_direction(difference(P[i], P[a - 1]), difference(P[b + 1], P[i]))});
+  }
+  for (std::size_t span = 0; span + 1 < spline.span_count(); ++span) {
+    const double u = spline.span_u_hi(span);
+    const std::size_t multiplicity = static_cast<std::size_t>(std::count(U.begin(), U.end(), u));
+    if (multiplicity < 3) continue;
+    auto left = span_bezier(guard, spline, span);
+    auto right = span_bezier(guard, spline, span + 1);
+    if (!left || !right) {
+      out.push_back({u, span_at(u), Verdict::Unknown});
+      continue;
+    }
+    out.push_back({u, span_at(u), same_direction(left->first_derivative.control.back(), right->first_derivative.control.front())});
+  }
+  return out;
+}
+
 struct Work {
   SpanBezier piece;
   unsigned depth = 0;
@@ -308,6 +375,9 @@ const Environment& Certifier::environment() const noexcept { return *impl_->envi
 Expected<Certifier> Certifier::create(std::shared_ptr<const Environment> environment, const CertifyOptions& options) {
   if (!environment) return fail(ErrorCode::invalid_argument, "expected an environment", "Certifier::create");
   if (auto ok = options.validate(); !ok) return Unexpected(ok.error());
+  // The same checks as Evaluator::create: a NaN hazard or region bound must be an error, not a
+  // property "proven" with the margin [inf, inf].
+  if (auto ok = validate_environment(*environment); !ok) return Unexpected(ok.error());
   const FpEnvironmentGuard guard;
   auto impl = std::make_unique<Impl>();
   auto model = CurrentModel::create(environment->currents);
@@ -394,6 +464,11 @@ Expected<RouteCertificate> Certifier::certify(const FpEnvironmentGuard& guard, c
       const SpanRange where{span, pc.curve.u_lo, pc.curve.u_hi};
       std::array<double, kCertifiedPropertyCount> lo{};
       lo.fill(kInf);
+      // This piece's lower bounds of the vertical and Euclidean clearance: they count in the
+      // reported minimum only if the piece is a leaf (a parent's box is looser than its children's,
+      // which cover it), so that the reported clearance agrees with the proven seabed margin.
+      double piece_vclear_lo = kInf;
+      double piece_eclear_lo = kInf;
 
       // ---- witnesses at the piece's midpoint (exact point enclosures) ----
       const double um = pc.curve.u_lo + 0.5 * (pc.curve.u_hi - pc.curve.u_lo);
@@ -405,10 +480,10 @@ Expected<RouteCertificate> Certifier::certify(const FpEnvironmentGuard& guard, c
         double smax = 0.0;
         if (im.seabed_max(guard, box.x, box.y, smax)) {
           const double vlo = round_down(box.z.lo() - smax);
-          vclear_lo = std::min(vclear_lo, vlo);
+          piece_vclear_lo = std::min(piece_vclear_lo, vlo);
           lo[idx(CertifiedProperty::seabed_clearance)] = round_down(vlo - opt.clearance_margin_m);
         } else {
-          vclear_lo = -kInf;
+          piece_vclear_lo = -kInf;
           lo[idx(CertifiedProperty::seabed_clearance)] = -kInf;
         }
         // Euclidean (R > 0): with the footprint inflated by R2 = 2R, every surface point within
@@ -421,10 +496,10 @@ Expected<RouteCertificate> Certifier::certify(const FpEnvironmentGuard& guard, c
           const Interval yr(round_down(box.y.lo() - R2), round_up(box.y.hi() + R2));
           if (im.seabed_max(guard, xr, yr, smax_r)) {
             const double dist_lo = std::min(R2, round_down(box.z.lo() - smax_r));
-            eclear_lo = std::min(eclear_lo, dist_lo);
+            piece_eclear_lo = std::min(piece_eclear_lo, dist_lo);
             lo[idx(CertifiedProperty::hull_clearance)] = round_down(dist_lo - R);
           } else {
-            eclear_lo = -kInf;
+            piece_eclear_lo = -kInf;
             lo[idx(CertifiedProperty::hull_clearance)] = -kInf;
           }
         }
@@ -531,9 +606,18 @@ Expected<RouteCertificate> Certifier::certify(const FpEnvironmentGuard& guard, c
                 const Interval cr = sqrt_of_nonnegative_part(squared_norm(cross(*d1, *d2))).value;
                 const Interval sp = sqrt_of_nonnegative_part(speed_sq).value;
                 const Interval kappa = cr / (sp * sp * sp);
-                if (kappa.is_finite()) {
+                // The plan view's curvature |x'y'' - y'x''| / |C'_h|^3 at the same exact point.
+                double kappa_lo = kappa.is_finite() ? kappa.lo() : -kInf;
+                const Interval h_sq = (square(d1->x) + square(d1->y)).nonnegative_by_construction();
+                if (h_sq.lo() > 0.0) {
+                  const Interval hs = sqrt_of_nonnegative_part(h_sq).value;
+                  const Interval turn = d1->x * d2->y - d1->y * d2->x;
+                  const Interval kappa_h = Interval(turn.mignitude()) / (hs * hs * hs);
+                  if (kappa_h.is_finite()) kappa_lo = std::max(kappa_lo, kappa_h.lo());
+                }
+                if (std::isfinite(kappa_lo)) {
                   t[idx(CertifiedProperty::turning_radius)].witness(
-                      round_up(round_up(1.0 / opt.min_turning_radius_m) - kappa.lo()), um);
+                      round_up(round_up(1.0 / opt.min_turning_radius_m) - kappa_lo), um);
                 }
               }
             }
@@ -542,8 +626,17 @@ Expected<RouteCertificate> Certifier::certify(const FpEnvironmentGuard& guard, c
         if (straight) {
           lo[idx(CertifiedProperty::turning_radius)] = im.max_curvature_per_m;
         } else {
+          // Both the 3-D curvature and the plan view's: |x'y'' - y'x''| <= |C' x C''| and
+          // |C'_h| = |C'| cos(pitch), so the horizontal curvature is at most kappa / cos^3(pitch)
+          // (docs/certification.md, "Turning radius"), which bounds both (cos <= 1).
           const Interval kappa = curvature_enclosure(guard, pc.first_derivative, pc.second_derivative);
-          lo[idx(CertifiedProperty::turning_radius)] = round_down(im.max_curvature_per_m - kappa.hi());
+          const double cos_lo = cos(Interval(pitch.magnitude())).lo();
+          double bound = kInf;
+          if (cos_lo > 0.0 && kappa.is_finite()) {
+            const Interval c(cos_lo);
+            bound = (Interval(kappa.hi()) / (c * c * c)).hi();
+          }
+          lo[idx(CertifiedProperty::turning_radius)] = round_down(im.max_curvature_per_m - bound);
         }
       }
 
@@ -611,8 +704,9 @@ Expected<RouteCertificate> Certifier::certify(const FpEnvironmentGuard& guard, c
         cert.budget_exhausted = true;
       }
       // A leaf: its bounds count.
-      vclear_lo = std::min(vclear_lo, box_mesh_lo);
-      if (R > 0.0) eclear_lo = std::min(eclear_lo, box_mesh_lo);
+      vclear_lo = std::min({vclear_lo, piece_vclear_lo, box_mesh_lo});
+      if (R > 0.0) eclear_lo = std::min({eclear_lo, piece_eclear_lo, box_mesh_lo});
+      cert.timed_pieces.push_back({pc.curve.u_lo, pc.curve.u_hi, piece_time});
       for (std::size_t p = 0; p < kCertifiedPropertyCount; ++p) {
         Tally& tp = t[p];
         if (!tp.active) continue;
@@ -630,6 +724,21 @@ Expected<RouteCertificate> Certifier::certify(const FpEnvironmentGuard& guard, c
       }
       time += piece_time;
       length += len;
+    }
+  }
+
+  // Where the tangent may turn without curvature: the subdivision's pieces cannot see it.
+  if (t[idx(CertifiedProperty::turning_radius)].active) {
+    Tally& turning = t[idx(CertifiedProperty::turning_radius)];
+    for (const TangentBreak& b : tangent_breaks(guard, spline)) {
+      if (b.verdict == Verdict::Refuted) {
+        turning.witness(-kInf, b.u);
+      } else if (b.verdict == Verdict::Unknown) {
+        turning.lo = -kInf;
+        turning.tightest = b.where;
+        if (turning.unknown.size() < kMaxReportedUnknownPieces) turning.unknown.push_back(b.where);
+        ++turning.unknown_count;
+      }
     }
   }
 
@@ -680,6 +789,21 @@ Expected<RouteCertificate> Certifier::certify(const FpEnvironmentGuard& guard, c
   cert.time_s = time.nonnegative_by_construction();
   cert.length_m = length.nonnegative_by_construction();
   return cert;
+}
+
+Interval time_to_reach(const RouteCertificate& certificate, double u) noexcept {
+  if (certificate.timed_pieces.empty()) return Interval(0.0, kInf);
+  const FpEnvironmentGuard guard;
+  // lo: the lower ends of the pieces wholly before u; hi: the upper ends of every piece that starts
+  // before u (the one that holds u contributes at most its whole time). Sums rounded outwards; a
+  // rounded step never lowers lo (the exact sum only grows) and adding 0 leaves a sum exact.
+  double lo = 0.0, hi = 0.0;
+  for (const TimedPiece& p : certificate.timed_pieces) {
+    if (!(p.u_lo < u)) continue;
+    if (p.u_hi <= u && p.time_s.lo() > 0.0) lo = std::max(lo, round_down(lo + p.time_s.lo()));
+    if (p.time_s.hi() > 0.0) hi = round_up(hi + p.time_s.hi());
+  }
+  return Interval(lo, std::max(lo, hi));
 }
 
 Expected<RouteCertificate> certify_route(std::shared_ptr<const Environment> environment, const CubicBSpline& spline,

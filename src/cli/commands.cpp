@@ -9,6 +9,7 @@
 #include "cli/certify_command.hpp"
 #include "cli/compare_command.hpp"
 #include "cli/evaluate_command.hpp"
+#include "cli/export_command.hpp"
 #include "cli/experiment_command.hpp"
 #include "cli/info_commands.hpp"
 #include "cli/output_directory.hpp"
@@ -63,6 +64,11 @@ int run(int argc, char** argv) {
   CLI::App* certify = app.add_subcommand("certify", "Certify a route over its whole continuous curve");
   add_certify_options(*certify, certify_args);
 
+  ExportArguments export_args;
+  CLI::App* export_command =
+      app.add_subcommand("export", "Write an archived route of a result.json as GPX, CSV or GeoJSON for navigation");
+  add_export_options(*export_command, export_args);
+
   std::string inspect_path;
   CLI::App* inspect = app.add_subcommand("inspect", "Say what a NetCDF file holds and how auvplan would read it");
   inspect->add_option("file", inspect_path, "NetCDF file")->required()->check(reject_empty_input);
@@ -99,6 +105,7 @@ int run(int argc, char** argv) {
   if (*inspect) return run_inspect(inspect_path);
   if (*evaluate) return run_evaluate(evaluate_args);
   if (*certify) return run_certify(certify_args);
+  if (*export_command) return run_export(export_args);
   if (*robustness) return run_robustness(robustness_args);
   if (*experiment) return run_experiment(experiment_args);
   if (*compare) return run_compare(compare_args);

@@ -17,8 +17,12 @@ struct PlanArguments {
   std::size_t threads = 1;
   std::string out = "auvplan-out";
   bool plots = false;
-  bool no_certify = false;       // skip the certificate of the chosen route
-  bool require_proven = false;   // exit 4 unless the chosen curve's certificate is Proven
+  bool no_certify = false;       // make no certificate: the route handed out is marked uncertified
+  bool require_proven = false;   // the default behaviour; accepted for scripts that pass it
+  bool allow_unproven = false;   // hand out the rule's choice (marked uncertified) when none is proven
+  bool allow_time_extrapolation = false;
+  std::string choose = "smoothest";
+  double spacing_m = 1000.0;     // route point spacing of route.gpx / waypoints.csv
   bool quiet = false;
   bool verbose = false;
   std::string between_samples;   // "sampled" | "curve"; empty: the scenario's route.between_samples

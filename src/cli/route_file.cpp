@@ -49,7 +49,11 @@ Expected<std::vector<GeoPoint>> read_route_free_points(const std::string& path, 
     if (!doc.contains("routes") || !doc["routes"].is_array()) {
       return fail(ErrorCode::file_format, "expected an array", path, "routes");
     }
-    const auto chosen = string_field(doc, "chosen_route", "", path, "chosen_route");
+    // chosen_route is null when no archived route is proven: then the route files describe the
+    // best candidate, candidate_route, which is what is read back (and found unproven again).
+    const bool none_chosen = doc.contains("chosen_route") && doc["chosen_route"].is_null();
+    const auto chosen = none_chosen ? string_field(doc, "candidate_route", "", path, "candidate_route")
+                                    : string_field(doc, "chosen_route", "", path, "chosen_route");
     if (!chosen) return Unexpected(chosen.error());
     const std::string wanted = route_id.empty() ? *chosen : route_id;
     for (std::size_t k = 0; k < doc["routes"].size(); ++k) {

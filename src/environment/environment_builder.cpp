@@ -673,7 +673,7 @@ Expected<CurrentGrid> current_grid_in_window(const FpEnvironmentGuard& guard, co
     }
   }
   if (unc.mode == CurrentTimeMode::index && unc.time_index >= snt) {
-    return fail(ErrorCode::invalid_argument,
+    return fail(ErrorCode::invalid_scenario,
                 "time index " + std::to_string(unc.time_index) + " is beyond the " + std::to_string(snt) +
                     " snapshots of the data",
                 source, "currents.time.index");
@@ -1081,6 +1081,9 @@ Expected<Environment> build_environment(const Scenario& sc, const DataReaders& r
     }
     if (!grid) return Unexpected(grid.error());
     env.currents = std::move(*grid);
+    if (axes.has_time_axis && !axes.time_s.empty()) {
+      env.current_data_times = DataTimeSpan{axes.time_s.front(), axes.time_s.back()};
+    }
     // The source is consumed: release it before the bathymetry is read, unless the seabed comes from
     // its fill mask.
     if (sc.bathymetry.kind != BathymetrySourceKind::from_current_fill_mask) geo_currents.reset();

@@ -512,7 +512,7 @@ Scenario to_scenario(const json& doc, std::string_view source_name, std::string_
   if (const json* r = member(doc, "route")) {
     sc.route.free_control_points = size_at(*r, "free_control_points", sc.route.free_control_points);
     sc.route.samples = size_at(*r, "samples", sc.route.samples);
-    sc.route.check_curve_between_samples = string_at(*r, "between_samples") == "curve";
+    sc.route.check_curve_between_samples = string_at(*r, "between_samples").value_or("curve") == "curve";
   }
   if (const json* d = member(doc, "departure")) {
     // Validated above: parse errors cannot reach here.

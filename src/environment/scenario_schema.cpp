@@ -149,7 +149,7 @@ constexpr const char* kSchemaText = R"auvplanschema(
       "properties": {
         "free_control_points": {"type": "integer", "minimum": 1, "maximum": 64, "description": "Free B-spline control points between the tripled start and end (default 4)."},
         "samples": {"type": "integer", "minimum": 2, "maximum": 100000, "description": "Sample points along the route (default 100)."},
-        "between_samples": {"type": "string", "enum": ["sampled", "curve"], "description": "What the vehicle limits, depth limits and seabed margin are checked on: sampled (default, the paper's model) = the samples and the straight legs between them; curve = also the continuous B-spline between the samples, so that a feasible route's curve meets them (docs/evaluator.md, Between the samples)."}
+        "between_samples": {"type": "string", "enum": ["sampled", "curve"], "description": "What the vehicle limits, depth limits and seabed margin are checked on: curve (default) = also the continuous B-spline between the samples, so that a feasible route's curve meets them and can be certified; sampled = the samples and the straight legs between them, the paper's model (docs/evaluator.md, Between the samples)."}
       }
     },
     "optimiser": {

@@ -2,6 +2,7 @@
 #include "auvplan/evaluation/evaluator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -162,28 +163,9 @@ Expected<Evaluator> Evaluator::create(std::shared_ptr<const Environment> environ
   if (!environment) return fail(ErrorCode::invalid_argument, "an environment is required", "Evaluator::create", "environment");
   if (auto ok = kernel_ready(); !ok) return Unexpected(ok.error());
   if (auto ok = options.validate(); !ok) return Unexpected(ok.error());
+  if (auto ok = validate_environment(*environment); !ok) return Unexpected(ok.error());
   const Environment& env = *environment;
   const RegionBox& r = env.region;
-  const double bounds[6] = {r.min_x_m, r.max_x_m, r.min_y_m, r.max_y_m, r.min_z_m, r.max_z_m};
-  if (!finite_all(bounds) || !(r.min_x_m < r.max_x_m) || !(r.min_y_m < r.max_y_m) || !(r.min_z_m < r.max_z_m)) {
-    return fail(ErrorCode::invalid_scenario, "region bounds must be finite with min < max on every axis", "Environment",
-                "region");
-  }
-  if (!in_input_domain(env.start) || !in_input_domain(env.end)) {
-    return fail(ErrorCode::out_of_domain, "start and end must be finite with |x| <= 1e7 m", "Environment", "start/end");
-  }
-  if (!std::isfinite(env.auv_speed_mps) || env.auv_speed_mps <= 0.0) {
-    return fail(ErrorCode::invalid_scenario, "the AUV speed must be finite and > 0", "Environment", "auv_speed_mps");
-  }
-  for (std::size_t h = 0; h < env.hazards.size(); ++h) {
-    const Hazard& z = env.hazards[h];
-    if (!in_input_domain(z.centre) || !std::isfinite(z.uncertainty_radius_m) || z.uncertainty_radius_m < 0.0 ||
-        !std::isfinite(z.l_min_m) || !std::isfinite(z.l_max_m) || z.l_min_m < 0.0 || z.l_min_m > z.l_max_m) {
-      return fail(ErrorCode::invalid_scenario,
-                  "a hazard needs a finite centre, radius >= 0 and 0 <= l_min_m <= l_max_m", "Environment",
-                  "hazards[" + std::to_string(h) + "]");
-    }
-  }
   auto route = BSplineRoute::create(options.route);
   if (!route) return Unexpected(route.error());
   auto currents = CurrentModel::create(env.currents);
@@ -196,14 +178,52 @@ Expected<Evaluator> Evaluator::create(std::shared_ptr<const Environment> environ
   return ev;
 }
 
+namespace {
+
+// Per axis, the D-frame range [lo, hi] of a free point: the region's, narrowed in z to the depth
+// limits (z = -depth), and inset from each face by kDecisionInsetM or a quarter of its width.
+struct DecisionAxisRange {
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+DecisionAxisRange inset_range(double region_min, double lo_local, double hi_local) noexcept {
+  const double width = hi_local - lo_local;
+  if (!(width > 0.0)) {
+    const double at = std::max(0.0, lo_local - region_min);
+    return {at, at};
+  }
+  const double inset = std::min(Evaluator::kDecisionInsetM, 0.25 * width);
+  return {lo_local + inset - region_min, hi_local - inset - region_min};
+}
+
+std::array<DecisionAxisRange, 3> decision_ranges(const RegionBox& r, const EvaluatorOptions& o) noexcept {
+  const double z_lo = std::max(r.min_z_m, -o.max_operating_depth_m);
+  const double z_hi = std::min(r.max_z_m, -o.min_depth_m);
+  return {inset_range(r.min_x_m, r.min_x_m, r.max_x_m), inset_range(r.min_y_m, r.min_y_m, r.max_y_m),
+          z_lo <= z_hi ? inset_range(r.min_z_m, z_lo, z_hi) : inset_range(r.min_z_m, r.min_z_m, r.max_z_m)};
+}
+
+}  // namespace
+
 std::vector<double> Evaluator::decision_lower_bounds() const {
+  const FpEnvironmentGuard guard;
   std::vector<double> lb = frame_.lower_bounds();
+  const auto ranges = decision_ranges(environment_->region, options_);
+  for (std::size_t i = 0; i < route_.decision_size(); i += 3) {
+    for (std::size_t a = 0; a < 3; ++a) lb[i + a] = std::max(lb[i + a], ranges[a].lo);
+  }
   if (departure_is_decision()) lb.push_back(0.0);
   return lb;
 }
 
 std::vector<double> Evaluator::decision_upper_bounds() const {
+  const FpEnvironmentGuard guard;
   std::vector<double> ub = frame_.upper_bounds();
+  const auto ranges = decision_ranges(environment_->region, options_);
+  for (std::size_t i = 0; i < route_.decision_size(); i += 3) {
+    for (std::size_t a = 0; a < 3; ++a) ub[i + a] = std::min(ub[i + a], ranges[a].hi);
+  }
   if (departure_is_decision()) ub.push_back(departure_window_s_);
   return ub;
 }
@@ -569,7 +589,12 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
           std::span<const Vec3>(ws.break_first_.data(), n), knots.front(), knots.back(), start_direction,
           end_direction);
       double* out = &ws.curve_legs_[6 * leg];
-      out[0] = b.curvature_hi;
+      // The limit holds for the plan view's curvature too, which is at most the 3-D one times
+      // (1 + tan^2 pitch)^(3/2) (docs/certification.md, "Turning radius"); the relative 1e-9 covers
+      // the rounding of this product as it does the bound's (curve_checks.hpp).
+      const double tan_sq = b.tan_pitch_hi * b.tan_pitch_hi;
+      out[0] = b.curvature_hi > 0.0 ? b.curvature_hi * std::sqrt(1.0 + tan_sq) * (1.0 + tan_sq) * (1.0 + 1e-9)
+                                    : b.curvature_hi;
       out[1] = b.tan_pitch_hi;
       out[2] = std::max(b.z_lo_m, control_z_lo);
       out[3] = std::min(b.z_hi_m, control_z_hi);

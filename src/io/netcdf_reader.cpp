@@ -223,6 +223,7 @@ Expected<GeoCurrentData> read_currents_impl(const CurrentSource& spec, bool with
       times = std::move(*t);
     } else {
       add_note(notes, "no time axis in '" + path + "': one snapshot at time 0 (1970-01-01T00:00:00Z) assumed");
+      out.has_time_axis = false;  // steady data: no time span to check a departure against
     }
     if (f == 0) {
       layout = std::move(*this_layout);

@@ -3,6 +3,9 @@
 #include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <system_error>
+
+#include "auvplan/environment/utc_time.hpp"
 
 namespace auvplan {
 
@@ -65,30 +68,76 @@ std::string to_geojson(const std::vector<ExportedRoute>& routes) {
   return collection.dump(1) + "\n";
 }
 
-std::string to_gpx(const ExportedRoute& route, const std::string& name) {
+namespace {
+
+// Fixed notation with `decimals` digits (xsd:decimal allows no exponent); std::to_chars is
+// locale-independent and does not read the rounding mode.
+std::string fixed(double value, int decimals) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+  if (result.ec != std::errc()) return "0";
+  std::string text(buffer, result.ptr);
+  if (text == "-0" || text.find_first_not_of("-0.") == std::string::npos) text = text.substr(text[0] == '-' ? 1 : 0);
+  return text;
+}
+
+// Whole seconds, rounded outwards: an earliest arrival down, a latest one up.
+std::string utc_floor(double t) { return format_utc_time(std::floor(t)); }
+std::string utc_ceil(double t) { return format_utc_time(std::ceil(t)); }
+
+}  // namespace
+
+std::string to_gpx(const NavigationRoute& route) {
   std::string out;
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out += "<gpx version=\"1.1\" creator=\"auvplan\" xmlns=\"http://www.topografix.com/GPX/1/1\" "
          "xmlns:auvplan=\"urn:auvplan:gpx-extensions:1\">\n";
-  out += "  <metadata><name>" + xml_escape(name) + "</name></metadata>\n";
-  out += "  <trk>\n    <name>" + xml_escape(route.id) + "</name>\n    <trkseg>\n";
-  for (const GeoWaypoint& w : route.waypoints) {
-    // GPX <ele> is elevation above the WGS84 ellipsoid/geoid; for a vehicle under water it is
-    // -depth. The depth itself is kept in the extension to avoid any ambiguity.
-    out += "      <trkpt lat=\"" + format_double(w.lat_deg) + "\" lon=\"" + format_double(w.lon_deg) + "\"><ele>" +
-           format_double(-w.depth_m) + "</ele><extensions><auvplan:depth_m>" + format_double(w.depth_m) +
-           "</auvplan:depth_m></extensions></trkpt>\n";
+  out += "  <metadata>\n    <name>" + xml_escape(route.name) + "</name>\n    <desc>" + xml_escape(route.description) +
+         "</desc>\n";
+  if (std::isfinite(route.departure_s)) out += "    <time>" + utc_floor(route.departure_s) + "</time>\n";
+  out += "  </metadata>\n";
+  out += "  <rte>\n    <name>" + xml_escape(route.name) + "</name>\n    <desc>" + xml_escape(route.description) +
+         "</desc>\n    <type>" + (route.certified ? std::string("certified") : std::string("uncertified")) +
+         "</type>\n";
+  out += "    <extensions><auvplan:certificate>" + xml_escape(route.verdict) + "</auvplan:certificate></extensions>\n";
+  std::size_t index = 0;
+  for (const NavigationPoint& p : route.points) {
+    // GPX <ele> is the elevation; for a vehicle under water it is -depth. The depth itself is in
+    // the extension, beside the latest arrival, so that no reader has to guess the sign.
+    out += "    <rtept lat=\"" + fixed(p.position.lat_deg, 9) + "\" lon=\"" + fixed(p.position.lon_deg, 9) + "\">";
+    out += "<ele>" + fixed(-p.position.depth_m, 3) + "</ele>";
+    if (std::isfinite(p.earliest_s)) out += "<time>" + utc_floor(p.earliest_s) + "</time>";
+    out += "<name>" + xml_escape(route.id) + "-" + std::to_string(index++) + "</name>";
+    out += "<extensions><auvplan:depth_m>" + fixed(p.position.depth_m, 3) + "</auvplan:depth_m><auvplan:distance_m>" +
+           fixed(p.distance_m, 3) + "</auvplan:distance_m>";
+    out += "<auvplan:latest_arrival>" + (std::isfinite(p.latest_s) ? utc_ceil(p.latest_s) : std::string("unbounded")) +
+           "</auvplan:latest_arrival></extensions></rtept>\n";
+  }
+  out += "  </rte>\n";
+  out += "  <trk>\n    <name>" + xml_escape(route.name) + "</name>\n    <desc>the dense continuous curve</desc>\n"
+         "    <type>" + (route.certified ? std::string("certified") : std::string("uncertified")) + "</type>\n"
+         "    <trkseg>\n";
+  for (const GeoWaypoint& w : route.track) {
+    out += "      <trkpt lat=\"" + fixed(w.lat_deg, 9) + "\" lon=\"" + fixed(w.lon_deg, 9) + "\"><ele>" +
+           fixed(-w.depth_m, 3) + "</ele></trkpt>\n";
   }
   out += "    </trkseg>\n  </trk>\n</gpx>\n";
   return out;
 }
 
-std::string to_waypoints_csv(const ExportedRoute& route) {
-  std::string out = "index,lon_deg,lat_deg,depth_m\n";
+std::string to_navigation_csv(const NavigationRoute& route) {
+  std::string out = "# " + route.name + "; certificate: " + route.verdict +
+                    (std::isfinite(route.departure_s) ? "; departure " + utc_floor(route.departure_s) : std::string()) +
+                    "\n";
+  out += "index,lon_deg,lat_deg,depth_m,distance_m,earliest_utc,latest_utc,earliest_s,latest_s\n";
   std::size_t index = 0;
-  for (const GeoWaypoint& w : route.waypoints) {
-    out += std::to_string(index++) + "," + format_double(w.lon_deg) + "," + format_double(w.lat_deg) + "," +
-           format_double(w.depth_m) + "\n";
+  for (const NavigationPoint& p : route.points) {
+    const bool bounded = std::isfinite(p.latest_s);
+    out += std::to_string(index++) + "," + format_double(p.position.lon_deg) + "," + format_double(p.position.lat_deg) +
+           "," + format_double(p.position.depth_m) + "," + format_double(p.distance_m) + "," + utc_floor(p.earliest_s) +
+           "," + (bounded ? utc_ceil(p.latest_s) : std::string()) + "," +
+           format_double(p.earliest_s - route.departure_s) + "," +
+           (bounded ? format_double(p.latest_s - route.departure_s) : std::string()) + "\n";
   }
   return out;
 }

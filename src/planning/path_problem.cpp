@@ -17,11 +17,35 @@ struct PathWorkspace final : optimise::EvaluationWorkspace {
 
 double clamp_to(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
 
+// The local box the decision bounds allow a free point in (the region inset by
+// Evaluator::kDecisionInsetM and narrowed to the depth limits): the spherical encoding clamps its
+// points into it, as the other strategies are clamped to the bounds.
+RegionBox decision_box(const Evaluator& evaluator) {
+  const RegionBox& r = evaluator.environment().region;
+  const std::vector<double> lb = evaluator.decision_lower_bounds();
+  const std::vector<double> ub = evaluator.decision_upper_bounds();
+  RegionBox box = r;
+  if (lb.size() >= 3 && ub.size() >= 3) {
+    box.min_x_m = r.min_x_m + lb[0];
+    box.max_x_m = r.min_x_m + ub[0];
+    box.min_y_m = r.min_y_m + lb[1];
+    box.max_y_m = r.min_y_m + ub[1];
+    box.min_z_m = r.min_z_m + lb[2];
+    box.max_z_m = r.min_z_m + ub[2];
+  }
+  return box;
+}
+
 }  // namespace
 
 SphericalLegEncoding::SphericalLegEncoding(const Vec3& start, const Vec3& end, const RegionBox& region,
-                                           std::size_t free_points, double departure_window_s)
-    : start_(start), region_(region), free_points_(free_points), departure_(departure_window_s > 0.0) {
+                                           std::size_t free_points, double departure_window_s,
+                                           std::optional<RegionBox> clamp_box)
+    : start_(start),
+      region_(region),
+      clamp_(clamp_box.value_or(region)),
+      free_points_(free_points),
+      departure_(departure_window_s > 0.0) {
   const FpEnvironmentGuard guard;
   const Vec3 chord = end - start;
   const double distance = std::max(norm(chord), 1.0);
@@ -47,8 +71,8 @@ void SphericalLegEncoding::decode(std::span<const double> encoded, std::span<dou
     const double el = encoded[3 * k + 1];
     const double az = encoded[3 * k + 2];
     point = point + rho * Vec3{std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
-    point = {clamp_to(point.x, region_.min_x_m, region_.max_x_m), clamp_to(point.y, region_.min_y_m, region_.max_y_m),
-             clamp_to(point.z, region_.min_z_m, region_.max_z_m)};
+    point = {clamp_to(point.x, clamp_.min_x_m, clamp_.max_x_m), clamp_to(point.y, clamp_.min_y_m, clamp_.max_y_m),
+             clamp_to(point.z, clamp_.min_z_m, clamp_.max_z_m)};
     // Decision frame: coordinate = local - region minimum (route/bspline_route.hpp DecisionFrame).
     decision[3 * k] = point.x - region_.min_x_m;
     decision[3 * k + 1] = point.y - region_.min_y_m;
@@ -85,9 +109,9 @@ PathProblem::PathProblem(std::shared_ptr<const Evaluator> evaluator)
     : evaluator_(std::move(evaluator)),
       lower_(evaluator_->decision_lower_bounds()),
       upper_(evaluator_->decision_upper_bounds()),
-      encoding_(evaluator_->environment().start, evaluator_->environment().end,
-                evaluator_->environment().region, evaluator_->route().free_point_count(),
-                evaluator_->departure_latest_s() - evaluator_->departure_earliest_s()) {}
+      encoding_(evaluator_->environment().start, evaluator_->environment().end, evaluator_->environment().region,
+                evaluator_->route().free_point_count(),
+                evaluator_->departure_latest_s() - evaluator_->departure_earliest_s(), decision_box(*evaluator_)) {}
 
 std::unique_ptr<optimise::EvaluationWorkspace> PathProblem::make_workspace() const {
   return std::make_unique<PathWorkspace>(evaluator_->make_workspace());

@@ -6,6 +6,7 @@
 
 #include "auvplan/environment/local_frame.hpp"
 #include "auvplan/environment/utc_time.hpp"
+#include "auvplan/output/sha256.hpp"
 #include "auvplan/version.hpp"
 #include "auvplan/geometry/fp_environment.hpp"
 
@@ -33,6 +34,33 @@ Json interval_json(const Interval& x) {
 Json number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 Json geo_json(const GeoPoint& p) { return {{"lon_deg", p.lon_deg}, {"lat_deg", p.lat_deg}, {"depth_m", p.depth_m}}; }
+
+// The certificate of one archived route, compactly: the overall verdict and, per property, its
+// verdict, margin and unit (certificate.json holds the full record of the chosen route).
+Json certificate_summary(const RouteCertificate& c) {
+  Json properties = Json::object();
+  for (std::size_t p = 0; p < kCertifiedPropertyCount; ++p) {
+    const auto kind = static_cast<CertifiedProperty>(p);
+    const PropertyCertificate& pc = c.properties[p];
+    properties[std::string(certified_property_name(kind))] = {{"verdict", std::string(verdict_name(pc.verdict))},
+                                                               {"margin", interval_json(pc.margin_m)},
+                                                               {"unit", std::string(certified_property_unit(kind))}};
+  }
+  return {{"overall", std::string(verdict_name(c.overall))},
+          {"properties", properties},
+          {"min_vertical_clearance_m", interval_json(c.min_vertical_clearance_m)},
+          {"boxes", c.boxes},
+          {"budget_exhausted", c.budget_exhausted}};
+}
+
+std::string status_of(const PlanResult& plan, const PlannedRoute& r) {
+  if (!r.certificate) return "not certified";
+  if (r.certificate->overall != Verdict::Proven) return std::string(verdict_name(r.certificate->overall));
+  if (r.arrival_after_data && !plan.time_extrapolation.any()) return "arrives after the current data";
+  return "proven";
+}
+
+Json route_json(const PlanResult& plan, std::size_t k, const LocalFrame& frame);
 
 Json map_preview(const Environment& env, const LocalFrame& frame) {
   Json preview;
@@ -104,6 +132,23 @@ Expected<std::vector<ExportedRoute>> exported_routes(const PlanResult& plan) {
                  {"danger_hi", ev.danger.hi()},   {"length_m", ev.length_m.hi()}, {"smoothness", ev.smoothness},
                  {"min_clearance_lo_m", ev.min_clearance_m.lo()}};
     e.texts = {{"feasibility", ev.feasible() ? "feasible" : "infeasible"}};
+    const bool flyable = r.certificate && r.certificate->overall == Verdict::Proven &&
+                         !(r.arrival_after_data && !plan.time_extrapolation.any());
+    e.texts.emplace_back("certificate", status_of(plan, r));
+    e.texts.emplace_back("status", flyable ? "certified" : "uncertified");
+    if (r.certificate) {
+      const RouteCertificate& c = *r.certificate;
+      e.numbers.insert(e.numbers.end(), {{"curve_time_lo_s", c.time_s.lo()},
+                                         {"curve_time_hi_s", c.time_s.hi()},
+                                         {"curve_danger_lo", c.danger.lo()},
+                                         {"curve_danger_hi", c.danger.hi()}});
+      for (std::size_t p = 0; p < kCertifiedPropertyCount; ++p) {
+        const std::string name(certified_property_name(static_cast<CertifiedProperty>(p)));
+        e.texts.emplace_back(name, std::string(verdict_name(c.properties[p].verdict)));
+        e.numbers.emplace_back(name + "_margin_lo", c.properties[p].margin_m.lo());
+        e.numbers.emplace_back(name + "_margin_hi", c.properties[p].margin_m.hi());
+      }
+    }
     routes.push_back(std::move(e));
   }
   return routes;
@@ -192,50 +237,41 @@ Expected<std::string> plan_result_json(const PlanResult& plan, const ResultProve
   root["scenario"] = scenario;
 
   Json routes = Json::array();
-  for (std::size_t k = 0; k < plan.routes.size(); ++k) {
-    const PlannedRoute& r = plan.routes[k];
-    const EvaluationResult& ev = r.evaluation;
-    Json route;
-    route["id"] = "route-" + std::to_string(k + 1);
-    route["chosen"] = r.chosen;
-    route["feasible"] = ev.feasible();
-    route["time_s"] = interval_json(ev.time_s);
-    // Departure and arrival (ISO 8601 UTC; docs/result.md): the arrival window is departure + [T-, T+].
-    {
-      const double arrive_lo = round_down(r.departure_s + ev.time_s.lo());
-      const double arrive_hi = round_up(r.departure_s + ev.time_s.hi());
-      route["departure"] = {
-          {"time_utc", format_utc_time(r.departure_s)},
-          {"time_s", r.departure_s},
-          {"chosen_by_optimiser", plan.evaluator && plan.evaluator->departure_is_decision()}};
-      route["arrival_utc"] = {format_utc_time(arrive_lo), std::isfinite(ev.time_s.hi())
-                                                              ? Json(format_utc_time(arrive_hi))
-                                                              : Json(nullptr)};
-    }
-    route["danger"] = interval_json(ev.danger);
-    route["length_m"] = interval_json(ev.length_m);
-    route["min_clearance_m"] = interval_json(ev.min_clearance_m);
-    route["smoothness"] = {{"p1_rad", ev.p1_rad}, {"p2_rad", ev.p2_rad}, {"s", ev.smoothness}};
-    route["constraint_violation"] = number_or_null(ev.constraint_violation);
-    Json violations = Json::array();
-    const std::size_t recorded = std::min(ev.violations.size(), ev.violation_count);
-    for (std::size_t v = 0; v < recorded; ++v) {
-      violations.push_back({{"constraint", std::string(constraint_name(ev.violations[v].kind))},
-                            {"leg", ev.violations[v].leg},
-                            {"amount", number_or_null(ev.violations[v].amount)}});
-    }
-    route["violations"] = violations;
-    route["violation_count"] = ev.violation_count;
-    Json control = Json::array();
-    for (const Vec3& p : r.control_points) control.push_back(geo_json(frame->to_geographic(p)));
-    route["control_points"] = control;
-    Json waypoints = Json::array();
-    for (const Vec3& p : r.samples) waypoints.push_back(geo_json(frame->to_geographic(p)));
-    route["waypoints"] = waypoints;
-    routes.push_back(route);
-  }
+  for (std::size_t k = 0; k < plan.routes.size(); ++k) routes.push_back(route_json(plan, k, *frame));
   root["routes"] = routes;
-  root["chosen_route"] = plan.routes.empty() ? Json(nullptr) : Json("route-" + std::to_string(opt.chosen + 1));
+  // The route handed out: "chosen_route" names it only when it is flyable (its certificate proven)
+  // or the user allowed an unproven one; "candidate_route" always names the route the route files
+  // describe, and "choice" says how it was chosen and, when it is not proven, why.
+  const std::string candidate = plan.routes.empty() ? std::string() : "route-" + std::to_string(plan.chosen_index + 1);
+  const bool hand_out = plan.choice.certified || provenance.allow_unproven;
+  root["chosen_route"] = plan.routes.empty() || !hand_out ? Json(nullptr) : Json(candidate);
+  root["candidate_route"] = plan.routes.empty() ? Json(nullptr) : Json(candidate);
+  {
+    Json reasons = Json::array();
+    std::size_t from = 0;
+    const std::string& why = plan.choice.reason;
+    while (from < why.size()) {
+      const std::size_t to = why.find('\n', from);
+      const std::string line = why.substr(from, to == std::string::npos ? std::string::npos : to - from);
+      const std::size_t text = line.find_first_not_of(' ');
+      if (text != std::string::npos) reasons.push_back(line.substr(text));
+      if (to == std::string::npos) break;
+      from = to + 1;
+    }
+    root["choice"] = {{"rule", std::string(route_choice_name(plan.choice.rule))},
+                      {"among", "routes whose certificate over the continuous curve is proven"},
+                      {"certified", plan.choice.certified},
+                      {"unproven_allowed", provenance.allow_unproven},
+                      {"status", plan.choice.certified ? "flyable: the chosen route's certificate is proven"
+                                 : provenance.allow_unproven
+                                     ? "uncertified: no archived route is proven; --allow-unproven handed out the "
+                                       "rule's choice among the feasible routes, which must not be flown as it is"
+                                     : "uncertified: no archived route is proven; candidate_route is the best "
+                                       "candidate, which must not be flown as it is"},
+                      {"reasons", reasons}};
+  }
+  root["time_extrapolation"] = {{"allowed", provenance.allow_time_extrapolation},
+                                {"warnings", plan.time_extrapolation.warnings}};
 
   Json history = Json::array();
   for (const optimise::ConvergenceRecord& c : opt.history) {
@@ -262,8 +298,97 @@ Expected<std::string> plan_result_json(const PlanResult& plan, const ResultProve
                       " data files (provenance.data_files in result.json); credit lines: docs/data.md");
   }
   root["credits"] = credits;
+  Json written = Json::array();
+  for (const auto& [name, hash] : provenance.files) written.push_back({{"name", name}, {"sha256", hash}});
+  root["run_id"] = provenance.run_id;
+  root["files"] = written;
+  root["figures"] = provenance.figures;
   root["timing"] = {{"wall_time_s", plan.wall_time_s}};
   return root.dump(2) + "\n";
 }
+
+std::string run_identifier(const std::string& routes_geojson, const ResultProvenance& provenance) {
+  return sha256_hex(routes_geojson + "\n" + provenance.command + "\n" + provenance.scenario_sha256);
+}
+
+Expected<std::string> route_entry_json(const PlanResult& plan, std::size_t k) {
+  if (k >= plan.routes.size()) {
+    return fail(ErrorCode::invalid_argument, "no such archived route", "route_entry_json", "k");
+  }
+  const FpEnvironmentGuard guard;
+  auto frame = LocalFrame::create(plan.environment->frame.origin_lon_deg, plan.environment->frame.origin_lat_deg);
+  if (!frame) return Unexpected(frame.error());
+  return route_json(plan, k, *frame).dump(2);
+}
+
+namespace {
+
+Json route_json(const PlanResult& plan, std::size_t k, const LocalFrame& frame) {
+  const PlannedRoute& r = plan.routes[k];
+  const EvaluationResult& ev = r.evaluation;
+  Json route;
+  route["id"] = "route-" + std::to_string(k + 1);
+  route["chosen"] = r.chosen;
+  route["feasible"] = ev.feasible();
+  route["certificate_status"] = status_of(plan, r);
+  // The sampled model's objectives (what the optimiser compared), then the continuous curve's.
+  route["time_s"] = interval_json(ev.time_s);
+  // Departure and arrival (ISO 8601 UTC; docs/result.md): the arrival window is departure + [T-, T+].
+  {
+    const double arrive_lo = round_down(r.departure_s + ev.time_s.lo());
+    const double arrive_hi = round_up(r.departure_s + ev.time_s.hi());
+    route["departure"] = {{"time_utc", format_utc_time(r.departure_s)},
+                          {"time_s", r.departure_s},
+                          {"chosen_by_optimiser", plan.evaluator && plan.evaluator->departure_is_decision()}};
+    route["arrival_utc"] = {format_utc_time(arrive_lo), std::isfinite(ev.time_s.hi()) ? Json(format_utc_time(arrive_hi))
+                                                                                        : Json(nullptr)};
+  }
+  route["danger"] = interval_json(ev.danger);
+  route["length_m"] = interval_json(ev.length_m);
+  route["min_clearance_m"] = interval_json(ev.min_clearance_m);
+  if (r.certificate) {
+    const RouteCertificate& c = *r.certificate;
+    const double arrive_lo = round_down(r.departure_s + c.time_s.lo());
+    const double arrive_hi = round_up(r.departure_s + c.time_s.hi());
+    route["curve"] = {{"time_s", interval_json(c.time_s)},
+                      {"danger", interval_json(c.danger)},
+                      {"length_m", interval_json(c.length_m)},
+                      {"arrival_utc", {format_utc_time(arrive_lo), std::isfinite(c.time_s.hi())
+                                                                         ? Json(format_utc_time(arrive_hi))
+                                                                         : Json(nullptr)}}};
+    route["certificate"] = certificate_summary(c);
+  } else {
+    route["curve"] = nullptr;
+    route["certificate"] = nullptr;
+  }
+  route["arrival_after_data"] = r.arrival_after_data;
+  route["smoothness"] = {{"p1_rad", ev.p1_rad}, {"p2_rad", ev.p2_rad}, {"s", ev.smoothness}};
+  route["constraint_violation"] = number_or_null(ev.constraint_violation);
+  Json violations = Json::array();
+  const std::size_t recorded = std::min(ev.violations.size(), ev.violation_count);
+  for (std::size_t v = 0; v < recorded; ++v) {
+    violations.push_back({{"constraint", std::string(constraint_name(ev.violations[v].kind))},
+                          {"leg", ev.violations[v].leg},
+                          {"amount", number_or_null(ev.violations[v].amount)}});
+  }
+  route["violations"] = violations;
+  route["violation_count"] = ev.violation_count;
+  Json control = Json::array();
+  for (const Vec3& p : r.control_points) control.push_back(geo_json(frame.to_geographic(p)));
+  route["control_points"] = control;
+  // Everything an independent checker needs to rebuild the curve: the polygon above, in the local
+  // frame too (scenario.frame), and the clamped knot vector (docs/evaluator.md, "Route").
+  Json local = Json::array();
+  for (const Vec3& p : r.control_points) local.push_back({p.x, p.y, p.z});
+  route["control_points_local_m"] = local;
+  route["knots"] = r.knots;
+  route["degree"] = 3;
+  Json waypoints = Json::array();
+  for (const Vec3& p : r.samples) waypoints.push_back(geo_json(frame.to_geographic(p)));
+  route["waypoints"] = waypoints;
+  return route;
+}
+
+}  // namespace
 
 }  // namespace auvplan

@@ -145,7 +145,12 @@ Expected<PlanResult> plan(const Scenario& scenario, const std::string& strategy,
   request.optimiser.budget.max_iterations = o.iterations;
   request.optimiser.threads = o.threads;
   request.optimiser.record_history = false;
-  return plan_routes(scenario, request);
+  // The paper's model and choice: limits checked on the sampled route, the smoothest archived route
+  // chosen without a certificate (docs/reproduction.md, "The paper's model").
+  request.certify = false;
+  Scenario as_in_the_paper = scenario;
+  as_in_the_paper.route.check_curve_between_samples = false;
+  return plan_routes(as_in_the_paper, request);
 }
 
 Expected<RouteRobustness> assess(const PlanResult& p, std::size_t k, double phi, double theta, std::uint64_t seed,

@@ -29,75 +29,17 @@
 #include <valijson/validator.hpp>
 #include <vector>
 
+#include "support/cli_runner.hpp"
+
 namespace {
+
+using namespace auvplan::testing::cli;
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 // Small budgets: the tests check the files, not the quality of the routes.
 constexpr const char* kSmallBudget = "--population 8 --iterations 4";
-
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-// A fresh directory removed at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    path_ = fs::temp_directory_path() /
-            ("auvplan-cli-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::permissions(path_, fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  [[nodiscard]] const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
-
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-// Runs `auvplan ARGS` with stdout and stderr captured in files of `dir`.
-RunResult run_cli(const std::string& args, const TempDir& dir) {
-  const fs::path out = dir / "stdout.txt";
-  const fs::path err = dir / "stderr.txt";
-  const std::string command = quoted(AUVPLAN_CLI_PATH) + " " + args + " >" + quoted(out.string()) + " 2>" +
-                              quoted(err.string()) + " </dev/null";
-  const int status = std::system(command.c_str());
-  RunResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  r.out = read_text(out);
-  r.err = read_text(err);
-  return r;
-}
 
 // run_cli from the working directory `cwd` (relative paths in ARGS are read from there).
 RunResult run_cli_in(const std::string& args, const TempDir& dir, const fs::path& cwd) {
@@ -178,22 +120,25 @@ void expect_valid_outputs(const fs::path& out) {
     }
   }
 
-  // route.gpx: GPX 1.1 with the chosen route's waypoints as trkpt.
-  std::size_t chosen_waypoints = 0;
-  for (const Json& r : result["routes"]) {
-    if (r["chosen"].get<bool>()) chosen_waypoints = r["waypoints"].size();
-  }
-  ASSERT_GT(chosen_waypoints, 0U);
+  // route.gpx: GPX 1.1 with the route handed out as a <rte> of points spaced along its continuous
+  // curve, each with a depth and arrival times, and the dense curve as a <trk>; when no route is
+  // proven the files are route.uncertified.gpx / waypoints.uncertified.csv.
+  std::size_t chosen = 0;
+  for (const Json& r : result["routes"]) chosen += r["chosen"].get<bool>() ? 1 : 0;
+  EXPECT_EQ(chosen, 1U);
+  const bool certified = result["choice"]["certified"].get<bool>();
+  const fs::path gpx_path = out / (certified ? "route.gpx" : "route.uncertified.gpx");
+  const fs::path csv_path = out / (certified ? "waypoints.csv" : "waypoints.uncertified.csv");
+  EXPECT_FALSE(fs::exists(out / (certified ? "route.uncertified.gpx" : "route.gpx")));
   pugi::xml_document gpx;
-  const pugi::xml_parse_result parsed = gpx.load_file((out / "route.gpx").c_str());
+  const pugi::xml_parse_result parsed = gpx.load_file(gpx_path.c_str());
   ASSERT_TRUE(parsed) << parsed.description();
   const pugi::xml_node root = gpx.child("gpx");
   ASSERT_TRUE(root);
   EXPECT_STREQ(root.attribute("version").value(), "1.1");
   EXPECT_STREQ(root.attribute("xmlns").value(), "http://www.topografix.com/GPX/1/1");
-  std::size_t trkpt = 0;
-  for (const pugi::xml_node& p : root.child("trk").child("trkseg").children("trkpt")) {
-    ++trkpt;
+  EXPECT_STREQ(root.child("rte").child("type").text().get(), certified ? "certified" : "uncertified");
+  const auto in_region = [&](const pugi::xml_node& p) {
     const double lat = p.attribute("lat").as_double(1e9);
     const double lon = p.attribute("lon").as_double(1e9);
     EXPECT_GE(lat, lat_min - 1e-9);
@@ -201,22 +146,37 @@ void expect_valid_outputs(const fs::path& out) {
     EXPECT_GE(lon, lon_min - 1e-9);
     EXPECT_LE(lon, lon_max + 1e-9);
     EXPECT_TRUE(p.child("ele"));
+  };
+  std::size_t rtept = 0;
+  for (const pugi::xml_node& p : root.child("rte").children("rtept")) {
+    ++rtept;
+    in_region(p);
+    EXPECT_TRUE(p.child("time")) << "each route point has its earliest arrival";
     EXPECT_TRUE(p.child("extensions").child("auvplan:depth_m"));
+    EXPECT_TRUE(p.child("extensions").child("auvplan:latest_arrival"));
   }
-  EXPECT_EQ(trkpt, chosen_waypoints);
+  EXPECT_GE(rtept, 2U);
+  std::size_t trkpt = 0;
+  for (const pugi::xml_node& p : root.child("trk").child("trkseg").children("trkpt")) {
+    ++trkpt;
+    in_region(p);
+  }
+  EXPECT_GT(trkpt, 2U);
 
-  // waypoints.csv: the header, then one row per waypoint of the chosen route.
-  std::ifstream csv(out / "waypoints.csv");
-  std::string header;
+  // waypoints.csv: a comment line, the header, then one row per route point.
+  std::ifstream csv(csv_path);
+  std::string comment, header;
+  ASSERT_TRUE(std::getline(csv, comment));
+  EXPECT_EQ(comment.rfind("# ", 0), 0U) << comment;
   ASSERT_TRUE(std::getline(csv, header));
-  EXPECT_EQ(header.rfind("index,lon_deg,lat_deg,depth_m", 0), 0U) << header;
+  EXPECT_EQ(header.rfind("index,lon_deg,lat_deg,depth_m,distance_m,earliest_utc,latest_utc", 0), 0U) << header;
   std::size_t rows = 0;
   for (std::string line; std::getline(csv, line);) {
     if (line.empty()) continue;
     ++rows;
     EXPECT_EQ(std::count(line.begin(), line.end(), ','), std::count(header.begin(), header.end(), ',')) << line;
   }
-  EXPECT_EQ(rows, chosen_waypoints);
+  EXPECT_EQ(rows, rtept);
 }
 
 void expect_png(const fs::path& path) {
@@ -249,7 +209,8 @@ TEST(CliEndToEnd, SummaryTableListsEveryArchivedRouteAndMarksTheChosenOne) {
   const RunResult r = run_cli(std::string("plan ") + kSmallBudget + " --out " + quoted((dir / "out").string()), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Json result = Json::parse(read_text(dir / "out" / "result.json"));
-  for (const char* column : {"length km", "time 10^3 s", "danger", "smoothness", "feasibility"}) {
+  for (const char* column : {"length km", "curve time 10^3 s", "curve danger", "sampled time 10^3 s", "sampled danger",
+                             "smooth", "sampled model", "certificate"}) {
     EXPECT_NE(r.out.find(column), std::string::npos) << column << " missing in:\n" << r.out;
   }
   std::size_t marked = 0;
@@ -306,20 +267,6 @@ TEST(CliEndToEnd, PlotsWritesThreeNonEmptyPngFigures) {
 // data/scenarios/paria.json names its files relative to itself (../../../shared/data/...). In the
 // main checkout that is AUVPLAN_SHARED_DATA_DIR; in another checkout the test plans a copy whose
 // paths point there.
-fs::path paria_scenario(const TempDir& dir) {
-  const fs::path file = fs::path(AUVPLAN_SOURCE_DIR) / "data" / "scenarios" / "paria.json";
-  const fs::path shared = fs::weakly_canonical(AUVPLAN_SHARED_DATA_DIR);
-  if (fs::weakly_canonical(file.parent_path() / "../../../shared/data") == shared) return file;
-  std::string text = read_text(file);
-  const std::string relative = "../../../shared/data";
-  for (std::size_t at = text.find(relative); at != std::string::npos; at = text.find(relative, at)) {
-    text.replace(at, relative.size(), shared.string());
-    at += shared.string().size();
-  }
-  const fs::path copy = dir / "paria.json";
-  write_text(copy, text);
-  return copy;
-}
 
 // data/scenarios/mesh-ridge.json uses only committed meshes (tests/data/meshes/): a TIN seabed with
 // a ridge the route must climb over and a box wreck. Plan exits 0 (a feasible route was found; each
@@ -373,45 +320,43 @@ TEST(CliEndToEnd, RealPariaScenarioPlansWithProvenanceOfEveryDataFile) {
   }
 }
 
-// The plan's output explains a certificate that is not Proven: one line per Refuted or Unknown
-// property of certificate.json, with its verdict, and the note that the plan's constraints are
-// those of the sampled route. The default Paria plan (N 30, T 600, seed 1) is such a plan at
-// commit abb210d: its chosen curve passes 8 mm inside the 5 m seabed margin and turns tighter than
-// the 100 m radius between two sample points (docs/certification.md, "When a plan's curve is not
-// proven"). Should a later change make it Proven, the test still checks that no such line is printed.
+// A plan that hands out no proven route says why: on the paper's sampled model the Paria plan
+// (N 30, T 600, seed 1) chose a curve that passes 8 mm inside the 5 m seabed margin and turns
+// tighter than the 100 m radius between two samples (docs/certification.md). Now every archived
+// route is certified and only a proven one is chosen; when none is, the exit code is 4, stderr has
+// one line per property of the best candidate that is not proven, the route files are named
+// *.uncertified.* and chosen_route is null. Either outcome is checked against certificate.json.
 TEST(CliEndToEnd, PlanExplainsEveryPropertyItsCertificateDoesNotProve) {
   if (!fs::is_directory(AUVPLAN_SHARED_DATA_DIR)) {
     GTEST_SKIP() << "shared data folder " << AUVPLAN_SHARED_DATA_DIR << " absent";
   }
   TempDir dir;
   const fs::path scenario = paria_scenario(dir);
-  const RunResult r = run_cli("plan " + quoted(scenario.string()) + " --out " + quoted((dir / "out").string()), dir);
+  const RunResult r = run_cli("plan " + quoted(scenario.string()) + " --between-samples sampled --out " +
+                                  quoted((dir / "out").string()),
+                              dir);
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 4) << r.exit_code << " " << r.err;
+  const Json result = Json::parse(read_text(dir / "out" / "result.json"));
   const Json certificate = Json::parse(read_text(dir / "out" / "certificate.json"));
+  EXPECT_EQ(certificate["inputs"]["route_id"], result["candidate_route"]);
+  EXPECT_EQ(certificate["inputs"]["run_id"], result["run_id"]);
   std::size_t not_proven = 0;
   for (const auto& [name, property] : certificate["properties"].items()) {
     const std::string verdict = property["verdict"].get<std::string>();
-    const bool listed = r.out.find("  " + name + " " + verdict + ":") != std::string::npos;
+    const bool listed = r.err.find("  " + name + " " + verdict + ":") != std::string::npos;
     if (verdict == "proven") {
-      EXPECT_FALSE(listed) << name << "\n" << r.out;
+      EXPECT_FALSE(listed) << name << "\n" << r.err;
     } else {
       ++not_proven;
-      EXPECT_TRUE(listed) << name << " " << verdict << "\n" << r.out;
+      EXPECT_TRUE(listed) << name << " " << verdict << "\n" << r.err;
     }
   }
-  const bool note = r.out.find("the plan's constraints hold on its sampled route") != std::string::npos;
-  EXPECT_EQ(note, certificate["overall"] != "proven") << r.out;
-  // --require-proven turns a chosen curve that is not Proven into exit code 4 (same plan: the
-  // runs are deterministic), and still writes the files.
-  const RunResult strict = run_cli("plan " + quoted(scenario.string()) + " --require-proven --quiet --out " +
-                                       quoted((dir / "strict").string()),
-                                   dir);
-  EXPECT_EQ(strict.exit_code, certificate["overall"] == "proven" ? 0 : 4) << strict.err;
-  EXPECT_TRUE(fs::exists(dir / "strict" / "certificate.json"));
-  if (strict.exit_code == 4) {
-    EXPECT_NE(strict.err.find("--require-proven"), std::string::npos) << strict.err;
-  }
-  std::printf("[ coverage ] %zu propert%s not proven on the Paria plan\n", not_proven, not_proven == 1 ? "y" : "ies");
+  EXPECT_EQ(r.exit_code == 0, certificate["overall"] == "proven") << r.err;
+  EXPECT_EQ(result["chosen_route"].is_null(), r.exit_code == 4);
+  EXPECT_EQ(fs::exists(dir / "out" / "route.uncertified.gpx"), r.exit_code == 4);
+  EXPECT_EQ(fs::exists(dir / "out" / "route.gpx"), r.exit_code == 0);
+  std::printf("[ coverage ] %zu propert%s not proven on the sampled-model Paria plan (exit %d)\n", not_proven,
+              not_proven == 1 ? "y" : "ies", r.exit_code);
 }
 
 // --between-samples curve: the vehicle limits and the seabed margin also hold on the continuous
@@ -426,7 +371,10 @@ TEST(CliEndToEnd, PlanningWithTheCurveBetweenSamplesGivesAProvenPariaRoute) {
   }
   TempDir dir;
   const std::string scenario = quoted(paria_scenario(dir).string());
-  const RunResult sampled = run_cli("plan " + scenario + " --quiet --out " + quoted((dir / "sampled").string()), dir);
+  const RunResult sampled = run_cli(
+      "plan " + scenario + " --between-samples sampled --allow-unproven --quiet --out " +
+          quoted((dir / "sampled").string()),
+      dir);
   ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
   const Json sampled_result = Json::parse(read_text(dir / "sampled" / "result.json"));
   EXPECT_EQ(sampled_result["options"]["evaluator"]["between_samples"], "sampled");

@@ -35,14 +35,17 @@ std::string read_all(const std::filesystem::path& p) {
 TEST(PlanCertificate, PlanWritesACertificateOfTheChosenRouteByDefault) {
   const auto out = scratch("default");
   const auto log = std::filesystem::temp_directory_path() / ("auvplan_plan_cert_log_" + std::to_string(::getpid()));
-  ASSERT_EQ(run("plan --iterations 20 --seed 3 --out " + out.string(), log), 0) << read_all(log);
+  const int code = run("plan --iterations 20 --seed 3 --out " + out.string(), log);
+  ASSERT_TRUE(code == 0 || code == 4) << read_all(log);
   ASSERT_TRUE(std::filesystem::exists(out / "certificate.json")) << read_all(log);
   const auto doc = nlohmann::json::parse(read_all(out / "certificate.json"));
   EXPECT_EQ(doc["format"], "auvplan-certificate");
   const std::string overall = doc["overall"].get<std::string>();
   EXPECT_TRUE(overall == "proven" || overall == "refuted" || overall == "unknown") << overall;
-  EXPECT_NE(read_all(log).find("certificate of the chosen route over its continuous curve: " + overall),
-            std::string::npos)
+  // Exit 0 only with a proven route handed out.
+  EXPECT_EQ(code == 0, overall == "proven") << read_all(log);
+  const std::string id = doc["inputs"]["route_id"].get<std::string>();
+  EXPECT_NE(read_all(log).find("certificate of " + id + " over its continuous curve: " + overall), std::string::npos)
       << read_all(log);
   std::filesystem::remove_all(out);
   std::filesystem::remove(log);
@@ -59,6 +62,8 @@ TEST(PlanCertificate, RequireProvenFollowsTheCertificate) {
   const auto doc = nlohmann::json::parse(read_all(out / "certificate.json"));
   EXPECT_EQ(code, doc["overall"] == "proven" ? 0 : 4) << read_all(log);
   EXPECT_EQ(run("plan --iterations 5 --require-proven --no-certify --out " + out.string(), log), 2) << read_all(log);
+  EXPECT_EQ(run("plan --iterations 5 --require-proven --allow-unproven --out " + out.string(), log), 2)
+      << read_all(log);
   std::filesystem::remove_all(out);
   std::filesystem::remove(log);
 }
@@ -69,6 +74,13 @@ TEST(PlanCertificate, NoCertifySkipsTheCertificate) {
   ASSERT_EQ(run("plan --iterations 5 --no-certify --out " + out.string(), log), 0) << read_all(log);
   EXPECT_TRUE(std::filesystem::exists(out / "result.json"));
   EXPECT_FALSE(std::filesystem::exists(out / "certificate.json"));
+  // Not certified, so not handed out as flyable: the route files say so in their names.
+  EXPECT_TRUE(std::filesystem::exists(out / "route.uncertified.gpx"));
+  EXPECT_FALSE(std::filesystem::exists(out / "route.gpx"));
+  const auto result = nlohmann::json::parse(read_all(out / "result.json"));
+  EXPECT_TRUE(result["chosen_route"].is_null());
+  EXPECT_FALSE(result["choice"]["certified"].get<bool>());
+  EXPECT_NE(read_all(log).find("uncertified"), std::string::npos) << read_all(log);
   std::filesystem::remove_all(out);
   std::filesystem::remove(log);
 }

@@ -27,11 +27,13 @@ struct Stored {
   bool feasible;
 };
 
-// Decision vectors: a third uniform in the whole box, the rest near the straight line at moderate
-// depth (mostly feasible, passing hazards and the jet).
+// Decision vectors: a third uniform in the whole region box (the evaluator's D-frame, wider than
+// the optimiser's inset decision box: the evaluator must be right on the region's faces too), the
+// rest near the straight line at moderate depth (mostly feasible, passing hazards and the jet).
 inline std::vector<double> random_decision(const Evaluator& ev, RandomStream& rs) {
   const FpEnvironmentGuard fixture_guard;  // the same routes for a seed in every FP environment
-  const auto ub = ev.decision_upper_bounds();
+  std::vector<double> ub = ev.frame().upper_bounds();
+  if (ev.departure_is_decision()) ub.push_back(ev.decision_upper_bounds().back());
   std::vector<double> d(ub.size());
   const Environment& env = ev.environment();
   const bool uniform = rs.uniform01() < 0.33;

@@ -401,6 +401,7 @@ TEST(EnvironmentFromData, EnvelopeCoversEveryDayAndIndexModeOnlyOne) {
   auto beyond = build_environment(sc, readers_for(small_currents(9.9, 19.9, 20, 3)));
   ASSERT_FALSE(beyond);
   EXPECT_EQ(beyond.error().field, "currents.time.index");
+  EXPECT_EQ(beyond.error().code, ErrorCode::invalid_scenario);  // a scenario error: the CLI's exit 3
 }
 
 TEST(EnvironmentFromData, UncertaintyOffGivesPointCurrentsOfOneSnapshotEvenInEnvelopeMode) {

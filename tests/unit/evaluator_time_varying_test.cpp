@@ -68,6 +68,7 @@ TEST(EvaluatorTimeVarying, OneSnapshotIsBitIdenticalToTheSnapshotEvaluator) {
   const std::uint64_t synthetic = result_hash(testing::make_synthetic_environment(), EvaluatorOptions{});
   auto sc = builtin_scenario("paper-map1");
   ASSERT_TRUE(sc);
+  sc->route.check_curve_between_samples = false;  // the known answer is the sampled model's
   auto env = build_environment(*sc);
   ASSERT_TRUE(env);
   const std::uint64_t map1 =

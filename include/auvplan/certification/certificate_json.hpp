@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "auvplan/certification/route_certificate.hpp"
 #include "auvplan/config.hpp"
@@ -18,6 +19,11 @@ struct CertificateInputs {
   std::string route_sha256;     // of the route file's bytes
   std::string scenario;         // file path or built-in name
   std::string scenario_sha256;  // of the scenario file, or of the built-in's name for built-ins
+  std::string route_id;         // the route of a result.json ("route-3"), when it is one
+  std::string run_id;           // a plan's run identifier (result.json's run_id), when written by plan
+  // Departures or arrivals outside the times of the current data that were allowed
+  // (--allow-time-extrapolation): the certificate's times rest on extrapolated currents there.
+  std::vector<std::string> time_extrapolation;
 };
 
 // The JSON document (format "auvplan-certificate", version 1), pretty-printed, ending in '\n'.

@@ -46,7 +46,7 @@ enum class CertifiedProperty : std::uint8_t {
   region = 3,            // inside the region box
   depth_limits = 4,      // min_depth_m <= depth <= max_operating_depth_m
   pitch = 5,             // |pitch| <= max_pitch_deg
-  turning_radius = 6,    // curvature <= 1 / min_turning_radius_m
+  turning_radius = 6,    // 3-D and horizontal curvature <= 1 / min_turning_radius_m, tangent continuous
   passable = 7,          // every realisation of the current box field lets the AUV pass (T+ finite)
 };
 inline constexpr std::size_t kCertifiedPropertyCount = 8;
@@ -75,6 +75,16 @@ struct PropertyCertificate {
 };
 inline constexpr std::size_t kMaxReportedUnknownPieces = 16;
 
+// A leaf of the certificate's subdivision with the enclosure of the time the vehicle takes along
+// it. The leaves tile the curve's domain in order, so the time to reach a parameter u is at least
+// the sum of the lower ends of the leaves that end at or before u and at most the sum of the upper
+// ends of the leaves that start before u (time_to_reach).
+struct TimedPiece {
+  double u_lo = 0.0;
+  double u_hi = 0.0;
+  Interval time_s = Interval(0.0);
+};
+
 struct RouteCertificate {
   std::array<PropertyCertificate, kCertifiedPropertyCount> properties{};
   Verdict overall = Verdict::Unknown;  // conjunction (Kleene) of every property
@@ -86,6 +96,7 @@ struct RouteCertificate {
   std::size_t boxes = 0;            // sub-span boxes examined
   unsigned max_depth_reached = 0;   // deepest subdivision used
   bool budget_exhausted = false;    // max_boxes or max_subdivision_depth stopped some refinement
+  std::vector<TimedPiece> timed_pieces;  // the leaves in curve order (see TimedPiece)
 
   [[nodiscard]] const PropertyCertificate& at(CertifiedProperty p) const noexcept {
     return properties[static_cast<std::size_t>(p)];
@@ -116,6 +127,10 @@ class Certifier {
   explicit Certifier(std::unique_ptr<Impl> impl) noexcept;
   std::unique_ptr<Impl> impl_;
 };
+
+// Encloses the time from the curve's start to parameter u from the certificate's timed pieces
+// (TimedPiece); [0, +inf] when the certificate has none.
+Interval time_to_reach(const RouteCertificate& certificate, double u) noexcept;
 
 // Convenience: create + certify.
 Expected<RouteCertificate> certify_route(std::shared_ptr<const Environment> environment, const CubicBSpline& spline,

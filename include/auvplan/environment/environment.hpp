@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "auvplan/config.hpp"
+#include "auvplan/expected.hpp"
 #include "auvplan/environment/current_grid.hpp"
 #include "auvplan/geometry/height_field.hpp"
 #include "auvplan/geometry/triangle_mesh.hpp"
@@ -41,6 +42,14 @@ struct FrameInfo {
   double max_distance_distortion = 0; // relative error of local distances vs geodesic, over the region
 };
 
+// The times the current data cover, seconds since 1970-01-01T00:00:00Z (first and last snapshot
+// of the files). A departure or an arrival outside them would rest on currents extrapolated past
+// the data (docs/scenarios.md, "Time coverage").
+struct DataTimeSpan {
+  double first_s = 0.0;
+  double last_s = 0.0;
+};
+
 struct Environment {
   std::string name;
   FrameInfo frame;
@@ -56,7 +65,16 @@ struct Environment {
   // enters it. The evaluator's clearance to it is the certified Euclidean distance.
   std::optional<TriangleMesh> seabed_mesh;
   CurrentGrid currents;
+  // File currents with a time axis: the span of their times (also in the "index" mode, which keeps
+  // one snapshot). Absent for built-in currents and files without a time axis (steady data).
+  std::optional<DataTimeSpan> current_data_times;
   std::vector<Hazard> hazards;
 };
+
+// What every consumer of an environment (Evaluator::create, Certifier::create) requires of it:
+// finite region bounds with min < max on every axis, start and end within the input domain
+// (|x| <= 1e7 m), a finite AUV speed > 0, and hazards with a finite centre, radius >= 0 and
+// 0 <= l_min_m <= l_max_m. The error names the field ("region", "hazards[2]", ...).
+Expected<void> validate_environment(const Environment& environment);
 
 }  // namespace auvplan

@@ -43,6 +43,7 @@ struct GeoCurrentData {
   GeoHorizontalGrid grid;
   std::vector<double> depth_m;   // nz levels, positive down, increasing
   std::vector<double> time_s;    // nt times (one element for a steady file)
+  bool has_time_axis = true;     // false: the file has no time axis and time_s = {0} stands for "steady"
   std::vector<double> east_mps;  // NaN where missing
   std::vector<double> north_mps; // NaN where missing
   DataProvenance provenance;

@@ -83,10 +83,11 @@ struct VehicleLimits {
 struct ScenarioRoute {
   std::size_t free_control_points = 4;
   std::size_t samples = 100;
-  // "between_samples": "curve": the limits and the seabed margin also hold on the continuous curve
-  // between the samples (EvaluatorOptions::between_samples); false ("sampled"): on the samples and
-  // the legs between them, the paper's model.
-  bool check_curve_between_samples = false;
+  // "between_samples": "curve" (the default): the limits and the seabed margin also hold on the
+  // continuous curve between the samples (EvaluatorOptions::between_samples), the model the
+  // certificate proves; false ("sampled"): on the samples and the legs between them, the paper's
+  // model (experiment paper reproduces the paper with it).
+  bool check_curve_between_samples = true;
 };
 
 // When the vehicle leaves (docs/scenarios.md "Departure time"), seconds since 1970-01-01T00:00:00Z

@@ -224,8 +224,13 @@ class Evaluator {
   [[nodiscard]] std::size_t decision_size() const noexcept {
     return route_.decision_size() + (departure_is_decision() ? 1 : 0);
   }
+  // The decision box: every free point strictly inside the region and the depth limits, by
+  // kDecisionInsetM on each face (a quarter of the extent where that is smaller), so that no
+  // candidate's curve can touch a limit with a margin of exactly 0, which no rounded bound can
+  // prove (docs/evaluator.md, "Decision vector"). The departure offset spans [0, window].
   [[nodiscard]] std::vector<double> decision_lower_bounds() const;
   [[nodiscard]] std::vector<double> decision_upper_bounds() const;
+  static constexpr double kDecisionInsetM = 1.0;
   [[nodiscard]] bool departure_is_decision() const noexcept { return departure_window_s_ > 0.0; }
   [[nodiscard]] double departure_earliest_s() const noexcept { return departure_earliest_s_; }
   [[nodiscard]] double departure_latest_s() const noexcept {

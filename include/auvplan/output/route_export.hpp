@@ -30,11 +30,37 @@ struct ExportedRoute {
 // A GeoJSON FeatureCollection with one LineString Feature per route.
 std::string to_geojson(const std::vector<ExportedRoute>& routes);
 
-// A GPX 1.1 document with the route as one track; depth in an auvplan extension element.
-std::string to_gpx(const ExportedRoute& route, const std::string& name);
+// One point for navigation along a route's curve: where, how far along the curve, and the earliest
+// and latest arrival (seconds since 1970-01-01T00:00:00Z; latest +inf when not bounded).
+struct NavigationPoint {
+  GeoWaypoint position;
+  double distance_m = 0.0;
+  double earliest_s = 0.0;
+  double latest_s = 0.0;
+};
 
-// CSV with a header: index,lon_deg,lat_deg,depth_m
-std::string to_waypoints_csv(const ExportedRoute& route);
+struct NavigationRoute {
+  std::string id;           // "route-3"
+  std::string name;         // carries "(uncertified)" when the route's certificate is not Proven
+  std::string description;
+  bool certified = false;
+  std::string verdict;      // "proven", "refuted", "unknown", "not certified"
+  double departure_s = 0.0;
+  std::vector<NavigationPoint> points;  // route points, evenly spaced along the curve
+  std::vector<GeoWaypoint> track;       // the dense curve
+};
+
+// GPX 1.1 (validated against the published schema by the tests): a <rte> of the route points, each
+// with <ele> = -depth, <time> = earliest arrival and an auvplan extension with the latest arrival,
+// the depth and the distance along the curve; then a <trk> of the dense curve. Coordinates are
+// written in fixed notation (xsd:decimal has no exponent): 9 decimals of a degree, 3 of a metre.
+std::string to_gpx(const NavigationRoute& route);
+
+// CSV, one row per route point:
+// index,lon_deg,lat_deg,depth_m,distance_m,earliest_utc,latest_utc,earliest_s,latest_s
+// (seconds since the departure; latest empty when unbounded), with a comment line first naming the
+// route, its verdict and the departure.
+std::string to_navigation_csv(const NavigationRoute& route);
 
 // Shortest decimal text that reads back as the same double ("0.1", "1e+300"); "nan", "inf",
 // "-inf" for non-finite values. Deterministic across platforms (std::to_chars).

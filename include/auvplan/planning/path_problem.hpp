@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -28,12 +29,13 @@ enum class PathReport : std::size_t {
 // IMOSSWO's spherical leg encoding (algorithms.md 3.4, our reconstruction): one (rho, elevation,
 // azimuth) triple per leg S -> F1 -> ... -> Fn, with rho in [0, |E - S|], elevation in
 // [-el_max, el_max], azimuth within +-90 degrees of the azimuth of E - S. Decoded points are
-// clamped to the region box. A departure offset (departure window > 0) is passed through unchanged
+// clamped to `clamp_box` (default: the region box; PathProblem passes the decision box, inside the
+// region and depth limits). A departure offset (departure window > 0) is passed through unchanged
 // as the last coordinate.
 class SphericalLegEncoding final : public optimise::DecisionEncoding {
  public:
   SphericalLegEncoding(const Vec3& start, const Vec3& end, const RegionBox& region, std::size_t free_points,
-                       double departure_window_s = 0.0);
+                       double departure_window_s = 0.0, std::optional<RegionBox> clamp_box = std::nullopt);
   [[nodiscard]] std::size_t encoded_dimension() const noexcept override { return lower_.size(); }
   [[nodiscard]] std::span<const double> encoded_lower_bounds() const noexcept override { return lower_; }
   [[nodiscard]] std::span<const double> encoded_upper_bounds() const noexcept override { return upper_; }
@@ -42,7 +44,8 @@ class SphericalLegEncoding final : public optimise::DecisionEncoding {
 
  private:
   Vec3 start_;
-  RegionBox region_;
+  RegionBox region_;  // the D-frame's origin is its minimum corner
+  RegionBox clamp_;
   std::size_t free_points_;
   bool departure_ = false;
   std::vector<double> lower_;
