@@ -23,7 +23,7 @@ include(AuvplanWarnings)
 include(GNUInstallDirs)
 
 # Order matters: Eigen in config mode before CGAL, or CGAL's FindEigen3 shadows it and fcl fails
-# to configure (design.md section 7).
+# to configure (docs/design/conventions.md#packaging-traps).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL 5.5 REQUIRED)
 find_package(ccd 2.0 REQUIRED)
@@ -90,7 +90,7 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/version.cpp PROPERTI
 auvplan_strict_warnings(auvplan_core)
 
 file(GLOB AUVPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
-# MPI is optional (issue 12): with it, `mpirun -np N auvplan sweep ...` spreads a sweep's jobs over
+# MPI is optional (docs/sweep.md#mpi): with it, `mpirun -np N auvplan sweep ...` spreads a sweep's jobs over
 # the ranks; without it the tool is the same except that it refuses to run as one of several ranks.
 # Only the CLI links MPI: the library never depends on it.
 set(AUVPLAN_WITH_MPI AUTO CACHE STRING "Build the CLI's MPI sweep transport: AUTO (if found), ON, OFF")

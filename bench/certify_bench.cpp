@@ -1,4 +1,4 @@
-// Certification of one route over its whole continuous curve (issue 9, target <= 5 ms) beside the
+// Certification of one route over its whole continuous curve (target <= 5 ms, docs/certification.md) beside the
 // sampled evaluators in the same run, on the built-in paper-map1. The route is the chosen route
 // (route-3) of `auvplan plan --population 20 --iterations 30 --threads 1` (seed 1), the same as in
 // tests/c_api/c_api_test.c. Group "Map1Route": plain = plain-double sampled evaluator,

@@ -2,7 +2,7 @@
 // formula: differences, dot products, cross product, one sqrt; no rounding control, no error
 // bound), over the same few thousand random cases in the same run; also the interval path alone,
 // the own-guard overload, and the polyline batch entry point against its plain twin.
-// Target (issue 2): rigorous segment-ball at most 3x the plain one.
+// Target (docs/performance-kernel-numerics.md): rigorous segment-ball at most 3x the plain one.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -26,7 +26,7 @@ struct Case {
   Ball ball;
 };
 
-// Legs of a route in a UTM-sized local frame (~4.7 km legs, algorithms.md section 6) and hazards
+// Legs of a route in a UTM-sized local frame (~4.7 km legs, docs/design/algorithms.md#sec-6) and hazards
 // of radius 5 km scattered over a 60 km box: nearest points before, inside and after the legs.
 std::vector<Case> make_cases(std::size_t n) {
   auvplan::RandomStream rs(20261213);

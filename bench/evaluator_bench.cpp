@@ -1,6 +1,6 @@
 // Evaluator cost: the rigorous evaluator beside its plain-double twin on the same routes, in the
 // same run, CPU time per evaluation, both as a full evaluation and as the optimiser's search
-// evaluates (without the smoothness, which only the final choice needs) (issue 8 targets: <= 15 us per rigorous evaluation on a 40 x 40 map with 100 legs and
+// evaluates (without the smoothness, which only the final choice needs) (targets of docs/performance.md#targets: <= 15 us per rigorous evaluation on a 40 x 40 map with 100 legs and
 // >= 5 hazards, and <= 2x the plain one). Ratios are printed after the table.
 //
 //   cmake --build build -j2 --target bench_evaluator_bench && ./build/bench/bench_evaluator_bench
@@ -76,7 +76,7 @@ Fixture* fixture(std::size_t hazards) {
     eo = evaluator_options_for(*sc);
     if (hazards == kMap1Curve) eo.between_samples = BetweenSamples::curve;
   } else if (hazards >= 1000) {
-    // Time-varying synthetic map (issue 11), 5 hazards: snapshots every (hazards - 1000) hours,
+    // Time-varying synthetic map (docs/evaluator.md#time-varying-currents), 5 hazards: snapshots every (hazards - 1000) hours,
     // enough to cover the longest routes (about 6 days); the field turns by 0.7 rad a day (and
     // its speed changes by up to 50 % from snapshot to snapshot).
     testing::SyntheticOptions o;
@@ -268,7 +268,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
         }
       }
     }
-    // The cost of the time dimension (issue 11 goal: <= 1.5x the snapshot model).
+    // The cost of the time dimension (goal: <= 1.5x the snapshot model, docs/evaluator.md#time-dimension-cost).
     const auto snapshot = times_.find("BM_RigorousEvaluation/5");
     for (const char* arg : {"1024", "1006"}) {
       const auto varying = times_.find(std::string("BM_RigorousEvaluation/") + arg);

@@ -1,6 +1,6 @@
 // segment_mesh_distance (certified) beside FCL's raw, uncertified mesh-mesh distance for the same
 // segments in the same run (docs/numerics-mesh.md, "Measurements"). Terrain as in
-// ../shared/docs/reference/deps.md section 3: about -100 m +- 33 m, 10 m cells, segments of 1.4 %
+// docs/design/conventions.md#seabed-terrain-benchmark: about -100 m +- 33 m, 10 m cells, segments of 1.4 %
 // of the map extent with endpoints 2-40 m above the seabed.
 #include <benchmark/benchmark.h>
 

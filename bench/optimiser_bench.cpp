@@ -1,4 +1,4 @@
-// Optimiser framework costs (issue 4): bookkeeping per evaluation with a trivial objective (beside
+// Optimiser framework costs (docs/optimiser.md): bookkeeping per evaluation with a trivial objective (beside
 // the bare cost of the same evaluations, in the same run), and the 1- vs 2-thread speed-up with an
 // objective of about 10 us of CPU work. Every measured iteration is a whole optimise() call (SBOA,
 // N = 30, archive 7, mutation on, block size 3, D = 12 like the path problem).

@@ -1,4 +1,4 @@
-// End-to-end comparison with peer optimisers (issue 6): on one problem (the built-in Map 1 by
+// End-to-end comparison with peer optimisers (docs/performance.md): on one problem (the built-in Map 1 by
 // default, --scenario paria for the real Paria scenario), one evaluator and one evaluation budget,
 // our IMOSBOA ("sboa") and the other four strategies of the framework (woa, jaya, boa, sswo) beside
 // pagmo2's NSGA-II and MOEA/D. A plain program (not Google Benchmark) because it reports tables.
@@ -31,7 +31,7 @@
 // straight-line time, danger 1) over the feasible archive members (pagmo: the feasible
 // non-dominated members of the final population), the feasible share of all evaluations and of
 // the final set, and the Monte Carlo infeasible frequency of the chosen route (the smoothest
-// feasible member of the final set, algorithms.md 2.10) over --mc realisations drawn uniformly in
+// feasible member of the final set, docs/design/algorithms.md#sec-2-10) over --mc realisations drawn uniformly in
 // the boxes and balls (the same draws for every algorithm).
 #include <time.h>
 
@@ -77,7 +77,7 @@ struct Config {
   std::size_t iterations = 600;
   std::size_t mc = 200;
   std::size_t archive = 7;         // archive capacity of our strategies (the paper's 7)
-  // Interval dominance of our strategies (algorithms.md §2.2, Z2): the default possibility
+  // Interval dominance of our strategies (docs/design/algorithms.md#sec-2-2, docs/design/algorithms.md#z2): the default possibility
   // dominance (midpoints), or Limbourg & Aponte's bounds order, which also orders the worst cases
   // that the hypervolume here measures.
   optimise::DominanceRule dominance = optimise::DominanceRule::pareto_possibility;

@@ -5,7 +5,7 @@ function(auvplan_strict_warnings target)
     -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror)
 endfunction()
 
-# The trusted kernel must see every rounding the source asks for (design.md section 3): no
+# The trusted kernel must see every rounding the source asks for (docs/design/conventions.md#rigour-contract): no
 # contraction into FMA, no excess precision, rounding-mode changes respected. PRIVATE, so that
 # users of the library never inherit them.
 function(auvplan_strict_floating_point target)

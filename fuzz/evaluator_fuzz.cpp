@@ -9,7 +9,7 @@
 // objectives (an infeasible one's left out: docs/evaluator.md section 5); a twin evaluator whose
 // legs all take the general walk gives the same report bit for bit; and for one realisation
 // sampled from the input (alternately uniform and extreme),
-// the realised time and danger lie inside the reported intervals (the rigour contract, design.md
+// the realised time and danger lie inside the reported intervals (the rigour contract, docs/design/conventions.md
 // section 3; tolerances as tests/support/evaluator_enclosure.hpp: the plain-double oracle's own
 // rounding). A third evaluator checks the curve between the samples (EvaluatorOptions::
 // between_samples = curve): its search gives its report's verdict, it is stricter (a route feasible

@@ -1,4 +1,4 @@
-// Hostile floating-point environment for the whole test suite (issue 7: "with FTZ/DAZ forced on
+// Hostile floating-point environment for the whole test suite (docs/testing.md#hardening-runs; the requirement: "with FTZ/DAZ forced on
 // and the rounding mode set upward before every public call, the whole test suite still passes").
 // Linked into every executable of a test build by tools/coverage.sh --hostile-fp (through the
 // linker flags, so no CMake file changes); when AUVPLAN_HOSTILE_FP=1 a static constructor turns on

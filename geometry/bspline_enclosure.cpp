@@ -1,4 +1,4 @@
-// Rigorous cubic B-spline machinery (algorithms.md section 4; proofs in docs/numerics-bspline.md).
+// Rigorous cubic B-spline machinery (docs/design/algorithms.md#sec-4; proofs in docs/numerics-bspline.md).
 //
 // Everything is computed from the exact double control points and knots with the outward-rounded
 // Interval arithmetic of interval.hpp, so every box contains the value the exact real
@@ -90,7 +90,7 @@ Interval affine_ratio(double x, double a, double b) noexcept {
 
 // Blossom f(x_1, ..., x_Q) of the degree-Q piece of a spline on span s (knot index), from its
 // local coefficients d[0..Q] (coefficients of the basis functions N_{s-Q..s, Q}) and the original
-// knot vector: de Boor's recursion with argument x_r at level r (algorithms.md section 4 for
+// knot vector: de Boor's recursion with argument x_r at level r (docs/design/algorithms.md#sec-4 for
 // x_r = u; the derivative splines of degree Q < 3 use the same knots, shifted, which gives the
 // same index formula). Each x_r lies in [u_s, u_{s+1}] and, for r <= j <= Q,
 // u_{s-Q+j} <= u_s < u_{s+1} <= u_{s+1+j-r}, so every alpha is in [0, 1].
@@ -695,7 +695,7 @@ Interval pitch_enclosure_rad(const FpEnvironmentGuard& /*guard*/, const FirstDer
   // zero q_k, C'(u) = W * (a convex combination of the others) with W = sum of their weights, and
   // W > 0 wherever C'(u) != 0 (where C'(u) = 0 the pitch is undefined). So the hull of the
   // non-zero control boxes bounds the pitch: at a clamped end this removes C'(0) = 0 and leaves
-  // the direction F1 - S of the straight first span (algorithms.md section 4).
+  // the direction F1 - S of the straight first span (docs/design/algorithms.md#sec-4).
   const Interval half_pi = interval_pi() / Interval(2.0);
   const Interval all{-half_pi.hi(), half_pi.hi()};  // atan2(z, h >= 0) lies in [-pi/2, pi/2]
   bool have = false;

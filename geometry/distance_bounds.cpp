@@ -1,4 +1,4 @@
-// Rigorous point-segment, polyline and ball distance bounds (algorithms.md section 6).
+// Rigorous point-segment, polyline and ball distance bounds (docs/design/algorithms.md#sec-6).
 //
 // Two implementations (docs/numerics-intervals.md, "Point-segment distance", has the proofs):
 //  - fast path: the same double computation as a plain implementation (differences, dot products,

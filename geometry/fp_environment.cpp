@@ -1,4 +1,4 @@
-// FP environment guard and the start-up self-test (design.md section 3).
+// FP environment guard and the start-up self-test (docs/design/conventions.md#rigour-contract).
 #include "auvplan/geometry/fp_environment.hpp"
 
 #include <cfenv>

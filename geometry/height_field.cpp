@@ -1,5 +1,5 @@
 // Height-field seabed: validation, rigorous elevation and rigorous minimum vertical clearance of a
-// segment (docs/numerics-heightfield.md; issue 2, kernel item 4; design.md section 6).
+// segment (docs/numerics-heightfield.md; docs/design/conventions.md#seabed-clearance).
 //
 // Notation (docs/numerics-heightfield.md section 2): grid coordinates u = (x - x0) / hx,
 // v = (y - y0) / hy, w = u - v. The triangulation is the arrangement of the lines u = m, v = j and

@@ -7,7 +7,7 @@
 // 2. Per triangle, exact contact first (CGAL Epick do_intersect: exact predicates), then the
 //    distance as the minimum of point-triangle and segment-segment distances (valid because the
 //    two sets are disjoint: the minimum of a convex quadratic over segment x triangle is attained
-//    with one point on the boundary of its set, reliability.md section 2.4), evaluated on
+//    with one point on the boundary of its set, docs/design/conventions.md#certified-mesh-distance), evaluated on
 //    CGAL::Simple_cartesian<CGAL::Interval_nt<false>> under CGAL::Protect_FPU_rounding; if an
 //    interval comparison is undecided, CGAL throws Uncertain_conversion_exception and the same
 //    formulas are evaluated exactly on Epeck.
@@ -49,7 +49,7 @@ namespace auvplan {
 
 namespace mesh_detail {
 
-// Only OBBRSS: OBB/AABB models return DBL_MAX for distance queries (reliability.md, finding 9).
+// Only OBBRSS: OBB/AABB models return DBL_MAX for distance queries (docs/design/conventions.md#fcl-obb-aabb).
 using FclModel = fcl::BVHModel<fcl::OBBRSSd>;
 
 struct FclSeedModel {

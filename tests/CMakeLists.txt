@@ -6,7 +6,7 @@ find_package(PkgConfig REQUIRED)
 find_package(pugixml REQUIRED)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 include(GoogleTest)
-# The MPI launcher for the sweep test (issue 12); empty when the CLI was built without MPI.
+# The MPI launcher for the sweep test (docs/sweep.md#mpi); empty when the CLI was built without MPI.
 set(AUVPLAN_TEST_MPIRUN "")
 if(AUVPLAN_MPI_ENABLED AND MPIEXEC_EXECUTABLE)
   set(AUVPLAN_TEST_MPIRUN "${MPIEXEC_EXECUTABLE}")
@@ -35,7 +35,7 @@ function(auvplan_add_test_folder folder)
     if(name MATCHES "parallel|thread|determinism|golden|monte_carlo")
       list(APPEND labels threads)
     endif()
-    # gtest_discover_tests flattens a list value in PROPERTIES (CMake issue 17812: "LABELS unit
+    # gtest_discover_tests flattens a list value in PROPERTIES (https://gitlab.kitware.com/cmake/cmake/-/issues/17812: "LABELS unit
     # threads" made "threads" a property name, so no test carried the label), so the labels are set
     # by a script CTest includes after the discovered tests, on the list of their names.
     set(labels_script ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)

@@ -1,6 +1,6 @@
 // Certification of a route over its whole continuous B-spline (docs/certification.md).
 //
-// Per span: Bezier boxes of C, C', C'' (bspline_enclosure, algorithms.md section 4), examined as a
+// Per span: Bezier boxes of C, C', C'' (bspline_enclosure, docs/design/algorithms.md#sec-4), examined as a
 // depth-first work list; a piece is split at its midpoint while some property is undecided on it
 // and the budget allows. Lower bounds of every margin come from piece boxes (valid at every u of
 // the piece); upper bounds come from exactly enclosed curve points at piece midpoints (witnesses).

@@ -171,7 +171,7 @@ Expected<void> run_robustness_job(const RobustnessArguments& args, const std::fi
     tested.uncertainty.theta_deg = *theta;
     tested.uncertainty.hazard_radius_m = *radius;
   }
-  // The current model over time as planned (issue 11; absent in older results: the scenario's).
+  // The current model over time as planned (docs/evaluator.md#time-varying-currents; absent in older results: the scenario's).
   if (tested.currents.kind == CurrentSourceKind::files) {
     const auto currents = object_field(*planned_scenario, "currents", file, "scenario.currents");
     if (!currents) return Unexpected(currents.error());
@@ -228,7 +228,7 @@ Expected<void> run_robustness_job(const RobustnessArguments& args, const std::fi
   for (std::size_t k = 0; k < routes.size(); ++k) {
     std::vector<Vec3> free_local;
     for (const GeoPoint& g : routes[k].free_geo) free_local.push_back(frame->to_local(g));
-    // Each route departs when it was planned to (time-varying currents; issue 11).
+    // Each route departs when it was planned to (time-varying currents, docs/evaluator.md#time-varying-currents).
     const double departure = routes[k].departure_s.value_or(evaluator->departure_earliest_s());
     const EvaluationResult planned_eval = evaluator->evaluate_free_points(free_local, departure, ws);
     robustness::MonteCarloOptions route_mc = mc;

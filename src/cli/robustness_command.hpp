@@ -1,4 +1,4 @@
-// `auvplan robustness RESULT.json`: Monte Carlo robustness of a plan's routes (algorithms.md 8.5).
+// `auvplan robustness RESULT.json`: Monte Carlo robustness of a plan's routes (docs/design/algorithms.md#sec-8-5).
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -49,7 +49,7 @@ std::string summary_table(const PlanResult& plan) {
     out += line;
   }
   out += "  (* = chosen: the smoothest archived route; every interval is a proven enclosure)\n";
-  // Time-varying currents and departure windows (issue 11): when each route leaves.
+  // Time-varying currents and departure windows (docs/evaluator.md#time-varying-currents): when each route leaves.
   if (plan.evaluator &&
       (plan.evaluator->departure_is_decision() || plan.evaluator->currents().time_varying())) {
     for (std::size_t k = 0; k < plan.routes.size(); ++k) {

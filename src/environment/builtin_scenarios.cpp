@@ -1,4 +1,4 @@
-// The built-in scenarios: the paper's Map 1 and Map 2 settings (algorithms.md section 8.1) on
+// The built-in scenarios: the paper's Map 1 and Map 2 settings (docs/design/algorithms.md#sec-8-1) on
 // synthetic, analytic, deterministic fields. Every formula and constant is documented in
 // docs/scenarios.md ("Built-in maps"); keep the two in step.
 #include "auvplan/environment/builtin_scenarios.hpp"

@@ -7,7 +7,7 @@
 // sub-interval [a, b] of width D the cubic is fixed by C and C' at its ends (Hermite), with Bezier
 // control points
 //   B0 = C(a), B1 = C(a) + D/3 C'(a), B2 = C(b) - D/3 C'(b), B3 = C(b).
-// By the convex hull property (algorithms.md section 4; the kernel's bspline_enclosure.hpp uses
+// By the convex hull property (docs/design/algorithms.md#sec-4; the kernel's bspline_enclosure.hpp uses
 // the same facts):
 //  * the curve's z lies between the least and largest B_k.z;
 //  * the curve minus the chord L(u) (linear in u from the sample at u_s to the one at u_{s+1}) is a

@@ -1,4 +1,4 @@
-// The rigorous route evaluator (algorithms.md sections 4-7; docs/evaluator.md).
+// The rigorous route evaluator (docs/design/algorithms.md sections 4-7; docs/evaluator.md).
 #include "auvplan/evaluation/evaluator.hpp"
 
 #include <algorithm>
@@ -136,7 +136,7 @@ Evaluator::Evaluator(std::shared_ptr<const Environment> environment, const Evalu
     axis_guess_scale_[a] = even ? 1.0 / mean : 0.0;
   }
   // Quiet cells (docs/evaluator.md "Infeasible routes in the search"): for a current of magnitude
-  // m <= V / 2 every ground speed is >= V - m >= V / 2 (algorithms.md 5.1: g(m, c) >= g(m, -1) =
+  // m <= V / 2 every ground speed is >= V - m >= V / 2 (docs/design/algorithms.md#sec-5-1: g(m, c) >= g(m, -1) =
   // V - m), and the bounds' rounding is far below V / 2 once V / 2 >= 1e-6 > 1000 times the
   // passability threshold, so the computed bounds prove every leg through the cell passable (test
   // GroundSpeedFast.QuietCellsAreProvenPassableForEveryLeg). Only for fields constant in time: a
@@ -1152,7 +1152,7 @@ void Evaluator::evaluate_sampled(const FpEnvironmentGuard& guard, double depart_
   r.min_clearance_m = Interval(clear_lo, clear_hi);
 
   skip_objectives = skip_objectives || (may_skip && r.violation_count > 0);  // the mesh pass's records
-  // ---- danger (algorithms.md section 6): per hazard, the closest leg, rigorously ----
+  // ---- danger (docs/design/algorithms.md#sec-6): per hazard, the closest leg, rigorously ----
   double bmin[3] = {kInf, kInf, kInf};
   double bmax[3] = {-kInf, -kInf, -kInf};
   double magnitude = 0.0;

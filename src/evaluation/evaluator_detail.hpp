@@ -127,7 +127,7 @@ inline bool cell_range(double origin, double inverse_spacing, std::size_t nodes,
   return true;
 }
 
-// H(d) of seed Eq. 10 (algorithms.md section 6), non-increasing in d: an upper bound from a lower
+// H(d) of seed Eq. 10 (docs/design/algorithms.md#sec-6), non-increasing in d: an upper bound from a lower
 // bound of d and a lower bound from an upper bound of d.
 inline double danger_upper(double distance_lo, double l_min, double l_max) noexcept {
   if (distance_lo <= l_min) return 1.0;
@@ -156,7 +156,7 @@ inline double plain_squared_distance(const Vec3& o, const Vec3& a, const Vec3& v
   return rx * rx + ry * ry + rz * rz;
 }
 
-// Plain distance from o to the segment a -> b (algorithms.md section 6).
+// Plain distance from o to the segment a -> b (docs/design/algorithms.md#sec-6).
 inline double plain_point_segment_distance(const Vec3& o, const Vec3& a, const Vec3& b) noexcept {
   const Vec3 v = b - a;
   const Vec3 w = o - a;

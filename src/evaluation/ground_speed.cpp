@@ -1,4 +1,4 @@
-// Ground-speed extremes over a current box (algorithms.md section 5.2; proofs in
+// Ground-speed extremes over a current box (docs/design/algorithms.md#sec-5-2; proofs in
 // docs/evaluator.md "Ground speed").
 #include "auvplan/evaluation/ground_speed.hpp"
 
@@ -157,7 +157,7 @@ inline Interval one_minus_square(double c) noexcept {
   return {lo < 0.0 ? 0.0 : lo, round_up(1.0 - round_down(c2))};
 }
 
-// g(m, c) = m c + sqrt(V^2 - m^2 (1 - c^2)) for point m >= 0 and c (algorithms.md section 5.1),
+// g(m, c) = m c + sqrt(V^2 - m^2 (1 - c^2)) for point m >= 0 and c (docs/design/algorithms.md#sec-5-1),
 // with the interval operations specialised to point and non-negative operands.
 inline GValue g_at(double m, double c, const Interval& s2, const Interval& v_sq) noexcept {
   const double m2 = m * m;

@@ -1,7 +1,7 @@
 // Turning-radius checks and smoothness P1, P2 of a sampled route, in plain doubles
-// (algorithms.md section 7; docs/evaluator.md "Vehicle limits" and "Smoothness"). Shared by the
+// (docs/design/algorithms.md#sec-7; docs/evaluator.md "Vehicle limits" and "Smoothness"). Shared by the
 // rigorous evaluator and its plain twin. Not enclosures: the continuous, rigorous curvature check
-// belongs to certification (issue 9).
+// belongs to certification (docs/certification.md).
 #pragma once
 
 #include <cmath>
@@ -22,7 +22,7 @@ struct ShapeSummary {
   double smoothness = 0.0;  // S = w1 P1 + w2 P2 (set by shape_pass)
 };
 
-// Legs shorter than this have no defined heading (algorithms.md section 7: 1e-9 km).
+// Legs shorter than this have no defined heading (docs/design/algorithms.md#sec-7: 1e-9 km).
 inline constexpr double kShortLeg_m = 1e-6;
 
 inline double wrap_angle(double a) noexcept {

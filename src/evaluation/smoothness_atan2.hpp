@@ -1,5 +1,5 @@
-// atan2 for the smoothness criterion P1, P2 (algorithms.md §7) only: plain doubles, no directed
-// rounding, not an enclosure. S ranks the archive members for the final choice (algorithms.md
+// atan2 for the smoothness criterion P1, P2 (docs/design/algorithms.md#sec-7) only: plain doubles, no directed
+// rounding, not an enclosure. S ranks the archive members for the final choice (docs/design/algorithms.md
 // 2.10); it is not a proven objective, so it needs an accurate and deterministic angle, not an
 // enclosed one. libm's atan2 cost ≈ 17 ns a call, ≈ 200 calls per report evaluation (a tenth of a
 // Map 1 report evaluation, docs/evaluator.md §10); this one is a polynomial with no table and no

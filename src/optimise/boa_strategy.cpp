@@ -1,4 +1,4 @@
-// Bobcat Optimization Algorithm moves (algorithms.md 3.3; a reconstruction, Z30).
+// Bobcat Optimization Algorithm moves (docs/design/algorithms.md#sec-3-3; a reconstruction, docs/design/algorithms.md#z30).
 #include "auvplan/optimise/boa_strategy.hpp"
 
 #include <sstream>

@@ -1,5 +1,5 @@
 // The one place that turns per-objective possibility preferences into a dominance relation
-// (algorithms.md 2.2): pareto_possibility = preferred in some objective and in none the other way;
+// (docs/design/algorithms.md#sec-2-2): pareto_possibility = preferred in some objective and in none the other way;
 // strict_both = strictly preferred in every objective (the seed's literal Eq. 15). Shared by the
 // public relation (interval_order.cpp) and the keyed fast path of the ranking (dominance_keys.hpp).
 #pragma once

@@ -1,4 +1,4 @@
-// External archive with iterative crowding truncation (algorithms.md 2.5) and the leader
+// External archive with iterative crowding truncation (docs/design/algorithms.md#sec-2-5) and the leader
 // tournament (2.6).
 #include "auvplan/optimise/external_archive.hpp"
 
@@ -26,7 +26,7 @@ struct Pooled {
   const IntervalFitness* fitness = nullptr;
 };
 
-// Iterative truncation (algorithms.md 2.5) of one non-dominated set to `capacity` members: remove
+// Iterative truncation (docs/design/algorithms.md#sec-2-5) of one non-dominated set to `capacity` members: remove
 // the member of smallest crowding (ties: larger width, then later position), recompute, repeat.
 // Returns the positions of the survivors in increasing order.
 //

@@ -1,4 +1,4 @@
-// Possibility degree, exact midpoint order and interval dominance (algorithms.md 2.1-2.2).
+// Possibility degree, exact midpoint order and interval dominance (docs/design/algorithms.md 2.1-2.2).
 #include "auvplan/optimise/interval_order.hpp"
 
 #include "dominance_tally.hpp"
@@ -19,7 +19,7 @@ inline void two_sum(double a, double b, double& s, double& e) noexcept {
   e = (a - a_virtual) + (b - b_virtual);
 }
 
-// Degenerate rule of Z1 for two points: -1 if a < b (beyond the tolerance), +1 if a > b, else 0.
+// Degenerate rule of docs/design/algorithms.md#z1 for two points: -1 if a < b (beyond the tolerance), +1 if a > b, else 0.
 inline int degenerate_order(double a, double b) noexcept {
   const double tolerance = degenerate_tolerance * std::max(std::fabs(a), std::fabs(b));
   if (a < b - tolerance) return -1;
@@ -75,8 +75,8 @@ double possibility_less_equal(const Interval& a, const Interval& b) noexcept {
 namespace detail {
 PossibilityPreference possibility_preference_exact(const Interval& a, const Interval& b) noexcept {
   const bool both_points = a.lo() == a.hi() && b.lo() == b.hi();
-  // P(A <= B) > 0.5  <=>  (a- + a+) - (b- + b+) < 0 (algorithms.md 2.1, property 3), decided by
-  // the error-free expansion; two points use the degenerate rule of Z1.
+  // P(A <= B) > 0.5  <=>  (a- + a+) - (b- + b+) < 0 (docs/design/algorithms.md#sec-2-1, property 3), decided by
+  // the error-free expansion; two points use the degenerate rule of docs/design/algorithms.md#z1.
   const int order = both_points ? degenerate_order(a.lo(), b.lo()) : exact_sign_of_sum(a.lo(), a.hi(), -b.lo(), -b.hi());
   return order < 0 ? PossibilityPreference::first
                    : (order > 0 ? PossibilityPreference::second : PossibilityPreference::tie);

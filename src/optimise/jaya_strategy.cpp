@@ -1,4 +1,4 @@
-// JAYA move (algorithms.md 3.2; Rao 2016): towards the best, away from the worst.
+// JAYA move (docs/design/algorithms.md#sec-3-2; Rao 2016): towards the best, away from the worst.
 #include "auvplan/optimise/jaya_strategy.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Mantegna's Levy-stable step (algorithms.md 1.4).
+// Mantegna's Levy-stable step (docs/design/algorithms.md#sec-1-4).
 #include "auvplan/optimise/levy_flight.hpp"
 
 #include <cmath>

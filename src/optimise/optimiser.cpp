@@ -1,4 +1,4 @@
-// The interval multi-objective framework's main loop (algorithms.md 2.11) for any Strategy.
+// The interval multi-objective framework's main loop (docs/design/algorithms.md#sec-2-11) for any Strategy.
 #include "auvplan/optimise/optimiser.hpp"
 
 #include <algorithm>
@@ -256,7 +256,7 @@ void Run::replace(std::size_t i) {
   fit_[i] = cand_fit_[i];
 }
 
-// Acceptance (algorithms.md 2.7): dominance decides; between mutually non-dominated evaluations a
+// Acceptance (docs/design/algorithms.md#sec-2-7): dominance decides; between mutually non-dominated evaluations a
 // fair coin of the individual's own stream (MOPSO's personal-best rule); identical ones replace.
 void Run::accept(std::size_t phase, std::size_t i) {
   if (strategy_.acceptance(phase) == Acceptance::always) {
@@ -279,7 +279,7 @@ void Run::accept(std::size_t phase, std::size_t i) {
 
 // Ranks the population as it now stands (the ranking the next phase and the mutation start from)
 // and offers the archive its first front: with any feasible member that front holds exactly the
-// feasible non-dominated members (algorithms.md 2.5); without one, every member is offered so
+// feasible non-dominated members (docs/design/algorithms.md#sec-2-5); without one, every member is offered so
 // that the archive can keep the smallest violations. Members of later fronts are dominated by a
 // first-front member, so offering them would change nothing.
 void Run::update_archive() {
@@ -305,12 +305,12 @@ std::size_t Run::remaining_evaluations() const noexcept {
   return options_.budget.max_evaluations > evaluations_ ? options_.budget.max_evaluations - evaluations_ : 0;
 }
 
-// Single-point Gaussian mutation of the disadvantaged members (seed Eq. 18, Z10, algorithms.md 2.9).
+// Single-point Gaussian mutation of the disadvantaged members (seed Eq. 18, docs/design/algorithms.md#z10, docs/design/algorithms.md#sec-2-9).
 Expected<void> Run::mutation_step() {
   // ranking_ is that of the population after the last phase (update_archive()).
   const std::size_t block = options_.mutation.block_size;
   // A dimension that is not a multiple of the block (a route's control points plus its departure
-  // time, issue 11) ends with one shorter block.
+  // time, docs/evaluator.md#time-varying-currents) ends with one shorter block.
   const std::size_t blocks = (dim_ + block - 1) / block;
   std::vector<std::size_t> mutants;
   for (std::size_t i = 0; i < n_; ++i) {
@@ -331,7 +331,7 @@ Expected<void> Run::mutation_step() {
   if (mutants.size() > remaining_evaluations()) mutants.resize(remaining_evaluations());
   if (mutants.empty()) return {};
   if (auto ok = evaluate(mutants); !ok) return ok;
-  for (std::size_t i : mutants) replace(i);  // unconditional (the seed's intent, Z10)
+  for (std::size_t i : mutants) replace(i);  // unconditional (the seed's intent, docs/design/algorithms.md#z10)
   update_archive();
   return {};
 }
@@ -501,7 +501,7 @@ Expected<OptimiserResult> Run::execute() {
   result.stop_reason = stop;
   result.evaluations = evaluations_;
 
-  // The archive and the final choice by smoothness (algorithms.md 2.10).
+  // The archive and the final choice by smoothness (docs/design/algorithms.md#sec-2-10).
   for (const ArchiveMember& m : archive_.members()) {
     ArchiveEntry e;
     e.decision = m.decision;

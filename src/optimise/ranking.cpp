@@ -1,4 +1,4 @@
-// Non-dominated sorting, interval crowding distance and crowded comparison (algorithms.md 2.3-2.4, 2.8).
+// Non-dominated sorting, interval crowding distance and crowded comparison (docs/design/algorithms.md 2.3-2.4, 2.8).
 #include "auvplan/optimise/ranking.hpp"
 
 #include "optimise/dominance_keys.hpp"

@@ -1,4 +1,4 @@
-// SBOA moves (algorithms.md 1.2-1.5; seed Eq. 16 exploration, Eq. 17 escape) in the interval
+// SBOA moves (docs/design/algorithms.md 1.2-1.5; seed Eq. 16 exploration, Eq. 17 escape) in the interval
 // framework (2.11): X_best is the archive leader (2.6), acceptance is 2.7.
 #include "auvplan/optimise/sboa_strategy.hpp"
 
@@ -31,7 +31,7 @@ std::string SboaStrategy::describe_options() const {
 
 void SboaStrategy::begin_phase(const PhaseContext& context, RandomStream& rng) {
   if (context.phase() == 1) {
-    // Escape phase: r and X_rand once per iteration, as in the authors' code (Z8).
+    // Escape phase: r and X_rand once per iteration, as in the authors' code (docs/design/algorithms.md#z8).
     phase_r_ = rng.uniform01();
     phase_random_ = static_cast<std::size_t>(rng.uniform_index(context.population_size()));
   }
@@ -45,7 +45,7 @@ void SboaStrategy::propose(const PhaseContext& context, std::size_t i, RandomStr
   }
 }
 
-// Seed Eq. 16 / algorithms.md 1.2: three stages by t/T.
+// Seed Eq. 16 / docs/design/algorithms.md#sec-1-2: three stages by t/T.
 void SboaStrategy::explore(const PhaseContext& context, std::size_t i, RandomStream& rng, std::span<double> y) const {
   const std::size_t d = context.dimension();
   const auto x = context.position(i);
@@ -84,7 +84,7 @@ void SboaStrategy::explore(const PhaseContext& context, std::size_t i, RandomStr
   }
 }
 
-// Seed Eq. 17 / algorithms.md 1.3: camouflage (C1) or run (C2).
+// Seed Eq. 17 / docs/design/algorithms.md#sec-1-3: camouflage (C1) or run (C2).
 void SboaStrategy::escape(const PhaseContext& context, std::size_t i, RandomStream& rng, std::span<double> y) const {
   const std::size_t d = context.dimension();
   const auto x = context.position(i);

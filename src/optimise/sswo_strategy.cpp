@@ -1,4 +1,4 @@
-// Spider Wasp Optimizer moves (algorithms.md 3.4, checked against the authors' SWO.m): hunting
+// Spider Wasp Optimizer moves (docs/design/algorithms.md#sec-3-4, checked against the authors' SWO.m): hunting
 // and nesting, or mating, chosen once per iteration; out-of-bounds coordinates are re-drawn.
 #include "auvplan/optimise/sswo_strategy.hpp"
 

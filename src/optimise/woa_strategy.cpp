@@ -1,4 +1,4 @@
-// WOA moves (algorithms.md 3.1, checked against the authors' WOA.m): search for prey, encircling,
+// WOA moves (docs/design/algorithms.md#sec-3-1, checked against the authors' WOA.m): search for prey, encircling,
 // spiral bubble-net; the leader comes from the archive.
 #include "auvplan/optimise/woa_strategy.hpp"
 

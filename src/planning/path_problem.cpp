@@ -26,7 +26,7 @@ SphericalLegEncoding::SphericalLegEncoding(const Vec3& start, const Vec3& end, c
   const Vec3 chord = end - start;
   const double distance = std::max(norm(chord), 1.0);
   const double depth_range = std::max(region.max_z_m - region.min_z_m, 1.0);
-  // algorithms.md 3.4: el_max = atan(depth range / (|E - S| / 5)).
+  // docs/design/algorithms.md#sec-3-4: el_max = atan(depth range / (|E - S| / 5)).
   const double el_max = std::atan(depth_range / (distance / 5.0));
   const double az0 = std::atan2(chord.y, chord.x);
   for (std::size_t k = 0; k < free_points; ++k) {
@@ -96,7 +96,7 @@ std::unique_ptr<optimise::EvaluationWorkspace> PathProblem::make_workspace() con
 Expected<optimise::IntervalFitness> PathProblem::evaluate(std::span<const double> decision,
                                                           optimise::EvaluationWorkspace& workspace) const {
   auto& ws = static_cast<PathWorkspace&>(workspace);
-  // The search needs no smoothness (algorithms.md 2.10: it only picks among the final archive), so
+  // The search needs no smoothness (docs/design/algorithms.md#sec-2-10: it only picks among the final archive), so
   // it is skipped here and computed by smoothness() for the archive members; the rest of the
   // result is bit-identical to a full evaluation (docs/evaluator.md, "Smoothness").
   const EvaluationResult& r = evaluator_->evaluate(decision, ws.evaluator, EvaluationPurpose::search);

@@ -22,7 +22,7 @@ Expected<PlanResult> plan_routes_in(const Scenario& scenario, std::shared_ptr<co
   auto shared_evaluator = std::make_shared<const Evaluator>(std::move(*evaluator));
   PathProblem problem(shared_evaluator);
   optimise::OptimiserOptions options = request.optimiser;
-  // A route's free points move together under the mutation of seed Eq. 18 (algorithms.md 2.9).
+  // A route's free points move together under the mutation of seed Eq. 18 (docs/design/algorithms.md#sec-2-9).
   options.mutation.block_size = 3;
   auto run = optimise::optimise(problem, **strategy, options, progress);
   if (!run) return Unexpected(run.error());

@@ -173,7 +173,7 @@ Expected<std::string> plan_result_json(const PlanResult& plan, const ResultProve
                        {"l_max_m", h.l_max_m}});
   }
   scenario["hazards"] = hazards;
-  // The current model over time (issue 11), so that evaluate and robustness can rebuild it.
+  // The current model over time (docs/evaluator.md#time-varying-currents), so that evaluate and robustness can rebuild it.
   {
     const CurrentGrid& grid = env.currents;
     const char* mode = sc.currents.kind == CurrentSourceKind::builtin       ? "steady"

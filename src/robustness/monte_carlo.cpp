@@ -1,4 +1,4 @@
-// Monte Carlo robustness (algorithms.md 8.5; see include/auvplan/robustness/monte_carlo.hpp).
+// Monte Carlo robustness (docs/design/algorithms.md#sec-8-5; see include/auvplan/robustness/monte_carlo.hpp).
 #include "auvplan/robustness/monte_carlo.hpp"
 
 #include <algorithm>
@@ -80,7 +80,7 @@ Expected<RealisationSampler> RealisationSampler::create(const Evaluator& evaluat
   for (const Hazard& h : evaluator.environment().hazards) {
     s.centres_.push_back(h.centre);
     const double r = options.hazard_radius_m.value_or(h.uncertainty_radius_m);
-    s.hazard_sigma_.push_back(r / 3.0);  // 3-sigma rule (Z18)
+    s.hazard_sigma_.push_back(r / 3.0);  // 3-sigma rule (docs/design/algorithms.md#z18)
   }
   s.speed_sigma_ = options.phi_mps / 3.0;
   s.direction_sigma_ = options.theta_deg * kDegToRad / 3.0;
@@ -148,7 +148,7 @@ void RealisationSampler::draw_cell(std::uint64_t seed, std::uint64_t stream_id, 
     de = perturbation(stream, speed_sigma_);
     dd = perturbation(stream, direction_sigma_);
   }
-  // The seed's clamp m = max(0, .) (algorithms.md 8.5); with truncation c_v + de stays inside
+  // The seed's clamp m = max(0, .) (docs/design/algorithms.md#sec-8-5); with truncation c_v + de stays inside
   // [c_v - phi, c_v + phi], and rounding to nearest is monotone, so it stays inside the box the
   // builder rounded outwards from the same c_v.
   const double m = std::max(0.0, speed_mps_[c] + de);

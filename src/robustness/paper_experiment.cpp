@@ -29,7 +29,7 @@ struct StrategyName {
 constexpr StrategyName kInterval[] = {
     {"woa", "IMOWOA"}, {"jaya", "IMOJAYA"}, {"boa", "IMOBOA"}, {"sswo", "IMOSSWO"}, {"sboa", "IMOSBOA"}};
 
-// The paper's Table 7 (algorithms.md 8.6; the (10 deg, 0.10) MOSBOA entry read as 21, Z25).
+// The paper's Table 7 (docs/design/algorithms.md#sec-8-6; the (10 deg, 0.10) MOSBOA entry read as 21, docs/design/algorithms.md#z25).
 struct PaperTable7Row {
   double theta_deg, phi_mps;
   int imosboa, mosboa;
@@ -291,7 +291,7 @@ Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOption
       if (!r) return Unexpected(r.error());
       run.table6.push_back(std::move(*r));
     }
-    // Table 7, plan_once (algorithms.md 8.6): the chosen routes planned at the default uncertainty,
+    // Table 7, plan_once (docs/design/algorithms.md#sec-8-6): the chosen routes planned at the default uncertainty,
     // tested at every (theta, phi) with the same realisation streams for both.
     std::uint64_t row = 1000;
     for (double theta : o.table7_theta_deg) {

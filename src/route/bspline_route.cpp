@@ -1,4 +1,4 @@
-// Clamped cubic B-spline route (algorithms.md section 4; docs/evaluator.md "Route").
+// Clamped cubic B-spline route (docs/design/algorithms.md#sec-4; docs/evaluator.md "Route").
 #include "auvplan/route/bspline_route.hpp"
 
 #include <string>

@@ -61,7 +61,7 @@ Expected<std::string> SweepJobRunner::run(std::size_t job_index) {
   const bool deterministic_baseline = strategy == "mosboa";
   const Scenario scenario = planned_scenario(spec, job);
 
-  // The plan: MOSBOA plans on the scenario without uncertainty (algorithms.md 3.5), every other
+  // The plan: MOSBOA plans on the scenario without uncertainty (docs/design/algorithms.md#sec-3-5), every other
   // strategy on the interval scenario.
   auto planning_env = built_for(job, deterministic_baseline);
   if (!planning_env) return Unexpected(in_job(planning_env.error(), spec, job));

@@ -455,7 +455,7 @@ TEST(CliEndToEnd, PlanningWithTheCurveBetweenSamplesGivesAProvenPariaRoute) {
   EXPECT_EQ(mc.exit_code, 0) << mc.err;
 }
 
-// Issue 11: time-varying currents and a departure window from the command line; the departure is
+// Time-varying currents (docs/evaluator.md#time-varying-currents) and a departure window from the command line; the departure is
 // chosen inside the window and reported in ISO 8601 UTC, and evaluate rebuilds the same model.
 TEST(CliEndToEnd, PariaWithTimeVaryingCurrentsChoosesTheDepartureInTheWindow) {
   if (!fs::is_directory(AUVPLAN_SHARED_DATA_DIR)) {

@@ -1,4 +1,4 @@
-// Enclosure property of the evaluator (issue 8) on the built-in Map 1 and on the real Paria
+// Enclosure property of the evaluator (docs/evaluator.md#enclosure-property) on the built-in Map 1 and on the real Paria
 // scenario (GLO12 currents with the envelope over its 8 days, GEBCO bathymetry). Paria is skipped
 // when the shared data is absent or the NetCDF readers are not in the build.
 #include <gtest/gtest.h>
@@ -50,7 +50,7 @@ std::optional<Scenario> paria_scenario(std::string& why) {
   return *sc;
 }
 
-// Issue 11: the real 8 daily GLO12 files as a time axis (mode varying, each day the paper's box
+// Time-varying currents (docs/evaluator.md#time-varying-currents): the real 8 daily GLO12 files as a time axis (mode varying, each day the paper's box
 // widened by the scenario's phi and theta); realisations per day, flown time-consistently.
 TEST(EvaluatorScenarios, EnclosureHoldsForTimeVaryingCurrentsOnTheRealPariaDays) {
   std::string why;

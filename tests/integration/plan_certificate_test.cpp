@@ -1,4 +1,4 @@
-// `auvplan plan` certifies the chosen route over its continuous curve by default (issue 9) and
+// `auvplan plan` certifies the chosen route over its continuous curve by default (docs/certification.md) and
 // writes certificate.json beside result.json; --no-certify skips it.
 #include <gtest/gtest.h>
 #include <sys/wait.h>

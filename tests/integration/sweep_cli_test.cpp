@@ -100,7 +100,7 @@ TEST_F(SweepCli, WritesEveryJobAndReportsTheFailedOnesWithTheirError) {
     }
   }
   // IMOSBOA's route, tested with draws truncated to its planned box (theta 5 <= 10, phi 0.05),
-  // stays inside its planned intervals in every realisation (issue 10's 100 % rule).
+  // stays inside its planned intervals in every realisation (the 100 % rule of docs/reproduction.md).
   EXPECT_EQ(result["jobs"][0]["job"]["strategy"], "sboa");
   EXPECT_EQ(result["jobs"][0]["robustness"][0]["inside_planned_share"].get<double>(), 1.0);
   for (std::size_t i = 4; i < 8; ++i) {
@@ -166,7 +166,7 @@ TEST_F(SweepCli, ABadSweepFileNamesItsFieldsAndWritesNothing) {
   fs::remove_all(dir);
 }
 
-// Issue 12: `mpirun -np 2` on one machine gives the single-process result set. Open MPI refuses
+// MPI sweeps (docs/sweep.md#mpi): `mpirun -np 2` on one machine gives the single-process result set. Open MPI refuses
 // to start as root unless told (--allow-run-as-root); --oversubscribe lets 2 ranks run on a
 // machine whose scheduler grants fewer slots.
 TEST_F(SweepCli, TwoMpiRanksGiveTheSameResultSetAsOneProcess) {

@@ -45,7 +45,7 @@ CubicBSpline random_curve(RandomStream& rng) {
                 offset.z + scale * rng.uniform(-1.0, 1.0)};
   };
   if (kind == 0 || kind == 2) {
-    // The route of algorithms.md section 4 with 1..6 free points (default 4).
+    // The route of docs/design/algorithms.md#sec-4 with 1..6 free points (default 4).
     std::vector<Vec3> free(1 + rng.uniform_index(6));
     for (auto& f : free) f = point();
     // Sometimes repeat a free point exactly (a coincident pair inside the polygon).

@@ -10,7 +10,7 @@
 namespace auvplan::oracle {
 
 // rho^2 = |p - q|^2 with q the nearest point of the closed segment [a, b], exactly:
-// t* = clamp(D.E / D.D, 0, 1) (algorithms.md section 6), written without division except in the
+// t* = clamp(D.E / D.D, 0, 1) (docs/design/algorithms.md#sec-6), written without division except in the
 // interior piece: |E|^2 - (D.E)^2 / |D|^2.
 class ExactSegmentDistance {
  public:

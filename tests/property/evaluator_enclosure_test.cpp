@@ -1,4 +1,4 @@
-// Enclosure property of the evaluator on synthetic Map-1-like environments (issue 8); the built-in
+// Enclosure property of the evaluator on synthetic Map-1-like environments (docs/evaluator.md#enclosure-property); the built-in
 // Map 1 and the real Paria scenario are in tests/integration/evaluator_scenarios_test.cpp.
 #include <gtest/gtest.h>
 
@@ -35,7 +35,7 @@ TEST(EvaluatorEnclosure, HoldsOnFineGridsWithManyCrossingsPerLeg) {
                 50);
 }
 
-// Issue 11: time-varying currents (12 snapshots 10 h apart, turning by 0.7 rad and changing speed
+// Time-varying currents (docs/evaluator.md#time-varying-currents) (12 snapshots 10 h apart, turning by 0.7 rad and changing speed
 // between snapshots), realisations drawn per snapshot and flown time-consistently. First with the
 // fixed departure at the first snapshot, then with a departure window of 3 days in the decision.
 TEST(EvaluatorEnclosure, HoldsForTimeConsistentRealisationsOfATimeVaryingField) {

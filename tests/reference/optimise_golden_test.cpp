@@ -1,4 +1,4 @@
-// Golden determinism (design.md section 4): the hash of the archive of a fixed-seed run is the
+// Golden determinism (docs/design/conventions.md#determinism): the hash of the archive of a fixed-seed run is the
 // same at 1 and 2 threads (and 3) and across two runs in one process, for every strategy, in
 // both update modes.
 #include <gtest/gtest.h>

@@ -1,12 +1,12 @@
-// SBOA alone on the sphere function (algorithms.md 10.5): D = 10, N = 30, T = 500 reaches below
+// SBOA alone on the sphere function (docs/design/algorithms.md#sec-10-5): D = 10, N = 30, T = 500 reaches below
 // 1e-6. This validates the operator code independently of the path problem.
 //
 // "SBOA alone" = the original single-objective algorithm inside our framework: one objective
-// (point intervals, so dominance is ordinary comparison through the degenerate rule Z1), an archive
+// (point intervals, so dominance is ordinary comparison through the degenerate rule docs/design/algorithms.md#z1), an archive
 // that then holds the best point (the leader), greedy acceptance, and no Gaussian mutation (the
 // original SBOA has none). The sphere's optimum is at the origin of [-100, 100]^10; the test runs
 // in the problem's own coordinates (frame = native) as the literature's SBOA does, and also in
-// the default lower-bound-origin frame (Z32), where the optimum sits at z = 100 in every axis.
+// the default lower-bound-origin frame (docs/design/algorithms.md#z32), where the optimum sits at z = 100 in every axis.
 // Measured best values: ~1e-12 in both frames (printed).
 #include <gtest/gtest.h>
 

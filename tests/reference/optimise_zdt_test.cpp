@@ -1,4 +1,4 @@
-// Every strategy's archive approaches the known front of interval ZDT1 and ZDT2 (issue 4).
+// Every strategy's archive approaches the known front of interval ZDT1 and ZDT2 (docs/optimiser.md).
 //
 // Setting: n = 10 variables (the path problem has 12), N = 30, T = 300 iterations, archive of 50,
 // default framework options otherwise (possibility dominance, midpoint crowding, mutation on).

@@ -1,6 +1,6 @@
-// Issue 4's acceptance run: IMOSBOA with the paper's settings (N = 30, T = 600) on the built-in
+// The optimiser's Map 1 acceptance run (docs/optimiser.md): IMOSBOA with the paper's settings (N = 30, T = 600) on the built-in
 // Map 1 gives a spread archive of feasible routes that respect the seabed and the region and
-// trade navigation time against danger (algorithms.md 8.1-8.2; Table 1 of the seed lists 7 such
+// trade navigation time against danger (docs/design/algorithms.md 8.1-8.2; Table 1 of the seed lists 7 such
 // routes).
 #include <gtest/gtest.h>
 
@@ -58,7 +58,7 @@ TEST(PlanMap1, PaperSettingsGiveASpreadArchiveOfFeasibleRoutesTradingTimeAgainst
   EXPECT_EQ(chosen, 1u);
 
   // Trade-off: sorted by mean time, the mean danger never increases (midpoint Pareto front,
-  // algorithms.md 2.1 property 3), and both objectives actually vary across the archive.
+  // docs/design/algorithms.md#sec-2-1 property 3), and both objectives actually vary across the archive.
   std::vector<std::pair<double, double>> front;
   for (const PlannedRoute& route : plan->routes) {
     front.emplace_back(route.evaluation.time_s.midpoint(), route.evaluation.danger.midpoint());

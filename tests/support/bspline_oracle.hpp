@@ -1,5 +1,5 @@
 // Exact-rational oracle for cubic B-splines (GMP mpq_class): the Cox-de Boor recursion of
-// algorithms.md section 4 and the derivative of the basis functions (Piegl & Tiller, The NURBS Book,
+// docs/design/algorithms.md#sec-4 and the derivative of the basis functions (Piegl & Tiller, The NURBS Book,
 // Eq. 2.9), evaluated without rounding from the double control points and knots.
 #pragma once
 
@@ -111,7 +111,7 @@ inline ExactJet exact_jet(const ExactSpline& spline, std::size_t s, const mpq_cl
 
 // Every basis function N_{i,3}(u), i = 0..n, by the full Cox-de Boor recursion with the half-open
 // rule N_{i,0}(u) = 1 iff u_i <= u < u_{i+1}, 0/0 := 0, and at u = u_max the last non-empty span
-// closed (algorithms.md section 4: C(1) = P_n).
+// closed (docs/design/algorithms.md#sec-4: C(1) = P_n).
 inline std::vector<mpq_class> cox_de_boor_basis(const std::vector<mpq_class>& t, std::size_t control_count,
                                                 const mpq_class& u) {
   const std::size_t m = t.size() - 1;

@@ -1,4 +1,4 @@
-// Shared harness of the evaluator's enclosure property (issue 8): for random (route, realisation)
+// Shared harness of the evaluator's enclosure property (docs/evaluator.md#enclosure-property): for random (route, realisation)
 // pairs the realised time and danger lie inside the reported intervals. Realisations are drawn
 // inside the boxes and balls, alternately uniformly and at their extremes.
 //

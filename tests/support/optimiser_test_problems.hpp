@@ -1,4 +1,4 @@
-// Test problems of the optimiser framework (tests and benchmarks): the sphere (algorithms.md
+// Test problems of the optimiser framework (tests and benchmarks): the sphere (docs/design/algorithms.md
 // 10.5), interval versions of ZDT1 and ZDT2 with known fronts, a constrained variant, and
 // problems of controlled cost for the benchmarks. Header-only, test support only.
 #pragma once

@@ -1,4 +1,4 @@
-// A synthetic environment shaped like the paper's Map 1 (algorithms.md section 8.1) for the
+// A synthetic environment shaped like the paper's Map 1 (docs/design/algorithms.md#sec-8-1) for the
 // evaluator's tests and benchmark, until the built-in scenarios (branch scenario) land:
 // 40 x 40 cells of 11.1 km, 24 depth layers to 1600 m, a seabed given by the current grid's fill
 // mask (a deep basin with a shelf in the south-west, a seamount and an island), a gyre current with
@@ -102,7 +102,7 @@ inline std::shared_ptr<Environment> make_synthetic_environment(const SyntheticOp
   return env;
 }
 
-// The synthetic map with a time axis (issue 11): `snapshots` snapshots `spacing_s` apart from
+// The synthetic map with a time axis (docs/evaluator.md#time-varying-currents): `snapshots` snapshots `spacing_s` apart from
 // `first_time_s`; at snapshot s every cell's current is the steady one turned by s * turn_rad and
 // scaled by 0.6 + 0.5 sin(s) (the strong jet and the seabed mask stay), each in its paper box.
 inline std::shared_ptr<Environment> make_time_varying_environment(const SyntheticOptions& o = {},

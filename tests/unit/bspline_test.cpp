@@ -1,4 +1,4 @@
-// The cubic B-spline value type and the facts of algorithms.md section 4 and section 10.6:
+// The cubic B-spline value type and the facts of docs/design/algorithms.md#sec-4 and section 10.6:
 // validation errors, the clamped uniform knots, end-point interpolation, partition of unity,
 // de Boor = Cox-de Boor, the straight first and last spans, convex hull containment, the
 // derivative-based bounds (speed, pitch, curvature) on known curves.
@@ -44,7 +44,7 @@ ExactVec3 cox_de_boor_point(const ExactSpline& spline, const mpq_class& u) {
 // ---- construction and validation -----------------------------------------------------------------
 
 TEST(BSpline, ClampedUniformKnotsForTenControlPointsAreSevenths) {
-  // algorithms.md section 4: U = [0,0,0,0, 1/7, ..., 6/7, 1,1,1,1]. The expected j / 7.0 is the
+  // docs/design/algorithms.md#sec-4: U = [0,0,0,0, 1/7, ..., 6/7, 1,1,1,1]. The expected j / 7.0 is the
   // round-to-nearest value whatever mode the test runs in (hostile-FP runs round upward).
   const FpEnvironmentGuard fixture_guard;
   const auto knots = clamped_uniform_knots(10).value();
@@ -176,7 +176,7 @@ TEST(BSpline, SelfGuardedOverloadsGiveTheSameBoxesAsTheGuardedOnes) {
             curvature_enclosure(guard, b.first_derivative, b.second_derivative));
 }
 
-// ---- facts of algorithms.md section 4 ------------------------------------------------------------
+// ---- facts of docs/design/algorithms.md#sec-4 ------------------------------------------------------------
 
 TEST(BSpline, EndPointsAreInterpolated) {
   const CubicBSpline spline = default_route();
@@ -238,7 +238,7 @@ TEST(BSpline, DeBoorEqualsCoxDeBoor) {
 }
 
 TEST(BSpline, FirstSpanIsStraightFromStartTowardsF1AndLastTowardsEnd) {
-  // algorithms.md section 4: on the first span C(u) = S + N_{3,3}(u) (F1 - S), reaching
+  // docs/design/algorithms.md#sec-4: on the first span C(u) = S + N_{3,3}(u) (F1 - S), reaching
   // S + (F1 - S)/6 at u = 1/7 (exactly 1/6 for exact sevenths; the double knot 1/7 moves it by
   // about 1e-17 relative).
   const CubicBSpline spline = default_route();
@@ -395,7 +395,7 @@ TEST(BSpline, ClampedEndsHaveZeroVelocityAndUnboundedCurvature) {
 }
 
 TEST(BSpline, PitchOfTheClampedEndSpansIsThatOfTheirStraightDirection) {
-  // The first span runs straight from S towards F1 and the last from F4 into E (algorithms.md
+  // The first span runs straight from S towards F1 and the last from F4 into E (docs/design/algorithms.md
   // section 4), so their pitch is that of F1 - S and E - F4, although C' vanishes at the ends.
   const CubicBSpline spline = default_route();
   const FpEnvironmentGuard guard;

@@ -420,7 +420,7 @@ TEST(EnvironmentFromData, UncertaintyOffGivesPointCurrentsOfOneSnapshotEvenInEnv
 }
 
 TEST(EnvironmentFromData, VaryingModeKeepsEverySnapshotEachEqualToIndexModeAtItsTime) {
-  // Issue 11: the time axis of the data becomes the grid's; snapshot t of the varying grid is, cell
+  // Time-varying currents (docs/evaluator.md#time-varying-currents): the time axis of the data becomes the grid's; snapshot t of the varying grid is, cell
   // for cell, the index-mode grid at time index t (the paper's box at that time).
   Scenario sc = file_scenario();
   sc.currents.time_mode = CurrentTimeMode::varying;

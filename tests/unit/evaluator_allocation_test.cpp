@@ -1,4 +1,4 @@
-// No heap allocation per evaluation after set-up (issue 8): a counting global operator new.
+// No heap allocation per evaluation after set-up (docs/evaluator.md#threads-and-allocation): a counting global operator new.
 #include <gtest/gtest.h>
 
 #include <atomic>

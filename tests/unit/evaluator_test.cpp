@@ -912,7 +912,7 @@ TEST(Evaluator, ArrivalWindowsGrowLegByLeg) {
   EXPECT_LE(legs.back().arrival_s.hi(), r.time_s.hi());
 }
 
-// ---- time-window lookup (issue 11) ----
+// ---- time-window lookup (docs/evaluator.md#time-varying-currents) ----
 
 CurrentGrid three_snapshot_grid() {
   CurrentGrid g;
@@ -955,7 +955,7 @@ TEST(CurrentWindow, HullCoversTheSnapshotsInForceAndUnwrapsDirections) {
   EXPECT_EQ(boundary.speed_mps.hi(), 0.625);
 }
 
-// ---- smoothness and turning (algorithms.md section 7) ----
+// ---- smoothness and turning (docs/design/algorithms.md#sec-7) ----
 
 TEST(Smoothness, HandCasesForP1AndPitchP2) {
   EvaluatorOptions o;

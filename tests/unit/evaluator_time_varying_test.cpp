@@ -1,4 +1,4 @@
-// Time-varying currents in the evaluator (issue 11; docs/evaluator.md "Time-varying currents").
+// Time-varying currents in the evaluator (docs/evaluator.md "Time-varying currents").
 #include <gtest/gtest.h>
 
 #include <cinttypes>
@@ -57,7 +57,7 @@ std::uint64_t result_hash(const std::shared_ptr<Environment>& env, const Evaluat
 }
 
 // Known answers recorded with the snapshot-only evaluator (commit d7e0b5b: the plain-double fast
-// paths of evaluator.md §10, before issue 11's time propagation was merged): with one snapshot the
+// paths of evaluator.md §10, before the time propagation of docs/evaluator.md#time-varying-currents was merged): with one snapshot the
 // time-varying evaluator must give bit-identical results. (Commit e0b6702, before the fast paths,
 // gave 0xff72316fdb9d2a0d / 0x49ee7101b4d28a4c: the fast ground-speed bound moves enclosures by
 // about 1e-14 relative, evaluator.md §10. Commit 55de2b2, before the grid stored its cells in

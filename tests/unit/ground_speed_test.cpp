@@ -1,4 +1,4 @@
-// Ground-speed extremes over a current box against a dense brute force (algorithms.md oracle
+// Ground-speed extremes over a current box against a dense brute force (docs/design/algorithms.md oracle
 // 10.7): m > V, direction arcs wrapping past +-pi, wide and full arcs, climbing and vertical legs.
 #include <gtest/gtest.h>
 

@@ -281,7 +281,7 @@ TEST(Optimiser, EncodingHookIsUsedByStrategiesThatAskForIt) {
 }
 
 TEST(Optimiser, MutationBlockMayEndRaggedButNotExceedTheDimension) {
-  // A route's control points (blocks of 3) plus its departure time (issue 11): 10 = 3 + 3 + 3 + 1.
+  // A route's control points (blocks of 3) plus its departure time (docs/evaluator.md#time-varying-currents): 10 = 3 + 3 + 3 + 1.
   const testing::IntervalZdtProblem problem(testing::ZdtKind::zdt1, 10);
   SboaStrategy sboa;
   OptimiserOptions o = quick();

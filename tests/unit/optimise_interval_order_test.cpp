@@ -1,4 +1,4 @@
-// Possibility degree (algorithms.md 10.1) and interval dominance (10.2).
+// Possibility degree (docs/design/algorithms.md#sec-10-1) and interval dominance (10.2).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -44,7 +44,7 @@ bool midpoint_pareto(const IntervalFitness& x, const IntervalFitness& y) {
 }
 
 TEST(PossibilityDegree, KnownValueAndClampToZeroAndOne) {
-  // [1,3] vs [2,6]: (6 - 1) / (2 + 4) = 5/6 (algorithms.md 2.1 formula).
+  // [1,3] vs [2,6]: (6 - 1) / (2 + 4) = 5/6 (docs/design/algorithms.md#sec-2-1 formula).
   EXPECT_DOUBLE_EQ(possibility_less_equal({1.0, 3.0}, {2.0, 6.0}), 5.0 / 6.0);
   EXPECT_EQ(possibility_less_equal({0.0, 1.0}, {2.0, 3.0}), 1.0);  // disjoint, A below B
   EXPECT_EQ(possibility_less_equal({2.0, 3.0}, {0.0, 1.0}), 0.0);

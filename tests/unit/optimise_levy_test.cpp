@@ -1,4 +1,4 @@
-// Levy flight by Mantegna's method (algorithms.md 10.4): sigma_u, the median of |Levy| and the
+// Levy flight by Mantegna's method (docs/design/algorithms.md#sec-10-4): sigma_u, the median of |Levy| and the
 // tail frequency against numerical integrals of the defining distribution, no NaN or infinity.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Non-dominated sorting, crowding, archive, leader and hypervolume on hand-made fronts
-// (algorithms.md 10.3).
+// (docs/design/algorithms.md#sec-10-3).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -154,7 +154,7 @@ TEST(Archive, IterativeTruncationKeepsExtremesAndRemovesTheMostCrowded) {
   for (const auto& m : archive.members()) f1.push_back(m.fitness.objectives[0].lo());
   EXPECT_EQ(f1.front(), 0.0);  // extremes survive
   EXPECT_EQ(f1.back(), 10.0);
-  // Removal order by the rules of algorithms.md 2.5: 5 (crowding 0.4, tied with 2.1: the later
+  // Removal order by the rules of docs/design/algorithms.md#sec-2-5: 5 (crowding 0.4, tied with 2.1: the later
   // member goes), 2.1 (0.4), 8 (all interior 0.8: the last), 4 (0.8, tied with 2: the later).
   EXPECT_EQ(f1, (std::vector<double>{0.0, 2.0, 6.0, 10.0}));
   EXPECT_EQ(archive.members().front().crowding, inf);

@@ -1,4 +1,4 @@
-// Monte Carlo robustness (algorithms.md 8.5): the sampler's statistics, truncation, the 100 %
+// Monte Carlo robustness (docs/design/algorithms.md#sec-8-5): the sampler's statistics, truncation, the 100 %
 // inside-the-enclosure property of truncated draws, thread-count independence, and the
 // deterministic limit.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// B-spline route model (algorithms.md section 4 and oracle 10.6).
+// B-spline route model (docs/design/algorithms.md#sec-4 and oracle 10.6).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -312,13 +312,13 @@ TEST(ScenarioValidation, WithoutUncertaintyZeroesEveryRadiusAndHalfWidth) {
   EXPECT_EQ(d.uncertainty.phi_mps, 0.0);
   EXPECT_EQ(d.uncertainty.theta_deg, 0.0);
   for (const HazardSpec& h : d.hazards) EXPECT_EQ(h.uncertainty_radius_m.value_or(-1.0), 0.0);
-  EXPECT_EQ(d.hazards.size(), sc->hazards.size());  // hazards stay, as points (Z26)
+  EXPECT_EQ(d.hazards.size(), sc->hazards.size());  // hazards stay, as points (docs/design/algorithms.md#z26)
 }
 
 }  // namespace
 }  // namespace auvplan
 
-// ---- departure time (issue 11) --------------------------------------------------------------------
+// ---- departure time (docs/evaluator.md#time-varying-currents) --------------------------------------
 
 #include "auvplan/environment/utc_time.hpp"
 

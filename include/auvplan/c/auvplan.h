@@ -1,4 +1,4 @@
-/* auvplan C API (issue 9; docs/safety-manual.md): load a scenario, evaluate a route, certify a
+/* auvplan C API (docs/safety-manual.md): load a scenario, evaluate a route, certify a
  * route over its whole continuous curve, read the results, free them. Plain C99.
  *
  * Conventions:

@@ -1,4 +1,4 @@
-// Certificate of a route over its entire continuous cubic B-spline (issue 9; method and proofs in
+// Certificate of a route over its entire continuous cubic B-spline (method and proofs in
 // docs/certification.md). Every span of the curve is enclosed by Bezier boxes (bspline_enclosure),
 // subdivided adaptively until each property is decided or the budget is spent.
 //

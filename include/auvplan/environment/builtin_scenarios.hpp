@@ -1,4 +1,4 @@
-// Built-in scenarios that need no data files: the paper's two settings (algorithms.md section 8.1)
+// Built-in scenarios that need no data files: the paper's two settings (docs/design/algorithms.md#sec-8-1)
 // on documented synthetic seabeds and layered current fields (docs/scenarios.md, "Built-in maps").
 #pragma once
 
@@ -36,7 +36,7 @@ double synthetic_seabed_elevation_m(std::string_view field, double xi, double et
 // Current at (xi, eta) and depth (m, positive down), given the local seabed elevation there.
 SyntheticCurrent synthetic_current(std::string_view field, double xi, double eta, double depth_m,
                                    double seabed_elevation_m);
-// The 24 depth levels (m, positive down) of the built-in current grids (algorithms.md 8.1).
+// The 24 depth levels (m, positive down) of the built-in current grids (docs/design/algorithms.md#sec-8-1).
 const std::vector<double>& builtin_depth_levels_m();
 
 }  // namespace auvplan

@@ -2,7 +2,7 @@
 // of possible currents (speed interval x direction interval) the evaluator plans against.
 //
 // Two ways (docs/data.md, "Current envelopes", states the rules precisely):
-//  (a) current_box_at_time: the paper's box around one chosen time (seed Eq. 1, algorithms.md
+//  (a) current_box_at_time: the paper's box around one chosen time (seed Eq. 1, docs/design/algorithms.md
 //      §5.2): speed |c| +- phi with the lower bound clamped at 0 (a speed is a magnitude: the clamp
 //      is the physical domain, not a loss of rigour, since no current has a negative speed), and
 //      direction atan2(north, east) +- theta.

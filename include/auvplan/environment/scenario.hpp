@@ -16,8 +16,8 @@
 namespace auvplan {
 
 // The paper's interval model of the current (phi on speed, theta on direction) and of the hazard
-// positions (a ball of hazard_radius_m). enabled = false is MOSBOA (algorithms.md section 3.5,
-// Z26): phi = theta = 0 and every hazard radius 0; hazards stay as points.
+// positions (a ball of hazard_radius_m). enabled = false is MOSBOA (docs/design/algorithms.md#sec-3-5,
+// docs/design/algorithms.md#z26): phi = theta = 0 and every hazard radius 0; hazards stay as points.
 struct UncertaintySpec {
   bool enabled = true;
   double phi_mps = 0.05;           // half-width of the current speed interval

@@ -1,7 +1,7 @@
 // CurrentModel: the evaluator's pre-processed view of a CurrentGrid (immutable, shared by threads).
 //
 // For every spatial cell it holds the current box the evaluator uses and the cosines and sines of
-// its direction bounds, enclosed once at set-up. Time (issue 11, docs/evaluator.md "Time-varying
+// its direction bounds, enclosed once at set-up. Time (docs/evaluator.md "Time-varying
 // currents"): the field is piecewise constant in time, snapshot s being in force on
 // [b_s, b_{s+1}) with b_s = (t_{s-1} + t_s) / 2 (nearest-snapshot rule; the first and last
 // snapshots persist before and after the data). A leg entered during the arrival window [t-, t+]

@@ -1,4 +1,4 @@
-// What one evaluation of a route returns (algorithms.md sections 5-7; docs/evaluator.md).
+// What one evaluation of a route returns (docs/design/algorithms.md sections 5-7; docs/evaluator.md).
 #pragma once
 
 #include <cstddef>

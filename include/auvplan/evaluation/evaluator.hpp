@@ -1,5 +1,5 @@
 // Evaluator: decision vector -> route -> proven objective intervals, constraints and smoothness
-// (algorithms.md sections 4-7; docs/evaluator.md).
+// (docs/design/algorithms.md sections 4-7; docs/evaluator.md).
 //
 // Thread safety: an Evaluator is immutable after create() and may be shared by any number of
 // threads; each thread evaluates with its own EvaluatorWorkspace (make_workspace()). After the
@@ -25,14 +25,14 @@
 namespace auvplan {
 
 enum class VerticalSmoothness : std::uint8_t {
-  pitch = 0,    // P2 = sum |pitch+ - pitch-|, pitch = atan2(dz, |d_h|) (algorithms.md Z17, default)
+  pitch = 0,    // P2 = sum |pitch+ - pitch-|, pitch = atan2(dz, |d_h|) (docs/design/algorithms.md#z17, default)
   literal = 1,  // P2 = sum |wrap(atan2(dy, dz)+ - atan2(dy, dz)-)| as printed in the seed
 };
 
 // What the vehicle's limits and the seabed margin are checked on (docs/evaluator.md, "Between the
 // samples").
 enum class BetweenSamples : std::uint8_t {
-  // The samples and the straight legs between them (algorithms.md sections 4-5: the paper's model;
+  // The samples and the straight legs between them (docs/design/algorithms.md sections 4-5: the paper's model;
   // the default, so that plans and the reproduction are the paper's). The continuous curve can pass
   // closer to the seabed and turn tighter between two samples (its certificate says so).
   sampled = 0,
@@ -46,7 +46,7 @@ enum class BetweenSamples : std::uint8_t {
 // What an evaluation is for. `search` gives what an optimiser needs to rank a candidate, and only
 // that: the objectives (time, danger), feasibility and the violations' kinds and legs are
 // bit-identical to `report`; the smoothness P1, P2, S is NaN (only the final choice among the
-// archive members needs it, algorithms.md 2.10: PathProblem::smoothness computes it on demand);
+// archive members needs it, docs/design/algorithms.md#sec-2-10: PathProblem::smoothness computes it on demand);
 // min_clearance_m is a proven but possibly wider enclosure, because a leg whose cheap node bound
 // already clears the margin keeps that bound instead of the kernel's exact walk (such a leg can
 // change neither feasibility nor the CV); and a leg proven short of the margin by a cheap bound
@@ -64,14 +64,14 @@ enum class EvaluationPurpose : std::uint8_t {
 
 struct EvaluatorOptions {
   BSplineRouteOptions route;
-  double clearance_margin_m = 0.0;        // required seabed clearance (algorithms.md 8.1: default 0)
+  double clearance_margin_m = 0.0;        // required seabed clearance (docs/design/algorithms.md#sec-8-1: default 0)
   double max_operating_depth_m = 6000.0;  // depth rating of the vehicle (6000 m class AUV)
   double min_depth_m = 0.0;               // minimum depth below the surface (0: may surface)
   double max_pitch_deg = 30.0;            // max climb/dive angle of a leg
   double min_turning_radius_m = 50.0;     // minimum turning radius (sampled curvature, polyline turns)
   BetweenSamples between_samples = BetweenSamples::sampled;
   VerticalSmoothness vertical_smoothness = VerticalSmoothness::pitch;
-  double w1 = 1.0;                        // S = w1 P1 + w2 P2 (algorithms.md section 7)
+  double w1 = 1.0;                        // S = w1 P1 + w2 P2 (docs/design/algorithms.md#sec-7)
   double w2 = 1.0;
   std::size_t max_recorded_violations = 32;
   // A search evaluation of an infeasible route leaves the objectives out (see EvaluationPurpose).
@@ -92,7 +92,7 @@ struct EvaluatorOptions {
   [[nodiscard]] Expected<void> validate() const;
 };
 
-// Per-leg record of the last evaluation (issue 11 propagates arrival windows through it).
+// Per-leg record of the last evaluation (time-varying currents propagate arrival windows through it, docs/evaluator.md#time-varying-currents).
 struct LegRecord {
   Interval arrival_s;    // [T-, T+] of the route up to the start of this leg, from the departure
   Interval time_s;       // this leg's navigation time interval

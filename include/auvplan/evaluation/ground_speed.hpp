@@ -1,4 +1,4 @@
-// Rigorous extremes of the ground speed along a leg over a current box (algorithms.md section 5.2,
+// Rigorous extremes of the ground speed along a leg over a current box (docs/design/algorithms.md#sec-5-2,
 // Lemmas 1 and 2), and the same computation in plain doubles for the benchmark twin.
 //
 // The box of one cell: magnitude m in [m-, m+] (m- >= 0) and direction alpha in [alpha-, alpha+]
@@ -15,7 +15,7 @@
 
 namespace auvplan {
 
-// Ground speeds at or below this count as "cannot pass" (algorithms.md section 5.2, eps_s).
+// Ground speeds at or below this count as "cannot pass" (docs/design/algorithms.md#sec-5-2, eps_s).
 inline constexpr double kMinimumGroundSpeed_mps = 1e-9;
 
 enum class DirectionArc : std::uint8_t {

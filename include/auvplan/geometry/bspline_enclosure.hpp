@@ -1,4 +1,4 @@
-// Rigorous enclosures of a cubic B-spline route (algorithms.md section 4) and of its first two
+// Rigorous enclosures of a cubic B-spline route (docs/design/algorithms.md#sec-4) and of its first two
 // derivatives: Bezier extraction of each span in interval arithmetic, span boxes from the convex
 // hull property, subdivision by interval de Casteljau, and length bounds. Implemented in
 // geometry/bspline_enclosure.cpp; the proofs and measured widths are in docs/numerics-bspline.md.
@@ -25,7 +25,7 @@ namespace auvplan {
 inline constexpr std::size_t kBSplineDegree = 3;
 inline constexpr std::size_t kMinBSplineControlPoints = kBSplineDegree + 1;
 
-// A clamped cubic B-spline C(u) = sum_i N_{i,3}(u) P_i (algorithms.md section 4), validated at
+// A clamped cubic B-spline C(u) = sum_i N_{i,3}(u) P_i (docs/design/algorithms.md#sec-4), validated at
 // construction: at least 4 control points, each finite with |x| <= 1e7 m; n + 5 knots (n + 1 control
 // points), finite, non-decreasing, the first 4 and the last 4 equal (end multiplicity exactly 4),
 // interior multiplicity at most 3. Immutable value type.
@@ -60,16 +60,16 @@ class CubicBSpline {
   std::vector<std::size_t> span_knots_;
 };
 
-// The clamped quasi-uniform knot vector for n + 1 control points (algorithms.md section 4):
+// The clamped quasi-uniform knot vector for n + 1 control points (docs/design/algorithms.md#sec-4):
 // 0 four times, j / (n - 2) for j = 1 .. n - 3 (each rounded to the nearest double), 1 four times.
 // For 10 control points: [0,0,0,0, 1/7, ..., 6/7, 1,1,1,1]. invalid_argument below 4 points.
 Expected<std::vector<double>> clamped_uniform_knots(std::size_t control_point_count);
 
-// The route's spline of algorithms.md section 4: control points S,S,S, free points..., E,E,E with
+// The route's spline of docs/design/algorithms.md#sec-4: control points S,S,S, free points..., E,E,E with
 // clamped_uniform_knots (10 control points for 4 free points). At least one free point.
 Expected<CubicBSpline> route_spline(const Vec3& start, const std::vector<Vec3>& free_points, const Vec3& end);
 
-// Plain double de Boor evaluation (algorithms.md section 4), u clamped into the domain (NaN gives
+// Plain double de Boor evaluation (docs/design/algorithms.md#sec-4), u clamped into the domain (NaN gives
 // NaN coordinates). Not an enclosure: for sampling, heuristics and as the baseline of benchmarks.
 Vec3 evaluate_plain(const CubicBSpline& spline, double u) noexcept;
 

@@ -29,7 +29,7 @@ Interval point_segment_distance(const Vec3& p, const Segment3& s) noexcept;
 
 // A hazard whose true position is anywhere in `ball`: encloses the set of possible distances
 // between the hazard and the segment, [max(0, rho - r), rho + r] with rho the centre-segment
-// distance (algorithms.md section 6). lo() bounds the closest approach from below, hi() bounds the
+// distance (docs/design/algorithms.md#sec-6). lo() bounds the closest approach from below, hi() bounds the
 // farthest from above.
 Interval segment_ball_distance_range(const FpEnvironmentGuard& guard, const Segment3& s, const Ball& ball) noexcept;
 Interval segment_ball_distance_range(const Segment3& s, const Ball& ball) noexcept;
@@ -42,7 +42,7 @@ Interval polyline_point_distance(const FpEnvironmentGuard& guard, std::span<cons
                                  const Vec3& p) noexcept;
 Interval polyline_point_distance(std::span<const Vec3> vertices, const Vec3& p) noexcept;
 // Encloses [max(0, rho_min - r), rho_min + r] with rho_min the distance from the ball's centre to
-// the polyline (algorithms.md section 6: the closest approach drives the danger H+ and H-).
+// the polyline (docs/design/algorithms.md#sec-6: the closest approach drives the danger H+ and H-).
 Interval polyline_ball_distance_range(const FpEnvironmentGuard& guard, std::span<const Vec3> vertices,
                                       const Ball& ball) noexcept;
 Interval polyline_ball_distance_range(std::span<const Vec3> vertices, const Ball& ball) noexcept;

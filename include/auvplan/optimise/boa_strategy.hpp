@@ -1,5 +1,5 @@
 // Bobcat Optimization Algorithm (Benmamoun et al. 2024) in the interval framework: IMOBOA
-// (algorithms.md 3.3). A reconstruction: the paper's text was not reachable (Z30).
+// (docs/design/algorithms.md#sec-3-3). A reconstruction: the paper's text was not reachable (docs/design/algorithms.md#z30).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
-// ExternalArchive: the bounded set of non-dominated solutions (algorithms.md 2.5, Z4) and the
-// leader drawn from it (2.6, Z5).
+// ExternalArchive: the bounded set of non-dominated solutions (docs/design/algorithms.md#sec-2-5, docs/design/algorithms.md#z4) and the
+// leader drawn from it (2.6, docs/design/algorithms.md#z5).
 #pragma once
 
 #include <cstddef>

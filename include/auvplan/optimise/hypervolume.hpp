@@ -1,5 +1,5 @@
 // Hypervolume of the worst-case front: the upper bounds of the objective intervals of the
-// feasible members, measured against a reference point (algorithms.md 2.11, Z11).
+// feasible members, measured against a reference point (docs/design/algorithms.md#sec-2-11, docs/design/algorithms.md#z11).
 #pragma once
 
 #include <span>

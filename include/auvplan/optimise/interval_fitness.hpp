@@ -1,4 +1,4 @@
-// IntervalFitness: what a problem's evaluation returns to the optimiser (algorithms.md section 2).
+// IntervalFitness: what a problem's evaluation returns to the optimiser (docs/design/algorithms.md#sec-2).
 //
 // k objective intervals (all minimised), a constraint violation CV >= 0, a feasibility flag and
 // optional reporting data. Fixed-capacity storage, so that an evaluation never allocates.
@@ -23,11 +23,11 @@ struct IntervalFitness {
   // Objective intervals [lo, hi], minimised; only the first objective_count entries are used.
   std::array<Interval, max_objectives> objectives{};
   std::size_t objective_count = 0;
-  // Constraint violation, 0 for a feasible point (Deb's constrained domination, algorithms.md 2.2).
+  // Constraint violation, 0 for a feasible point (Deb's constrained domination, docs/design/algorithms.md#sec-2-2).
   double constraint_violation = 0.0;
   // The authority on feasibility; a feasible point must have constraint_violation == 0.
   bool feasible = true;
-  // Smoothness cost S (lower = smoother, algorithms.md 2.10 / section 7); NaN when not provided.
+  // Smoothness cost S (lower = smoother, docs/design/algorithms.md#sec-2-10 / section 7); NaN when not provided.
   double smoothness = std::numeric_limits<double>::quiet_NaN();
   // Problem-defined reporting values (the path problem: length, P1, P2, ...); not used by the
   // optimiser, carried into the archive unchanged.

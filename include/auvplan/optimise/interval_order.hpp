@@ -1,5 +1,5 @@
-// The interval order of the optimiser: possibility degree (algorithms.md 2.1, decision Z1),
-// interval dominance (2.2, decision Z2) and Deb's constrained domination.
+// The interval order of the optimiser: possibility degree (docs/design/algorithms.md#sec-2-1, decision docs/design/algorithms.md#z1),
+// interval dominance (2.2, decision docs/design/algorithms.md#z2) and Deb's constrained domination.
 #pragma once
 
 #include <cfloat>
@@ -12,12 +12,12 @@
 
 namespace auvplan::optimise {
 
-// Relative tolerance of the degenerate possibility rule (Z1): two points a, b are "equal" when
+// Relative tolerance of the degenerate possibility rule (docs/design/algorithms.md#z1): two points a, b are "equal" when
 // |a - b| <= degenerate_tolerance * max(|a|, |b|).
 inline constexpr double degenerate_tolerance = 1e-12;
 
 // P(A <= B) = clamp((b+ - a-) / (w(A) + w(B)), 0, 1) (standard model; seed Eq. 14 with its label
-// corrected, Z1). Both points (w(A) + w(B) = 0): 1 if a < b - eps, 0 if a > b + eps, else 0.5.
+// corrected, docs/design/algorithms.md#z1). Both points (w(A) + w(B) = 0): 1 if a < b - eps, 0 if a > b + eps, else 0.5.
 double possibility_less_equal(const Interval& a, const Interval& b) noexcept;
 // P(A >= B) = P(B <= A).
 inline double possibility_greater_equal(const Interval& a, const Interval& b) noexcept {
@@ -25,7 +25,7 @@ inline double possibility_greater_equal(const Interval& a, const Interval& b) no
 }
 
 // Which side of 0.5 P(A <= B) lies on, decided exactly. For non-degenerate pairs,
-// P(A <= B) > 0.5 <=> mid(A) < mid(B) (algorithms.md 2.1 property 3); the sign of
+// P(A <= B) > 0.5 <=> mid(A) < mid(B) (docs/design/algorithms.md#sec-2-1 property 3); the sign of
 // (a- + a+) - (b- + b+) is computed without rounding error (an error-free expansion), so ties of
 // the midpoints are recognised exactly, which the rounded quotient cannot promise.
 enum class PossibilityPreference : std::int8_t {
@@ -55,7 +55,7 @@ inline PossibilityPreference possibility_preference(const Interval& a, const Int
 }
 
 enum class DominanceRule : std::uint8_t {
-  // Default (Z2): for all k P(f_k(x) <= f_k(y)) >= 0.5 and for some k > 0.5; equals Pareto
+  // Default (docs/design/algorithms.md#z2): for all k P(f_k(x) <= f_k(y)) >= 0.5 and for some k > 0.5; equals Pareto
   // dominance of the midpoint vectors.
   pareto_possibility = 0,
   // The seed's literal Eq. 15: P(f_k(x) <= f_k(y)) > 0.5 for every k (strict in all objectives).

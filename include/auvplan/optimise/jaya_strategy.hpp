@@ -1,4 +1,4 @@
-// JAYA (Rao 2016) in the interval framework: IMOJAYA (algorithms.md 3.2).
+// JAYA (Rao 2016) in the interval framework: IMOJAYA (docs/design/algorithms.md#sec-3-2).
 #pragma once
 
 #include <string>

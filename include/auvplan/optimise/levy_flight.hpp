@@ -1,4 +1,4 @@
-// Levy flight by Mantegna's algorithm (algorithms.md 1.4; Mantegna, Phys. Rev. E 49, 4677, 1994).
+// Levy flight by Mantegna's algorithm (docs/design/algorithms.md#sec-1-4; Mantegna, Phys. Rev. E 49, 4677, 1994).
 #pragma once
 
 #include <span>

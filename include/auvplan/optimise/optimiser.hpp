@@ -1,5 +1,5 @@
 // optimise(): one run of a strategy on a problem inside the interval multi-objective framework
-// (algorithms.md 2.11): population, parallel evaluation, acceptance, archive, mutation, budget,
+// (docs/design/algorithms.md#sec-2-11): population, parallel evaluation, acceptance, archive, mutation, budget,
 // progress, final choice by smoothness.
 #pragma once
 

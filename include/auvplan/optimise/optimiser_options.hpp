@@ -1,5 +1,5 @@
 // OptimiserOptions: the framework's settings, plain structs with documented defaults
-// (docs/optimiser.md lists every decision with its Z-number of algorithms.md section 9).
+// (docs/optimiser.md lists every decision with its Z-number of docs/design/algorithms.md#sec-9).
 #pragma once
 
 #include <cstddef>
@@ -14,7 +14,7 @@
 namespace auvplan::optimise {
 
 enum class CrowdingRule : std::uint8_t {
-  midpoint = 0,  // NSGA-II crowding on interval midpoints, width tie-break (Z3, algorithms.md 2.4)
+  midpoint = 0,  // NSGA-II crowding on interval midpoints, width tie-break (docs/design/algorithms.md#z3, docs/design/algorithms.md#sec-2-4)
   bounds = 1,    // NSGA-II crowding on the 2k coordinates (lo_k, hi_k) of every objective
 };
 
@@ -26,7 +26,7 @@ enum class LeaderRule : std::uint8_t {
 enum class UpdateMode : std::uint8_t {
   // All candidates of a phase are generated from the population as it stood at the start of the
   // phase, evaluated in parallel, then accepted in index order (default; see docs/optimiser.md
-  // "determinism" for why this replaces SBOA's in-place update, algorithms.md 1.1).
+  // "determinism" for why this replaces SBOA's in-place update, docs/design/algorithms.md#sec-1-1).
   synchronous = 0,
   // The original in-place update: bird i sees birds < i already moved in this phase. Evaluations
   // are one at a time, so extra threads give no speed-up; results are still deterministic.
@@ -34,11 +34,11 @@ enum class UpdateMode : std::uint8_t {
 };
 
 enum class DecisionFrame : std::uint8_t {
-  // Strategies move in coordinates z = x - lb, whose lower bound is 0 in every axis (Z32, 2.12);
+  // Strategies move in coordinates z = x - lb, whose lower bound is 0 in every axis (docs/design/algorithms.md#z32, 2.12);
   // SBOA's multiplicative moves then do not depend on where the problem put its origin.
   lower_bound_origin = 0,
   // Strategies move in the problem's own coordinates (for test functions whose optimum is at the
-  // origin, such as the sphere of algorithms.md 10.5).
+  // origin, such as the sphere of docs/design/algorithms.md#sec-10-5).
   native = 1,
 };
 
@@ -51,19 +51,19 @@ struct Budget {
 };
 
 struct MutationOptions {
-  bool enabled = true;            // single-point Gaussian mutation (seed Eq. 18, Z10, 2.9)
+  bool enabled = true;            // single-point Gaussian mutation (seed Eq. 18, docs/design/algorithms.md#z10, 2.9)
   double probability = 0.2;       // p_mut per disadvantaged member (CV > 0 or rank > 1)
   double sigma_fraction = 0.1;    // sigma_k = sigma_fraction * (ub_k - lb_k), mu = 0
   std::size_t block_size = 1;     // coordinates moved together (3 = one control point of a path);
                                   // a last, shorter block takes the rest of the dimension
   // Also count as disadvantaged a member whose position repeats an earlier member's (our
-  // extension of Z10: a population of clones is entirely in the first front and would otherwise
+  // extension of docs/design/algorithms.md#z10: a population of clones is entirely in the first front and would otherwise
   // never be mutated again; seen with WOA on ZDT2, see docs/optimiser.md).
   bool mutate_clones = true;
 };
 
 // Optional early stop on the worst-case hypervolume (the seed's "< 0.01 % in 50 generations",
-// Z11): stop when HV(t) <= HV(t - window) * (1 + min_relative_improvement). Off by default (Z11:
+// docs/design/algorithms.md#z11): stop when HV(t) <= HV(t - window) * (1 + min_relative_improvement). Off by default (docs/design/algorithms.md#z11:
 // always run T iterations).
 struct EarlyStopOptions {
   bool enabled = false;
@@ -76,12 +76,12 @@ struct OptimiserOptions {
   std::size_t population_size = 30;     // N (seed: 30 for every algorithm)
   Budget budget{};
   std::size_t threads = 1;              // evaluation threads (results identical for any number)
-  std::size_t archive_capacity = 7;     // A_max (Z4: every table of the seed lists 7 paths)
-  DominanceRule dominance = DominanceRule::pareto_possibility;  // Z2
-  CrowdingRule crowding = CrowdingRule::midpoint;               // Z3
-  LeaderRule leader = LeaderRule::per_individual;               // Z5
+  std::size_t archive_capacity = 7;     // A_max (docs/design/algorithms.md#z4: every table of the seed lists 7 paths)
+  DominanceRule dominance = DominanceRule::pareto_possibility;  // docs/design/algorithms.md#z2
+  CrowdingRule crowding = CrowdingRule::midpoint;               // docs/design/algorithms.md#z3
+  LeaderRule leader = LeaderRule::per_individual;               // docs/design/algorithms.md#z5
   UpdateMode update = UpdateMode::synchronous;
-  DecisionFrame frame = DecisionFrame::lower_bound_origin;      // Z32
+  DecisionFrame frame = DecisionFrame::lower_bound_origin;      // docs/design/algorithms.md#z32
   MutationOptions mutation{};
   EarlyStopOptions early_stop{};
   // Reference point of the worst-case hypervolume (one value per objective, compared with the
@@ -89,7 +89,7 @@ struct OptimiserOptions {
   // too, the hypervolume is reported as NaN.
   std::vector<double> hypervolume_reference{};
   // Archive duplicates: same decision vector, or every objective bound equal within this relative
-  // tolerance (algorithms.md 2.5).
+  // tolerance (docs/design/algorithms.md#sec-2-5).
   double duplicate_tolerance = 1e-12;
   bool record_history = true;           // one ConvergenceRecord per iteration
 

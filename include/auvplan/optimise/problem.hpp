@@ -26,7 +26,7 @@ class EvaluationWorkspace {
 };
 
 // An optional transform between the coordinates a strategy moves in ("encoded", e.g. the spherical
-// leg encoding of IMOSSWO, algorithms.md 3.4) and the problem's decision vector. The path layer
+// leg encoding of IMOSSWO, docs/design/algorithms.md#sec-3-4) and the problem's decision vector. The path layer
 // supplies one; generic problems have none. decode() must be thread-safe (const, no shared state).
 class DecisionEncoding {
  public:
@@ -61,7 +61,7 @@ class Problem {
   [[nodiscard]] virtual Expected<IntervalFitness> evaluate(std::span<const double> decision,
                                                            EvaluationWorkspace& workspace) const = 0;
 
-  // Smoothness score for the final choice (algorithms.md 2.10; lower = smoother). The default
+  // Smoothness score for the final choice (docs/design/algorithms.md#sec-2-10; lower = smoother). The default
   // returns fitness.smoothness (NaN when the problem reports none).
   [[nodiscard]] virtual double smoothness(std::span<const double> decision, const IntervalFitness& fitness) const {
     static_cast<void>(decision);
@@ -71,7 +71,7 @@ class Problem {
   // Optional encoding for strategies that move in other coordinates (IMOSSWO); nullptr = none.
   [[nodiscard]] virtual const DecisionEncoding* encoding() const noexcept { return nullptr; }
 
-  // Optional initial point of individual `index` (e.g. the line-seeded start of decision Z13).
+  // Optional initial point of individual `index` (e.g. the line-seeded start of decision docs/design/algorithms.md#z13).
   // Return false to let the optimiser draw it uniformly in the bounds.
   virtual bool initial_decision(std::size_t index, RandomStream& rng, std::span<double> decision) const {
     static_cast<void>(index);

@@ -1,4 +1,4 @@
-// Interval non-dominated sorting (algorithms.md 2.3), crowding distance for intervals (2.4, Z3)
+// Interval non-dominated sorting (docs/design/algorithms.md#sec-2-3), crowding distance for intervals (2.4, docs/design/algorithms.md#z3)
 // and the crowded comparison (2.8).
 #pragma once
 
@@ -19,7 +19,7 @@ namespace auvplan::optimise {
 std::vector<std::vector<std::size_t>> non_dominated_fronts(std::span<const IntervalFitness> fitness,
                                                            DominanceRule rule, std::vector<std::size_t>& rank_out);
 
-// Crowding distance of the members of one front (NSGA-II formula, algorithms.md 2.4):
+// Crowding distance of the members of one front (NSGA-II formula, docs/design/algorithms.md#sec-2-4):
 // `crowding_out[m]` and `width_out[m]` belong to member `front[m]`. Extremes get +infinity. The
 // width is the normalised total width sum_k w(f_k) / range_k (range_k = spread of the midpoints,
 // or 1 when the spread is 0), the tie-break that prefers less uncertain members. Sorting ties are
@@ -41,7 +41,7 @@ void rank_population(std::span<const IntervalFitness> fitness, DominanceRule rul
 // a ranking, enough for the archive update and for choosing whom to mutate.
 void first_front(std::span<const IntervalFitness> fitness, DominanceRule rule, std::vector<std::size_t>& front_out);
 
-// Crowded comparison a <_c b (algorithms.md 2.8): "a is fitter than b". Order: smaller CV (an
+// Crowded comparison a <_c b (docs/design/algorithms.md#sec-2-8): "a is fitter than b". Order: smaller CV (an
 // infeasible point counts as worse than any feasible one), smaller rank, larger crowding, smaller
 // width, smaller index.
 bool crowded_fitter(const PopulationRanking& ranking, std::span<const IntervalFitness> fitness, std::size_t a,

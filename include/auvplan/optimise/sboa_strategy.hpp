@@ -1,4 +1,4 @@
-// SBOA (Fu et al. 2024) in the interval framework: IMOSBOA (algorithms.md 1 and 2.11) and, with
+// SBOA (Fu et al. 2024) in the interval framework: IMOSBOA (docs/design/algorithms.md#sec-1 and 2.11) and, with
 // the problem's uncertainty switched off, MOSBOA (3.5).
 #pragma once
 
@@ -13,19 +13,19 @@
 namespace auvplan::optimise {
 
 enum class SboaStageBoundaries : std::uint8_t {
-  seed = 0,  // stage 1 if t <= T/3, stage 2 if T/3 < t <= 2T/3, else 3 (Z7, the seed's 1-200/201-400/401-600)
+  seed = 0,  // stage 1 if t <= T/3, stage 2 if T/3 < t <= 2T/3, else 3 (docs/design/algorithms.md#z7, the seed's 1-200/201-400/401-600)
   code = 1,  // the authors' code: stage 1 if t < T/3, stage 2 if T/3 < t < 2T/3, else 3
 };
 enum class SboaStage2Factor : std::uint8_t {
-  exp_tau_pow4 = 0,  // exp((t/T)^4) as in the original code (Z6)
+  exp_tau_pow4 = 0,  // exp((t/T)^4) as in the original code (docs/design/algorithms.md#z6)
   exp_4tau = 1,      // the other reading of the flattened "exp(t/T) 4": exp(4 t/T)
 };
 enum class SboaRandomArray : std::uint8_t {
-  uniform = 0,  // U(0,1)^D as in the authors' code (Z8)
+  uniform = 0,  // U(0,1)^D as in the authors' code (docs/design/algorithms.md#z8)
   normal = 1,   // N(0,1)^D as the seed's text reads
 };
 enum class SboaEscapeDraw : std::uint8_t {
-  per_iteration = 0,  // r and X_rand drawn once per iteration (authors' code, Z8)
+  per_iteration = 0,  // r and X_rand drawn once per iteration (authors' code, docs/design/algorithms.md#z8)
   per_bird = 1,       // drawn for every bird (one reading of the seed)
 };
 
@@ -42,7 +42,7 @@ struct SboaOptions {
 class SboaStrategy final : public Strategy {
  public:
   // name: "sboa" (IMOSBOA) or "mosboa" (the same moves; the problem must be configured with zero
-  // uncertainty: phi = theta = 0 and hazard radius 0, algorithms.md 3.5, Z26).
+  // uncertainty: phi = theta = 0 and hazard radius 0, docs/design/algorithms.md#sec-3-5, docs/design/algorithms.md#z26).
   explicit SboaStrategy(SboaOptions options = {}, std::string_view name = "sboa");
 
   [[nodiscard]] std::string_view name() const noexcept override { return name_; }

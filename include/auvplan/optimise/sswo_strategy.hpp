@@ -1,6 +1,6 @@
 // Spider Wasp Optimizer (Abdel-Basset et al. 2023) in the interval framework: IMOSSWO
-// (algorithms.md 3.4). SWO's rules follow the authors' SWO.m; the spherical encoding of the
-// seed's SSWO is our reconstruction (Z30) and is supplied by the problem as a DecisionEncoding.
+// (docs/design/algorithms.md#sec-3-4). SWO's rules follow the authors' SWO.m; the spherical encoding of the
+// seed's SSWO is our reconstruction (docs/design/algorithms.md#z30) and is supplied by the problem as a DecisionEncoding.
 #pragma once
 
 #include <cstddef>

@@ -1,5 +1,5 @@
 // Strategy: the move operators of one metaheuristic (SBOA, WOA, JAYA, BOA, SSWO, or a user's own),
-// plugged into the shared interval framework (algorithms.md section 3: archive, leader, sorting,
+// plugged into the shared interval framework (docs/design/algorithms.md#sec-3: archive, leader, sorting,
 // acceptance and mutation are the framework's; only the moves and the acceptance kind differ).
 //
 // To add a strategy: derive from Strategy, say how many phases an iteration has and which
@@ -34,7 +34,7 @@ enum class BoundRepair : std::uint8_t {
 
 // What a strategy sees while it proposes candidates: the population as it stood at the start of
 // the phase (synchronous update), its ranking, the archive and the leader. All coordinates are in
-// the strategies' frame (lower bound 0 by default, Z32) and, if used, the problem's encoding.
+// the strategies' frame (lower bound 0 by default, docs/design/algorithms.md#z32) and, if used, the problem's encoding.
 class PhaseContext {
  public:
   struct View {

@@ -1,4 +1,4 @@
-// WOA (Mirjalili & Lewis 2016) in the interval framework: IMOWOA (algorithms.md 3.1).
+// WOA (Mirjalili & Lewis 2016) in the interval framework: IMOWOA (docs/design/algorithms.md#sec-3-1).
 #pragma once
 
 #include <string>

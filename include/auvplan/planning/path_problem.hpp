@@ -1,6 +1,6 @@
 // PathProblem: the AUV route problem as the optimiser sees it (optimise::Problem): decision vector
 // in the D-frame -> Evaluator -> two interval objectives (navigation time, danger), constraint
-// violation and smoothness (algorithms.md sections 2 and 4-7).
+// violation and smoothness (docs/design/algorithms.md sections 2 and 4-7).
 #pragma once
 
 #include <cstddef>
@@ -25,7 +25,7 @@ enum class PathReport : std::size_t {
   time_hi_is_infinite = 6,  // 1 when some realisation cannot pass (the objective is capped, see below)
 };
 
-// IMOSSWO's spherical leg encoding (algorithms.md 3.4, our reconstruction): one (rho, elevation,
+// IMOSSWO's spherical leg encoding (docs/design/algorithms.md#sec-3-4, our reconstruction): one (rho, elevation,
 // azimuth) triple per leg S -> F1 -> ... -> Fn, with rho in [0, |E - S|], elevation in
 // [-el_max, el_max], azimuth within +-90 degrees of the azimuth of E - S. Decoded points are
 // clamped to the region box. A departure offset (departure window > 0) is passed through unchanged

@@ -19,7 +19,7 @@ namespace auvplan {
 
 struct PlanRequest {
   // "sboa" (IMOSBOA, the default), "woa", "jaya", "boa", "sswo", or "mosboa" (SBOA on the scenario
-  // with its uncertainty switched off, algorithms.md 3.5).
+  // with its uncertainty switched off, docs/design/algorithms.md#sec-3-5).
   std::string strategy = "sboa";
   optimise::OptimiserOptions optimiser{};
 };

@@ -2,7 +2,7 @@
 //
 // Why not <random>: the standard distributions are implementation-defined (libstdc++ and libc++
 // give different numbers for the same seed), and results must be bit-identical on every platform
-// and thread count (design.md section 4). The generator is xoshiro256** (Blackman & Vigna 2018)
+// and thread count (docs/design/conventions.md#determinism). The generator is xoshiro256** (Blackman & Vigna 2018)
 // seeded through SplitMix64; streams are derived from (seed, a, b, c) by hashing, so that each
 // (iteration, individual) pair has its own stream independent of scheduling.
 #pragma once

@@ -1,9 +1,9 @@
-// Monte Carlo robustness of planned routes (algorithms.md 8.5, paper Tables 5-7; docs/reproduction.md).
+// Monte Carlo robustness of planned routes (docs/design/algorithms.md#sec-8-5, paper Tables 5-7; docs/reproduction.md).
 //
 // A route is flown through M random realisations of the uncertainty and evaluated plainly in each
 // (the seed's "set the uncertainty as 0"): per cell, magnitude m = max(0, c_v + N(0, (phi/3)^2)) and
-// direction alpha = c_d + N(0, (theta/3)^2) about the cell's nominal current (3-sigma rule, Z18);
-// per hazard, D = O + N(0, (r/3)^2 I3). Defaults: per-cell independent, untruncated draws (Z19);
+// direction alpha = c_d + N(0, (theta/3)^2) about the cell's nominal current (3-sigma rule, docs/design/algorithms.md#z18);
+// per hazard, D = O + N(0, (r/3)^2 I3). Defaults: per-cell independent, untruncated draws (docs/design/algorithms.md#z19);
 // options: truncation to the box / ball (then every realisation lies inside the planned
 // uncertainty when phi, theta, r are the planned ones), one draw for the whole field.
 //
@@ -31,7 +31,7 @@
 namespace auvplan::robustness {
 
 enum class FieldDraw : std::uint8_t {
-  per_cell = 0,  // every cell its own perturbation (Z19: the only choice matching Table 5's variances)
+  per_cell = 0,  // every cell its own perturbation (docs/design/algorithms.md#z19: the only choice matching Table 5's variances)
   global = 1,    // one perturbation of magnitude and direction shared by every cell of a realisation
 };
 
@@ -103,7 +103,7 @@ struct RouteRobustness {
   std::size_t passable = 0;        // realisations with a finite time
   std::size_t impassable = 0;      // some leg cannot be flown (T = inf)
   std::size_t danger_one = 0;      // danger reaches 1 (a hazard within l_min), passable or not
-  std::size_t infeasible = 0;      // impassable or danger 1 (Z20), each realisation counted once
+  std::size_t infeasible = 0;      // impassable or danger 1 (docs/design/algorithms.md#z20), each realisation counted once
   // Over the passable realisations (NaN when there are none); population variance (divide by count).
   double time_min_s = 0.0, time_max_s = 0.0, time_mean_s = 0.0, time_variance_s2 = 0.0;
   // Over all realisations (danger is defined even where the route is impassable).

@@ -1,4 +1,4 @@
-// The experiments of the paper's Section 5 (algorithms.md 8.2-8.6), regenerated on our built-in
+// The experiments of the paper's Section 5 (docs/design/algorithms.md 8.2-8.6), regenerated on our built-in
 // synthetic maps: Table 1 (IMOSBOA archive, Map 1), Tables 2-3 (five interval strategies, Maps 1
 // and 2), Table 4 (MOSBOA archive), Tables 5-6 (Monte Carlo robustness of both archives), Table 7
 // (infeasible frequency of both chosen routes over theta x phi, mode plan_once), each over several
@@ -37,7 +37,7 @@ struct PaperExperimentOptions {
     double theta_deg = 0.0, phi_mps = 0.0, hazard_radius_m = 0.0;
   };
   std::vector<StressLevel> stress_levels;
-  // Table 7 mode replan (algorithms.md 8.6, Z22) in addition to plan_once: IMOSBOA re-planned at
+  // Table 7 mode replan (docs/design/algorithms.md#sec-8-6, docs/design/algorithms.md#z22) in addition to plan_once: IMOSBOA re-planned at
   // every (theta, phi) of the grid and tested there (MOSBOA's plan does not depend on them).
   bool table7_replan = false;
   std::string mode_label = "full";  // recorded in the outputs ("full" or "quick")

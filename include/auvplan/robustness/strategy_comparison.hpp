@@ -1,5 +1,5 @@
 // `auvplan compare SCENARIO`: the five interval strategies on one scenario over several seeds, with
-// the Monte Carlo robustness of each chosen route (algorithms.md 8.3, 8.5).
+// the Monte Carlo robustness of each chosen route (docs/design/algorithms.md#sec-8-3, 8.5).
 #pragma once
 
 #include <cstddef>

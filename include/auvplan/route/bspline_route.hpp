@@ -1,4 +1,4 @@
-// BSplineRoute: the route model of algorithms.md section 4, a clamped ("quasi-uniform") cubic
+// BSplineRoute: the route model of docs/design/algorithms.md#sec-4, a clamped ("quasi-uniform") cubic
 // B-spline whose control polygon is (S, S, S, F1..Fn, E, E, E), sampled at uniform parameters into
 // the polyline the evaluator works on (seed Eq. 5-6).
 //
@@ -19,7 +19,7 @@ namespace auvplan {
 
 struct BSplineRouteOptions {
   std::size_t free_points = 4;  // free control points F1..Fn (the decision vector has 3n entries)
-  std::size_t samples = 100;    // n_s sample points at u_i = i / (n_s - 1) (algorithms.md Z14)
+  std::size_t samples = 100;    // n_s sample points at u_i = i / (n_s - 1) (docs/design/algorithms.md#z14)
   // Checks free_points >= 1 and 2 <= samples <= 100000.
   [[nodiscard]] Expected<void> validate() const;
 };
@@ -58,7 +58,7 @@ class BSplineRoute {
   [[nodiscard]] std::span<const double> interior_knots() const noexcept { return interior_knots_; }
   void sample_interior_knots(std::span<const Vec3> control, std::span<Vec3> points, std::span<Vec3> first) const noexcept;
 
-  // C(u) for any u in [0, 1] by de Boor's algorithm (algorithms.md section 4); u = 1 gives E.
+  // C(u) for any u in [0, 1] by de Boor's algorithm (docs/design/algorithms.md#sec-4); u = 1 gives E.
   [[nodiscard]] Vec3 evaluate(std::span<const Vec3> control, double u) const noexcept;
   // N_{i,3}(u) by the Cox-de Boor recursion (0/0 := 0), for tests of the tabulated basis.
   [[nodiscard]] double basis(std::size_t i, double u) const noexcept;
@@ -82,7 +82,7 @@ class BSplineRoute {
   std::vector<SampleBasis> knot_basis_;
 };
 
-// The optimiser's decision frame (algorithms.md section 2.12, decision Z32): every coordinate has
+// The optimiser's decision frame (docs/design/algorithms.md#sec-2-12, decision docs/design/algorithms.md#z32): every coordinate has
 // lower bound 0. Decision coordinate d maps to the local point region.min + d, so the bounds are
 // [0, max - min] per axis. The route evaluated is the one through the mapped (rounded) local points.
 class DecisionFrame {

@@ -1,5 +1,5 @@
 // Runs the jobs of a sweep (docs/sweep.md): plan one scenario with one strategy and seed, then fly
-// the chosen route through the Monte Carlo realisations of every test level (algorithms.md 8.5,
+// the chosen route through the Monte Carlo realisations of every test level (docs/design/algorithms.md#sec-8-5,
 // 8.6). The result of a job is a JSON text that depends only on the job (never on the thread count,
 // on the process or rank that ran it, or on the jobs run before it in the same process).
 #pragma once

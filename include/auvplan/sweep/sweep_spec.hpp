@@ -4,7 +4,7 @@
 // Jobs are the cartesian product scenarios x planning uncertainty levels x strategies x seeds, in
 // that row-major order; job i is the same job whoever runs it, so a sweep's results do not depend
 // on how many ranks ran it or in which order the jobs finished. Each job plans once and tests the
-// chosen route at every Monte Carlo level (the paper's Table 7 protocol, algorithms.md 8.6).
+// chosen route at every Monte Carlo level (the paper's Table 7 protocol, docs/design/algorithms.md#sec-8-6).
 #pragma once
 
 #include <cstddef>
