@@ -111,8 +111,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   {
-    // The general walk for every leg gives bit for bit the same report (docs/evaluator.md §10,
-    // session 6: the ordered-leg fast path).
+    // The general walk for every leg gives bit for bit the same report (docs/evaluator.md#ordered-leg-walk,
+    // the ordered-leg fast path).
     static auto general_workspace = evaluators().general.make_workspace();
     const EvaluationResult& g = [&]() -> const EvaluationResult& {
       const fuzzing::HostileFpScope hostile(fuzzing::last_byte(data, size));

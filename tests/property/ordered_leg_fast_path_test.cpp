@@ -1,6 +1,6 @@
 // The evaluator bounds a leg whose cell crossings can all be ordered (a field fixed in time, no end
 // point on an interior edge) cell by cell, without the general walk's queue (docs/evaluator.md
-// section 10, session 6). Property: over random routes on the synthetic map (its jet faster than
+// section 10, "Ordered-leg walk"). Property: over random routes on the synthetic map (its jet faster than
 // the vehicle: impassable pieces; cells under the fill-mask seabed: invalid ones), the same map
 // with a clearance margin and tight limits, its time-varying twin (the boxes hulled over the
 // snapshots a leg can meet, the walk repeated as the span widens) and the built-in Map 1, an

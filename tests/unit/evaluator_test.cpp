@@ -133,7 +133,7 @@ TEST(Evaluator, DeterministicLimitCollapsesToTheNominalTimeAndDanger) {
 
 // A route whose first legs leave the current grid contributes nothing to T- there; the outward
 // rounding of the running sum must not take T- (or an arrival window's lower end) below zero. The
-// evaluator fuzz harness found T- = -2.2e-306 on such a route (session 6): a hundred round_down
+// evaluator fuzz harness found T- = -2.2e-306 on such a route: a hundred round_down
 // steps of 0 + 0, each DBL_MIN lower. Decisions 5 % outside the decision box on one axis, as the
 // harness draws them, for every free point, then only for the first; on Map 1 (whose current grid
 // ends at the region's edges, like the harness's) and on the synthetic map.
@@ -170,7 +170,7 @@ TEST(Evaluator, TimeLowerBoundsStayNonNegativeWhenLegsLeaveTheCurrentGrid) {
 
 // A route a few subnormals long at the region's corner: each leg's length is far below DBL_MIN,
 // so every piece's T- term rounds down from a subnormal to below zero; each leg's T- must still be
-// at least zero (session 6).
+// at least zero.
 TEST(Evaluator, TimeLowerBoundsStayNonNegativeOnLegsShorterThanTheSmallestNormalDouble) {
   auto env = testing::make_synthetic_environment();
   env->start = {0.0, 0.0, -50.0};

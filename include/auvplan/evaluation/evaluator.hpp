@@ -79,7 +79,7 @@ struct EvaluatorOptions {
   bool search_skips_infeasible_objectives = true;
   // A leg whose cell crossings can all be ordered (and no end point on an interior edge) is bounded
   // cell by cell as the walk reaches it, without the general walk's queue (docs/evaluator.md
-  // section 10, session 6): bit for bit the same result. false: every leg takes the general walk
+  // section 10, "Ordered-leg walk"): bit for bit the same result. false: every leg takes the general walk
   // (tests compare the two).
   bool ordered_leg_fast_path = true;
   // Departure time, seconds since 1970-01-01T00:00:00Z (docs/evaluator.md "Departure time").
