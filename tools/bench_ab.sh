@@ -1,7 +1,7 @@
 #!/bin/bash
 # Interleaved before/after runs of a Google Benchmark program, for a machine whose speed drifts
 # between minutes: every benchmark matching FILTER runs ROUNDS times per binary, alternating the
-# binaries, and the minimum and every round's CPU time are printed (docs/performance.md §0b).
+# binaries, and the minimum and every round's CPU time are printed (docs/performance.md#interleaved-runs).
 #
 #   tools/bench_ab.sh ROUNDS FILTER BINARY...
 #   tools/bench_ab.sh 5 'RigorousEvaluation/(5|0)/1$' /tmp/bench_before build/bench/bench_evaluator_bench

@@ -248,7 +248,7 @@ inline PairedGroundSpeeds paired_ground_speeds(double m_end, double c_up, double
 // calls ground_speed_bounds.
 // Always inlined: g++ kept one out-of-line copy called once per cell of the evaluator's leg walks;
 // inlined there, the call and its spills go and each search or report evaluation is 2-4 % faster
-// (docs/performance.md §0f). Inlining changes no operation, so no result.
+// (docs/evaluator.md#what-made-it-fast). Inlining changes no operation, so no result.
 __attribute__((always_inline)) inline GroundSpeedBounds ground_speed_bounds_fast_first(
     const LegFrame& leg, const CurrentBoxTrig& box, double auv_speed_mps, double v_sq) noexcept {
   const double V = auv_speed_mps;
