@@ -9,7 +9,7 @@
 // objectives (an infeasible one's left out: docs/evaluator.md section 5); a twin evaluator whose
 // legs all take the general walk gives the same report bit for bit; and for one realisation
 // sampled from the input (alternately uniform and extreme),
-// the realised time and danger lie inside the reported intervals (the rigour contract, design.md
+// the realised time and danger lie inside the reported intervals (the rigour contract, docs/design/conventions.md
 // section 3; tolerances as tests/support/evaluator_enclosure.hpp: the plain-double oracle's own
 // rounding). A third evaluator checks the curve between the samples (EvaluatorOptions::
 // between_samples = curve): its search gives its report's verdict, it is stricter (a route feasible
@@ -111,8 +111,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   {
-    // The general walk for every leg gives bit for bit the same report (docs/evaluator.md §10,
-    // session 6: the ordered-leg fast path).
+    // The general walk for every leg gives bit for bit the same report (docs/evaluator.md#ordered-leg-walk,
+    // the ordered-leg fast path).
     static auto general_workspace = evaluators().general.make_workspace();
     const EvaluationResult& g = [&]() -> const EvaluationResult& {
       const fuzzing::HostileFpScope hostile(fuzzing::last_byte(data, size));
