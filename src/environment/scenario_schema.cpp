@@ -145,7 +145,7 @@ constexpr const char* kSchemaText = R"auvplanschema(
     "route": {
       "type": "object",
       "additionalProperties": false,
-      "description": "Route model (algorithms.md section 4).",
+      "description": "Route model (docs/design/algorithms.md#sec-4).",
       "properties": {
         "free_control_points": {"type": "integer", "minimum": 1, "maximum": 64, "description": "Free B-spline control points between the tripled start and end (default 4)."},
         "samples": {"type": "integer", "minimum": 2, "maximum": 100000, "description": "Sample points along the route (default 100)."},
