@@ -14,6 +14,7 @@ option(AUVPLAN_BUILD_TESTS "Build the test suite" ON)
 option(AUVPLAN_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
 option(AUVPLAN_SANITIZE "Build everything with ASan and UBSan" OFF)
 option(AUVPLAN_FUZZ "Build libFuzzer targets (clang only); instruments the whole build" OFF)
+option(AUVPLAN_BUILD_SHARED "Also build the shared library libauvplan.so with auvplan.pc (docs/integration.md)" ON)
 
 set(AUVPLAN_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Real ocean data read in place by the integration tests and benchmarks (skipped when absent)")
@@ -86,8 +87,14 @@ if(NOT AUVPLAN_GIT_REVISION)
   set(AUVPLAN_GIT_REVISION unknown)
 endif()
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/version.cpp PROPERTIES COMPILE_DEFINITIONS
-  "AUVPLAN_VERSION=\"${PROJECT_VERSION}\";AUVPLAN_GIT_REVISION=\"${AUVPLAN_GIT_REVISION}\"")
+  "AUVPLAN_VERSION=\"${PROJECT_VERSION}\";AUVPLAN_VERSION_MAJOR=${PROJECT_VERSION_MAJOR};AUVPLAN_VERSION_MINOR=${PROJECT_VERSION_MINOR};AUVPLAN_VERSION_PATCH=${PROJECT_VERSION_PATCH};AUVPLAN_GIT_REVISION=\"${AUVPLAN_GIT_REVISION}\"")
 auvplan_strict_warnings(auvplan_core)
+# The library's own rounding arguments (the evaluator's fast bounds, the certifier's sweeps, the
+# seabed and curve bounds, the current envelopes, navigation times) are written for the same
+# arithmetic as the kernel's: every translation unit of src/ gets the kernel's strict flags, after
+# any flags the user adds, so that -march=native cannot contract them into FMAs
+# (docs/architecture.md, "The trusted boundary").
+auvplan_strict_floating_point(auvplan_core)
 
 file(GLOB AUVPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 # MPI is optional (docs/sweep.md#mpi): with it, `mpirun -np N auvplan sweep ...` spreads a sweep's jobs over
@@ -124,6 +131,29 @@ target_compile_definitions(auvplan PRIVATE
   AUVPLAN_SOURCE_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools"
   AUVPLAN_INSTALLED_TOOLS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/auvplan")
 auvplan_strict_warnings(auvplan)
+
+# ---- shared library ----------------------------------------------------------------------------
+# libauvplan.so: the two static libraries linked whole into one shared object, SONAME by major
+# version (libauvplan.so.0), exporting only the API (cmake/auvplan.map: auvplan_* and
+# namespace auvplan); its dependencies are linked in and hidden. Not under the sanitizers or the
+# fuzzer instrumentation (their runtimes are for executables).
+if(AUVPLAN_BUILD_SHARED AND NOT AUVPLAN_SANITIZE AND NOT AUVPLAN_FUZZ)
+  add_library(auvplan_shared SHARED ${CMAKE_CURRENT_SOURCE_DIR}/cmake/shared_library.c)
+  set_target_properties(auvplan_shared PROPERTIES OUTPUT_NAME auvplan VERSION ${PROJECT_VERSION}
+                                                  SOVERSION ${PROJECT_VERSION_MAJOR} LINKER_LANGUAGE CXX
+                                                  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/auvplan.map)
+  target_link_libraries(auvplan_shared PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,auvplan_core>"
+                                               "$<LINK_LIBRARY:WHOLE_ARCHIVE,auvplan_geometry>")
+  # auvplan_core's own link interface names auvplan_geometry without a feature: whole archive too.
+  set_property(TARGET auvplan_shared PROPERTY LINK_LIBRARY_OVERRIDE_auvplan_geometry WHOLE_ARCHIVE)
+  target_link_options(auvplan_shared PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/auvplan.map"
+                                             "LINKER:--no-undefined")
+  install(TARGETS auvplan_shared LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  file(RELATIVE_PATH AUVPLAN_PC_PREFIX_FROM_PCFILEDIR "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+  string(REGEX REPLACE "/$" "" AUVPLAN_PC_PREFIX_FROM_PCFILEDIR "${AUVPLAN_PC_PREFIX_FROM_PCFILEDIR}")
+  configure_file(cmake/auvplan.pc.in ${CMAKE_CURRENT_BINARY_DIR}/auvplan.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/auvplan.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endif()
 
 # ---- install and package config --------------------------------------------------------------
 include(CMakePackageConfigHelpers)

@@ -23,7 +23,10 @@
 #include <map>
 #include <string>
 
+#include "auvplan/environment/builtin_scenarios.hpp"
+#include "auvplan/environment/environment_builder.hpp"
 #include "auvplan/optimise/optimiser.hpp"
+#include "auvplan/planning/planner.hpp"
 #include "auvplan/optimise/sboa_strategy.hpp"
 #include "peer_support.hpp"
 #include "support/synthetic_environment.hpp"
@@ -153,6 +156,41 @@ void BM_PlanParia(benchmark::State& state) {
   run_plan(state, *setup("paria").problem, static_cast<std::size_t>(state.range(0)), 600, false);
 }
 BENCHMARK(BM_PlanParia)->Arg(1)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// The whole library plan (plan_routes_in: optimise, re-evaluate the archive, certify every archived
+// route, choose) on Map 1 at one thread, once with the certificates and once without, paired in
+// each iteration (the same seed and inputs): certification_share = the certificates' share of the
+// certified plan (docs/cli.md, "Choosing the route").
+void BM_PlanRoutesMap1CertificationShare(benchmark::State& state) {
+  auto scenario = builtin_scenario("paper-map1");
+  if (!scenario) die(scenario.error());
+  auto built = build_environment(*scenario);
+  if (!built) die(built.error());
+  const auto environment = std::make_shared<const Environment>(std::move(*built));
+  PlanRequest request;
+  request.optimiser.seed = 7;
+  request.optimiser.threads = 1;
+  request.optimiser.record_history = false;
+  double with = 0.0, without = 0.0, routes = 0.0;
+  for (auto _ : state) {
+    for (const bool certify : {true, false}) {
+      request.certify = certify;
+      const double c0 = process_cpu_s();
+      auto plan = plan_routes_in(*scenario, environment, request);
+      const double cpu = process_cpu_s() - c0;
+      if (!plan) die(plan.error());
+      (certify ? with : without) += cpu;
+      if (certify) routes += static_cast<double>(plan->routes.size());
+      benchmark::DoNotOptimize(plan->routes.data());
+    }
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["plan_cpu_s"] = with / n;
+  state.counters["uncertified_plan_cpu_s"] = without / n;
+  state.counters["archived_routes"] = routes / n;
+  state.counters["certification_share"] = (with - without) / with;
+}
+BENCHMARK(BM_PlanRoutesMap1CertificationShare)->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // ---- scaling of one evaluation ----
 

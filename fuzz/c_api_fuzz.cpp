@@ -172,6 +172,15 @@ std::string take_name(FuzzInput& in) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzInput in(data, size);
   auvplan_scenario* s = shared_handle();
+  // The version calls: any pointer may be NULL; the numbers agree with the string.
+  {
+    int major = -1, minor = -1, patch = -1;
+    auvplan_version(&major, (data != nullptr && size > 0 && (data[0] & 1U)) ? nullptr : &minor, &patch);
+    auvplan_version(nullptr, nullptr, nullptr);
+    const char* text = auvplan_version_string();
+    AUVPLAN_FUZZ_CHECK(text != nullptr && major >= 0 && patch >= 0);
+    AUVPLAN_FUZZ_CHECK(std::string(text).rfind(std::to_string(major) + ".", 0) == 0);
+  }
   const std::uint8_t hostile = auvplan::fuzzing::last_byte(data, size);
   int certifications = 0;
   for (int op = 0; op < 8 && !in.exhausted(); ++op) {

@@ -29,6 +29,8 @@ function(auvplan_add_test_folder folder)
       AUVPLAN_CLI_PATH="$<TARGET_FILE:auvplan>"
       AUVPLAN_MPIRUN="${AUVPLAN_TEST_MPIRUN}")
     auvplan_strict_warnings(${target})
+    # The tests compile the library's inline rounding code (src/evaluation/*.hpp) as the library does.
+    auvplan_strict_floating_point(${target})
     # Tests of parallel code (file names with "parallel", "thread", "determinism", "golden" or "monte_carlo") also carry the
     # label "threads", which the ThreadSanitizer run in tools/test-hardening.sh selects.
     set(labels ${folder})
@@ -59,6 +61,7 @@ add_test(NAME consumer_find_package
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+    -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples
     -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer_find_package PROPERTIES LABELS consumer TIMEOUT 600)

@@ -7,7 +7,11 @@
 #     process (fuzz/hostile_fp_environment.cpp linked into every executable, AUVPLAN_HOSTILE_FP=1;
 #     docs/testing.md). Its build directory is the second argument (CI passes build-ci: the objects
 #     are reused and only the executables are relinked), default build-hostile-fp.
-# Usage: tools/test-hardening.sh [asan|tsan|hostile-fp|all] [hostile-fp build dir]   (default all)
+#  4. "march-v3": the library and the property tests built for x86-64-v3 (AVX2 and FMA available
+#     to the compiler, as with -march=native on a current machine): no FMA instruction may appear in
+#     the library's rigorous translation units (they carry -ffp-contract=off) and the enclosure and
+#     property tests must pass there. Skipped with a message on a processor without AVX2 and FMA.
+# Usage: tools/test-hardening.sh [asan|tsan|hostile-fp|march-v3|all] [hostile-fp build dir]   (default all)
 # Randomised tests run with AUVPLAN_TEST_CASES_SCALE=0.1 under the sanitizers (10x fewer cases; the
 # full counts run in tools/test.sh) so that CI stays within its time.
 set -euo pipefail
@@ -71,4 +75,23 @@ if [[ "$what" == all || "$what" == hostile-fp ]]; then
   cmake --build "$build" -j "$jobs"
   # The consumer test builds a separate project without the hook: left out.
   AUVPLAN_HOSTILE_FP=1 ctest --test-dir "$build" -j "$jobs" --output-on-failure --timeout 900 -LE consumer
+fi
+
+if [[ "$what" == all || "$what" == march-v3 ]]; then
+  if ! grep -qw avx2 /proc/cpuinfo || ! grep -qw fma /proc/cpuinfo; then
+    echo "test-hardening: march-v3 skipped: this processor has no AVX2/FMA to run x86-64-v3 code"
+  else
+    build="$here/build-march-v3"
+    cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="-march=x86-64-v3" \
+      -DAUVPLAN_BUILD_BENCHMARKS=OFF "${launcher[@]}"
+    targets=(auvplan_core)
+    for f in "$here"/tests/property/*.cpp "$here"/tests/unit/evaluator_test.cpp; do
+      targets+=("$(basename "$(dirname "$f")")_$(basename "$f" .cpp)")
+    done
+    cmake --build "$build" -j "$jobs" --target "${targets[@]}"
+    bash "$here/tools/check-no-fma.sh" "$build"
+    AUVPLAN_TEST_CASES_SCALE="${AUVPLAN_TEST_CASES_SCALE:-0.1}" \
+      ctest --test-dir "$build" -j "$jobs" --output-on-failure --timeout 1200 -L property
+    ctest --test-dir "$build" -j "$jobs" --output-on-failure --timeout 1200 -R '^Evaluator\.'
+  fi
 fi

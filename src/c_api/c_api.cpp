@@ -2,8 +2,10 @@
 // exceptions (allocation failures included) and turns them into AUVPLAN_INTERNAL; no state is shared
 // between handles.
 #include "auvplan/c/auvplan.h"
+#include "auvplan/version.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <exception>
 #include <map>
@@ -84,6 +86,20 @@ int local_points(auvplan_scenario* s, std::size_t n, const double* lld, std::vec
       return record(s, auvplan::make_error(auvplan::ErrorCode::non_finite_input, "free point coordinates must be finite",
                                            "auvplan C API", "lon_lat_depth[" + std::to_string(k) + "]"));
     }
+    // A point outside the scenario's region or depth limits is not a route of this scenario (a
+    // route at lon 0, lat 0 against a North Sea scenario was evaluated and returned OK).
+    const auvplan::Scenario& sc = s->scenario;
+    if (!(lon >= sc.region.lon_min_deg && lon <= sc.region.lon_max_deg && lat >= sc.region.lat_min_deg &&
+          lat <= sc.region.lat_max_deg && depth >= sc.depth_min_m && depth <= sc.depth_max_m)) {
+      char text[320];
+      std::snprintf(text, sizeof text,
+                    "free point %zu (lon %.6g, lat %.6g, depth %.6g m) is outside the scenario '%s' (lon %.6g .. %.6g, "
+                    "lat %.6g .. %.6g, depth %.6g .. %.6g m)",
+                    k + 1, lon, lat, depth, sc.name.c_str(), sc.region.lon_min_deg, sc.region.lon_max_deg,
+                    sc.region.lat_min_deg, sc.region.lat_max_deg, sc.depth_min_m, sc.depth_max_m);
+      return record(s, auvplan::make_error(auvplan::ErrorCode::out_of_domain, text, "auvplan C API",
+                                           "lon_lat_depth[" + std::to_string(k) + "]"));
+    }
     out.push_back(s->frame->to_local(auvplan::GeoPoint{lon, lat, depth}));
   }
   return AUVPLAN_OK;
@@ -109,6 +125,14 @@ int put(auvplan_interval* out, const auvplan::Interval& x) noexcept {
 }  // namespace
 
 extern "C" {
+
+const char* auvplan_version_string(void) { return auvplan::version_string(); }
+
+void auvplan_version(int* major, int* minor, int* patch) {
+  if (major != nullptr) *major = auvplan::version_major();
+  if (minor != nullptr) *minor = auvplan::version_minor();
+  if (patch != nullptr) *patch = auvplan::version_patch();
+}
 
 const char* auvplan_error_message(int code) {
   switch (code) {

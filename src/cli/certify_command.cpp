@@ -42,9 +42,10 @@ void add_certify_options(CLI::App& command, CertifyArguments& args) {
       ->check(reject_empty_path);
   command.add_option("--max-depth", args.max_depth, "Maximum subdivision depth per span (<= 20)")
       ->check(CLI::Range(0u, 20u));
-  // A range, not CLI::PositiveNumber, whose message printed DBL_MAX in full ("not in range 0.000000 to 1797...").
-  command.add_option("--max-boxes", args.max_boxes, "Budget of sub-span boxes over the whole route (>= 1)")
-      ->check(CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max()));
+  // A range with a readable upper end: CLI::PositiveNumber printed DBL_MAX in full and a range up to
+  // SIZE_MAX printed "[1 - 18446744073709551615]". 2^30 boxes are far more than any curve needs.
+  command.add_option("--max-boxes", args.max_boxes, "Budget of sub-span boxes over the whole route, 1 .. 2^30 (default: 65536)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30, "1 .. 2^30"));
 }
 
 int run_certify(const CertifyArguments& args) {

@@ -318,9 +318,9 @@ int run_plan(const PlanArguments& args) {
   if (!flyable) {
     const char* why = args.no_certify ? "--no-certify: the route was not certified"
                                       : "no archived route is proven over its continuous curve";
-    std::fprintf(stderr, "auvplan: %s; %s route-%zu (%s) is marked uncertified in %s and %s:\n%s", why,
-                 args.allow_unproven ? "handing out" : "the best candidate is", plan->chosen_index + 1,
-                 route_choice_name(plan->choice.rule).data(),
+    std::fprintf(stderr, "auvplan: %s; %s route-%zu by the %s rule, marked uncertified in %s and %s:\n%s", why,
+                 args.allow_unproven || args.no_certify ? "handing out" : "the best candidate is",
+                 plan->chosen_index + 1, std::string(route_choice_name(plan->choice.rule)).c_str(),
                  (out / "route.uncertified.gpx").string().c_str(), (out / "result.json").string().c_str(),
                  plan->choice.reason.c_str());
     if (args.no_certify || args.allow_unproven) return kExitOk;

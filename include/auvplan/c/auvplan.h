@@ -9,6 +9,13 @@
  *    used from two threads at once (it records its last error).
  *  - Routes are given by their free control points F1..Fn (n >= 1) as n triples
  *    (lon_deg, lat_deg, depth_m) in one array of 3 n doubles; start and end come from the scenario.
+ *    A point outside the scenario's region or depth limits is AUVPLAN_OUT_OF_DOMAIN, with a message
+ *    naming it (auvplan_scenario_last_error).
+ *
+ * Linking (docs/integration.md): after `cmake --install build --prefix P`,
+ *    cc -std=c99 prog.c $(PKG_CONFIG_PATH=P/lib/pkgconfig pkg-config --cflags --libs auvplan)
+ * links the shared library libauvplan.so.0 (its dependencies are inside it); CMake projects use
+ * find_package(auvplan) and the target auvplan::auvplan (static).
  */
 #ifndef AUVPLAN_C_AUVPLAN_H
 #define AUVPLAN_C_AUVPLAN_H
@@ -67,6 +74,10 @@ typedef struct auvplan_interval {
 typedef struct auvplan_scenario auvplan_scenario;
 typedef struct auvplan_evaluation auvplan_evaluation;
 typedef struct auvplan_certificate auvplan_certificate;
+
+/* The library's version, "0.1.0", and its three numbers (any of the pointers may be NULL). */
+const char* auvplan_version_string(void);
+void auvplan_version(int* major, int* minor, int* patch);
 
 /* Static text of a code ("invalid_argument: an API argument outside its documented domain"). */
 const char* auvplan_error_message(int code);
