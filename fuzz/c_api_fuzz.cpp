@@ -40,7 +40,7 @@ bool documented_code(int code) {
     case AUVPLAN_MATH_DOMAIN: case AUVPLAN_FP_ENVIRONMENT: case AUVPLAN_DEGENERATE_GEOMETRY:
     case AUVPLAN_FILE_NOT_FOUND: case AUVPLAN_FILE_UNREADABLE: case AUVPLAN_FILE_FORMAT:
     case AUVPLAN_MISSING_VARIABLE: case AUVPLAN_UNSUPPORTED_UNITS: case AUVPLAN_INVALID_DATA:
-    case AUVPLAN_INVALID_SCENARIO: case AUVPLAN_POSITION_OUTSIDE_DATA: case AUVPLAN_POSITION_ON_LAND:
+    case AUVPLAN_INVALID_SCENARIO: case AUVPLAN_POSITION_OUTSIDE_DATA: case AUVPLAN_POSITION_ON_LAND: case AUVPLAN_TIME_OUTSIDE_DATA:
     case AUVPLAN_IO_WRITE_FAILED: case AUVPLAN_BUDGET_EXHAUSTED:
       return true;
     default:
@@ -172,6 +172,15 @@ std::string take_name(FuzzInput& in) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzInput in(data, size);
   auvplan_scenario* s = shared_handle();
+  // The version calls: any pointer may be NULL; the numbers agree with the string.
+  {
+    int major = -1, minor = -1, patch = -1;
+    auvplan_version(&major, (data != nullptr && size > 0 && (data[0] & 1U)) ? nullptr : &minor, &patch);
+    auvplan_version(nullptr, nullptr, nullptr);
+    const char* text = auvplan_version_string();
+    AUVPLAN_FUZZ_CHECK(text != nullptr && major >= 0 && patch >= 0);
+    AUVPLAN_FUZZ_CHECK(std::string(text).rfind(std::to_string(major) + ".", 0) == 0);
+  }
   const std::uint8_t hostile = auvplan::fuzzing::last_byte(data, size);
   int certifications = 0;
   for (int op = 0; op < 8 && !in.exhausted(); ++op) {

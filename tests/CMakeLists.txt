@@ -6,7 +6,7 @@ find_package(PkgConfig REQUIRED)
 find_package(pugixml REQUIRED)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 include(GoogleTest)
-# The MPI launcher for the sweep test (issue 12); empty when the CLI was built without MPI.
+# The MPI launcher for the sweep test (docs/sweep.md#mpi); empty when the CLI was built without MPI.
 set(AUVPLAN_TEST_MPIRUN "")
 if(AUVPLAN_MPI_ENABLED AND MPIEXEC_EXECUTABLE)
   set(AUVPLAN_TEST_MPIRUN "${MPIEXEC_EXECUTABLE}")
@@ -29,13 +29,15 @@ function(auvplan_add_test_folder folder)
       AUVPLAN_CLI_PATH="$<TARGET_FILE:auvplan>"
       AUVPLAN_MPIRUN="${AUVPLAN_TEST_MPIRUN}")
     auvplan_strict_warnings(${target})
+    # The tests compile the library's inline rounding code (src/evaluation/*.hpp) as the library does.
+    auvplan_strict_floating_point(${target})
     # Tests of parallel code (file names with "parallel", "thread", "determinism", "golden" or "monte_carlo") also carry the
     # label "threads", which the ThreadSanitizer run in tools/test-hardening.sh selects.
     set(labels ${folder})
     if(name MATCHES "parallel|thread|determinism|golden|monte_carlo")
       list(APPEND labels threads)
     endif()
-    # gtest_discover_tests flattens a list value in PROPERTIES (CMake issue 17812: "LABELS unit
+    # gtest_discover_tests flattens a list value in PROPERTIES (https://gitlab.kitware.com/cmake/cmake/-/issues/17812: "LABELS unit
     # threads" made "threads" a property name, so no test carried the label), so the labels are set
     # by a script CTest includes after the discovered tests, on the list of their names.
     set(labels_script ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
@@ -59,6 +61,7 @@ add_test(NAME consumer_find_package
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+    -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples
     -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer_find_package PROPERTIES LABELS consumer TIMEOUT 600)

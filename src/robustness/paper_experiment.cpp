@@ -29,7 +29,7 @@ struct StrategyName {
 constexpr StrategyName kInterval[] = {
     {"woa", "IMOWOA"}, {"jaya", "IMOJAYA"}, {"boa", "IMOBOA"}, {"sswo", "IMOSSWO"}, {"sboa", "IMOSBOA"}};
 
-// The paper's Table 7 (algorithms.md 8.6; the (10 deg, 0.10) MOSBOA entry read as 21, Z25).
+// The paper's Table 7 (docs/design/algorithms.md#sec-8-6; the (10 deg, 0.10) MOSBOA entry read as 21, docs/design/algorithms.md#z25).
 struct PaperTable7Row {
   double theta_deg, phi_mps;
   int imosboa, mosboa;
@@ -145,7 +145,12 @@ Expected<PlanResult> plan(const Scenario& scenario, const std::string& strategy,
   request.optimiser.budget.max_iterations = o.iterations;
   request.optimiser.threads = o.threads;
   request.optimiser.record_history = false;
-  return plan_routes(scenario, request);
+  // The paper's model and choice: limits checked on the sampled route, the smoothest archived route
+  // chosen without a certificate (docs/reproduction.md, "The paper's model").
+  request.certify = false;
+  Scenario as_in_the_paper = scenario;
+  as_in_the_paper.route.check_curve_between_samples = false;
+  return plan_routes(as_in_the_paper, request);
 }
 
 Expected<RouteRobustness> assess(const PlanResult& p, std::size_t k, double phi, double theta, std::uint64_t seed,
@@ -291,7 +296,7 @@ Expected<PaperExperimentOutput> run_paper_experiment(const PaperExperimentOption
       if (!r) return Unexpected(r.error());
       run.table6.push_back(std::move(*r));
     }
-    // Table 7, plan_once (algorithms.md 8.6): the chosen routes planned at the default uncertainty,
+    // Table 7, plan_once (docs/design/algorithms.md#sec-8-6): the chosen routes planned at the default uncertainty,
     // tested at every (theta, phi) with the same realisation streams for both.
     std::uint64_t row = 1000;
     for (double theta : o.table7_theta_deg) {

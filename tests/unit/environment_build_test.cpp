@@ -401,6 +401,7 @@ TEST(EnvironmentFromData, EnvelopeCoversEveryDayAndIndexModeOnlyOne) {
   auto beyond = build_environment(sc, readers_for(small_currents(9.9, 19.9, 20, 3)));
   ASSERT_FALSE(beyond);
   EXPECT_EQ(beyond.error().field, "currents.time.index");
+  EXPECT_EQ(beyond.error().code, ErrorCode::invalid_scenario);  // a scenario error: the CLI's exit 3
 }
 
 TEST(EnvironmentFromData, UncertaintyOffGivesPointCurrentsOfOneSnapshotEvenInEnvelopeMode) {
@@ -420,7 +421,7 @@ TEST(EnvironmentFromData, UncertaintyOffGivesPointCurrentsOfOneSnapshotEvenInEnv
 }
 
 TEST(EnvironmentFromData, VaryingModeKeepsEverySnapshotEachEqualToIndexModeAtItsTime) {
-  // Issue 11: the time axis of the data becomes the grid's; snapshot t of the varying grid is, cell
+  // Time-varying currents (docs/evaluator.md#time-varying-currents): the time axis of the data becomes the grid's; snapshot t of the varying grid is, cell
   // for cell, the index-mode grid at time index t (the paper's box at that time).
   Scenario sc = file_scenario();
   sc.currents.time_mode = CurrentTimeMode::varying;

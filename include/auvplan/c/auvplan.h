@@ -1,4 +1,4 @@
-/* auvplan C API (issue 9; docs/safety-manual.md): load a scenario, evaluate a route, certify a
+/* auvplan C API (docs/safety-manual.md): load a scenario, evaluate a route, certify a
  * route over its whole continuous curve, read the results, free them. Plain C99.
  *
  * Conventions:
@@ -9,6 +9,13 @@
  *    used from two threads at once (it records its last error).
  *  - Routes are given by their free control points F1..Fn (n >= 1) as n triples
  *    (lon_deg, lat_deg, depth_m) in one array of 3 n doubles; start and end come from the scenario.
+ *    A point outside the scenario's region or depth limits is AUVPLAN_OUT_OF_DOMAIN, with a message
+ *    naming it (auvplan_scenario_last_error).
+ *
+ * Linking (docs/integration.md): after `cmake --install build --prefix P`,
+ *    cc -std=c99 prog.c $(PKG_CONFIG_PATH=P/lib/pkgconfig pkg-config --cflags --libs auvplan)
+ * links the shared library libauvplan.so.0 (its dependencies are inside it); CMake projects use
+ * find_package(auvplan) and the target auvplan::auvplan (static).
  */
 #ifndef AUVPLAN_C_AUVPLAN_H
 #define AUVPLAN_C_AUVPLAN_H
@@ -37,6 +44,7 @@ enum auvplan_error_code {
   AUVPLAN_INVALID_SCENARIO = 30,
   AUVPLAN_POSITION_OUTSIDE_DATA = 31,
   AUVPLAN_POSITION_ON_LAND = 32,
+  AUVPLAN_TIME_OUTSIDE_DATA = 33,
   AUVPLAN_IO_WRITE_FAILED = 40,
   AUVPLAN_BUDGET_EXHAUSTED = 50,
   AUVPLAN_INTERNAL = 99
@@ -66,6 +74,10 @@ typedef struct auvplan_interval {
 typedef struct auvplan_scenario auvplan_scenario;
 typedef struct auvplan_evaluation auvplan_evaluation;
 typedef struct auvplan_certificate auvplan_certificate;
+
+/* The library's version, "0.1.0", and its three numbers (any of the pointers may be NULL). */
+const char* auvplan_version_string(void);
+void auvplan_version(int* major, int* minor, int* patch);
 
 /* Static text of a code ("invalid_argument: an API argument outside its documented domain"). */
 const char* auvplan_error_message(int code);

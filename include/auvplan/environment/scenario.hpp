@@ -18,8 +18,8 @@
 namespace auvplan {
 
 // The paper's interval model of the current (phi on speed, theta on direction) and of the hazard
-// positions (a ball of hazard_radius_m). enabled = false is MOSBOA (algorithms.md section 3.5,
-// Z26): phi = theta = 0 and every hazard radius 0; hazards stay as points.
+// positions (a ball of hazard_radius_m). enabled = false is MOSBOA (docs/design/algorithms.md#sec-3-5,
+// docs/design/algorithms.md#z26): phi = theta = 0 and every hazard radius 0; hazards stay as points.
 struct UncertaintySpec {
   bool enabled = true;
   double phi_mps = 0.05;           // half-width of the current speed interval
@@ -90,10 +90,11 @@ struct VehicleLimits {
 struct ScenarioRoute {
   std::size_t free_control_points = 4;
   std::size_t samples = 100;
-  // "between_samples": "curve": the limits and the seabed margin also hold on the continuous curve
-  // between the samples (EvaluatorOptions::between_samples); false ("sampled"): on the samples and
-  // the legs between them, the paper's model.
-  bool check_curve_between_samples = false;
+  // "between_samples": "curve" (the default): the limits and the seabed margin also hold on the
+  // continuous curve between the samples (EvaluatorOptions::between_samples), the model the
+  // certificate proves; false ("sampled"): on the samples and the legs between them, the paper's
+  // model (experiment paper reproduces the paper with it).
+  bool check_curve_between_samples = true;
 };
 
 // When the vehicle leaves (docs/scenarios.md "Departure time"), seconds since 1970-01-01T00:00:00Z
