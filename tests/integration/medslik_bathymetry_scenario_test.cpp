@@ -246,12 +246,13 @@ TEST(MedslikRealData, ScenarioWithTheElbaDtmBathAsItsSeabedPlans) {
   REQUIRE_FILE(kElbaBath);
   REQUIRE_FILE(kElbaCurrents);
   auvplan::testing::ScratchDir dir("elba_dtm_plan");
+  // About 34 km, so that the route arrives within the 24 hours of the current data.
   const std::string scenario = dir.file("elba-dtm.json");
   write_text(scenario, R"({
   "name": "elba-dtm",
   "region": {"lon_min_deg": 9.55, "lon_max_deg": 10.45, "lat_min_deg": 42.55, "lat_max_deg": 43.45, "depth_max_m": 60},
   "start": {"lon_deg": 9.7, "lat_deg": 43.2, "depth_m": 10},
-  "end": {"lon_deg": 10.3, "lat_deg": 42.62, "depth_m": 10},
+  "end": {"lon_deg": 10.1, "lat_deg": 43.1, "depth_m": 10},
   "currents": {"source": "files", "files": [")" + kElbaCurrents + R"("], "time": {"mode": "envelope"}},
   "bathymetry": {"source": "file", "file": ")" + kElbaBath + R"("},
   "seabed_clearance_m": 5
