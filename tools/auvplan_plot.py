@@ -37,6 +37,22 @@ except ImportError as exc:  # pragma: no cover - depends on the machine
 KM_PER_DEG_LAT = 111.2
 
 
+
+def route_state(route):
+    """What a route is: its certificate's verdict over the continuous curve, else its feasibility."""
+    status = route.get("certificate_status")
+    if status:
+        return "certificate " + status
+    return "feasible" if route.get("feasible") else "INFEASIBLE"
+
+
+def handed_out_label(result):
+    """The route the route files describe: flyable only when result.json's choice is certified."""
+    choice = result.get("choice")
+    if choice is None or choice.get("certified", False):
+        return "chosen route"
+    return "UNCERTIFIED candidate"
+
 def fail(code, message):
     print(f"auvplan_plot: {message}", file=sys.stderr)
     sys.exit(code)
@@ -313,8 +329,8 @@ def plot_map(result, out_dir):
         if route.get("chosen"):
             lons, lats, _ = route_xy(route)
             ax.plot(lons, lats, color="tab:green", linewidth=2.8, zorder=6)
-            state = "feasible" if route.get("feasible") else "INFEASIBLE"
-            handles.append(Line2D([], [], color="tab:green", linewidth=2.8, label=f"chosen route ({route['id']}, {state})"))
+            handles.append(Line2D([], [], color="tab:green", linewidth=2.8,
+                                  label=f"{handed_out_label(result)} ({route['id']}, {route_state(route)})"))
     start, end = scenario.get("start"), scenario.get("end")
     if start and end:
         ax.plot(start["lon_deg"], start["lat_deg"], "k^", markersize=9, zorder=7)
@@ -368,7 +384,8 @@ def plot_3d(result, out_dir):
         if route.get("chosen"):
             lons, lats, depths = route_xy(route)
             ax.plot(lons, lats, [-d for d in depths], color="tab:green", linewidth=2.8)
-            handles.append(Line2D([], [], color="tab:green", linewidth=2.8, label=f"chosen route ({route['id']})"))
+            handles.append(Line2D([], [], color="tab:green", linewidth=2.8,
+                                  label=f"{handed_out_label(result)} ({route['id']}, {route_state(route)})"))
     scenario = result.get("scenario", {})
     for hazard in scenario.get("hazards", []):
         ax.scatter([hazard["lon_deg"]], [hazard["lat_deg"]], [-hazard["depth_m"]], color="tab:red", marker="o", s=30)

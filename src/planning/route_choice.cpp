@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "auvplan/geometry/fp_environment.hpp"
+
 namespace auvplan {
 
 namespace {
@@ -49,6 +51,8 @@ Expected<RouteChoice> parse_route_choice(std::string_view text, std::string_view
 }
 
 std::optional<std::size_t> choose_route(RouteChoice rule, std::span<const RouteChoiceCandidate> candidates) noexcept {
+  // The knee's normalisation rounds: the choice must not depend on the caller's rounding mode.
+  const FpEnvironmentGuard guard;
   std::optional<std::size_t> best;
   const auto consider = [&](std::size_t k, double primary, double secondary, double best_primary,
                             double best_secondary) {

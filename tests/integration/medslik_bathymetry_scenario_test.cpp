@@ -252,10 +252,13 @@ TEST(MedslikRealData, ScenarioWithTheElbaDtmBathAsItsSeabedPlans) {
   "region": {"lon_min_deg": 9.55, "lon_max_deg": 10.45, "lat_min_deg": 42.55, "lat_max_deg": 43.45, "depth_max_m": 60},
   "start": {"lon_deg": 9.7, "lat_deg": 43.2, "depth_m": 10},
   "end": {"lon_deg": 10.3, "lat_deg": 42.62, "depth_m": 10},
-  "currents": {"source": "files", "files": [")" + kElbaCurrents + R"("], "time": {"mode": "envelope"}},
+  "currents": {"source": "files", "files": [")" + kElbaCurrents + R"("], "time": {"mode": "index"}},
   "bathymetry": {"source": "file", "file": ")" + kElbaBath + R"("},
   "seabed_clearance_m": 5
 })");
+  // One snapshot taken as steady ("index"): the file's 23 hours are shorter than this 80 km
+  // crossing, whose arrival the time-resolved modes would refuse as after the data
+  // (docs/cli.md, "Time coverage"); the test is about the seabed.
   const std::string out = dir.file("out");
   const std::string command = std::string("'") + AUVPLAN_CLI_PATH + "' plan '" + scenario +
                               "' --population 12 --iterations 40 --seed 3 --out '" + out + "' >'" + dir.file("stdout") +
