@@ -20,6 +20,7 @@
 #include "auvplan/planning/planner.hpp"
 #include "auvplan/planning/route_choice.hpp"
 #include "fuzz_input.hpp"
+#include "support/synthetic_environment.hpp"
 
 namespace {
 
@@ -32,23 +33,11 @@ Interval interval_of(double a, double b) {
 
 std::shared_ptr<const Environment> open_water() {
   static const std::shared_ptr<const Environment> env = [] {
-    Environment e;
-    e.name = "open water";
+    Environment e = testing::open_water(20000.0, 2000.0, -1500.0, {1000.0, 1000.0, -500.0},
+                                        {19000.0, 15000.0, -300.0}, 0.2);
     e.frame.origin_lon_deg = 5.0;
     e.frame.origin_lat_deg = 60.0;
-    e.region = {0.0, 20000.0, 0.0, 20000.0, -2000.0, 0.0};
-    e.start = {1000.0, 1000.0, -500.0};
-    e.end = {19000.0, 15000.0, -300.0};
-    e.seabed = HeightField::create(0.0, 0.0, 2000.0, 2000.0, 11, 11, std::vector<double>(121, -1500.0)).value();
-    e.currents.x_edges_m = {0.0, 20000.0};
-    e.currents.y_edges_m = {0.0, 20000.0};
-    e.currents.z_edges_m = {-2000.0, 0.0};
     e.currents.times_s = {1.5e9};
-    CurrentCell cell;
-    cell.speed_mps = Interval(0.0, 0.2);
-    cell.direction_rad = Interval(0.0, 1.0);
-    cell.valid = true;
-    e.currents.cells.push_back(cell);
     return std::make_shared<const Environment>(std::move(e));
   }();
   return env;

@@ -15,6 +15,7 @@
 #include "auvplan/evaluation/ground_speed.hpp"
 #include "auvplan/geometry/interval_math.hpp"
 #include "auvplan/random/random_stream.hpp"
+#include "support/synthetic_environment.hpp"
 #include "support/test_seed.hpp"
 
 namespace auvplan {
@@ -34,21 +35,8 @@ std::shared_ptr<const Environment> map1() {
 // A flat synthetic world: seabed at -1000 m on a 11 x 11 grid over [0, 10 km]^2, one calm current
 // cell, one hazard at (5 km, 5 km, -500 m) with r = 100 m, l_min = 200 m.
 std::shared_ptr<const Environment> flat_world(double seabed_m = -1000.0) {
-  Environment env;
+  Environment env = testing::open_water(10000.0, 2000.0, seabed_m, {1000.0, 1000.0, -500.0}, {9000.0, 9000.0, -500.0});
   env.name = "flat";
-  env.region = {0.0, 10000.0, 0.0, 10000.0, -2000.0, 0.0};
-  env.start = {1000.0, 1000.0, -500.0};
-  env.end = {9000.0, 9000.0, -500.0};
-  env.seabed = HeightField::create(0.0, 0.0, 1000.0, 1000.0, 11, 11, std::vector<double>(121, seabed_m)).value();
-  env.currents.x_edges_m = {0.0, 10000.0};
-  env.currents.y_edges_m = {0.0, 10000.0};
-  env.currents.z_edges_m = {-2000.0, 0.0};
-  env.currents.times_s = {0.0};
-  CurrentCell cell;
-  cell.speed_mps = Interval(0.0, 0.1);
-  cell.direction_rad = Interval(0.0, 0.5);
-  cell.valid = true;
-  env.currents.cells.push_back(cell);
   env.hazards.push_back({"h", {5000.0, 5000.0, -500.0}, 100.0, 200.0, 2000.0});
   return std::make_shared<const Environment>(std::move(env));
 }

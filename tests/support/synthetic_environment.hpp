@@ -135,4 +135,28 @@ inline std::shared_ptr<Environment> make_time_varying_environment(const Syntheti
   return env;
 }
 
+// A square of open water for tests about the shape of a curve: a flat seabed on an 11 x 11 grid,
+// one current cell with speed in [0, max_current_mps] and direction in [0, 0.5] rad over the whole
+// region, no hazard. The start and end are the caller's.
+inline Environment open_water(double size_m, double depth_m, double seabed_m, const Vec3& start, const Vec3& end,
+                              double max_current_mps = 0.1) {
+  Environment env;
+  env.name = "open water";
+  env.region = {0.0, size_m, 0.0, size_m, -depth_m, 0.0};
+  env.start = start;
+  env.end = end;
+  const double step = size_m / 10.0;
+  env.seabed = HeightField::create(0.0, 0.0, step, step, 11, 11, std::vector<double>(121, seabed_m)).value();
+  env.currents.x_edges_m = {0.0, size_m};
+  env.currents.y_edges_m = {0.0, size_m};
+  env.currents.z_edges_m = {-depth_m, 0.0};
+  env.currents.times_s = {0.0};
+  CurrentCell cell;
+  cell.speed_mps = Interval(0.0, max_current_mps);
+  cell.direction_rad = Interval(0.0, 0.5);
+  cell.valid = true;
+  env.currents.cells.push_back(cell);
+  return env;
+}
+
 }  // namespace auvplan::testing

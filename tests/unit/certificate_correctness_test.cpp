@@ -17,6 +17,7 @@
 #include "auvplan/environment/environment_builder.hpp"
 #include "auvplan/geometry/bspline_enclosure.hpp"
 #include "auvplan/random/random_stream.hpp"
+#include "support/synthetic_environment.hpp"
 #include "support/test_seed.hpp"
 
 namespace auvplan {
@@ -26,22 +27,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Deep water, one calm cell, no hazard: only the shape of the curve matters.
 Environment open_water() {
-  Environment env;
-  env.name = "open water";
-  env.region = {0.0, 20000.0, 0.0, 20000.0, -2000.0, 0.0};
-  env.start = {1000.0, 1000.0, -500.0};
-  env.end = {19000.0, 1000.0, -500.0};
-  env.seabed = HeightField::create(0.0, 0.0, 2000.0, 2000.0, 11, 11, std::vector<double>(121, -1500.0)).value();
-  env.currents.x_edges_m = {0.0, 20000.0};
-  env.currents.y_edges_m = {0.0, 20000.0};
-  env.currents.z_edges_m = {-2000.0, 0.0};
-  env.currents.times_s = {0.0};
-  CurrentCell cell;
-  cell.speed_mps = Interval(0.0, 0.1);
-  cell.direction_rad = Interval(0.0, 0.5);
-  cell.valid = true;
-  env.currents.cells.push_back(cell);
-  return env;
+  return testing::open_water(20000.0, 2000.0, -1500.0, {1000.0, 1000.0, -500.0}, {19000.0, 1000.0, -500.0});
 }
 
 CertifyOptions turning_limit(double radius_m) {
