@@ -1,5 +1,7 @@
 #include "auvplan/io/bathymetry_value_summary.hpp"
 
+#include "io/report_text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -18,13 +20,7 @@ std::string number_text(double v) {
   return s.str();
 }
 
-std::string percent(std::size_t part, std::size_t whole) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(1);
-  s << (whole == 0 ? 0.0 : 100.0 * static_cast<double>(part) / static_cast<double>(whole)) << " %";
-  return s.str();
-}
+std::string percent(std::size_t part, std::size_t whole) { return io::detail::percent_text(part, whole); }
 
 }  // namespace
 

@@ -1,5 +1,7 @@
 #include "auvplan/io/netcdf_file_summary.hpp"
 
+#include "io/report_text.hpp"
+
 #include <netcdf.h>
 
 #include <algorithm>
@@ -51,13 +53,7 @@ void grid_range(const GeoHorizontalGrid& g, NetcdfFileSummary& s) {
   s.max_lat_deg = *std::max_element(g.lat_deg.begin(), g.lat_deg.end());
 }
 
-std::string percent(std::size_t part, std::size_t whole) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(1);
-  s << (whole == 0 ? 0.0 : 100.0 * static_cast<double>(part) / static_cast<double>(whole)) << " %";
-  return s.str();
-}
+std::string percent(std::size_t part, std::size_t whole) { return io::detail::percent_text(part, whole); }
 
 // Labels of the depth levels of `var`'s vertical axis ("10 m"), or empty when it has none of
 // length > 1; `position` is that axis's place among var's dimensions.

@@ -15,22 +15,14 @@
 #include "auvplan/evaluation/ground_speed.hpp"
 #include "auvplan/geometry/interval_math.hpp"
 #include "auvplan/random/random_stream.hpp"
+#include "support/builtin_environment.hpp"
 #include "support/synthetic_environment.hpp"
 #include "support/test_seed.hpp"
 
 namespace auvplan {
 namespace {
 
-std::shared_ptr<const Environment> map1() {
-  static const std::shared_ptr<const Environment> env = [] {
-    auto sc = builtin_scenario("paper-map1");
-    EXPECT_TRUE(sc.has_value());
-    auto e = build_environment(*sc);
-    EXPECT_TRUE(e.has_value());
-    return std::make_shared<const Environment>(std::move(*e));
-  }();
-  return env;
-}
+std::shared_ptr<const Environment> map1() { return testing::builtin_environment("paper-map1"); }
 
 // A flat synthetic world: seabed at -1000 m on a 11 x 11 grid over [0, 10 km]^2, one calm current
 // cell, one hazard at (5 km, 5 km, -500 m) with r = 100 m, l_min = 200 m.

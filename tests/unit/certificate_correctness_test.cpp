@@ -17,6 +17,7 @@
 #include "auvplan/environment/environment_builder.hpp"
 #include "auvplan/geometry/bspline_enclosure.hpp"
 #include "auvplan/random/random_stream.hpp"
+#include "support/builtin_environment.hpp"
 #include "support/synthetic_environment.hpp"
 #include "support/test_seed.hpp"
 
@@ -127,16 +128,7 @@ TEST(CertifierCreate, RefusesTheEnvironmentsEvaluatorCreateRefuses) {
   }
 }
 
-std::shared_ptr<const Environment> map1() {
-  static const std::shared_ptr<const Environment> env = [] {
-    auto sc = builtin_scenario("paper-map1");
-    EXPECT_TRUE(sc.has_value());
-    auto e = build_environment(*sc);
-    EXPECT_TRUE(e.has_value());
-    return std::make_shared<const Environment>(std::move(*e));
-  }();
-  return env;
-}
+std::shared_ptr<const Environment> map1() { return testing::builtin_environment("paper-map1"); }
 
 std::vector<Vec3> random_free_points(const Environment& env, RandomStream& rs) {
   std::vector<Vec3> free;
