@@ -29,6 +29,7 @@ double BathymetryValueSummary::land_share() const noexcept {
 }
 
 std::string BathymetryValueSummary::to_text() const {
+  const FpEnvironmentGuard guard;  // decimal output rounds in the current mode (see netcdf_file_summary.cpp)
   std::ostringstream o;
   if (min_elevation_m) {
     o << "elevation " << number_text(*min_elevation_m) << " .. " << number_text(*max_elevation_m)

@@ -239,6 +239,9 @@ Expected<NetcdfFileSummary> describe_netcdf_file(const std::string& path) {
 }
 
 std::string NetcdfFileSummary::to_text() const {
+  // The streams round decimals in the current rounding mode: a caller in FE_UPWARD printed other
+  // ranges (the hostile-FP run). The text is the kernel's environment's.
+  const FpEnvironmentGuard guard;
   std::ostringstream o;
   o << path << " (" << format << ")\n";
   for (const auto& g : global_attributes) o << "  " << g << "\n";
