@@ -9,7 +9,7 @@
 #     are reused and only the executables are relinked), default build-hostile-fp.
 #  4. "march-v3": the library and the property tests built for x86-64-v3 (AVX2 and FMA available
 #     to the compiler, as with -march=native on a current machine): no FMA instruction may appear in
-#     the library's rigorous translation units (they carry -ffp-contract=off) and the enclosure and
+#     auvplan's functions (every library translation unit carries -ffp-contract=off) and the enclosure and
 #     property tests must pass there. Skipped with a message on a processor without AVX2 and FMA.
 # Usage: tools/test-hardening.sh [asan|tsan|hostile-fp|march-v3|all] [hostile-fp build dir]   (default all)
 # Randomised tests run with AUVPLAN_TEST_CASES_SCALE=0.1 under the sanitizers (10x fewer cases; the
